@@ -1,0 +1,166 @@
+# pamesh — Polar-Annular Meshes: the library, its C ABI, tests, benchmarks,
+# command-line tool and the SWIG Python module.
+cmake_minimum_required(VERSION 3.22)
+
+file(STRINGS include/pam.h _pam_version_lines REGEX "#define PAM_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(_line IN LISTS _pam_version_lines)
+  string(REGEX MATCH "PAM_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)" _m "${_line}")
+  set(PAM_VERSION_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+project(pamesh
+  VERSION ${PAM_VERSION_MAJOR}.${PAM_VERSION_MINOR}.${PAM_VERSION_PATCH}
+  LANGUAGES C CXX)
+
+option(PAMESH_BUILD_TESTS "Build the C++ and C tests" ON)
+option(PAMESH_BUILD_BENCH "Build the benchmarks" ON)
+option(PAMESH_BUILD_PYTHON "Build the SWIG Python module" ON)
+option(PAMESH_BUILD_CLI "Build the pamesh command-line tool" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+include(GNUInstallDirs)
+
+# --- dependencies (Debian packages) ----------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+# Debian's OpenSubdiv CMake config names a static libosdCPU.a it does not
+# ship, so find_package(OpenSubdiv) fails: find the library and headers directly.
+find_library(OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
+find_path(OSD_INCLUDE_DIR NAMES opensubdiv/far/topologyRefiner.h REQUIRED)
+
+# Our own code builds with every warning as an error; dependency headers are
+# included as system headers so their warnings do not count.
+set(PAMESH_WARNINGS -Wall -Wextra -Werror)
+# GCC 12 reports a false -Wrestrict inside libstdc++'s std::string operators
+# at -O2 and above (GCC bug 105329); it is not about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND PAMESH_WARNINGS -Wno-restrict)
+endif()
+
+# --- the core, as objects shared by the library and the C++ tests ----------
+file(GLOB PAMESH_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/mesh/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/ops/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/convert/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/process/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/rig/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/sculpt/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/journal/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/io/*.cpp)
+add_library(pamesh_core OBJECT ${PAMESH_CORE_SOURCES})
+target_include_directories(pamesh_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(pamesh_core SYSTEM PUBLIC ${OSD_INCLUDE_DIR})
+target_link_libraries(pamesh_core PUBLIC Eigen3::Eigen OpenMeshCore TinyGLTF::TinyGLTF
+  nlohmann_json::nlohmann_json)
+# OpenMesh and Eigen headers are system headers for us.
+get_target_property(_om_inc OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(pamesh_core SYSTEM PUBLIC ${_om_inc})
+target_compile_definitions(pamesh_core PUBLIC _USE_MATH_DEFINES PAMESH_BUILDING)
+target_compile_options(pamesh_core PRIVATE ${PAMESH_WARNINGS})
+
+# --- the shared library with the C ABI -------------------------------------
+file(GLOB PAMESH_CAPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libpam/capi/*.cpp)
+add_library(pamesh SHARED ${PAMESH_CAPI_SOURCES} $<TARGET_OBJECTS:pamesh_core>)
+target_include_directories(pamesh PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pamesh>)
+target_include_directories(pamesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/libpam)
+target_link_libraries(pamesh PRIVATE pamesh_core Eigen3::Eigen OpenMeshCore TinyGLTF::TinyGLTF
+  ${OSD_CPU_LIBRARY})
+target_compile_options(pamesh PRIVATE ${PAMESH_WARNINGS})
+# Only pam_* symbols leave the library, whatever the dependencies' headers
+# instantiate (checked by tests/check_symbols.sh).
+target_link_options(pamesh PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libpam/capi/exports.map -Wl,--no-undefined)
+set_target_properties(pamesh PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libpam/capi/exports.map
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# --- install: library, header, pkg-config and CMake package ----------------
+install(TARGETS pamesh EXPORT pameshTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/pam.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pamesh)
+install(EXPORT pameshTargets NAMESPACE pamesh:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamesh)
+include(CMakePackageConfigHelpers)
+file(WRITE ${CMAKE_BINARY_DIR}/pameshConfig.cmake
+  "include(\"\${CMAKE_CURRENT_LIST_DIR}/pameshTargets.cmake\")\n")
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/pameshConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/pameshConfig.cmake ${CMAKE_BINARY_DIR}/pameshConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamesh)
+configure_file(libpam/capi/pamesh.pc.in ${CMAKE_BINARY_DIR}/pamesh.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/pamesh.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# A pkg-config file for the build tree, so SwiftPM and C users can link the
+# library straight from the build folder.
+set(PAMESH_BUILD_INCLUDEDIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set(PAMESH_BUILD_LIBDIR ${CMAKE_BINARY_DIR}/lib)
+configure_file(libpam/capi/pamesh-build.pc.in ${CMAKE_BINARY_DIR}/pkgconfig/pamesh.pc @ONLY)
+
+# --- command-line tool ------------------------------------------------------
+if(PAMESH_BUILD_CLI)
+  add_executable(pamesh_cli cli/main.cpp)
+  target_link_libraries(pamesh_cli PRIVATE pamesh)
+  target_compile_options(pamesh_cli PRIVATE ${PAMESH_WARNINGS})
+  set_target_properties(pamesh_cli PROPERTIES OUTPUT_NAME pamesh
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+    BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  install(TARGETS pamesh_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# --- tests -----------------------------------------------------------------
+if(PAMESH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB PAMESH_CPP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
+  add_executable(pamesh_cpp_tests ${PAMESH_CPP_TESTS} $<TARGET_OBJECTS:pamesh_core>)
+  target_link_libraries(pamesh_cpp_tests PRIVATE pamesh_core GTest::gtest GTest::gtest_main
+    ${OSD_CPU_LIBRARY})
+  target_compile_options(pamesh_cpp_tests PRIVATE ${PAMESH_WARNINGS})
+  target_compile_definitions(pamesh_cpp_tests PRIVATE
+    PAMESH_SHARED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+  add_test(NAME cpp COMMAND pamesh_cpp_tests)
+
+  file(GLOB PAMESH_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/c/*.c)
+  add_executable(pamesh_c_tests ${PAMESH_C_TESTS})
+  target_link_libraries(pamesh_c_tests PRIVATE pamesh m)
+  target_compile_options(pamesh_c_tests PRIVATE -Wall -Wextra -Werror -pedantic)
+  set_target_properties(pamesh_c_tests PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  add_test(NAME c_abi COMMAND pamesh_c_tests ${CMAKE_BINARY_DIR}/c_test_output)
+
+  add_test(NAME exported_symbols
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_symbols.sh $<TARGET_FILE:pamesh>)
+  if(PAMESH_BUILD_CLI)
+    add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_cli.sh
+      $<TARGET_FILE:pamesh_cli> ${CMAKE_BINARY_DIR}/cli_test_output)
+  endif()
+endif()
+
+# --- benchmarks --------------------------------------------------------------
+if(PAMESH_BUILD_BENCH)
+  file(GLOB PAMESH_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  foreach(_bench IN LISTS PAMESH_BENCHES)
+    get_filename_component(_name ${_bench} NAME_WE)
+    add_executable(${_name} ${_bench} $<TARGET_OBJECTS:pamesh_core>)
+    target_link_libraries(${_name} PRIVATE pamesh_core ${OSD_CPU_LIBRARY})
+    target_compile_options(${_name} PRIVATE ${PAMESH_WARNINGS})
+    set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  endforeach()
+endif()
+
+# --- Python module (SWIG over pam.h) ---------------------------------------
+if(PAMESH_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/CMakeLists.txt)
+  add_subdirectory(bindings)
+endif()

@@ -1,0 +1,460 @@
+/*
+ * pam.h — the C ABI of pamesh, a library for Polar-Annular Meshes (PAMs).
+ *
+ * A PAM is a closed manifold mesh of triangles and quads in which every quad
+ * belongs to one ring of quads (an annular region) and every triangle to one
+ * fan of triangles around a pole (a polar region); its rib loops embed a line
+ * skeleton in the connectivity (Bærentzen, Abdrashitov, Singh, §3).
+ *
+ * Conventions (this header is the whole public API):
+ *  - Handles are opaque, created by pam_*_create* and freed by pam_*_destroy
+ *    (destroying NULL is a no-op). One handle is used by one thread at a time;
+ *    distinct handles are independent.
+ *  - Every fallible call returns a pam_status: PAM_OK (0) or a negative error
+ *    code whose numeric value never changes between releases. After an error,
+ *    pam_last_error_message() returns a thread-local, human-readable reason.
+ *  - Out-parameters come first. Arrays are caller-allocated: pass a buffer and
+ *    its capacity; the call stores the required count in *out_count. Passing a
+ *    NULL buffer (with capacity 0) only queries the count and returns PAM_OK;
+ *    a non-NULL buffer that is too small returns PAM_ERR_BUFFER_TOO_SMALL and
+ *    writes nothing.
+ *  - Positions are double[3*n] (x0,y0,z0,x1,...). Faces cross as one size per
+ *    face plus the flat list of vertex indices, counter-clockwise seen from
+ *    outside.
+ *  - Element ids are dense indices 0..n-1 of the current mesh. Calls that may
+ *    renumber say so.
+ *  - Mutating calls are transactions: they succeed completely, or fail and
+ *    leave the mesh (positions, connectivity, labels, ids, journal) exactly
+ *    as it was. Each successful mutating call appends one undo journal step.
+ *  - Options structs carry struct_size; initialise them with the matching
+ *    pam_*_options_init() so later versions can append fields.
+ */
+#ifndef PAMESH_PAM_H
+#define PAMESH_PAM_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(SWIG)
+#define PAM_API
+#elif defined(_WIN32)
+#if defined(PAMESH_BUILDING)
+#define PAM_API __declspec(dllexport)
+#else
+#define PAM_API __declspec(dllimport)
+#endif
+#else
+#define PAM_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------ */
+/* Version                                                            */
+/* ------------------------------------------------------------------ */
+
+#define PAM_VERSION_MAJOR 0
+#define PAM_VERSION_MINOR 1
+#define PAM_VERSION_PATCH 0
+/* PAM_VERSION_MAJOR * 10000 + PAM_VERSION_MINOR * 100 + PAM_VERSION_PATCH */
+#define PAM_VERSION_NUMBER 100
+
+/* The version of the library loaded at run time, e.g. "0.1.0". Never NULL;
+ * the string is static. Compare with PAM_VERSION_* to detect a mismatch
+ * between header and library. Cost O(1); cannot fail. */
+PAM_API const char* pam_version(void);
+
+/* The run-time version as PAM_VERSION_NUMBER encodes it. */
+PAM_API int pam_version_number(void);
+
+/* ------------------------------------------------------------------ */
+/* Status codes and errors                                            */
+/* ------------------------------------------------------------------ */
+
+/* Stable numbers: new codes are appended, none is ever renumbered. The names
+ * avoid Linux-PAM's macros (PAM_SUCCESS, PAM_*_ERR, PAM_ERROR_MSG, ...) so
+ * both headers can be included in one translation unit. */
+typedef enum pam_status {
+    PAM_OK = 0,
+    PAM_ERR_INVALID_ARGUMENT = -1,    /* NULL handle or pointer, bad enum, bad option */
+    PAM_ERR_OUT_OF_RANGE = -2,        /* an element id or index that does not exist */
+    PAM_ERR_BUFFER_TOO_SMALL = -3,    /* capacity below *out_count; nothing written */
+    PAM_ERR_INVALID_MESH = -4,        /* not a closed manifold tri/quad mesh */
+    PAM_ERR_NOT_PAM = -5,             /* violates Definition 1 (see pam_violation) */
+    PAM_ERR_AMBIGUOUS_LABELLING = -6, /* more than one rib/spine labelling: give a seed */
+    PAM_ERR_NON_FINITE = -7,          /* NaN or infinite coordinate */
+    PAM_ERR_IO = -8,                  /* file missing, unreadable, unwritable, bad format */
+    PAM_ERR_NOTHING_TO_UNDO = -9,
+    PAM_ERR_NOTHING_TO_REDO = -10,
+    PAM_ERR_GROUP_STATE = -11,        /* end_group without begin_group; undo inside a group */
+    PAM_ERR_CANCELLED = -12,          /* a progress callback asked to stop; nothing changed */
+    PAM_ERR_OUT_OF_MEMORY = -13,
+    PAM_ERR_INTERNAL = -99            /* a bug in pamesh: please report it */
+} pam_status;
+
+/* The reason for the last failed call on this thread, naming the offending
+ * argument or element. Never NULL ("" when no call failed yet). Valid until
+ * the next pamesh call on this thread. Successful calls do not clear it. */
+PAM_API const char* pam_last_error_message(void);
+
+/* The constant name of a status code, e.g. "PAM_ERR_NOT_PAM". Never NULL. */
+PAM_API const char* pam_status_name(pam_status status);
+
+/* ------------------------------------------------------------------ */
+/* Core types                                                         */
+/* ------------------------------------------------------------------ */
+
+/* A PAM with its derived structure and its undo journal. */
+typedef struct pam_mesh pam_mesh;
+
+/* §3: rib edges bound regions; spine edges run in the generator direction. */
+typedef enum pam_edge_kind { PAM_EDGE_RIB = 0, PAM_EDGE_SPINE = 1 } pam_edge_kind;
+
+/* A region is a maximal set of faces connected across spine edges. */
+typedef enum pam_region_kind { PAM_REGION_POLAR = 0, PAM_REGION_ANNULAR = 1 } pam_region_kind;
+
+/* Skeleton node kinds: a pole, a simple rib loop, or a complex rib loop where
+ * three or more regions meet (a junction, Figure 4d). */
+typedef enum pam_node_kind {
+    PAM_NODE_POLE = 0,
+    PAM_NODE_LOOP = 1,
+    PAM_NODE_JUNCTION = 2
+} pam_node_kind;
+
+/* The rules of Definition 1 and their §3 consequences, as validate reports
+ * them. Stable numbers. */
+typedef enum pam_rule {
+    PAM_RULE_NONE = 0,
+    PAM_RULE_FACE_DEGREE = 1,           /* a face that is neither triangle nor quad */
+    PAM_RULE_DEGENERATE_FACE = 2,       /* a face repeating a vertex or with a bad index */
+    PAM_RULE_OPEN_BOUNDARY = 3,         /* an edge with one face: not closed (also t-junctions) */
+    PAM_RULE_NON_MANIFOLD_EDGE = 4,     /* an edge with more than two faces, or flipped faces */
+    PAM_RULE_NON_MANIFOLD_VERTEX = 5,   /* (iii) the faces at a vertex do not form a disc */
+    PAM_RULE_QUAD_NOT_IN_RING = 6,      /* (i) a quad that is not in a ring of quads */
+    PAM_RULE_TRIANGLE_NOT_IN_FAN = 7,   /* (ii) a triangle that is not in a fan around a pole */
+    PAM_RULE_QUAD_TRIANGLE_SPINE = 8,   /* §3: the edge shared by a quad and a triangle must be a rib */
+    PAM_RULE_RIB_AT_POLE = 9,           /* §3: only spine edges touch a pole */
+    PAM_RULE_NOT_ALTERNATING = 10,      /* §3: edges at a non-pole vertex alternate rib/spine */
+    PAM_RULE_NON_FINITE_POSITION = 11,  /* a NaN or infinite coordinate */
+    PAM_RULE_ISOLATED_VERTEX = 12,      /* a vertex used by no face */
+    PAM_RULE_EMPTY = 13,                /* no faces at all */
+    PAM_RULE_UNLABELLED_EDGE = 14       /* an edge without a rib/spine label */
+} pam_rule;
+
+/* Which kind of element pam_violation.ids name. */
+typedef enum pam_element {
+    PAM_ELEMENT_NONE = 0,
+    PAM_ELEMENT_VERTEX = 1,
+    PAM_ELEMENT_EDGE = 2,
+    PAM_ELEMENT_FACE = 3
+} pam_element;
+
+/* The first violation validate found. ids[1] is -1 when one id suffices.
+ * For meshes built from arrays, ids are input vertex/face indices. */
+typedef struct pam_violation {
+    size_t struct_size;
+    pam_rule rule;
+    pam_element element;
+    int64_t ids[2];
+    char message[256]; /* NUL-terminated, English */
+} pam_violation;
+
+/* Initialise a violation record before passing it to a call. */
+PAM_API void pam_violation_init(pam_violation* violation);
+
+/* The constant name of a rule, e.g. "PAM_RULE_QUAD_NOT_IN_RING". Never NULL. */
+PAM_API const char* pam_rule_name(pam_rule rule);
+
+/* ------------------------------------------------------------------ */
+/* Creating meshes                                                    */
+/* ------------------------------------------------------------------ */
+
+/* How rib/spine labels are found (§3). Triangles disambiguate a PAM that has
+ * both polar and annular regions; pure-quad meshes (a torus, Figure 4a) and
+ * pure-triangle bipyramids (the octahedron, Figure 4c) need a seed edge. */
+typedef struct pam_label_options {
+    size_t struct_size;
+    /* The seed edge by its two end vertices, or -1, -1 for no seed. */
+    int64_t seed_vertex_a;
+    int64_t seed_vertex_b;
+    pam_edge_kind seed_kind;
+} pam_label_options;
+
+PAM_API void pam_label_options_init(pam_label_options* options);
+
+/* Build a PAM from polygon arrays and label it.
+ * positions: double[3*vertex_count]; face_sizes: face_count entries (3 or 4);
+ * face_indices: index_count = sum(face_sizes) vertex indices.
+ * options may be NULL (no seed).
+ * On PAM_ERR_INVALID_MESH or PAM_ERR_NOT_PAM, *violation (if not NULL) names
+ * the first broken rule; PAM_ERR_AMBIGUOUS_LABELLING asks for a seed.
+ * *out is set only on success. Cost O(n log n) in the number of corners. */
+PAM_API pam_status pam_mesh_create_from_polygons(pam_mesh** out,
+                                                 pam_violation* violation,
+                                                 const double* positions,
+                                                 size_t vertex_count,
+                                                 const uint32_t* face_sizes,
+                                                 size_t face_count,
+                                                 const uint32_t* face_indices,
+                                                 size_t index_count,
+                                                 const pam_label_options* options);
+
+/* Load OBJ, PLY or OFF (chosen by extension) and label it (options may be NULL).
+ * Errors: PAM_ERR_IO for a missing or unreadable file, otherwise as
+ * pam_mesh_create_from_polygons. */
+PAM_API pam_status pam_mesh_create_from_file(pam_mesh** out,
+                                             pam_violation* violation,
+                                             const char* path,
+                                             const pam_label_options* options);
+
+/* A deep copy of positions, connectivity and labels; the copy's journal is empty. */
+PAM_API pam_status pam_mesh_clone(pam_mesh** out, const pam_mesh* mesh);
+
+/* Free a mesh and its journal. NULL is a no-op. */
+PAM_API void pam_mesh_destroy(pam_mesh* mesh);
+
+/* The capsule of Figure 4b: `rib_loops` rib loops of `spines` vertices each
+ * along the z axis, capped by two polar fans. */
+typedef struct pam_capsule_options {
+    size_t struct_size;
+    uint32_t rib_loops; /* >= 1, default 4 */
+    uint32_t spines;    /* vertices per rib loop, >= 3, default 8 */
+    double radius;      /* > 0, default 1 */
+    double length;      /* > 0, distance between the poles, default 4 */
+} pam_capsule_options;
+PAM_API void pam_capsule_options_init(pam_capsule_options* options);
+/* Faces: 2*spines triangles + (rib_loops-1)*spines quads. Cost O(faces). */
+PAM_API pam_status pam_mesh_create_capsule(pam_mesh** out, const pam_capsule_options* options);
+
+/* A quad torus (Figure 4a) around the z axis. The torus is labelled from a
+ * seed: with ribs_around_tube = 1 the rib loops are the small circles around
+ * the tube (the skeleton is a cycle of major_segments nodes), with 0 the rib
+ * loops run around the z axis (a cycle of minor_segments nodes). */
+typedef struct pam_torus_options {
+    size_t struct_size;
+    uint32_t major_segments; /* >= 3, default 16 */
+    uint32_t minor_segments; /* >= 3, default 8 */
+    double major_radius;     /* default 2 */
+    double minor_radius;     /* 0 < minor < major, default 0.5 */
+    int ribs_around_tube;    /* default 1 */
+} pam_torus_options;
+PAM_API void pam_torus_options_init(pam_torus_options* options);
+PAM_API pam_status pam_mesh_create_torus(pam_mesh** out, const pam_torus_options* options);
+
+/* The octahedron of Figure 4c with half-diagonal `size`, poles on axis
+ * `pole_axis` (0 = x, 1 = y, 2 = z). */
+PAM_API pam_status pam_mesh_create_octahedron(pam_mesh** out, double size, int pole_axis);
+
+/* Three branches meeting at a junction (Figure 4d). The junction's rib edges
+ * form a complex loop (a theta graph); each branch has `loops_per_branch`
+ * rib loops of 2*(arc_vertices+1) vertices and a polar cap. The skeleton has
+ * one junction node of degree 3 and three pole leaves. */
+typedef struct pam_junction_options {
+    size_t struct_size;
+    uint32_t arc_vertices;     /* >= 1, default 3 */
+    uint32_t loops_per_branch; /* >= 1, default 3 */
+    double branch_length;      /* > 0, default 3 */
+    double radius;             /* > 0, default 0.6 */
+} pam_junction_options;
+PAM_API void pam_junction_options_init(pam_junction_options* options);
+PAM_API pam_status pam_mesh_create_junction(pam_mesh** out, const pam_junction_options* options);
+
+/* ------------------------------------------------------------------ */
+/* Reading meshes                                                     */
+/* ------------------------------------------------------------------ */
+
+typedef struct pam_counts {
+    size_t struct_size;
+    size_t vertices, edges, faces;
+    size_t triangles, quads;
+    size_t rib_edges, spine_edges;
+    size_t poles;
+    size_t regions, polar_regions, annular_regions;
+    size_t coregions;
+    size_t rib_loops;
+    size_t skeleton_nodes, skeleton_arcs;
+} pam_counts;
+
+/* Fill *out (set out->struct_size = sizeof(pam_counts) first, or call with a
+ * zero-initialised struct: 0 means the current size). Cost O(1) when the
+ * derived structure is cached, O(n) after a topology change. */
+PAM_API pam_status pam_mesh_get_counts(pam_counts* out, const pam_mesh* mesh);
+
+/* Vertex positions, double[3*n]. out_count receives n (vertices). */
+PAM_API pam_status pam_mesh_get_positions(double* out_positions, size_t capacity,
+                                          size_t* out_count, const pam_mesh* mesh);
+
+/* Faces as sizes (face_capacity entries) and flat indices (index_capacity
+ * entries). Either buffer may be NULL to query; *out_face_count and
+ * *out_index_count receive the totals. */
+PAM_API pam_status pam_mesh_get_faces(uint32_t* out_sizes, size_t face_capacity,
+                                      uint32_t* out_indices, size_t index_capacity,
+                                      size_t* out_face_count, size_t* out_index_count,
+                                      const pam_mesh* mesh);
+
+/* Edges as vertex pairs (uint32_t[2*n]) with their kinds (uint8_t[n],
+ * pam_edge_kind values); either buffer may be NULL. */
+PAM_API pam_status pam_mesh_get_edges(uint32_t* out_vertices, uint8_t* out_kinds,
+                                      size_t capacity, size_t* out_count,
+                                      const pam_mesh* mesh);
+
+/* The kind of one edge. PAM_ERR_OUT_OF_RANGE for a bad id. */
+PAM_API pam_status pam_mesh_get_edge_kind(pam_edge_kind* out, const pam_mesh* mesh,
+                                          uint32_t edge);
+
+/* The edge joining two vertices; PAM_ERR_OUT_OF_RANGE if either id is bad or
+ * they are not adjacent. Cost O(valence). */
+PAM_API pam_status pam_mesh_find_edge(uint32_t* out_edge, const pam_mesh* mesh,
+                                      uint32_t vertex_a, uint32_t vertex_b);
+
+/* Pole vertex ids, ascending. */
+PAM_API pam_status pam_mesh_get_poles(uint32_t* out_poles, size_t capacity,
+                                      size_t* out_count, const pam_mesh* mesh);
+
+/* The region id of every face (uint32_t[faces]). */
+PAM_API pam_status pam_mesh_get_face_regions(uint32_t* out_regions, size_t capacity,
+                                             size_t* out_count, const pam_mesh* mesh);
+
+/* The kind of every region (uint8_t[regions], pam_region_kind values). */
+PAM_API pam_status pam_mesh_get_region_kinds(uint8_t* out_kinds, size_t capacity,
+                                             size_t* out_count, const pam_mesh* mesh);
+
+/* The co-region id of every face (faces connected across rib edges). */
+PAM_API pam_status pam_mesh_get_face_coregions(uint32_t* out_coregions, size_t capacity,
+                                               size_t* out_count, const pam_mesh* mesh);
+
+/* The rib loop of every edge (int32_t[edges]; -1 for spine edges). A rib loop
+ * is a connected set of rib edges, possibly complex at a junction. */
+PAM_API pam_status pam_mesh_get_edge_rib_loops(int32_t* out_loops, size_t capacity,
+                                               size_t* out_count, const pam_mesh* mesh);
+
+/* ------------------------------------------------------------------ */
+/* Validation                                                         */
+/* ------------------------------------------------------------------ */
+
+typedef struct pam_validate_options {
+    size_t struct_size;
+    int check_positions; /* also reject NaN/infinite coordinates; default 1 */
+} pam_validate_options;
+PAM_API void pam_validate_options_init(pam_validate_options* options);
+
+/* Check every rule of Definition 1 and its §3 consequences. Returns PAM_OK
+ * for a valid PAM, PAM_ERR_NOT_PAM with *violation filled (if not NULL) for
+ * the first violation found. options may be NULL. Cost O(n). */
+PAM_API pam_status pam_mesh_validate(pam_violation* violation, const pam_mesh* mesh,
+                                     const pam_validate_options* options);
+
+/* ------------------------------------------------------------------ */
+/* The line skeleton (§3)                                             */
+/* ------------------------------------------------------------------ */
+
+/* Nodes: rib loops first (node i is rib loop i), then poles in ascending
+ * vertex order. Positions are barycentres of the node's vertices
+ * (double[3*n]); kinds are pam_node_kind values (uint8_t[n]). Either buffer
+ * may be NULL. */
+PAM_API pam_status pam_skeleton_get_nodes(double* out_positions, uint8_t* out_kinds,
+                                          size_t capacity, size_t* out_count,
+                                          const pam_mesh* mesh);
+
+/* Arcs: one per region, joining the nodes on its two sides (uint32_t[2*n],
+ * smaller node first); arc i is region i. */
+PAM_API pam_status pam_skeleton_get_arcs(uint32_t* out_nodes, size_t capacity,
+                                         size_t* out_count, const pam_mesh* mesh);
+
+/* The skeleton node of every vertex (uint32_t[vertices]). */
+PAM_API pam_status pam_skeleton_get_vertex_nodes(uint32_t* out_nodes, size_t capacity,
+                                                 size_t* out_count, const pam_mesh* mesh);
+
+/* ------------------------------------------------------------------ */
+/* Editing (journaled)                                                */
+/* ------------------------------------------------------------------ */
+
+/* Move vertices. ids: `count` vertex ids, or NULL to set all vertices (then
+ * count must equal the vertex count). positions: double[3*count], finite.
+ * Errors: PAM_ERR_OUT_OF_RANGE (bad id), PAM_ERR_NON_FINITE,
+ * PAM_ERR_INVALID_ARGUMENT (NULL, count mismatch). One journal step storing
+ * the ids and old positions. Cost O(count). */
+PAM_API pam_status pam_mesh_set_positions(pam_mesh* mesh, const uint32_t* ids, size_t count,
+                                          const double* positions);
+
+/* Apply the affine map p' = A p + t given as a row-major 4x4 matrix whose
+ * last row must be 0 0 0 1; A must be invertible and all entries finite.
+ * One journal step. Cost O(vertices). */
+PAM_API pam_status pam_mesh_transform(pam_mesh* mesh, const double matrix[16]);
+
+/* Replace the mesh by the contents of a file (OBJ/PLY/OFF), labelled with
+ * options (may be NULL). On failure the mesh is unchanged. One journal step
+ * (a snapshot of the previous mesh); ids are renumbered. */
+PAM_API pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const char* path,
+                                 const pam_label_options* options);
+
+/* ------------------------------------------------------------------ */
+/* Files                                                              */
+/* ------------------------------------------------------------------ */
+
+/* Save as OBJ, PLY or OFF (by extension), keeping triangles and quads.
+ * Labels are not stored; they are recomputed on load. PAM_ERR_IO on failure. */
+PAM_API pam_status pam_mesh_save(const pam_mesh* mesh, const char* path);
+
+typedef struct pam_gltf_options {
+    size_t struct_size;
+    int region_colors; /* colour each region distinctly (COLOR_0); default 1 */
+    int binary;        /* -1: by extension (.glb binary, .gltf text with embedded buffer); 0; 1 */
+} pam_gltf_options;
+PAM_API void pam_gltf_options_init(pam_gltf_options* options);
+
+/* Export glTF 2.0 (triangulated, with normals and optional per-region
+ * colours) through tinygltf. options may be NULL. PAM_ERR_IO on failure. */
+PAM_API pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
+                                        const pam_gltf_options* options);
+
+/* ------------------------------------------------------------------ */
+/* The undo journal                                                   */
+/* ------------------------------------------------------------------ */
+
+/* Undo the newest step. PAM_ERR_NOTHING_TO_UNDO when empty,
+ * PAM_ERR_GROUP_STATE inside an open group. Restores bit-identical state. */
+PAM_API pam_status pam_journal_undo(pam_mesh* mesh);
+
+/* Redo the newest undone step. Any new edit clears the redo list. */
+PAM_API pam_status pam_journal_redo(pam_mesh* mesh);
+
+/* Fold every step until the matching end_group into one step named `name`
+ * (may be NULL). Groups nest; only the outermost makes a step. */
+PAM_API pam_status pam_journal_begin_group(pam_mesh* mesh, const char* name);
+
+/* Close the innermost group. PAM_ERR_GROUP_STATE without an open group. An
+ * empty group leaves no step. */
+PAM_API pam_status pam_journal_end_group(pam_mesh* mesh);
+
+typedef struct pam_journal_info {
+    size_t struct_size;
+    size_t undo_steps;
+    size_t redo_steps;
+    size_t bytes;        /* memory held by all steps */
+    size_t budget_bytes; /* oldest steps are dropped beyond this */
+    size_t group_depth;  /* open groups */
+} pam_journal_info;
+PAM_API pam_status pam_journal_get_info(pam_journal_info* out, const pam_mesh* mesh);
+
+/* Set the memory budget; the oldest steps are dropped until the journal
+ * fits (a newest step larger than the budget is dropped too; 0 disables
+ * undo). Default 256 MiB. */
+PAM_API pam_status pam_journal_set_budget(pam_mesh* mesh, size_t bytes);
+
+/* Drop every step (undo and redo). Not allowed inside a group. */
+PAM_API pam_status pam_journal_clear(pam_mesh* mesh);
+
+/* The name of the step undo would revert, as a NUL-terminated string in
+ * out_name (capacity bytes); *out_length receives strlen. Query with NULL.
+ * PAM_ERR_NOTHING_TO_UNDO when the journal is empty. */
+PAM_API pam_status pam_journal_get_undo_name(char* out_name, size_t capacity,
+                                             size_t* out_length, const pam_mesh* mesh);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PAMESH_PAM_H */

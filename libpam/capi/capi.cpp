@@ -1,0 +1,738 @@
+// libpam/capi — the implementation of pam.h: handles, status codes,
+// thread-local messages and caller-allocated buffers. Every entry point
+// catches everything, so no C++ exception crosses the C boundary.
+#include "pam.h"
+
+#include "io/gltf_export.h"
+#include "io/mesh_files.h"
+#include "journal/journal.h"
+#include "mesh/build_mesh.h"
+#include "mesh/fixtures.h"
+#include "mesh/validate.h"
+
+#include <cmath>
+#include <cstring>
+#include <new>
+#include <string>
+#include <vector>
+
+struct pam_mesh {
+  pam::Mesh mesh;
+  pam::Journal journal;
+};
+
+namespace {
+
+thread_local std::string t_error;
+
+pam_status fail(pam_status status, std::string message) {
+  t_error = std::move(message);
+  return status;
+}
+
+// Runs `body`, mapping every exception to a status and message.
+template <class F>
+pam_status guarded(const char* fn, F&& body) noexcept {
+  try {
+    return body();
+  } catch (const pam::NotPamError& e) {
+    return fail(e.mesh_level ? PAM_ERR_INVALID_MESH : PAM_ERR_NOT_PAM,
+                std::string(fn) + ": " + e.what());
+  } catch (const pam::AmbiguousLabellingError& e) {
+    return fail(PAM_ERR_AMBIGUOUS_LABELLING, std::string(fn) + ": " + e.what());
+  } catch (const pam::NonFiniteError& e) {
+    return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": " + e.what());
+  } catch (const pam::IoError& e) {
+    return fail(PAM_ERR_IO, std::string(fn) + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(PAM_ERR_OUT_OF_MEMORY, std::string(fn) + ": out of memory");
+  } catch (const std::exception& e) {
+    return fail(PAM_ERR_INTERNAL, std::string(fn) + ": internal error: " + e.what());
+  } catch (...) {
+    return fail(PAM_ERR_INTERNAL, std::string(fn) + ": internal error");
+  }
+}
+
+void fill_violation(pam_violation* out, const pam::Violation& v) {
+  if (!out) return;
+  out->struct_size = sizeof(pam_violation);
+  out->rule = pam_rule(int(v.rule));
+  out->element = pam_element(int(v.element));
+  out->ids[0] = v.ids[0];
+  out->ids[1] = v.ids[1];
+  std::snprintf(out->message, sizeof(out->message), "%s", v.message.c_str());
+}
+
+// Options structs: NULL means defaults; otherwise struct_size must cover at
+// least the fields of version 0.1.
+template <class T>
+bool options_ok(const T* o, std::size_t min_size, const char* fn, const char* name) {
+  if (o && o->struct_size < min_size) {
+    fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": " + name +
+                                       "->struct_size is " + std::to_string(o->struct_size) +
+                                       "; initialise it with the matching _options_init()");
+    return false;
+  }
+  return true;
+}
+
+#define PAM_REQUIRE(cond, fn, msg) \
+  if (!(cond)) return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": " + (msg))
+
+pam::LabelOptions to_label_options(const pam_label_options* o) {
+  pam::LabelOptions l;
+  if (o) {
+    l.seed_a = o->seed_vertex_a;
+    l.seed_b = o->seed_vertex_b;
+    if (o->seed_kind != PAM_EDGE_RIB && o->seed_kind != PAM_EDGE_SPINE)
+      throw std::invalid_argument("seed_kind must be PAM_EDGE_RIB or PAM_EDGE_SPINE");
+    l.seed_kind = o->seed_kind == PAM_EDGE_RIB ? pam::EdgeKind::Rib : pam::EdgeKind::Spine;
+  }
+  return l;
+}
+
+// Query-then-fill: NULL buffer with capacity 0 reports the count only.
+template <class T, class Fill>
+pam_status fill_buffer(T* out, std::size_t capacity, std::size_t* out_count, std::size_t n,
+                       const char* fn, Fill&& fill) {
+  if (out_count) *out_count = n;
+  if (!out) return PAM_OK;
+  if (capacity < n)
+    return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " +
+                                              std::to_string(capacity) + " entries, " +
+                                              std::to_string(n) + " needed");
+  fill(out);
+  return PAM_OK;
+}
+
+pam_status make_handle(pam_mesh** out, pam::Mesh mesh) {
+  *out = new pam_mesh{std::move(mesh), {}};
+  return PAM_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* pam_version(void) { return "0.1.0"; }
+int pam_version_number(void) { return PAM_VERSION_NUMBER; }
+const char* pam_last_error_message(void) { return t_error.c_str(); }
+
+const char* pam_status_name(pam_status status) {
+  switch (status) {
+    case PAM_OK: return "PAM_OK";
+    case PAM_ERR_INVALID_ARGUMENT: return "PAM_ERR_INVALID_ARGUMENT";
+    case PAM_ERR_OUT_OF_RANGE: return "PAM_ERR_OUT_OF_RANGE";
+    case PAM_ERR_BUFFER_TOO_SMALL: return "PAM_ERR_BUFFER_TOO_SMALL";
+    case PAM_ERR_INVALID_MESH: return "PAM_ERR_INVALID_MESH";
+    case PAM_ERR_NOT_PAM: return "PAM_ERR_NOT_PAM";
+    case PAM_ERR_AMBIGUOUS_LABELLING: return "PAM_ERR_AMBIGUOUS_LABELLING";
+    case PAM_ERR_NON_FINITE: return "PAM_ERR_NON_FINITE";
+    case PAM_ERR_IO: return "PAM_ERR_IO";
+    case PAM_ERR_NOTHING_TO_UNDO: return "PAM_ERR_NOTHING_TO_UNDO";
+    case PAM_ERR_NOTHING_TO_REDO: return "PAM_ERR_NOTHING_TO_REDO";
+    case PAM_ERR_GROUP_STATE: return "PAM_ERR_GROUP_STATE";
+    case PAM_ERR_CANCELLED: return "PAM_ERR_CANCELLED";
+    case PAM_ERR_OUT_OF_MEMORY: return "PAM_ERR_OUT_OF_MEMORY";
+    case PAM_ERR_INTERNAL: return "PAM_ERR_INTERNAL";
+  }
+  return "PAM_STATUS_UNKNOWN";
+}
+
+const char* pam_rule_name(pam_rule rule) { return pam::rule_name(pam::Rule(int(rule))); }
+
+void pam_violation_init(pam_violation* v) {
+  if (!v) return;
+  std::memset(v, 0, sizeof(*v));
+  v->struct_size = sizeof(*v);
+  v->ids[0] = v->ids[1] = -1;
+}
+
+void pam_label_options_init(pam_label_options* o) {
+  if (!o) return;
+  o->struct_size = sizeof(*o);
+  o->seed_vertex_a = o->seed_vertex_b = -1;
+  o->seed_kind = PAM_EDGE_RIB;
+}
+void pam_capsule_options_init(pam_capsule_options* o) {
+  if (o) *o = {sizeof(*o), 4, 8, 1.0, 4.0};
+}
+void pam_torus_options_init(pam_torus_options* o) {
+  if (o) *o = {sizeof(*o), 16, 8, 2.0, 0.5, 1};
+}
+void pam_junction_options_init(pam_junction_options* o) {
+  if (o) *o = {sizeof(*o), 3, 3, 3.0, 0.6};
+}
+void pam_validate_options_init(pam_validate_options* o) {
+  if (o) *o = {sizeof(*o), 1};
+}
+void pam_gltf_options_init(pam_gltf_options* o) {
+  if (o) *o = {sizeof(*o), 1, -1};
+}
+
+// --- creation ---------------------------------------------------------------
+
+pam_status pam_mesh_create_from_polygons(pam_mesh** out, pam_violation* violation,
+                                         const double* positions, size_t vertex_count,
+                                         const uint32_t* face_sizes, size_t face_count,
+                                         const uint32_t* face_indices, size_t index_count,
+                                         const pam_label_options* options) {
+  const char* fn = "pam_mesh_create_from_polygons";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_REQUIRE(positions || vertex_count == 0, fn, "positions is NULL");
+    PAM_REQUIRE(face_sizes || face_count == 0, fn, "face_sizes is NULL");
+    PAM_REQUIRE(face_indices || index_count == 0, fn, "face_indices is NULL");
+    if (!options_ok(options, sizeof(pam_label_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    try {
+      pam::Mesh m = pam::build_pam({positions, 3 * vertex_count}, {face_sizes, face_count},
+                                   {face_indices, index_count}, to_label_options(options));
+      return make_handle(out, std::move(m));
+    } catch (const pam::NotPamError& e) {
+      fill_violation(violation, e.violation);
+      throw;
+    }
+  });
+}
+
+pam_status pam_mesh_create_from_file(pam_mesh** out, pam_violation* violation, const char* path,
+                                     const pam_label_options* options) {
+  const char* fn = "pam_mesh_create_from_file";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_REQUIRE(path, fn, "path is NULL");
+    if (!options_ok(options, sizeof(pam_label_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    try {
+      return make_handle(out, pam::load_mesh(path, to_label_options(options)));
+    } catch (const pam::NotPamError& e) {
+      fill_violation(violation, e.violation);
+      throw;
+    }
+  });
+}
+
+pam_status pam_mesh_clone(pam_mesh** out, const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_clone";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_REQUIRE(mesh, fn, "mesh is NULL");
+    return make_handle(out, mesh->mesh);
+  });
+}
+
+void pam_mesh_destroy(pam_mesh* mesh) { delete mesh; }
+
+pam_status pam_mesh_create_capsule(pam_mesh** out, const pam_capsule_options* o) {
+  const char* fn = "pam_mesh_create_capsule";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    if (!options_ok(o, sizeof(pam_capsule_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam_capsule_options d;
+    pam_capsule_options_init(&d);
+    if (!o) o = &d;
+    return make_handle(out, pam::make_capsule(o->rib_loops, o->spines, o->radius, o->length));
+  });
+}
+
+pam_status pam_mesh_create_torus(pam_mesh** out, const pam_torus_options* o) {
+  const char* fn = "pam_mesh_create_torus";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    if (!options_ok(o, sizeof(pam_torus_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam_torus_options d;
+    pam_torus_options_init(&d);
+    if (!o) o = &d;
+    return make_handle(out, pam::make_torus(o->major_segments, o->minor_segments, o->major_radius,
+                                            o->minor_radius, o->ribs_around_tube != 0));
+  });
+}
+
+pam_status pam_mesh_create_octahedron(pam_mesh** out, double size, int pole_axis) {
+  const char* fn = "pam_mesh_create_octahedron";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    return make_handle(out, pam::make_octahedron(size, pole_axis));
+  });
+}
+
+pam_status pam_mesh_create_junction(pam_mesh** out, const pam_junction_options* o) {
+  const char* fn = "pam_mesh_create_junction";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    if (!options_ok(o, sizeof(pam_junction_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam_junction_options d;
+    pam_junction_options_init(&d);
+    if (!o) o = &d;
+    return make_handle(out, pam::make_junction(o->arc_vertices, o->loops_per_branch,
+                                               o->branch_length, o->radius));
+  });
+}
+
+// --- reading ----------------------------------------------------------------
+
+pam_status pam_mesh_get_counts(pam_counts* out, const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_counts";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_REQUIRE(mesh, fn, "mesh is NULL");
+    const std::size_t size = out->struct_size == 0 ? sizeof(pam_counts) : out->struct_size;
+    PAM_REQUIRE(size >= sizeof(pam_counts), fn, "out->struct_size is smaller than pam_counts");
+    const pam::Mesh& m = mesh->mesh;
+    const pam::Structure& st = m.structure();
+    pam_counts c{};
+    c.struct_size = sizeof(pam_counts);
+    c.vertices = m.n_vertices();
+    c.edges = m.n_edges();
+    c.faces = m.n_faces();
+    for (pam::FH f : m.poly().faces()) (m.poly().valence(f) == 3 ? c.triangles : c.quads)++;
+    for (pam::EH e : m.poly().edges()) (m.is_rib(e) ? c.rib_edges : c.spine_edges)++;
+    c.poles = st.poles.size();
+    c.regions = st.region_kind.size();
+    for (auto k : st.region_kind) (k == pam::RegionKind::Polar ? c.polar_regions : c.annular_regions)++;
+    c.coregions = st.coregion_count;
+    c.rib_loops = st.rib_loop_count;
+    c.skeleton_nodes = st.skeleton.node_count();
+    c.skeleton_arcs = st.skeleton.arcs.size();
+    *out = c;
+    return PAM_OK;
+  });
+}
+
+#define PAM_MESH_REQUIRED(fn) PAM_REQUIRE(mesh, fn, "mesh is NULL")
+
+pam_status pam_mesh_get_positions(double* out, size_t capacity, size_t* out_count,
+                                  const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_positions";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const std::size_t n = mesh->mesh.n_vertices();
+    // capacity counts vertices (3 doubles each)
+    return fill_buffer(out, capacity, out_count, n, fn, [&](double* p) {
+      const auto* pts = mesh->mesh.poly().points();
+      for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) p[3 * i + c] = pts[i][c];
+    });
+  });
+}
+
+pam_status pam_mesh_get_faces(uint32_t* out_sizes, size_t face_capacity, uint32_t* out_indices,
+                              size_t index_capacity, size_t* out_face_count,
+                              size_t* out_index_count, const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_faces";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const pam::PolyMesh& m = mesh->mesh.poly();
+    std::size_t nidx = 0;
+    for (pam::FH f : m.faces()) nidx += m.valence(f);
+    if (out_face_count) *out_face_count = m.n_faces();
+    if (out_index_count) *out_index_count = nidx;
+    if (out_sizes && face_capacity < m.n_faces())
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": sizes buffer holds " +
+                                                std::to_string(face_capacity) + ", " +
+                                                std::to_string(m.n_faces()) + " needed");
+    if (out_indices && index_capacity < nidx)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": index buffer holds " +
+                                                std::to_string(index_capacity) + ", " +
+                                                std::to_string(nidx) + " needed");
+    std::size_t at = 0;
+    for (pam::FH f : m.faces()) {
+      std::uint32_t n = 0;
+      for (pam::VH v : m.fv_range(f)) {
+        if (out_indices) out_indices[at] = std::uint32_t(v.idx());
+        ++at;
+        ++n;
+      }
+      if (out_sizes) out_sizes[f.idx()] = n;
+    }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_get_edges(uint32_t* out_vertices, uint8_t* out_kinds, size_t capacity,
+                              size_t* out_count, const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_edges";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const pam::PolyMesh& m = mesh->mesh.poly();
+    const std::size_t n = m.n_edges();
+    if (out_count) *out_count = n;
+    if ((out_vertices || out_kinds) && capacity < n)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffers hold " +
+                                                std::to_string(capacity) + " edges, " +
+                                                std::to_string(n) + " needed");
+    for (pam::EH e : m.edges()) {
+      pam::HH h = m.halfedge_handle(e, 0);
+      if (out_vertices) {
+        out_vertices[2 * e.idx()] = std::uint32_t(m.from_vertex_handle(h).idx());
+        out_vertices[2 * e.idx() + 1] = std::uint32_t(m.to_vertex_handle(h).idx());
+      }
+      if (out_kinds) out_kinds[e.idx()] = std::uint8_t(mesh->mesh.kind(e));
+    }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_get_edge_kind(pam_edge_kind* out, const pam_mesh* mesh, uint32_t edge) {
+  const char* fn = "pam_mesh_get_edge_kind";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_MESH_REQUIRED(fn);
+    if (edge >= mesh->mesh.n_edges())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": edge " + std::to_string(edge) +
+                                            " out of range (" +
+                                            std::to_string(mesh->mesh.n_edges()) + " edges)");
+    *out = mesh->mesh.is_rib(pam::EH(int(edge))) ? PAM_EDGE_RIB : PAM_EDGE_SPINE;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_find_edge(uint32_t* out, const pam_mesh* mesh, uint32_t a, uint32_t b) {
+  const char* fn = "pam_mesh_find_edge";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_MESH_REQUIRED(fn);
+    const std::size_t nv = mesh->mesh.n_vertices();
+    if (a >= nv || b >= nv)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " +
+                                            std::to_string(a >= nv ? a : b) + " out of range (" +
+                                            std::to_string(nv) + " vertices)");
+    pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
+    if (!h.is_valid())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertices " + std::to_string(a) +
+                                            " and " + std::to_string(b) + " are not adjacent");
+    *out = std::uint32_t(mesh->mesh.poly().edge_handle(h).idx());
+    return PAM_OK;
+  });
+}
+
+template <class T, class Src>
+pam_status copy_array(T* out, size_t capacity, size_t* out_count, const Src& src, const char* fn) {
+  return fill_buffer(out, capacity, out_count, src.size(), fn, [&](T* p) {
+    for (std::size_t i = 0; i < src.size(); ++i) p[i] = T(src[i]);
+  });
+}
+
+pam_status pam_mesh_get_poles(uint32_t* out, size_t capacity, size_t* out_count,
+                              const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_poles";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    return copy_array(out, capacity, out_count, mesh->mesh.structure().poles, fn);
+  });
+}
+
+pam_status pam_mesh_get_face_regions(uint32_t* out, size_t capacity, size_t* out_count,
+                                     const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_face_regions";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    return copy_array(out, capacity, out_count, mesh->mesh.structure().face_region, fn);
+  });
+}
+
+pam_status pam_mesh_get_region_kinds(uint8_t* out, size_t capacity, size_t* out_count,
+                                     const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_region_kinds";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    return copy_array(out, capacity, out_count, mesh->mesh.structure().region_kind, fn);
+  });
+}
+
+pam_status pam_mesh_get_face_coregions(uint32_t* out, size_t capacity, size_t* out_count,
+                                       const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_face_coregions";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    return copy_array(out, capacity, out_count, mesh->mesh.structure().face_coregion, fn);
+  });
+}
+
+pam_status pam_mesh_get_edge_rib_loops(int32_t* out, size_t capacity, size_t* out_count,
+                                       const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_edge_rib_loops";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    return copy_array(out, capacity, out_count, mesh->mesh.structure().edge_rib_loop, fn);
+  });
+}
+
+// --- validation ---------------------------------------------------------------
+
+pam_status pam_mesh_validate(pam_violation* violation, const pam_mesh* mesh,
+                             const pam_validate_options* options) {
+  const char* fn = "pam_mesh_validate";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (!options_ok(options, sizeof(pam_validate_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam::ValidateOptions vo;
+    if (options) vo.check_positions = options->check_positions != 0;
+    pam::Violation v = pam::validate(mesh->mesh, vo);
+    if (!v) return PAM_OK;
+    fill_violation(violation, v);
+    return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + pam::rule_name(v.rule) + ": " + v.message);
+  });
+}
+
+// --- skeleton -----------------------------------------------------------------
+
+pam_status pam_skeleton_get_nodes(double* out_positions, uint8_t* out_kinds, size_t capacity,
+                                  size_t* out_count, const pam_mesh* mesh) {
+  const char* fn = "pam_skeleton_get_nodes";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const pam::Skeleton& s = mesh->mesh.structure().skeleton;
+    const std::size_t n = s.node_count();
+    if (out_count) *out_count = n;
+    if ((out_positions || out_kinds) && capacity < n)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffers hold " +
+                                                std::to_string(capacity) + " nodes, " +
+                                                std::to_string(n) + " needed");
+    if (out_positions) {
+      auto pos = mesh->mesh.node_positions();
+      for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) out_positions[3 * i + c] = pos[i][c];
+    }
+    if (out_kinds)
+      for (std::size_t i = 0; i < n; ++i) out_kinds[i] = std::uint8_t(s.node_kind[i]);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_skeleton_get_arcs(uint32_t* out, size_t capacity, size_t* out_count,
+                                 const pam_mesh* mesh) {
+  const char* fn = "pam_skeleton_get_arcs";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const auto& arcs = mesh->mesh.structure().skeleton.arcs;
+    return fill_buffer(out, capacity, out_count, arcs.size(), fn, [&](uint32_t* p) {
+      for (std::size_t i = 0; i < arcs.size(); ++i) {
+        p[2 * i] = arcs[i][0];
+        p[2 * i + 1] = arcs[i][1];
+      }
+    });
+  });
+}
+
+pam_status pam_skeleton_get_vertex_nodes(uint32_t* out, size_t capacity, size_t* out_count,
+                                         const pam_mesh* mesh) {
+  const char* fn = "pam_skeleton_get_vertex_nodes";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    return copy_array(out, capacity, out_count, mesh->mesh.structure().skeleton.vertex_node, fn);
+  });
+}
+
+// --- editing ------------------------------------------------------------------
+
+pam_status pam_mesh_set_positions(pam_mesh* mesh, const uint32_t* ids, size_t count,
+                                  const double* positions) {
+  const char* fn = "pam_mesh_set_positions";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(positions || count == 0, fn, "positions is NULL");
+    const std::size_t nv = mesh->mesh.n_vertices();
+    if (!ids && count != nv)
+      return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": ids is NULL, so count must be the vertex count " +
+                                                std::to_string(nv) + ", got " + std::to_string(count));
+    // Check everything before touching the mesh (transaction).
+    for (std::size_t i = 0; i < count; ++i) {
+      if (ids && ids[i] >= nv)
+        return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": ids[" + std::to_string(i) + "] = " +
+                                              std::to_string(ids[i]) + " out of range (" +
+                                              std::to_string(nv) + " vertices)");
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(positions[3 * i + c]))
+          return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": positions[" + std::to_string(3 * i + c) +
+                                              "] (vertex " + std::to_string(ids ? ids[i] : i) +
+                                              ") is not finite");
+    }
+    if (count == 0) return PAM_OK;
+    std::vector<std::uint32_t> id_list;
+    if (ids) id_list.assign(ids, ids + count);
+    mesh->journal.record_move(mesh->mesh, "set positions", std::move(id_list));
+    for (std::size_t i = 0; i < count; ++i)
+      mesh->mesh.set_point(pam::VH(int(ids ? ids[i] : i)),
+                           OpenMesh::Vec3d(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]));
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_transform(pam_mesh* mesh, const double matrix[16]) {
+  const char* fn = "pam_mesh_transform";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(matrix, fn, "matrix is NULL");
+    for (int i = 0; i < 16; ++i)
+      if (!std::isfinite(matrix[i]))
+        return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": matrix[" + std::to_string(i) + "] is not finite");
+    PAM_REQUIRE(matrix[12] == 0 && matrix[13] == 0 && matrix[14] == 0 && matrix[15] == 1, fn,
+                "the last row of an affine matrix must be 0 0 0 1");
+    const double* A = matrix;
+    const double det = A[0] * (A[5] * A[10] - A[6] * A[9]) - A[1] * (A[4] * A[10] - A[6] * A[8]) +
+                       A[2] * (A[4] * A[9] - A[5] * A[8]);
+    PAM_REQUIRE(std::abs(det) > 1e-300 && std::isfinite(det), fn, "the linear part is singular");
+    const std::size_t nv = mesh->mesh.n_vertices();
+    // Check the result is finite before recording anything.
+    std::vector<OpenMesh::Vec3d> next(nv);
+    const auto* p = mesh->mesh.poly().points();
+    for (std::size_t i = 0; i < nv; ++i) {
+      for (int r = 0; r < 3; ++r)
+        next[i][r] = A[4 * r] * p[i][0] + A[4 * r + 1] * p[i][1] + A[4 * r + 2] * p[i][2] + A[4 * r + 3];
+      if (!std::isfinite(next[i][0]) || !std::isfinite(next[i][1]) || !std::isfinite(next[i][2]))
+        return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": the transform overflows at vertex " + std::to_string(i));
+    }
+    mesh->journal.record_move(mesh->mesh, "transform", {});
+    for (std::size_t i = 0; i < nv; ++i) mesh->mesh.set_point(pam::VH(int(i)), next[i]);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const char* path,
+                         const pam_label_options* options) {
+  const char* fn = "pam_mesh_load";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(path, fn, "path is NULL");
+    if (!options_ok(options, sizeof(pam_label_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam::Mesh loaded;
+    try {
+      loaded = pam::load_mesh(path, to_label_options(options));
+    } catch (const pam::NotPamError& e) {
+      fill_violation(violation, e.violation);
+      throw;
+    }
+    mesh->journal.replace(mesh->mesh, std::move(loaded), std::string("load ") + path);
+    return PAM_OK;
+  });
+}
+
+// --- files --------------------------------------------------------------------
+
+pam_status pam_mesh_save(const pam_mesh* mesh, const char* path) {
+  const char* fn = "pam_mesh_save";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(path, fn, "path is NULL");
+    pam::save_mesh(mesh->mesh, path);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
+                                const pam_gltf_options* options) {
+  const char* fn = "pam_mesh_export_gltf";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(path, fn, "path is NULL");
+    if (!options_ok(options, sizeof(pam_gltf_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam::GltfOptions go;
+    if (options) {
+      go.region_colors = options->region_colors != 0;
+      PAM_REQUIRE(options->binary >= -1 && options->binary <= 1, fn, "options->binary must be -1, 0 or 1");
+      go.binary = options->binary;
+    }
+    pam::export_gltf(mesh->mesh, path, go);
+    return PAM_OK;
+  });
+}
+
+// --- journal ------------------------------------------------------------------
+
+pam_status pam_journal_undo(pam_mesh* mesh) {
+  const char* fn = "pam_journal_undo";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (mesh->journal.group_depth() > 0)
+      return fail(PAM_ERR_GROUP_STATE, std::string(fn) + ": a journal group is open; end it first");
+    if (!mesh->journal.undo(mesh->mesh))
+      return fail(PAM_ERR_NOTHING_TO_UNDO, std::string(fn) + ": the journal has nothing to undo");
+    return PAM_OK;
+  });
+}
+
+pam_status pam_journal_redo(pam_mesh* mesh) {
+  const char* fn = "pam_journal_redo";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (mesh->journal.group_depth() > 0)
+      return fail(PAM_ERR_GROUP_STATE, std::string(fn) + ": a journal group is open; end it first");
+    if (!mesh->journal.redo(mesh->mesh))
+      return fail(PAM_ERR_NOTHING_TO_REDO, std::string(fn) + ": the journal has nothing to redo");
+    return PAM_OK;
+  });
+}
+
+pam_status pam_journal_begin_group(pam_mesh* mesh, const char* name) {
+  const char* fn = "pam_journal_begin_group";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    mesh->journal.begin_group(name ? name : "group");
+    return PAM_OK;
+  });
+}
+
+pam_status pam_journal_end_group(pam_mesh* mesh) {
+  const char* fn = "pam_journal_end_group";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (mesh->journal.group_depth() == 0)
+      return fail(PAM_ERR_GROUP_STATE, std::string(fn) + ": no journal group is open");
+    mesh->journal.end_group();
+    return PAM_OK;
+  });
+}
+
+pam_status pam_journal_get_info(pam_journal_info* out, const pam_mesh* mesh) {
+  const char* fn = "pam_journal_get_info";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_MESH_REQUIRED(fn);
+    const std::size_t size = out->struct_size == 0 ? sizeof(pam_journal_info) : out->struct_size;
+    PAM_REQUIRE(size >= sizeof(pam_journal_info), fn, "out->struct_size is smaller than pam_journal_info");
+    const pam::Journal& j = mesh->journal;
+    *out = {sizeof(pam_journal_info), j.undo_count(), j.redo_count(), j.bytes(), j.budget(), j.group_depth()};
+    return PAM_OK;
+  });
+}
+
+pam_status pam_journal_set_budget(pam_mesh* mesh, size_t bytes) {
+  const char* fn = "pam_journal_set_budget";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    mesh->journal.set_budget(bytes);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_journal_clear(pam_mesh* mesh) {
+  const char* fn = "pam_journal_clear";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (mesh->journal.group_depth() > 0)
+      return fail(PAM_ERR_GROUP_STATE, std::string(fn) + ": a journal group is open; end it first");
+    mesh->journal.clear();
+    return PAM_OK;
+  });
+}
+
+pam_status pam_journal_get_undo_name(char* out, size_t capacity, size_t* out_length,
+                                     const pam_mesh* mesh) {
+  const char* fn = "pam_journal_get_undo_name";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const std::string* name = mesh->journal.undo_name();
+    if (!name) return fail(PAM_ERR_NOTHING_TO_UNDO, std::string(fn) + ": the journal has nothing to undo");
+    if (out_length) *out_length = name->size();
+    if (!out) return PAM_OK;
+    if (capacity < name->size() + 1)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
+                                                " bytes, " + std::to_string(name->size() + 1) + " needed");
+    std::memcpy(out, name->c_str(), name->size() + 1);
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"

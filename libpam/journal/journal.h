@@ -1,0 +1,122 @@
+// libpam/journal — the undo journal: steps, groups, undo/redo and a memory
+// budget. Steps that only move vertices store ids and old positions; whole-mesh
+// steps store the previous mesh; topology operations add their own Step
+// subclass recording what they removed and created (O(touched)).
+#pragma once
+
+#include "mesh/mesh.h"
+
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace pam {
+
+// One undoable change. undo() and redo() must restore bit-identical state;
+// each is called only in the state the other left.
+class Step {
+ public:
+  explicit Step(std::string name) : name_(std::move(name)) {}
+  virtual ~Step() = default;
+  virtual void undo(Mesh& mesh) = 0;
+  virtual void redo(Mesh& mesh) = 0;
+  virtual std::size_t bytes() const = 0;
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
+
+// Vertex moves: the ids and the positions they do not currently have; undo
+// and redo both swap, so the round trip is exact. ids empty = all vertices.
+class MoveStep final : public Step {
+ public:
+  // Captures the current positions of `ids` (all vertices when empty; repeats
+  // allowed); call before moving them. Cost O(k log k) for k ids.
+  MoveStep(std::string name, const Mesh& mesh, std::vector<std::uint32_t> ids);
+  void undo(Mesh& mesh) override { swap(mesh); }
+  void redo(Mesh& mesh) override { swap(mesh); }
+  std::size_t bytes() const override;
+
+ private:
+  void swap(Mesh& mesh);
+  std::vector<std::uint32_t> ids_;
+  std::vector<OpenMesh::Vec3d> positions_;
+};
+
+// Whole-mesh replacement: holds the mesh that is not current.
+class SnapshotStep final : public Step {
+ public:
+  SnapshotStep(std::string name, Mesh other) : Step(std::move(name)), other_(std::move(other)) {}
+  void undo(Mesh& mesh) override { std::swap(mesh, other_); }
+  void redo(Mesh& mesh) override { std::swap(mesh, other_); }
+  std::size_t bytes() const override { return sizeof(*this) + other_.memory_bytes(); }
+
+ private:
+  Mesh other_;
+};
+
+// Several steps undone and redone as one (a gesture).
+class GroupStep final : public Step {
+ public:
+  explicit GroupStep(std::string name) : Step(std::move(name)) {}
+  void undo(Mesh& mesh) override;
+  void redo(Mesh& mesh) override;
+  std::size_t bytes() const override { return bytes_; }
+  void add(std::unique_ptr<Step> step);
+  bool empty() const { return steps_.empty(); }
+
+ private:
+  std::vector<std::unique_ptr<Step>> steps_;
+  std::size_t bytes_ = sizeof(GroupStep);
+};
+
+class Journal {
+ public:
+  static constexpr std::size_t kDefaultBudget = std::size_t{256} << 20;
+
+  // Append a step describing a change already applied (or about to be: a
+  // step's constructor captures the state it must restore). Clears redo.
+  // Inside a group the step joins the group. Cost O(1) amortised.
+  void record(std::unique_ptr<Step> step);
+
+  // Convenience for the common cases (one line per operation):
+  //   journal.record_move(mesh, "name", ids);   // then move the vertices
+  //   journal.replace(mesh, std::move(new_mesh), "name");
+  void record_move(const Mesh& mesh, std::string name, std::vector<std::uint32_t> ids);
+  void replace(Mesh& mesh, Mesh replacement, std::string name);
+
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
+  // Return false when there is nothing to undo/redo; throw std::logic_error
+  // inside an open group.
+  bool undo(Mesh& mesh);
+  bool redo(Mesh& mesh);
+
+  void begin_group(std::string name);
+  // Throws std::logic_error without an open group.
+  void end_group();
+  std::size_t group_depth() const { return open_.size(); }
+
+  void set_budget(std::size_t bytes);
+  std::size_t budget() const { return budget_; }
+  std::size_t bytes() const { return bytes_; }
+  std::size_t undo_count() const { return undo_.size(); }
+  std::size_t redo_count() const { return redo_.size(); }
+  const std::string* undo_name() const { return undo_.empty() ? nullptr : &undo_.back()->name(); }
+  void clear();
+
+ private:
+  void push_done(std::unique_ptr<Step> step);
+  void enforce_budget();
+  std::deque<std::unique_ptr<Step>> undo_;
+  std::vector<std::unique_ptr<Step>> redo_;
+  std::vector<std::unique_ptr<GroupStep>> open_;
+  std::size_t bytes_ = 0;
+  std::size_t budget_ = kDefaultBudget;
+};
+
+}  // namespace pam

@@ -1,0 +1,58 @@
+// libpam/mesh — building a pam::Mesh from polygon arrays: the closed-manifold
+// checks of Definition 1 (iii) on raw input, then labelling (§3).
+#pragma once
+
+#include "mesh/label.h"
+#include "mesh/mesh.h"
+#include "mesh/violation.h"
+
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+namespace pam {
+
+// A polygon mesh as flat arrays: positions (x,y,z per vertex), one size per
+// face, and the faces' vertex indices concatenated.
+struct PolygonArrays {
+  std::vector<double> positions;
+  std::vector<std::uint32_t> sizes;
+  std::vector<std::uint32_t> indices;
+};
+
+// Thrown for input that is not a PAM; carries the violation (ids are input ids).
+struct NotPamError : std::runtime_error {
+  Violation violation;
+  bool mesh_level;  // true: not a closed manifold tri/quad mesh (PAM_ERR_INVALID_MESH)
+  NotPamError(Violation v, bool mesh_level_)
+      : std::runtime_error(v.message), violation(std::move(v)), mesh_level(mesh_level_) {}
+};
+// Thrown when labelling has several solutions (PAM_ERR_AMBIGUOUS_LABELLING).
+struct AmbiguousLabellingError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// Thrown for NaN/inf input coordinates (PAM_ERR_NON_FINITE).
+struct NonFiniteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Check that polygon arrays describe a closed, consistently oriented,
+// manifold mesh of triangles and quads with disc-like vertex stars and no
+// unused vertex (Definition 1 (iii)). Returns the first violation (input
+// ids) or an empty one. Cost O(c log c) for c corners.
+Violation check_polygons(std::span<const double> positions, std::span<const std::uint32_t> sizes,
+                         std::span<const std::uint32_t> indices);
+
+// Build, label (§3) and validate a PAM. Throws NotPamError,
+// AmbiguousLabellingError, NonFiniteError or std::invalid_argument (array
+// sizes). Vertex and face ids equal input ids.
+Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t> sizes,
+               std::span<const std::uint32_t> indices, const LabelOptions& options = {});
+
+// Build the OpenMesh connectivity only (input must pass check_polygons); all
+// edges Unlabelled.
+Mesh build_unlabelled(std::span<const double> positions, std::span<const std::uint32_t> sizes,
+                      std::span<const std::uint32_t> indices);
+
+}  // namespace pam

@@ -1,0 +1,39 @@
+// libpam/mesh — the PAMs of Figure 4, built procedurally; they are the test
+// fixtures of every later feature and the benchmark inputs.
+#pragma once
+
+#include "mesh/build_mesh.h"
+#include "mesh/mesh.h"
+
+#include <cstdint>
+
+namespace pam {
+
+// Figure 4b: `rib_loops` loops of `spines` vertices along z, two polar caps.
+// Throws std::invalid_argument for rib_loops < 1, spines < 3, radius/length <= 0.
+Mesh make_capsule(std::uint32_t rib_loops, std::uint32_t spines, double radius = 1.0,
+                  double length = 4.0);
+
+// Figure 4a: quad torus; ribs_around_tube selects which family is ribs.
+Mesh make_torus(std::uint32_t major_segments, std::uint32_t minor_segments,
+                double major_radius = 2.0, double minor_radius = 0.5, bool ribs_around_tube = true);
+
+// Figure 4c: octahedron with poles on axis pole_axis (0, 1 or 2).
+Mesh make_octahedron(double size = 1.0, int pole_axis = 2);
+
+// Figure 4d: three branches meeting at a junction whose rib edges form a
+// theta graph; each branch has loops_per_branch loops of 2*(arc_vertices+1)
+// vertices and a polar cap.
+Mesh make_junction(std::uint32_t arc_vertices = 3, std::uint32_t loops_per_branch = 3,
+                   double branch_length = 3.0, double radius = 0.6);
+
+// Polygon arrays of the same shapes (for tests of the builders and labelling).
+PolygonArrays capsule_polygons(std::uint32_t rib_loops, std::uint32_t spines, double radius = 1.0,
+                               double length = 4.0);
+PolygonArrays torus_polygons(std::uint32_t major_segments, std::uint32_t minor_segments,
+                             double major_radius = 2.0, double minor_radius = 0.5);
+PolygonArrays octahedron_polygons(double size = 1.0, int pole_axis = 2);
+PolygonArrays junction_polygons(std::uint32_t arc_vertices = 3, std::uint32_t loops_per_branch = 3,
+                                double branch_length = 3.0, double radius = 0.6);
+
+}  // namespace pam

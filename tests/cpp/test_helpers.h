@@ -1,0 +1,65 @@
+// Shared helpers of the C++ tests: polygon edits and exact state snapshots.
+#pragma once
+
+#include "mesh/build_mesh.h"
+#include "mesh/mesh.h"
+
+#include <cstring>
+#include <vector>
+
+namespace pam::test {
+
+// Everything a journal must restore: positions, connectivity, labels.
+struct State {
+  std::vector<double> positions;
+  std::vector<std::uint32_t> sizes, indices;
+  std::vector<std::uint8_t> kinds;
+  bool operator==(const State& o) const {
+    return positions.size() == o.positions.size() &&
+           std::memcmp(positions.data(), o.positions.data(), positions.size() * sizeof(double)) == 0 &&
+           sizes == o.sizes && indices == o.indices && kinds == o.kinds;
+  }
+};
+
+inline State state_of(const Mesh& m) {
+  State s;
+  s.positions = flat_positions(m);
+  face_arrays(m, s.sizes, s.indices);
+  for (EH e : m.poly().edges()) s.kinds.push_back(std::uint8_t(m.kind(e)));
+  return s;
+}
+
+// Remove face f from polygon arrays.
+inline PolygonArrays without_face(const PolygonArrays& a, std::size_t f) {
+  PolygonArrays b;
+  b.positions = a.positions;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < a.sizes.size(); ++i) {
+    if (i != f) {
+      b.sizes.push_back(a.sizes[i]);
+      b.indices.insert(b.indices.end(), a.indices.begin() + at, a.indices.begin() + at + a.sizes[i]);
+    }
+    at += a.sizes[i];
+  }
+  return b;
+}
+
+// Replace face f by the given faces.
+inline PolygonArrays replace_face(const PolygonArrays& a, std::size_t f,
+                                  const std::vector<std::vector<std::uint32_t>>& faces) {
+  PolygonArrays b = without_face(a, f);
+  for (const auto& g : faces) {
+    b.sizes.push_back(std::uint32_t(g.size()));
+    b.indices.insert(b.indices.end(), g.begin(), g.end());
+  }
+  return b;
+}
+
+// The vertices of face f.
+inline std::vector<std::uint32_t> face_of(const PolygonArrays& a, std::size_t f) {
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < f; ++i) at += a.sizes[i];
+  return {a.indices.begin() + at, a.indices.begin() + at + a.sizes[f]};
+}
+
+}  // namespace pam::test
