@@ -350,7 +350,8 @@ PAM_API pam_status pam_mesh_validate(pam_violation* violation, const pam_mesh* m
 /* The line skeleton (§3)                                             */
 /* ------------------------------------------------------------------ */
 
-/* Nodes: rib loops first (node i is rib loop i), then poles in ascending
+/* Nodes: rib loops first (node i is rib loop i; loops are numbered in order
+ * of their smallest vertex id), then poles in ascending
  * vertex order. Positions are barycentres of the node's vertices
  * (double[3*n]); kinds are pam_node_kind values (uint8_t[n]). Either buffer
  * may be NULL. */

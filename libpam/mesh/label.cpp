@@ -1,168 +1,151 @@
 // libpam/mesh — rib/spine labelling (§3).
 //
 // Every quad of a PAM lies in a ring, so its opposite edges have one kind and
-// its adjacent edges differ: a union-find with parity over edges captures all
-// quad constraints at once. Every triangle lies in a fan, so it has one pole
-// (its apex), two spines at the apex and a rib opposite; the edge a triangle
-// shares with a quad is a rib (§3), which fixes the apex of that triangle and,
-// through propagation across spines (same fan) and ribs (the next fan), of
-// every triangle reachable from it. What remains unfixed is either a pure-quad
-// part (two labellings, Figure 4a) or a pure-triangle part (one per choice of
-// pole, Figure 4c): a seed edge decides, or we report the ambiguity.
+// its adjacent edges differ. Every triangle lies in a fan, so it has one pole
+// (its apex), spines at the apex and a rib opposite; the edge a triangle
+// shares with a quad is a rib (§3). Labelling is a breadth-first propagation
+// of these constraints over edges, started from the quad/triangle edges and
+// the seed: O(E), each edge settled once, every contradiction reported where
+// it appears. What no constraint reaches is either a pure-quad part (two
+// labellings, Figure 4a) or a pure-triangle part (one per choice of pole,
+// Figure 4c): a seed decides, or we report the ambiguity.
 #include "mesh/label.h"
 
-#include <deque>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 namespace pam {
 namespace {
 
-// Union-find over edges where each element stores its kind relative to its
-// root (parity), and each root an absolute kind once known.
-class ParityUnionFind {
- public:
-  explicit ParityUnionFind(std::size_t n) : parent_(n), parity_(n, 0), value_(n, -1), rank_(n, 0) {
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = std::uint32_t(i);
-  }
-  // Root of x and the parity of x relative to it (path compression).
-  std::pair<std::uint32_t, std::uint8_t> find(std::uint32_t x) {
-    path_.clear();
-    while (parent_[x] != x) {
-      path_.push_back(x);
-      x = parent_[x];
-    }
-    // From the node nearest the root outwards, make parities root-relative.
-    std::uint8_t acc = 0;
-    for (auto it = path_.rbegin(); it != path_.rend(); ++it) {
-      acc ^= parity_[*it];
-      parity_[*it] = acc;
-      parent_[*it] = x;
-    }
-    return {x, path_.empty() ? std::uint8_t(0) : parity_[path_.front()]};
-  }
-  // Require kind(a) xor kind(b) == d. False on contradiction.
-  bool unite(std::uint32_t a, std::uint32_t b, std::uint8_t d) {
-    auto [ra, pa] = find(a);
-    auto [rb, pb] = find(b);
-    if (ra == rb) return (pa ^ pb) == d;
-    if (rank_[ra] < rank_[rb]) std::swap(ra, rb);  // parity is symmetric in a, b
-    if (rank_[ra] == rank_[rb]) ++rank_[ra];
-    parent_[rb] = ra;
-    parity_[rb] = std::uint8_t(pa ^ pb ^ d);
-    if (value_[rb] >= 0) {
-      const int v = value_[rb] ^ parity_[rb];
-      if (value_[ra] >= 0 && value_[ra] != v) return false;
-      value_[ra] = std::int8_t(v);
-    }
-    return true;
-  }
-  // Require kind(x) == k. False on contradiction.
-  bool assign(std::uint32_t x, int k) {
-    auto [r, p] = find(x);
-    const int v = k ^ p;
-    if (value_[r] >= 0) return value_[r] == v;
-    value_[r] = std::int8_t(v);
-    return true;
-  }
-  int get(std::uint32_t x) {
-    auto [r, p] = find(x);
-    return value_[r] < 0 ? -1 : (value_[r] ^ p);
-  }
+constexpr std::int8_t kUnknown = -1;
+constexpr std::int8_t kRib = std::int8_t(EdgeKind::Rib);
+constexpr std::int8_t kSpine = std::int8_t(EdgeKind::Spine);
 
- private:
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint8_t> parity_;
-  std::vector<std::int8_t> value_;
-  std::vector<std::uint8_t> rank_;
-  std::vector<std::uint32_t> path_;
-};
-
-constexpr int kRib = int(EdgeKind::Rib);
-constexpr int kSpine = int(EdgeKind::Spine);
+std::string s(long long v) { return std::to_string(v); }
 
 class Labeller {
  public:
-  Labeller(Mesh& mesh) : mesh_(mesh), m_(mesh.poly()), uf_(m_.n_edges()), apex_(m_.n_faces(), -1) {}
+  explicit Labeller(Mesh& mesh)
+      : mesh_(mesh),
+        m_(mesh.poly()),
+        lab_(m_.n_edges(), kUnknown),
+        apex_(m_.n_faces(), -1),
+        deg_(m_.n_faces()) {
+    // Face degrees once, so no pass below circulates a face to count.
+    for (FH f : m_.faces()) {
+      unsigned n = 0;
+      HH h0 = m_.halfedge_handle(f), h = h0;
+      do {
+        ++n;
+        h = m_.next_halfedge_handle(h);
+      } while (h != h0 && n < 5);
+      deg_[f.idx()] = std::uint8_t(n);
+    }
+    queue_.reserve(m_.n_edges());
+  }
 
   LabelResult run(const LabelOptions& options) {
-    if (!quad_constraints()) return fail_;
-    if (!triangle_quad_edges()) return fail_;
-    if (!propagate()) return fail_;
-    // The seed goes in after what the mesh forces, so a contradicting seed is
-    // reported as a bad seed rather than as a broken mesh.
-    if (options.seed_a >= 0 || options.seed_b >= 0) {
-      if (!seed(options)) return fail_;
+    // 1. Quad/triangle edges are ribs.
+    for (EH e : m_.edges()) {
+      HH h0 = m_.halfedge_handle(e, 0), h1 = m_.halfedge_handle(e, 1);
+      const unsigned n0 = deg(m_.face_handle(h0)), n1 = deg(m_.face_handle(h1));
+      if (n0 == n1) continue;
+      HH tri = n0 == 3 ? h0 : h1;
+      if (!set_apex(m_.face_handle(tri), opposite_vertex(tri))) return fail_;
     }
     if (!propagate()) return fail_;
-    if (!resolve_triangle_components()) return fail_;
+    // 2. The seed goes in after what the mesh forces, so a contradicting seed
+    // is reported as a bad seed rather than as a broken mesh.
+    if (options.seed_a >= 0 || options.seed_b >= 0) {
+      if (!seed(options) || !propagate()) return fail_;
+    }
+    // 3. Pure-triangle parts: the only consistent choice of pole, if unique.
+    if (!resolve_triangle_parts()) return fail_;
+    // 4. Pure-quad parts left unlabelled: contradictory or ambiguous.
     return finish();
   }
 
  private:
-  static std::uint32_t idx(EH e) { return std::uint32_t(e.idx()); }
+  unsigned deg(FH f) const { return f.is_valid() ? deg_[f.idx()] : 0; }
+  VH opposite_vertex(HH h) const { return m_.to_vertex_handle(m_.next_halfedge_handle(h)); }
+  static int eid(HH h) { return h.idx() >> 1; }
 
-  LabelResult not_pam(Rule rule, Element el, std::int64_t a, std::int64_t b, std::string msg) {
+  bool not_pam(Rule rule, Element el, std::int64_t a, std::int64_t b, std::string msg) {
     fail_.status = LabelResult::Status::NotPam;
     fail_.violation = make_violation(rule, el, a, b, std::move(msg));
-    return fail_;
+    return false;
   }
 
-  // Quads: opposite edges alike, adjacent edges different (a ring's quads have
-  // two ribs and two spines in alternation).
-  bool quad_constraints() {
-    for (FH f : m_.faces()) {
-      if (m_.valence(f) != 4) continue;
-      HH h0 = m_.halfedge_handle(f), h1 = m_.next_halfedge_handle(h0),
-         h2 = m_.next_halfedge_handle(h1), h3 = m_.next_halfedge_handle(h2);
-      const std::uint32_t e0 = idx(m_.edge_handle(h0)), e1 = idx(m_.edge_handle(h1)),
-                          e2 = idx(m_.edge_handle(h2)), e3 = idx(m_.edge_handle(h3));
-      if (!uf_.unite(e0, e2, 0) || !uf_.unite(e1, e3, 0) || !uf_.unite(e0, e1, 1)) {
-        not_pam(Rule::QuadNotInRing, Element::Face, f.idx(), -1,
-                "quad " + std::to_string(f.idx()) +
-                    " cannot have alternating rib/spine edges together with its neighbours: "
-                    "its quad strips do not close into rings (Definition 1 (i))");
-        return false;
-      }
-    }
+  // Give edge e kind k; false (with `why` as the violation) on contradiction.
+  template <class Why>
+  bool set(int e, std::int8_t k, Why&& why) {
+    std::int8_t& l = lab_[e];
+    if (l == k) return true;
+    if (l != kUnknown) return why(e);
+    l = k;
+    queue_.push_back(e);
     return true;
   }
-
-  VH opposite_vertex(HH h) const { return m_.to_vertex_handle(m_.next_halfedge_handle(h)); }
 
   bool set_apex(FH f, VH p) {
     int& a = apex_[f.idx()];
     if (a == p.idx()) return true;
-    if (a >= 0) {
-      not_pam(Rule::TriangleNotInFan, Element::Face, f.idx(), -1,
-              "triangle " + std::to_string(f.idx()) + " would need two poles (vertices " +
-                  std::to_string(a) + " and " + std::to_string(p.idx()) +
-                  "): it is not in a single fan (Definition 1 (ii))");
-      return false;
-    }
+    if (a >= 0)
+      return not_pam(Rule::TriangleNotInFan, Element::Face, f.idx(), -1,
+                     "triangle " + s(f.idx()) + " would need two poles (vertices " + s(a) +
+                         " and " + s(p.idx()) + "): it is not in a single fan (Definition 1 (ii))");
     a = p.idx();
-    queue_.push_back(f);
+    HH h = m_.halfedge_handle(f);
+    for (int i = 0; i < 3; ++i, h = m_.next_halfedge_handle(h)) {
+      const bool spine = m_.from_vertex_handle(h) == p || m_.to_vertex_handle(h) == p;
+      const bool quad_side = deg(m_.opposite_face_handle(h)) == 4;
+      if (!set(eid(h), spine ? kSpine : kRib, [&](int e) {
+            return not_pam(quad_side && spine ? Rule::QuadTriangleSpine : Rule::TriangleNotInFan,
+                           Element::Face, f.idx(), e,
+                           "edge " + s(e) + " of triangle " + s(f.idx()) +
+                               " would have to be both rib and spine" +
+                               (quad_side && spine
+                                    ? ": the edge shared by a quad and a triangle must be a rib (§3)"
+                                    : ": the triangles around it do not form fans (Definition 1 (ii))"));
+          }))
+        return false;
+      // Across a spine lies the same fan.
+      if (spine) {
+        FH g = m_.opposite_face_handle(h);
+        if (deg(g) == 3 && !set_apex(g, p)) return false;
+      }
+    }
     return true;
   }
 
-  // The edge shared by a quad and a triangle is a rib (§3), so the triangle's
-  // apex is the vertex opposite it.
-  bool triangle_quad_edges() {
-    for (EH e : m_.edges()) {
-      HH h0 = m_.halfedge_handle(e, 0), h1 = m_.halfedge_handle(e, 1);
-      FH f0 = m_.face_handle(h0), f1 = m_.face_handle(h1);
-      const unsigned n0 = m_.valence(f0), n1 = m_.valence(f1);
-      if (n0 == n1) continue;
-      if (!uf_.assign(idx(e), kRib)) {
-        not_pam(Rule::QuadNotInRing, Element::Edge, e.idx(), -1,
-                "edge " + std::to_string(e.idx()) +
-                    " between a quad and a triangle must be a rib (§3), but the quad rings "
-                    "through it make it a spine");
-        return false;
+  // Spread labels: through quads (opposite alike, adjacent different) and
+  // into triangles (a rib fixes the triangle's apex opposite it).
+  bool propagate() {
+    while (head_ < queue_.size()) {
+      const int e = queue_[head_++];
+      const std::int8_t k = lab_[e];
+      for (int side = 0; side < 2; ++side) {
+        HH h(2 * e + side);
+        FH f = m_.face_handle(h);
+        const unsigned n = deg(f);
+        if (n == 4) {
+          HH h1 = m_.next_halfedge_handle(h), h2 = m_.next_halfedge_handle(h1),
+             h3 = m_.next_halfedge_handle(h2);
+          auto why = [&](int) {
+            return not_pam(Rule::QuadNotInRing, Element::Face, f.idx(), -1,
+                           "quad " + s(f.idx()) +
+                               " cannot alternate rib and spine edges consistently with its "
+                               "neighbours: its quads do not close into rings (Definition 1 (i))");
+          };
+          if (!set(eid(h2), k, why) || !set(eid(h1), std::int8_t(1 - k), why) ||
+              !set(eid(h3), std::int8_t(1 - k), why))
+            return false;
+        } else if (n == 3 && k == kRib && apex_[f.idx()] < 0) {
+          if (!set_apex(f, opposite_vertex(h))) return false;
+        }
       }
-      HH tri = (n0 == 3) ? h0 : h1;
-      if (!set_apex(m_.face_handle(tri), opposite_vertex(tri))) return false;
     }
     return true;
   }
@@ -175,83 +158,39 @@ class Labeller {
       return false;
     };
     if (o.seed_a < 0 || o.seed_b < 0 || o.seed_a >= nv || o.seed_b >= nv)
-      return bad("seed vertices (" + std::to_string(o.seed_a) + ", " + std::to_string(o.seed_b) +
-                 ") out of range for " + std::to_string(nv) + " vertices");
+      return bad("seed vertices (" + s(o.seed_a) + ", " + s(o.seed_b) + ") out of range for " +
+                 s(nv) + " vertices");
     if (o.seed_kind != EdgeKind::Rib && o.seed_kind != EdgeKind::Spine)
       return bad("seed kind must be rib or spine");
     HH h = m_.find_halfedge(VH(int(o.seed_a)), VH(int(o.seed_b)));
     if (!h.is_valid())
-      return bad("seed vertices " + std::to_string(o.seed_a) + " and " + std::to_string(o.seed_b) +
-                 " are not joined by an edge");
-    EH e = m_.edge_handle(h);
-    if (!uf_.assign(idx(e), int(o.seed_kind)))
-      return bad("seed edge " + std::to_string(o.seed_a) + "-" + std::to_string(o.seed_b) +
-                 " cannot be a " + (o.seed_kind == EdgeKind::Rib ? "rib" : "spine") +
-                 ": the mesh forces the other kind");
-    seed_edge_ = e;
-    if (o.seed_kind == EdgeKind::Rib)
-      for (HH hh : {h, m_.opposite_halfedge_handle(h)})
-        if (m_.valence(m_.face_handle(hh)) == 3 &&
-            !set_apex(m_.face_handle(hh), opposite_vertex(hh)))
-          return false;
-    return true;
+      return bad("seed vertices " + s(o.seed_a) + " and " + s(o.seed_b) + " are not joined by an edge");
+    const std::int8_t k = std::int8_t(o.seed_kind);
+    if (lab_[eid(h)] != kUnknown && lab_[eid(h)] != k)
+      return bad("seed edge " + s(o.seed_a) + "-" + s(o.seed_b) + " cannot be a " +
+                 (k == kRib ? "rib" : "spine") + ": the mesh forces the other kind");
+    seed_edge_ = eid(h);
+    return set(eid(h), k, [](int) { return false; });
   }
 
-  // Fix the edges of triangles with known apex and spread the apex to the
-  // neighbouring triangles: across a spine the same fan, across a rib the
-  // fan on the other side.
-  bool propagate() {
-    while (!queue_.empty()) {
-      FH f = queue_.front();
-      queue_.pop_front();
-      const VH p(apex_[f.idx()]);
-      for (HH h : m_.fh_range(f)) {
-        EH e = m_.edge_handle(h);
-        const bool spine = m_.from_vertex_handle(h) == p || m_.to_vertex_handle(h) == p;
-        if (!uf_.assign(idx(e), spine ? kSpine : kRib)) {
-          const bool quad_side = m_.valence(m_.opposite_face_handle(h)) == 4;
-          not_pam(quad_side ? Rule::QuadTriangleSpine : Rule::TriangleNotInFan, Element::Edge,
-                  e.idx(), f.idx(),
-                  "edge " + std::to_string(e.idx()) + " of triangle " + std::to_string(f.idx()) +
-                      " would have to be both rib and spine" +
-                      (quad_side ? ": the edge shared by a quad and a triangle must be a rib (§3)"
-                                 : ": the triangles around it do not form fans (Definition 1 (ii))"));
-          return false;
-        }
-        HH o = m_.opposite_halfedge_handle(h);
-        FH g = m_.face_handle(o);
-        if (m_.valence(g) != 3) continue;
-        if (!set_apex(g, spine ? p : opposite_vertex(o))) return false;
-      }
-    }
-    return true;
-  }
-
-  // Pure-triangle components (no quad touches them): try each vertex of one
-  // triangle as its pole and keep the only consistent choice.
-  bool resolve_triangle_components() {
+  bool resolve_triangle_parts() {
     for (FH f : m_.faces()) {
-      if (m_.valence(f) != 3 || apex_[f.idx()] >= 0) continue;
-      std::vector<VH> candidates;
-      for (VH v : m_.fv_range(f)) candidates.push_back(v);
+      if (deg(f) != 3 || apex_[f.idx()] >= 0) continue;
       int good = 0;
       VH chosen;
-      for (VH c : candidates)
+      for (VH c : m_.fv_range(f))
         if (trial(f, c)) {
           ++good;
           chosen = c;
         }
-      if (good == 0) {
-        not_pam(Rule::TriangleNotInFan, Element::Face, f.idx(), -1,
-                "no choice of pole makes triangle " + std::to_string(f.idx()) +
-                    " and its neighbours fans (Definition 1 (ii))");
-        return false;
-      }
+      if (good == 0)
+        return not_pam(Rule::TriangleNotInFan, Element::Face, f.idx(), -1,
+                       "no choice of pole makes triangle " + s(f.idx()) +
+                           " and its neighbours fans (Definition 1 (ii))");
       if (good > 1) {
         fail_.status = LabelResult::Status::Ambiguous;
-        fail_.message = "the triangles around face " + std::to_string(f.idx()) + " can be fans in " +
-                        std::to_string(good) +
-                        " ways (any of its vertices can be a pole, Figure 4c); "
+        fail_.message = "the triangles around face " + s(f.idx()) + " can be fans in " + s(good) +
+                        " ways (any of their vertices can be a pole, Figure 4c); "
                         "give a seed rib edge";
         return false;
       }
@@ -260,83 +199,76 @@ class Labeller {
     return true;
   }
 
-  // Propagate apex c from triangle f on scratch state; true if consistent with
-  // everything known (including the seed) and no pole touches a rib.
+  // Would apex c for triangle f0 label its (quad-free) part consistently with
+  // what is known, including the seed, with only spines at poles?
   bool trial(FH f0, VH c) {
-    std::unordered_map<int, int> apex, ekind;
-    std::deque<std::pair<FH, VH>> q{{f0, c}};
+    std::unordered_map<int, int> apex, kind;
+    std::vector<std::pair<FH, VH>> stack{{f0, c}};
     apex[f0.idx()] = c.idx();
-    bool ok = true;
-    while (ok && !q.empty()) {
-      auto [f, p] = q.front();
-      q.pop_front();
-      for (HH h : m_.fh_range(f)) {
-        EH e = m_.edge_handle(h);
+    while (!stack.empty()) {
+      auto [f, p] = stack.back();
+      stack.pop_back();
+      HH h = m_.halfedge_handle(f);
+      for (int i = 0; i < 3; ++i, h = m_.next_halfedge_handle(h)) {
         const bool spine = m_.from_vertex_handle(h) == p || m_.to_vertex_handle(h) == p;
         const int k = spine ? kSpine : kRib;
-        auto [it, fresh] = ekind.emplace(e.idx(), k);
-        if (!fresh && it->second != k) ok = false;
-        const int known = uf_.get(idx(e));
-        if (known >= 0 && known != k) ok = false;
+        auto [it, fresh] = kind.emplace(eid(h), k);
+        if ((!fresh && it->second != k) || (lab_[eid(h)] != kUnknown && lab_[eid(h)] != k))
+          return false;
         HH o = m_.opposite_halfedge_handle(h);
         FH g = m_.face_handle(o);
-        if (m_.valence(g) != 3) {
-          ok = false;  // a quad neighbour would have fixed this component
-          continue;
-        }
+        if (deg(g) != 3) return false;  // a quad would have fixed this part
         const int want = spine ? p.idx() : opposite_vertex(o).idx();
         auto [ga, gfresh] = apex.emplace(g.idx(), want);
-        if (gfresh) q.emplace_back(g, VH(want));
-        else if (ga->second != want) ok = false;
+        if (gfresh) stack.emplace_back(g, VH(want));
+        else if (ga->second != want) return false;
       }
     }
-    if (!ok) return false;
-    // Only spines at a pole (§3).
     std::unordered_set<int> poles;
-    for (auto [fa, pa] : apex) poles.insert(pa);
-    for (auto [e, k] : ekind) {
+    for (auto [f, p] : apex) poles.insert(p);
+    for (auto [e, k] : kind) {
       if (k != kRib) continue;
-      HH h = m_.halfedge_handle(EH(e), 0);
+      HH h(2 * e);
       if (poles.count(m_.from_vertex_handle(h).idx()) || poles.count(m_.to_vertex_handle(h).idx()))
-        return false;
+        return false;  // only spines at a pole (§3)
     }
     return true;
   }
 
   LabelResult finish() {
-    EdgeKind* kinds = mesh_.kinds_data();
     for (EH e : m_.edges()) {
-      const int k = uf_.get(idx(e));
-      if (k < 0) {
-        HH h = m_.halfedge_handle(e, 0);
-        LabelResult r;
-        r.status = LabelResult::Status::Ambiguous;
-        r.message = "the quads around edge " + std::to_string(e.idx()) + " (vertices " +
-                    std::to_string(m_.from_vertex_handle(h).idx()) + "-" +
-                    std::to_string(m_.to_vertex_handle(h).idx()) +
-                    ") admit two labellings (ribs and spines can be swapped, Figure 4a); "
-                    "give a seed edge and its kind";
-        return r;
-      }
-      kinds[e.idx()] = EdgeKind(k);
+      if (lab_[e.idx()] != kUnknown) continue;
+      // A pure-quad part: try one labelling. A contradiction means its quads
+      // cannot form rings; success means the swapped labelling works too.
+      if (!set(e.idx(), kRib, [](int) { return false; }) || !propagate()) return fail_;
+      HH h = m_.halfedge_handle(e, 0);
+      LabelResult r;
+      r.status = LabelResult::Status::Ambiguous;
+      r.message = "the quads around edge " + s(e.idx()) + " (vertices " +
+                  s(m_.from_vertex_handle(h).idx()) + "-" + s(m_.to_vertex_handle(h).idx()) +
+                  ") admit two labellings (ribs and spines can be swapped, Figure 4a); "
+                  "give a seed edge and its kind";
+      return r;
     }
+    EdgeKind* kinds = mesh_.kinds_data();
+    for (std::size_t e = 0; e < lab_.size(); ++e) kinds[e] = EdgeKind(lab_[e]);
     mesh_.topology_changed();
     return {};
   }
 
   Mesh& mesh_;
   PolyMesh& m_;
-  ParityUnionFind uf_;
+  std::vector<std::int8_t> lab_;
   std::vector<int> apex_;
-  std::deque<FH> queue_;
-  EH seed_edge_;
+  std::vector<std::uint8_t> deg_;
+  std::vector<int> queue_;
+  std::size_t head_ = 0;
+  int seed_edge_ = -1;
   LabelResult fail_;
 };
 
 }  // namespace
 
-LabelResult label(Mesh& mesh, const LabelOptions& options) {
-  return Labeller(mesh).run(options);
-}
+LabelResult label(Mesh& mesh, const LabelOptions& options) { return Labeller(mesh).run(options); }
 
 }  // namespace pam

@@ -83,6 +83,8 @@ class Mesh {
   }
   // Raw access for bulk labelling; call topology_changed() afterwards.
   EdgeKind* kinds_data() { return mesh_.property(kind_).data_vector().data(); }
+  // Labels indexed by edge id (hot loops: an edge's id is its halfedge's id / 2).
+  const EdgeKind* kinds() const { return mesh_.property(kind_).data_vector().data(); }
 
   const OpenMesh::Vec3d& point(VH v) const { return mesh_.point(v); }
   // Moves one vertex; keeps the cached structure (it depends on connectivity only).

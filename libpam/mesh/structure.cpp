@@ -13,24 +13,26 @@ Structure compute_structure(const Mesh& mesh) {
   const std::size_t nv = m.n_vertices(), nf = m.n_faces();
   Structure st;
 
-  // Regions: faces connected across spines; co-regions: across ribs.
-  UnionFind regions(nf), coregions(nf);
-  // Rib loops: vertices connected by rib edges (a junction's complex loop is
-  // one connected set, Figure 4d).
-  UnionFind loops(nv);
+  const EdgeKind* kinds = mesh.kinds();
+  // Regions: faces connected across spines; co-regions: across ribs; rib
+  // loops: vertices connected by rib edges (a junction's complex loop is one
+  // connected set, Figure 4d). Union-find in edge order keeps memory access
+  // sequential whatever the shape of the sets (a flood fill along co-regions
+  // jumps across the whole face array).
+  UnionFind regions(nf), coregions(nf), loops(nv);
   std::vector<std::uint8_t> rib_degree(nv, 0);
-  for (EH e : m.edges()) {
-    HH h = m.halfedge_handle(e, 0);
+  for (std::size_t e = 0; e < m.n_edges(); ++e) {
+    HH h(int(2 * e));
     const std::uint32_t f0 = m.face_handle(h).idx(), f1 = m.opposite_face_handle(h).idx();
-    if (mesh.kind(e) == EdgeKind::Spine) {
+    if (kinds[e] == EdgeKind::Spine) {
       regions.unite(f0, f1);
-    } else {
-      coregions.unite(f0, f1);
-      const std::uint32_t a = m.from_vertex_handle(h).idx(), b = m.to_vertex_handle(h).idx();
-      loops.unite(a, b);
-      rib_degree[a] = std::uint8_t(std::min(255, rib_degree[a] + 1));
-      rib_degree[b] = std::uint8_t(std::min(255, rib_degree[b] + 1));
+      continue;
     }
+    coregions.unite(f0, f1);
+    const std::uint32_t a = m.from_vertex_handle(h).idx(), b = m.to_vertex_handle(h).idx();
+    loops.unite(a, b);
+    rib_degree[a] = std::uint8_t(std::min(255, rib_degree[a] + 1));
+    rib_degree[b] = std::uint8_t(std::min(255, rib_degree[b] + 1));
   }
   std::uint32_t region_count = 0;
   st.face_region = regions.dense_labels(region_count);
@@ -46,22 +48,28 @@ Structure compute_structure(const Mesh& mesh) {
     st.region_kind[r] = m.valence(f) == 3 ? RegionKind::Polar : RegionKind::Annular;
   }
 
-  // Rib loop ids in order of first rib edge; poles are the vertices without ribs.
+  // Rib loops numbered in order of their smallest vertex; poles are the
+  // vertices without ribs. One find per vertex, then plain lookups.
+  std::uint32_t vertex_sets = 0;
+  const std::vector<std::uint32_t> vset = loops.dense_labels(vertex_sets);
   const std::uint32_t none = UINT32_MAX;
-  std::vector<std::uint32_t> root_loop(nv, none);
-  st.edge_rib_loop.assign(m.n_edges(), -1);
-  for (EH e : m.edges()) {
-    if (mesh.kind(e) != EdgeKind::Rib) continue;
-    const std::uint32_t r = loops.find(m.from_vertex_handle(m.halfedge_handle(e, 0)).idx());
-    if (root_loop[r] == none) root_loop[r] = st.rib_loop_count++;
-    st.edge_rib_loop[e.idx()] = std::int32_t(root_loop[r]);
+  std::vector<std::uint32_t> set_loop(vertex_sets, none);
+  Skeleton& sk = st.skeleton;
+  sk.vertex_node.assign(nv, 0);
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (rib_degree[v] == 0) continue;
+    std::uint32_t& l = set_loop[vset[v]];
+    if (l == none) l = st.rib_loop_count++;
+    sk.vertex_node[v] = l;
   }
+  st.edge_rib_loop.assign(m.n_edges(), -1);
+  for (std::size_t e = 0; e < m.n_edges(); ++e)
+    if (kinds[e] == EdgeKind::Rib)
+      st.edge_rib_loop[e] = std::int32_t(sk.vertex_node[m.to_vertex_handle(HH(int(2 * e))).idx()]);
 
   // Skeleton nodes: rib loops first, then poles by vertex id.
-  Skeleton& sk = st.skeleton;
   sk.node_kind.assign(st.rib_loop_count, NodeKind::Loop);
   sk.node_vertex_count.assign(st.rib_loop_count, 0);
-  sk.vertex_node.assign(nv, 0);
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (rib_degree[v] == 0) {
       st.poles.push_back(v);
@@ -70,8 +78,7 @@ Structure compute_structure(const Mesh& mesh) {
       sk.node_vertex_count.push_back(1);
       continue;
     }
-    const std::uint32_t node = root_loop[loops.find(v)];
-    sk.vertex_node[v] = node;
+    const std::uint32_t node = sk.vertex_node[v];
     ++sk.node_vertex_count[node];
     if (rib_degree[v] > 2) sk.node_kind[node] = NodeKind::Junction;
   }

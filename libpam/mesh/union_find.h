@@ -1,5 +1,7 @@
-// libpam/mesh — union-find (disjoint sets) with path halving and union by
-// size: the near-linear grouping behind regions, co-regions and rib loops.
+// libpam/mesh — union-find (disjoint sets) with path halving, where the root
+// of every set is its smallest element: the near-linear grouping behind
+// regions, co-regions and rib loops. Smallest-element roots let dense_labels
+// number the sets in one sequential pass with no root-to-label table.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +12,7 @@ namespace pam {
 
 class UnionFind {
  public:
-  explicit UnionFind(std::size_t n) : parent_(n), size_(n, 1) {
+  explicit UnionFind(std::size_t n) : parent_(n) {
     std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
   }
   std::uint32_t find(std::uint32_t x) {
@@ -24,27 +26,23 @@ class UnionFind {
     a = find(a);
     b = find(b);
     if (a == b) return;
-    if (size_[a] < size_[b]) std::swap(a, b);
-    parent_[b] = a;
-    size_[a] += size_[b];
+    if (a < b) parent_[b] = a;
+    else parent_[a] = b;
   }
-  // Dense labels 0..k-1 in order of first appearance of each set's element;
-  // `count` receives k.
+  // Dense labels 0..k-1 in order of each set's smallest element; `count`
+  // receives k. O(n α(n)).
   std::vector<std::uint32_t> dense_labels(std::uint32_t& count) {
-    const std::uint32_t none = UINT32_MAX;
-    std::vector<std::uint32_t> root_label(parent_.size(), none), out(parent_.size());
+    std::vector<std::uint32_t> out(parent_.size());
     count = 0;
     for (std::uint32_t i = 0; i < parent_.size(); ++i) {
-      std::uint32_t r = find(i);
-      if (root_label[r] == none) root_label[r] = count++;
-      out[i] = root_label[r];
+      const std::uint32_t r = find(i);  // r <= i, so out[r] is already set
+      out[i] = (r == i) ? count++ : out[r];
     }
     return out;
   }
 
  private:
   std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> size_;
 };
 
 }  // namespace pam

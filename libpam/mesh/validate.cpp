@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace pam {
 namespace {
@@ -31,56 +32,71 @@ Violation validate(const Mesh& mesh, const ValidateOptions& options) {
       return make_violation(Rule::IsolatedVertex, Element::Vertex, v.idx(), -1,
                             "vertex " + s(v.idx()) + " is used by no face");
 
+  const EdgeKind* K = mesh.kinds();
+  auto kind_of = [K](HH h) { return K[h.idx() >> 1]; };
+
+  // One pass over faces: degree (Definition 1: triangles and quads only) and
+  // the label pattern of a ring quad / fan triangle, reported after the
+  // closedness and label checks that come first in the rule order.
+  std::vector<std::uint8_t> degree(m.n_faces());
+  std::size_t corners = 0;
+  Violation pattern;
   for (FH f : m.faces()) {
-    const unsigned n = m.valence(f);
+    EdgeKind k[4];
+    unsigned n = 0;
+    int ribs = 0;
+    HH h0 = m.halfedge_handle(f), h = h0;
+    do {
+      if (n < 4) k[n] = kind_of(h);
+      ribs += kind_of(h) == EdgeKind::Rib;
+      ++n;
+      h = m.next_halfedge_handle(h);
+    } while (h != h0 && n < 5);
+    degree[f.idx()] = std::uint8_t(n);
+    corners += n;
     if (n != 3 && n != 4)
       return make_violation(Rule::FaceDegree, Element::Face, f.idx(), -1,
                             "face " + s(f.idx()) + " has " + s(n) +
+                                (n == 5 ? " or more" : "") +
                                 " corners; a PAM has only triangles and quads (Definition 1)");
-  }
-  for (HH h : m.halfedges())
-    if (m.is_boundary(h))
-      return make_violation(Rule::OpenBoundary, Element::Edge, m.edge_handle(h).idx(), -1,
-                            "edge " + s(m.edge_handle(h).idx()) + " (vertices " +
-                                s(m.from_vertex_handle(h).idx()) + "-" +
-                                s(m.to_vertex_handle(h).idx()) +
-                                ") has a face on one side only: the mesh is not closed");
-  for (EH e : m.edges())
-    if (mesh.kind(e) == EdgeKind::Unlabelled)
-      return make_violation(Rule::UnlabelledEdge, Element::Edge, e.idx(), -1,
-                            "edge " + s(e.idx()) + " has no rib/spine label");
-
-  // Faces: the label pattern of a ring quad and a fan triangle.
-  for (FH f : m.faces()) {
-    EdgeKind k[4];
-    int n = 0, ribs = 0;
-    for (HH h : m.fh_range(f)) {
-      k[n] = mesh.kind(h);
-      ribs += k[n] == EdgeKind::Rib;
-      ++n;
-    }
+    if (pattern) continue;
     if (n == 4 && !(k[0] == k[2] && k[1] == k[3] && k[0] != k[1]))
-      return make_violation(Rule::QuadNotInRing, Element::Face, f.idx(), -1,
-                            "quad " + s(f.idx()) +
-                                " does not alternate rib and spine edges, so it is not part of a "
-                                "ring of quads (Definition 1 (i))");
+      pattern = make_violation(Rule::QuadNotInRing, Element::Face, f.idx(), -1,
+                               "quad " + s(f.idx()) +
+                                   " does not alternate rib and spine edges, so it is not part of "
+                                   "a ring of quads (Definition 1 (i))");
     if (n == 3 && ribs != 1)
-      return make_violation(Rule::TriangleNotInFan, Element::Face, f.idx(), -1,
-                            "triangle " + s(f.idx()) + " has " + s(ribs) +
-                                " rib edges; a triangle of a fan has exactly one, opposite its "
-                                "pole (Definition 1 (ii))");
+      pattern = make_violation(Rule::TriangleNotInFan, Element::Face, f.idx(), -1,
+                               "triangle " + s(f.idx()) + " has " + s(ribs) +
+                                   " rib edges; a triangle of a fan has exactly one, opposite its "
+                                   "pole (Definition 1 (ii))");
   }
+  // Every half-edge of a closed mesh lies in exactly one face.
+  if (corners != m.n_halfedges())
+    for (HH h : m.halfedges())
+      if (m.is_boundary(h))
+        return make_violation(Rule::OpenBoundary, Element::Edge, m.edge_handle(h).idx(), -1,
+                              "edge " + s(m.edge_handle(h).idx()) + " (vertices " +
+                                  s(m.from_vertex_handle(h).idx()) + "-" +
+                                  s(m.to_vertex_handle(h).idx()) +
+                                  ") has a face on one side only: the mesh is not closed");
+  for (std::size_t e = 0; e < m.n_edges(); ++e)
+    if (K[e] == EdgeKind::Unlabelled)
+      return make_violation(Rule::UnlabelledEdge, Element::Edge, std::int64_t(e), -1,
+                            "edge " + s(std::int64_t(e)) + " has no rib/spine label");
+  if (pattern) return pattern;
 
   // Spine edges: both sides in the same ring, or the same fan.
   auto apex = [&](FH f) {
-    for (HH h : m.fh_range(f))
-      if (mesh.kind(h) == EdgeKind::Rib) return m.to_vertex_handle(m.next_halfedge_handle(h));
+    HH h = m.halfedge_handle(f);
+    for (int i = 0; i < 3; ++i, h = m.next_halfedge_handle(h))
+      if (kind_of(h) == EdgeKind::Rib) return m.to_vertex_handle(m.next_halfedge_handle(h));
     return VH();
   };
   for (EH e : m.edges()) {
-    if (mesh.kind(e) != EdgeKind::Spine) continue;
+    if (K[e.idx()] != EdgeKind::Spine) continue;
     FH f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
-    const unsigned n0 = m.valence(f0), n1 = m.valence(f1);
+    const unsigned n0 = degree[f0.idx()], n1 = degree[f1.idx()];
     if (n0 != n1)
       return make_violation(Rule::QuadTriangleSpine, Element::Edge, e.idx(), -1,
                             "edge " + s(e.idx()) + " between quad " + s((n0 == 4 ? f0 : f1).idx()) +
@@ -96,14 +112,22 @@ Violation validate(const Mesh& mesh, const ValidateOptions& options) {
   }
 
   // Vertices: only spines at a pole; alternation at every other vertex.
+  // One walk around each vertex: consecutive edges must differ, unless the
+  // vertex has no rib at all (a pole).
   for (VH v : m.vertices()) {
-    int ribs = 0;
-    for (HH h : m.voh_range(v)) ribs += mesh.kind(h) == EdgeKind::Rib;
-    if (ribs == 0) continue;  // a pole: every face at it is a fan triangle (checked above)
     HH first = m.halfedge_handle(v), h = first;
+    bool has_rib = false, has_repeat = false;
     do {
       HH next = m.cw_rotated_halfedge_handle(h);
-      const EdgeKind a = mesh.kind(h), b = mesh.kind(next);
+      const EdgeKind a = kind_of(h);
+      has_rib |= a == EdgeKind::Rib;
+      has_repeat |= a == kind_of(next);
+      h = next;
+    } while (h != first);
+    if (!has_rib || !has_repeat) continue;
+    do {
+      HH next = m.cw_rotated_halfedge_handle(h);
+      const EdgeKind a = kind_of(h), b = kind_of(next);
       if (a == b) {
         if (a == EdgeKind::Spine) {
           EH rib;
