@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Installs what pamesh needs and is missing (Debian packages through apt-get,
+# Python packages through pip), then configures and builds into ./build.
+# Sourced by scripts/demo.sh and scripts/test.sh; safe to run repeatedly.
+set -euo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${PAMESH_BUILD_DIR:-$REPO/build}"
+
+DEB_PACKAGES=(cmake ninja-build g++ pkg-config binutils libeigen3-dev libopenmesh-dev libosd-dev
+  libtinygltf-dev nlohmann-json3-dev libstb-dev swig libgtest-dev python3-numpy libpam0g)
+PY_PACKAGES=(numpy pytest scikit-build-core)
+
+log() { printf '\033[1m[pamesh]\033[0m %s\n' "$*"; }
+
+install_debian_packages() {
+  local missing=()
+  for p in "${DEB_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if ((${#missing[@]} == 0)); then
+    log "system packages: all present"
+    return
+  fi
+  log "installing system packages: ${missing[*]}"
+  local sudo=()
+  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
+  "${sudo[@]}" apt-get update
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y "${missing[@]}"
+}
+
+PYTHON="${PYTHON:-$(command -v python3)}"
+install_python_packages() {
+  local missing=()
+  for p in "${PY_PACKAGES[@]}"; do
+    local mod="${p//-/_}"
+    if ! "$PYTHON" -c "import $mod" 2>/dev/null; then missing+=("$p"); fi
+  done
+  if ((${#missing[@]} == 0)); then
+    log "python packages: all present"
+    return
+  fi
+  log "installing python packages: ${missing[*]}"
+  "$PYTHON" -m pip install --quiet "${missing[@]}"
+}
+
+build() {
+  local jobs
+  jobs="$(nproc 2>/dev/null || echo 2)"
+  log "configuring and building in $BUILD ($jobs jobs)"
+  cmake -S "$REPO" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DPython_EXECUTABLE="$PYTHON" >"$BUILD.cmake.log" 2>&1 || {
+    cat "$BUILD.cmake.log"
+    exit 1
+  }
+  ninja -C "$BUILD" -j "$jobs"
+}
+
+install_debian_packages
+install_python_packages
+build
