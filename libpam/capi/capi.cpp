@@ -107,6 +107,13 @@ pam_status fill_buffer(T* out, std::size_t capacity, std::size_t* out_count, std
   return PAM_OK;
 }
 
+template <class T, class Src>
+pam_status copy_array(T* out, size_t capacity, size_t* out_count, const Src& src, const char* fn) {
+  return fill_buffer(out, capacity, out_count, src.size(), fn, [&](T* p) {
+    for (std::size_t i = 0; i < src.size(); ++i) p[i] = T(src[i]);
+  });
+}
+
 pam_status make_handle(pam_mesh** out, pam::Mesh mesh) {
   *out = new pam_mesh{std::move(mesh), {}};
   return PAM_OK;
@@ -404,13 +411,6 @@ pam_status pam_mesh_find_edge(uint32_t* out, const pam_mesh* mesh, uint32_t a, u
                                             " and " + std::to_string(b) + " are not adjacent");
     *out = std::uint32_t(mesh->mesh.poly().edge_handle(h).idx());
     return PAM_OK;
-  });
-}
-
-template <class T, class Src>
-pam_status copy_array(T* out, size_t capacity, size_t* out_count, const Src& src, const char* fn) {
-  return fill_buffer(out, capacity, out_count, src.size(), fn, [&](T* p) {
-    for (std::size_t i = 0; i < src.size(); ++i) p[i] = T(src[i]);
   });
 }
 
