@@ -14,7 +14,9 @@
  *    code whose numeric value never changes between releases. After an error,
  *    pam_last_error_message() returns a thread-local, human-readable reason.
  *  - Out-parameters come first. Arrays are caller-allocated: pass a buffer and
- *    its capacity; the call stores the required count in *out_count. Passing a
+ *    its capacity; the call stores the required count in *out_count (which
+ *    must not be NULL; capacities count elements, e.g. vertices for
+ *    positions, not doubles). Passing a
  *    NULL buffer (with capacity 0) only queries the count and returns PAM_OK;
  *    a non-NULL buffer that is too small returns PAM_ERR_BUFFER_TOO_SMALL and
  *    writes nothing.

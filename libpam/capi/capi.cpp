@@ -97,7 +97,8 @@ pam::LabelOptions to_label_options(const pam_label_options* o) {
 template <class T, class Fill>
 pam_status fill_buffer(T* out, std::size_t capacity, std::size_t* out_count, std::size_t n,
                        const char* fn, Fill&& fill) {
-  if (out_count) *out_count = n;
+  if (!out_count) return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": out_count is NULL");
+  *out_count = n;
   if (!out) return PAM_OK;
   if (capacity < n)
     return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " +
@@ -333,8 +334,10 @@ pam_status pam_mesh_get_faces(uint32_t* out_sizes, size_t face_capacity, uint32_
     const pam::PolyMesh& m = mesh->mesh.poly();
     std::size_t nidx = 0;
     for (pam::FH f : m.faces()) nidx += m.valence(f);
-    if (out_face_count) *out_face_count = m.n_faces();
-    if (out_index_count) *out_index_count = nidx;
+    PAM_REQUIRE(out_face_count, fn, "out_face_count is NULL");
+    PAM_REQUIRE(out_index_count, fn, "out_index_count is NULL");
+    *out_face_count = m.n_faces();
+    *out_index_count = nidx;
     if (out_sizes && face_capacity < m.n_faces())
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": sizes buffer holds " +
                                                 std::to_string(face_capacity) + ", " +
@@ -364,7 +367,8 @@ pam_status pam_mesh_get_edges(uint32_t* out_vertices, uint8_t* out_kinds, size_t
     PAM_MESH_REQUIRED(fn);
     const pam::PolyMesh& m = mesh->mesh.poly();
     const std::size_t n = m.n_edges();
-    if (out_count) *out_count = n;
+    PAM_REQUIRE(out_count, fn, "out_count is NULL");
+    *out_count = n;
     if ((out_vertices || out_kinds) && capacity < n)
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffers hold " +
                                                 std::to_string(capacity) + " edges, " +
@@ -485,7 +489,8 @@ pam_status pam_skeleton_get_nodes(double* out_positions, uint8_t* out_kinds, siz
     PAM_MESH_REQUIRED(fn);
     const pam::Skeleton& s = mesh->mesh.structure().skeleton;
     const std::size_t n = s.node_count();
-    if (out_count) *out_count = n;
+    PAM_REQUIRE(out_count, fn, "out_count is NULL");
+    *out_count = n;
     if ((out_positions || out_kinds) && capacity < n)
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffers hold " +
                                                 std::to_string(capacity) + " nodes, " +
@@ -723,9 +728,10 @@ pam_status pam_journal_get_undo_name(char* out, size_t capacity, size_t* out_len
   const char* fn = "pam_journal_get_undo_name";
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(out_length, fn, "out_length is NULL");
     const std::string* name = mesh->journal.undo_name();
     if (!name) return fail(PAM_ERR_NOTHING_TO_UNDO, std::string(fn) + ": the journal has nothing to undo");
-    if (out_length) *out_length = name->size();
+    *out_length = name->size();
     if (!out) return PAM_OK;
     if (capacity < name->size() + 1)
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
