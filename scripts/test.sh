@@ -1,17 +1,14 @@
 #!/usr/bin/env bash
 # Every test: installs what is missing, builds, then runs the C++ (GoogleTest),
-# C ABI, exported-symbol and CLI tests through ctest, the Python tests through
-# pytest and the Swift tests through `swift test`. Exits non-zero on any failure.
+# C ABI, exported-symbol, CLI and Python (pytest) tests through ctest and the
+# Swift tests through `swift test`. Exits non-zero on any failure.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$REPO/scripts/setup.sh"
 
 status=0
-log "C++, C ABI, symbols and CLI tests (ctest)"
+log "C++, C ABI, symbols, CLI and Python tests (ctest)"
 ctest --test-dir "$BUILD" --output-on-failure || status=1
-
-log "Python tests (pytest)"
-PYTHONPATH="$BUILD/python${PYTHONPATH:+:$PYTHONPATH}" "$PYTHON" -m pytest -q "$REPO/tests/python" || status=1
 
 log "Swift tests (swift test)"
 if command -v swift >/dev/null 2>&1; then
