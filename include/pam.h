@@ -217,6 +217,9 @@ PAM_API pam_status pam_mesh_clone(pam_mesh** out, const pam_mesh* mesh);
 /* Free a mesh and its journal. NULL is a no-op. */
 PAM_API void pam_mesh_destroy(pam_mesh* mesh);
 
+/* The fixtures below take NULL options for the defaults; out-of-range
+ * parameters return PAM_ERR_INVALID_ARGUMENT. */
+
 /* The capsule of Figure 4b: `rib_loops` rib loops of `spines` vertices each
  * along the z axis, capped by two polar fans. */
 typedef struct pam_capsule_options {
@@ -284,7 +287,8 @@ typedef struct pam_counts {
  * derived structure is cached, O(n) after a topology change. */
 PAM_API pam_status pam_mesh_get_counts(pam_counts* out, const pam_mesh* mesh);
 
-/* Vertex positions, double[3*n]. out_count receives n (vertices). */
+/* Vertex positions, double[3*n]; capacity and *out_count count vertices
+ * (3 doubles each), not doubles. */
 PAM_API pam_status pam_mesh_get_positions(double* out_positions, size_t capacity,
                                           size_t* out_count, const pam_mesh* mesh);
 
@@ -352,7 +356,8 @@ PAM_API pam_status pam_mesh_validate(pam_violation* violation, const pam_mesh* m
 /* The line skeleton (§3)                                             */
 /* ------------------------------------------------------------------ */
 
-/* Nodes: rib loops first (node i is rib loop i; loops are numbered in order
+/* Skeleton nodes; capacity and *out_count count nodes (positions take 3
+ * doubles per node). Nodes: rib loops first (node i is rib loop i; loops are numbered in order
  * of their smallest vertex id), then poles in ascending
  * vertex order. Positions are barycentres of the node's vertices
  * (double[3*n]); kinds are pam_node_kind values (uint8_t[n]). Either buffer
@@ -361,7 +366,8 @@ PAM_API pam_status pam_skeleton_get_nodes(double* out_positions, uint8_t* out_ki
                                           size_t capacity, size_t* out_count,
                                           const pam_mesh* mesh);
 
-/* Arcs: one per region, joining the nodes on its two sides (uint32_t[2*n],
+/* Arcs (capacity and *out_count count arcs, 2 uint32_t each): one per
+ * region, joining the nodes on its two sides (uint32_t[2*n],
  * smaller node first); arc i is region i. */
 PAM_API pam_status pam_skeleton_get_arcs(uint32_t* out_nodes, size_t capacity,
                                          size_t* out_count, const pam_mesh* mesh);

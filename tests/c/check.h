@@ -1,0 +1,179 @@
+/*
+ * tests/c — a tiny check framework and shared fixtures for the C ABI tests.
+ *
+ * The C tests use nothing but pam.h and the C standard library (plus mkdir):
+ * they are what a C user of libpamesh sees. Every check is counted; a failed
+ * check prints file:line, the test name, the expression and a message, and
+ * the run goes on so one bug does not hide the next.
+ */
+#ifndef PAMESH_TESTS_C_CHECK_H
+#define PAMESH_TESTS_C_CHECK_H
+
+#include "pam.h"
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* ---- checks ------------------------------------------------------------ */
+
+/* Counts one check; on failure prints the location, `expr` and the printf
+ * message. Returns `ok`. */
+int check_record(int ok, const char* file, int line, const char* expr, const char* fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+
+/* Checks that a call returned `expected`; for an expected error also checks
+ * that pam_last_error_message() is non-empty. Returns 1 when both hold. */
+int check_status(pam_status got, pam_status expected, const char* file, int line,
+                 const char* expr);
+
+/* Checks that a call failed (any error) with a non-empty message. */
+int check_fails(pam_status got, const char* file, int line, const char* expr);
+
+/* Checks a == b for integers, printing both values. */
+int check_eq_i64(long long a, long long b, const char* file, int line, const char* expr_a,
+                 const char* expr_b);
+
+/* Checks |a - b| <= tol, printing both values. */
+int check_near(double a, double b, double tol, const char* file, int line, const char* expr_a,
+               const char* expr_b);
+
+/* Always give a message: CHECK(cond, "fmt", ...). */
+#define CHECK(cond, ...) check_record((cond) ? 1 : 0, __FILE__, __LINE__, #cond, __VA_ARGS__)
+#define CHECK_STATUS(expr, expected) check_status((expr), (expected), __FILE__, __LINE__, #expr)
+#define CHECK_OK(expr) CHECK_STATUS(expr, PAM_OK)
+#define CHECK_FAILS(expr) check_fails((expr), __FILE__, __LINE__, #expr)
+#define CHECK_EQ(a, b) check_eq_i64((long long)(a), (long long)(b), __FILE__, __LINE__, #a, #b)
+#define CHECK_NEAR(a, b, tol) check_near((a), (b), (tol), __FILE__, __LINE__, #a, #b)
+
+/* The output folder given on the command line (exists when tests run). */
+extern const char* g_output_dir;
+
+/* buf = OUTPUT_DIR/name. */
+void output_path(char* buf, size_t capacity, const char* name);
+
+/* ---- deterministic random numbers (the run is reproducible) ------------- */
+
+void rng_seed(uint64_t seed);
+uint32_t rng_u32(void);
+uint32_t rng_below(uint32_t n); /* uniform in [0, n), n > 0 */
+double rng_range(double lo, double hi);
+
+/* ---- sentinel buffers: "writes nothing" is checked byte by byte -------- */
+
+#define SENTINEL_BYTE 0xA5
+void fill_sentinel(void* buffer, size_t bytes);
+int is_sentinel(const void* buffer, size_t bytes);
+
+/* A pointer value the library cannot produce, to prove *out was not written. */
+extern pam_mesh* const MESH_SENTINEL;
+
+/* ---- polygon arrays built in C ------------------------------------------ */
+
+typedef struct poly {
+    double* positions;
+    size_t vertex_count;
+    uint32_t* sizes;
+    size_t face_count;
+    uint32_t* indices;
+    size_t index_count;
+} poly;
+
+/* Capsule (Figure 4b) with known ids: vertex k*spines + j is vertex j of rib
+ * loop k (z increasing with k); vertex rings*spines is the pole at
+ * z = -length/2 and rings*spines + 1 the pole at +length/2. Faces: the lower
+ * fan, the rings of quads, the upper fan. */
+poly poly_capsule(uint32_t rings, uint32_t spines, double radius, double length);
+/* Quad torus: vertex i*minor + j has angle i around z and j around the tube;
+ * the edge (i*minor, i*minor + 1) lies on a small circle around the tube. */
+poly poly_torus(uint32_t major, uint32_t minor, double major_radius, double minor_radius);
+/* Octahedron: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z (times size). */
+poly poly_octahedron(double size);
+/* Two octahedra sharing one vertex: closed, but that vertex's star is two discs. */
+poly poly_bowtie(void);
+poly poly_cube(void);
+/* A pentagon base and five triangles: closed and manifold, one 5-gon (face 0). */
+poly poly_pentagonal_pyramid(void);
+poly poly_copy(const poly* p);
+poly poly_without_face(const poly* p, size_t face);
+/* Index of face f's first corner in p->indices. */
+size_t poly_face_offset(const poly* p, size_t face);
+void poly_free(poly* p);
+pam_status poly_create(pam_mesh** out, pam_violation* violation, const poly* p,
+                       const pam_label_options* options);
+/* Writes an OBJ (1-based, %.17g); returns 1 on success. */
+int poly_write_obj(const poly* p, const char* path);
+/* Writes `text` to path; returns 1 on success. */
+int write_text_file(const char* path, const char* text);
+/* Reads a whole file (NUL-terminated; *size excludes the NUL); NULL on error. */
+char* read_whole_file(const char* path, size_t* size);
+
+/* ---- mesh state: everything a caller can see of a mesh ----------------- */
+
+typedef struct mesh_state {
+    size_t vertex_count, face_count, index_count, edge_count;
+    double* positions;
+    uint32_t* sizes;
+    uint32_t* indices;
+    uint32_t* edge_vertices;
+    uint8_t* edge_kinds;
+} mesh_state;
+
+/* Captures positions, faces, edges and labels; returns 1 on success. */
+int state_capture(mesh_state* s, const pam_mesh* mesh);
+/* Bit-identical (memcmp) comparison of two captured states. */
+int state_equal(const mesh_state* a, const mesh_state* b);
+/* Captures the mesh now and compares with s. */
+int state_matches(const mesh_state* s, const pam_mesh* mesh);
+void state_free(mesh_state* s);
+
+/* Faces equal up to the rotation of each face's vertex cycle. */
+int faces_equal_cyclic(const mesh_state* a, const mesh_state* b);
+
+/* ---- the PAM structure, checked from the outside ----------------------- */
+
+/* Validates `mesh` and checks every derived array against the rules of §3
+ * and against each other (counts, labels per face, regions across spines,
+ * co-regions across ribs, rib loops, node ids, arcs per region, barycentres,
+ * the Euler characteristic `euler`). `what` names the mesh in messages. */
+void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler);
+
+/* Node degrees from the arcs (a self-loop counts twice); caller frees. */
+uint32_t* skeleton_degrees(const pam_mesh* mesh, size_t* node_count);
+
+/* pam_mesh_get_counts or zeroes (and a failed check). */
+pam_counts get_counts(const pam_mesh* mesh);
+
+/* ---- the tests (one function per concern; main runs them all) --------- */
+
+void test_error_message_initially_empty(void);
+void test_version(void);
+void test_status_and_rule_names(void);
+void test_options_init(void);
+void test_null_arguments(void);
+void test_capsule_fixture(void);
+void test_capsule_bad_options(void);
+void test_torus_fixture(void);
+void test_octahedron_fixture(void);
+void test_junction_fixture(void);
+void test_create_from_polygons_capsule(void);
+void test_create_from_polygons_torus(void);
+void test_create_from_polygons_octahedron(void);
+void test_create_from_polygons_errors(void);
+void test_clone(void);
+void test_getter_buffers(void);
+void test_faces_edges_nodes_buffers(void);
+void test_edges_and_find_edge(void);
+void test_validate(void);
+void test_set_positions(void);
+void test_transform(void);
+void test_journal_errors(void);
+void test_journal_groups_and_info(void);
+void test_journal_budget(void);
+void test_journal_undo_name(void);
+void test_journal_round_trip_100_edits(void);
+void test_file_round_trip(void);
+void test_file_errors(void);
+void test_load(void);
+void test_gltf_export(void);
+
+#endif /* PAMESH_TESTS_C_CHECK_H */

@@ -1,0 +1,192 @@
+/*
+ * tests/c — the check framework and the test runner of the C ABI tests.
+ * Usage: pamesh_c_tests OUTPUT_DIR (created if missing; the only place the
+ * tests write files). Exit status 0 when every check passed.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "check.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+static size_t g_checks;
+static size_t g_failures;
+static const char* g_test = "";
+const char* g_output_dir = NULL;
+
+static char g_sentinel_object;
+pam_mesh* const MESH_SENTINEL = (pam_mesh*)(void*)&g_sentinel_object;
+
+int check_record(int ok, const char* file, int line, const char* expr, const char* fmt, ...) {
+    ++g_checks;
+    if (ok) return 1;
+    ++g_failures;
+    fprintf(stderr, "%s:%d: [%s] CHECK failed: %s: ", file, line, g_test, expr);
+    va_list args;
+    va_start(args, fmt);
+    vfprintf(stderr, fmt, args);
+    va_end(args);
+    fputc('\n', stderr);
+    return 0;
+}
+
+int check_status(pam_status got, pam_status expected, const char* file, int line,
+                 const char* expr) {
+    /* Read the message right after the call (the argument was evaluated
+     * before this function ran, and nothing else called pamesh since). */
+    const char* message = pam_last_error_message();
+    if (got != expected) {
+        return check_record(0, file, line, expr, "returned %s (%d), expected %s (%d); last error: \"%s\"",
+                            pam_status_name(got), (int)got, pam_status_name(expected),
+                            (int)expected, message ? message : "(NULL)");
+    }
+    if (expected != PAM_OK) {
+        return check_record(message != NULL && message[0] != '\0', file, line, expr,
+                            "returned %s as expected, but pam_last_error_message() is empty",
+                            pam_status_name(got));
+    }
+    return check_record(1, file, line, expr, "ok");
+}
+
+int check_fails(pam_status got, const char* file, int line, const char* expr) {
+    const char* message = pam_last_error_message();
+    if (got == PAM_OK) return check_record(0, file, line, expr, "succeeded, expected an error");
+    return check_record(message != NULL && message[0] != '\0', file, line, expr,
+                        "returned %s, but pam_last_error_message() is empty", pam_status_name(got));
+}
+
+int check_eq_i64(long long a, long long b, const char* file, int line, const char* expr_a,
+                 const char* expr_b) {
+    return check_record(a == b, file, line, expr_a, "%lld, expected %s = %lld", a, expr_b, b);
+}
+
+int check_near(double a, double b, double tol, const char* file, int line, const char* expr_a,
+               const char* expr_b) {
+    const double d = a > b ? a - b : b - a;
+    return check_record(d <= tol, file, line, expr_a, "%.17g, expected %s = %.17g (tolerance %g)",
+                        a, expr_b, b, tol);
+}
+
+void output_path(char* buf, size_t capacity, const char* name) {
+    const int n = snprintf(buf, capacity, "%s/%s", g_output_dir, name);
+    if (n < 0 || (size_t)n >= capacity) {
+        fprintf(stderr, "output path too long: %s/%s\n", g_output_dir, name);
+        exit(2);
+    }
+}
+
+/* mkdir -p */
+static int make_dirs(const char* path) {
+    char buf[4096];
+    const size_t n = strlen(path);
+    if (n == 0 || n >= sizeof buf) return -1;
+    memcpy(buf, path, n + 1);
+    for (char* p = buf + 1; *p; ++p) {
+        if (*p != '/') continue;
+        *p = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
+        *p = '/';
+    }
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
+    struct stat st;
+    return stat(buf, &st) == 0 && S_ISDIR(st.st_mode) ? 0 : -1;
+}
+
+/* ---- random numbers: a 64-bit LCG, enough for reproducible edit scripts -- */
+
+static uint64_t g_rng = 0x853c49e6748fea9bULL;
+
+void rng_seed(uint64_t seed) { g_rng = seed * 2 + 1; }
+
+uint32_t rng_u32(void) {
+    g_rng = g_rng * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (uint32_t)(g_rng >> 32);
+}
+
+uint32_t rng_below(uint32_t n) { return (uint32_t)(((uint64_t)rng_u32() * n) >> 32); }
+
+double rng_range(double lo, double hi) { return lo + (hi - lo) * (rng_u32() / 4294967296.0); }
+
+void fill_sentinel(void* buffer, size_t bytes) { memset(buffer, SENTINEL_BYTE, bytes); }
+
+int is_sentinel(const void* buffer, size_t bytes) {
+    const unsigned char* p = (const unsigned char*)buffer;
+    for (size_t i = 0; i < bytes; ++i)
+        if (p[i] != SENTINEL_BYTE) return 0;
+    return 1;
+}
+
+/* ---- the runner ---------------------------------------------------------- */
+
+typedef struct test_case {
+    const char* name;
+    void (*run)(void);
+} test_case;
+
+#define TEST(fn) {#fn, fn}
+
+static const test_case k_tests[] = {
+    /* First: nothing has failed yet, so the message must still be "". */
+    TEST(test_error_message_initially_empty),
+    TEST(test_version),
+    TEST(test_status_and_rule_names),
+    TEST(test_options_init),
+    TEST(test_null_arguments),
+    TEST(test_capsule_fixture),
+    TEST(test_capsule_bad_options),
+    TEST(test_torus_fixture),
+    TEST(test_octahedron_fixture),
+    TEST(test_junction_fixture),
+    TEST(test_create_from_polygons_capsule),
+    TEST(test_create_from_polygons_torus),
+    TEST(test_create_from_polygons_octahedron),
+    TEST(test_create_from_polygons_errors),
+    TEST(test_clone),
+    TEST(test_getter_buffers),
+    TEST(test_faces_edges_nodes_buffers),
+    TEST(test_edges_and_find_edge),
+    TEST(test_validate),
+    TEST(test_set_positions),
+    TEST(test_transform),
+    TEST(test_journal_errors),
+    TEST(test_journal_groups_and_info),
+    TEST(test_journal_budget),
+    TEST(test_journal_undo_name),
+    TEST(test_journal_round_trip_100_edits),
+    TEST(test_file_round_trip),
+    TEST(test_file_errors),
+    TEST(test_load),
+    TEST(test_gltf_export),
+};
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        fprintf(stderr, "usage: %s OUTPUT_DIR\n", argc > 0 ? argv[0] : "pamesh_c_tests");
+        return 2;
+    }
+    g_output_dir = argv[1];
+    if (make_dirs(g_output_dir) != 0) {
+        fprintf(stderr, "cannot create output folder '%s': %s\n", g_output_dir, strerror(errno));
+        return 2;
+    }
+    const size_t n = sizeof k_tests / sizeof k_tests[0];
+    size_t failed_tests = 0;
+    for (size_t i = 0; i < n; ++i) {
+        g_test = k_tests[i].name;
+        const size_t checks_before = g_checks, failures_before = g_failures;
+        k_tests[i].run();
+        const size_t failures = g_failures - failures_before;
+        if (failures) ++failed_tests;
+        printf("%-44s %6zu checks  %s\n", k_tests[i].name, g_checks - checks_before,
+               failures ? "FAILED" : "ok");
+        fflush(stdout);
+    }
+    printf("%zu tests, %zu failed; %zu checks, %zu failed\n", n, failed_tests, g_checks,
+           g_failures);
+    return g_failures ? 1 : 0;
+}

@@ -1,0 +1,181 @@
+/*
+ * tests/c — pam_mesh_set_positions and pam_mesh_transform: what they do,
+ * and that every rejected call leaves the mesh and its journal untouched.
+ */
+#include "check.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static pam_journal_info journal_info(const pam_mesh* m) {
+    pam_journal_info info;
+    memset(&info, 0, sizeof info);
+    info.struct_size = sizeof info;
+    CHECK_OK(pam_journal_get_info(&info, m));
+    return info;
+}
+
+/* The call must fail with `status` and leave state and journal as they were. */
+#define CHECK_REJECTED_UNCHANGED(call, status, state, mesh)                                  \
+    do {                                                                                     \
+        const pam_journal_info before_ = journal_info(mesh);                                 \
+        CHECK_STATUS(call, status);                                                          \
+        CHECK(state_matches(state, mesh), "a rejected call changed the mesh");               \
+        const pam_journal_info after_ = journal_info(mesh);                                  \
+        CHECK(before_.undo_steps == after_.undo_steps && before_.redo_steps == after_.redo_steps && \
+                  before_.bytes == after_.bytes,                                             \
+              "a rejected call changed the journal (%zu/%zu/%zu -> %zu/%zu/%zu)",            \
+              before_.undo_steps, before_.redo_steps, before_.bytes, after_.undo_steps,      \
+              after_.redo_steps, after_.bytes);                                              \
+    } while (0)
+
+void test_set_positions(void) {
+    pam_capsule_options o;
+    pam_capsule_options_init(&o);
+    o.rib_loops = 3;
+    o.spines = 5;
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_capsule(&m, &o))) return;
+    mesh_state s0;
+    state_capture(&s0, m);
+    const size_t V = s0.vertex_count;
+
+    /* Some vertices. */
+    const uint32_t ids[3] = {4, 0, 16};
+    const double p[9] = {1.25, -2.5, 3.0, 0.1, 0.2, 0.3, -7, 8, -9};
+    if (CHECK_OK(pam_mesh_set_positions(m, ids, 3, p))) {
+        mesh_state s1;
+        state_capture(&s1, m);
+        for (size_t v = 0; v < V; ++v) {
+            const double* want = s0.positions + 3 * v;
+            for (int i = 0; i < 3; ++i)
+                if (ids[i] == v) want = p + 3 * i;
+            CHECK(memcmp(s1.positions + 3 * v, want, 3 * sizeof(double)) == 0, "vertex %zu position", v);
+        }
+        /* Connectivity and labels unchanged; still a valid PAM. */
+        CHECK(memcmp(s1.indices, s0.indices, s0.index_count * sizeof(uint32_t)) == 0 &&
+                  memcmp(s1.edge_kinds, s0.edge_kinds, s0.edge_count) == 0,
+              "moving vertices changed connectivity or labels");
+        check_pam_structure(m, "capsule after set_positions", 2);
+        CHECK_EQ(journal_info(m).undo_steps, 1);
+        state_free(&s1);
+    }
+
+    /* All vertices (ids NULL, count = vertex count). */
+    double* all = (double*)malloc(3 * V * sizeof(double));
+    for (size_t i = 0; i < 3 * V; ++i) all[i] = (double)i * 0.125 - 1.0;
+    if (CHECK_OK(pam_mesh_set_positions(m, NULL, V, all))) {
+        mesh_state s2;
+        state_capture(&s2, m);
+        CHECK(memcmp(s2.positions, all, 3 * V * sizeof(double)) == 0, "set all positions");
+        state_free(&s2);
+    }
+    CHECK_EQ(journal_info(m).undo_steps, 2);
+
+    /* Rejections: nothing moves, no journal step, the redo list survives. */
+    CHECK_OK(pam_journal_undo(m));
+    mesh_state cur;
+    state_capture(&cur, m);
+    double bad[9];
+    memcpy(bad, p, sizeof bad);
+    bad[4] = NAN;
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, ids, 3, bad), PAM_ERR_NON_FINITE, &cur, m);
+    bad[4] = INFINITY;
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, ids, 3, bad), PAM_ERR_NON_FINITE, &cur, m);
+    const double last = all[3 * V - 1];
+    all[3 * V - 1] = -INFINITY;
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, NULL, V, all), PAM_ERR_NON_FINITE, &cur, m);
+    all[3 * V - 1] = last;
+    const uint32_t bad_ids[3] = {1, 2, (uint32_t)V};
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, bad_ids, 3, p), PAM_ERR_OUT_OF_RANGE, &cur, m);
+    const uint32_t huge_ids[1] = {UINT32_MAX};
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, huge_ids, 1, p), PAM_ERR_OUT_OF_RANGE, &cur, m);
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, NULL, V - 1, all), PAM_ERR_INVALID_ARGUMENT, &cur, m);
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, NULL, V + 1, all), PAM_ERR_INVALID_ARGUMENT, &cur, m);
+    CHECK_REJECTED_UNCHANGED(pam_mesh_set_positions(m, ids, 3, NULL), PAM_ERR_INVALID_ARGUMENT, &cur, m);
+    CHECK_EQ(journal_info(m).redo_steps, 1);
+    if (CHECK_OK(pam_journal_redo(m))) {
+        mesh_state s3;
+        state_capture(&s3, m);
+        CHECK(memcmp(s3.positions, all, 3 * V * sizeof(double)) == 0, "redo after rejected edits");
+        state_free(&s3);
+    }
+    state_free(&cur);
+    free(all);
+    state_free(&s0);
+    pam_mesh_destroy(m);
+}
+
+void test_transform(void) {
+    pam_junction_options o;
+    pam_junction_options_init(&o);
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_junction(&m, &o))) return;
+    mesh_state s0;
+    state_capture(&s0, m);
+    const size_t V = s0.vertex_count;
+
+    /* A rotation about z by 30 degrees, scaled by 2, then moved. */
+    const double c = cos(3.14159265358979323846 / 6), s = sin(3.14159265358979323846 / 6);
+    const double A[16] = {2 * c, -2 * s, 0, 1.5, 2 * s, 2 * c, 0, -0.25, 0, 0, 2, 3, 0, 0, 0, 1};
+    if (CHECK_OK(pam_mesh_transform(m, A))) {
+        mesh_state s1;
+        state_capture(&s1, m);
+        size_t wrong = 0;
+        for (size_t v = 0; v < V; ++v) {
+            const double* x = s0.positions + 3 * v;
+            for (int r = 0; r < 3; ++r) {
+                const double want = A[4 * r] * x[0] + A[4 * r + 1] * x[1] + A[4 * r + 2] * x[2] + A[4 * r + 3];
+                wrong += fabs(s1.positions[3 * v + r] - want) > 1e-12;
+            }
+        }
+        CHECK_EQ(wrong, 0);
+        CHECK(memcmp(s1.indices, s0.indices, s0.index_count * sizeof(uint32_t)) == 0 &&
+                  memcmp(s1.edge_kinds, s0.edge_kinds, s0.edge_count) == 0,
+              "a transform changed connectivity or labels");
+        check_pam_structure(m, "junction after transform", 2);
+        /* Undo restores the exact positions. */
+        CHECK_OK(pam_journal_undo(m));
+        CHECK(state_matches(&s0, m), "undo of a transform is not bit-identical");
+        CHECK_OK(pam_journal_redo(m));
+        CHECK(state_matches(&s1, m), "redo of a transform is not bit-identical");
+        state_free(&s1);
+    }
+
+    /* Bad matrices leave everything as it was. */
+    mesh_state cur;
+    state_capture(&cur, m);
+    double bad[16];
+    memcpy(bad, A, sizeof bad);
+    bad[12] = 0.5; /* last row not 0 0 0 1 */
+    CHECK_REJECTED_UNCHANGED(pam_mesh_transform(m, bad), PAM_ERR_INVALID_ARGUMENT, &cur, m);
+    memcpy(bad, A, sizeof bad);
+    bad[15] = 2.0;
+    CHECK_REJECTED_UNCHANGED(pam_mesh_transform(m, bad), PAM_ERR_INVALID_ARGUMENT, &cur, m);
+    const double singular[16] = {1, 2, 3, 0, 2, 4, 6, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    CHECK_REJECTED_UNCHANGED(pam_mesh_transform(m, singular), PAM_ERR_INVALID_ARGUMENT, &cur, m);
+    const double zero[16] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+    CHECK_REJECTED_UNCHANGED(pam_mesh_transform(m, zero), PAM_ERR_INVALID_ARGUMENT, &cur, m);
+    /* A non-finite entry: the header asks for finite entries without naming
+     * the status, so either rejection code is accepted, but nothing may change. */
+    memcpy(bad, A, sizeof bad);
+    bad[5] = NAN;
+    {
+        const pam_journal_info before = journal_info(m);
+        const pam_status st = pam_mesh_transform(m, bad);
+        CHECK(st == PAM_ERR_INVALID_ARGUMENT || st == PAM_ERR_NON_FINITE, "NaN matrix: %s", pam_status_name(st));
+        CHECK(state_matches(&cur, m), "a NaN matrix changed the mesh");
+        CHECK_EQ(journal_info(m).undo_steps, before.undo_steps);
+    }
+    memcpy(bad, A, sizeof bad);
+    bad[3] = INFINITY;
+    {
+        const pam_status st = pam_mesh_transform(m, bad);
+        CHECK(st == PAM_ERR_INVALID_ARGUMENT || st == PAM_ERR_NON_FINITE, "inf matrix: %s", pam_status_name(st));
+        CHECK(state_matches(&cur, m), "an infinite matrix changed the mesh");
+    }
+    state_free(&cur);
+    state_free(&s0);
+    pam_mesh_destroy(m);
+}
