@@ -15,8 +15,13 @@ struct GltfOptions {
 
 // Writes one mesh node; quads are split into two triangles along the
 // shorter diagonal; vertices are duplicated per region so colours are flat
-// per region; normals are area-weighted per (vertex, region). Throws IoError
-// (see io/mesh_files.h). Cost O(faces).
+// per region; normals are area-weighted per (vertex, region). Without
+// region_colors, vertices are shared and normals smooth over the whole mesh.
+// POSITION carries min/max; indices are uint32; the material is one-sided
+// and non-metallic. Precondition: with region_colors, a labelled mesh (it
+// reads structure()). Writes `<path>.partial`, then renames it over `path`.
+// Throws IoError (see io/mesh_files.h) for an unknown extension when binary
+// is -1, a mesh without faces, or an unwritable path. Cost O(faces).
 void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& options = {});
 
 }  // namespace pam

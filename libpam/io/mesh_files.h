@@ -1,5 +1,6 @@
-// libpam/io — OBJ, PLY and OFF through OpenMesh's IO, keeping triangles and
-// quads; labels are recomputed on load (§3).
+// libpam/io — OBJ, PLY and OFF with exact double precision, keeping every
+// face as written; labels are recomputed on load (§3). (Not OpenMesh's IO: its
+// 9.0 readers and writers round coordinates to float.)
 #pragma once
 
 #include "mesh/build_mesh.h"
@@ -17,13 +18,22 @@ struct IoError : std::runtime_error {
 };
 
 // Read a polygon mesh (.obj, .ply, .off; extension case-insensitive) as
-// arrays, faces and vertices in file order. Throws IoError. Cost O(file).
+// arrays, faces and vertices in file order. Every face is kept as written
+// (any degree, repeated or non-manifold corners included) so that
+// check_polygons can name what is wrong with file ids. PLY may be ASCII or
+// binary; OFF must be ASCII. Throws IoError for a missing, unreadable or
+// malformed file (naming the path and, for text, the line) or an unknown
+// extension. Cost O(file size).
 PolygonArrays read_polygons(const std::string& path);
 
 // read_polygons + build_pam. Throws IoError or build_pam's errors.
 Mesh load_mesh(const std::string& path, const LabelOptions& options = {});
 
-// Write .obj, .ply or .off with double precision. Throws IoError.
+// Write .obj, .ply (ASCII) or .off: vertices and faces in id order, each
+// coordinate in the shortest decimal form that reads back bit-identical.
+// Writes `<path>.partial` and renames it over `path`, so a failure leaves any
+// previous file intact. Throws IoError (unknown extension, unwritable
+// location). Cost O(V + F).
 void save_mesh(const Mesh& mesh, const std::string& path);
 
 }  // namespace pam

@@ -1,0 +1,276 @@
+// libpam/io — glTF 2.0 export: one mesh, one node, one triangle primitive
+// with POSITION, NORMAL and (optionally) COLOR_0, written by tinygltf (the
+// Debian shared library: only declarations are compiled here).
+#include "io/gltf_export.h"
+
+#include "io/mesh_files.h"
+
+#include <pam.h>
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#endif
+#include <tiny_gltf.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace pam {
+namespace {
+
+constexpr int kArrayBuffer = 34962;         // GL ARRAY_BUFFER
+constexpr int kElementArrayBuffer = 34963;  // GL ELEMENT_ARRAY_BUFFER
+
+// sRGB in [0,1] to the linear values glTF vertex colours are defined in.
+float srgb_to_linear(double c) {
+  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+std::array<double, 3> hsv_to_rgb(double h, double s, double v) {
+  const double h6 = (h - std::floor(h)) * 6.0;
+  const int sector = static_cast<int>(h6) % 6;
+  const double f = h6 - std::floor(h6);
+  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  switch (sector) {
+    case 0: return {v, t, p};
+    case 1: return {q, v, p};
+    case 2: return {p, v, t};
+    case 3: return {p, q, v};
+    case 4: return {t, p, v};
+    default: return {v, p, q};
+  }
+}
+
+// Region r gets hue r/phi (mod 1): consecutive regions land far apart on the
+// colour wheel and no two regions share a hue. Polar caps are paler than the
+// annular rings so the two kinds read apart at a glance.
+std::array<float, 3> region_color(std::uint32_t region, RegionKind kind) {
+  constexpr double kInversePhi = 0.6180339887498949;
+  const double hue = std::fmod(0.13 + kInversePhi * region, 1.0);
+  const bool polar = kind == RegionKind::Polar;
+  const auto rgb = hsv_to_rgb(hue, polar ? 0.35 : 0.75, polar ? 1.0 : 0.85);
+  return {srgb_to_linear(rgb[0]), srgb_to_linear(rgb[1]), srgb_to_linear(rgb[2])};
+}
+
+bool ends_with_ci(const std::string& s, const char* suffix) {
+  const std::size_t n = std::strlen(suffix);
+  if (s.size() < n) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::tolower(static_cast<unsigned char>(s[s.size() - n + i])) != suffix[i]) return false;
+  return true;
+}
+
+template <class T>
+void append_bytes(std::vector<unsigned char>& buf, const std::vector<T>& v) {
+  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+  buf.insert(buf.end(), p, p + v.size() * sizeof(T));
+}
+
+// Adds a tightly packed buffer view over `bytes` at the end of buffer 0 and an
+// accessor over it; returns the accessor index.
+int add_accessor(tinygltf::Model& model, const std::vector<unsigned char>& bytes, int target,
+                 int component_type, int type, std::size_t count) {
+  tinygltf::Buffer& buffer = model.buffers[0];
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = buffer.data.size();
+  view.byteLength = bytes.size();
+  view.target = target;
+  buffer.data.insert(buffer.data.end(), bytes.begin(), bytes.end());
+  model.bufferViews.push_back(view);
+
+  tinygltf::Accessor accessor;
+  accessor.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+  accessor.byteOffset = 0;
+  accessor.componentType = component_type;
+  accessor.type = type;
+  accessor.count = count;
+  model.accessors.push_back(accessor);
+  return static_cast<int>(model.accessors.size() - 1);
+}
+
+}  // namespace
+
+void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& options) {
+  bool binary = options.binary == 1;
+  if (options.binary == -1) {
+    if (ends_with_ci(path, ".glb")) binary = true;
+    else if (ends_with_ci(path, ".gltf")) binary = false;
+    else
+      throw IoError("cannot write '" + path +
+                    "': unsupported extension (expected .gltf or .glb, or choose the encoding)");
+  } else if (options.binary != 0 && options.binary != 1) {
+    throw IoError("cannot write '" + path + "': GltfOptions::binary must be -1, 0 or 1");
+  }
+  const PolyMesh& poly = mesh.poly();
+  if (poly.n_faces() == 0) throw IoError("cannot write '" + path + "': the mesh has no faces");
+
+  // Without colours there is no reason to split the shading at region
+  // borders, so every face is in one group and normals are smooth.
+  const Structure* structure = options.region_colors ? &mesh.structure() : nullptr;
+  auto group_of = [&](FH f) -> std::uint32_t {
+    return structure ? structure->face_region[static_cast<std::size_t>(f.idx())] : 0;
+  };
+
+  // One output vertex per (mesh vertex, group) pair, numbered in order of
+  // first use; normals accumulate area-weighted face normals.
+  std::unordered_map<std::uint64_t, std::uint32_t> slot;
+  slot.reserve(poly.n_vertices() * 2);
+  std::vector<std::uint32_t> out_vertex, out_group;
+  std::vector<OpenMesh::Vec3d> out_normal;
+  std::vector<std::uint32_t> triangles;
+  triangles.reserve(poly.n_faces() * 6);
+  std::vector<std::uint32_t> corners;
+  std::vector<OpenMesh::Vec3d> p;
+  for (const FH f : poly.faces()) {
+    const std::uint32_t group = group_of(f);
+    corners.clear();
+    p.clear();
+    for (const VH v : poly.fv_range(f)) {
+      const std::uint64_t key = (std::uint64_t(v.idx()) << 32) | group;
+      auto [it, inserted] = slot.try_emplace(key, static_cast<std::uint32_t>(out_vertex.size()));
+      if (inserted) {
+        out_vertex.push_back(static_cast<std::uint32_t>(v.idx()));
+        out_group.push_back(group);
+        out_normal.emplace_back(0, 0, 0);
+      }
+      corners.push_back(it->second);
+      p.push_back(poly.point(v));
+    }
+    // Newell's normal: twice the area times the unit normal, also for a
+    // non-planar quad.
+    OpenMesh::Vec3d n(0, 0, 0);
+    for (std::size_t i = 0; i < p.size(); ++i) n += OpenMesh::cross(p[i], p[(i + 1) % p.size()]);
+    for (const std::uint32_t c : corners) out_normal[c] += n;
+
+    const std::size_t k = corners.size();
+    if (k == 4 && (p[0] - p[2]).sqrnorm() > (p[1] - p[3]).sqrnorm()) {
+      // The 1-3 diagonal is shorter: split along it.
+      triangles.insert(triangles.end(), {corners[0], corners[1], corners[3]});
+      triangles.insert(triangles.end(), {corners[1], corners[2], corners[3]});
+    } else {
+      // Triangles, quads split along 0-2, and (never in a PAM) larger
+      // polygons as fans.
+      for (std::size_t i = 1; i + 1 < k; ++i)
+        triangles.insert(triangles.end(), {corners[0], corners[i], corners[i + 1]});
+    }
+  }
+
+  const std::size_t n = out_vertex.size();
+  std::vector<float> positions(3 * n), normals(3 * n), colors;
+  std::vector<double> lo(3, std::numeric_limits<double>::infinity());
+  std::vector<double> hi(3, -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n; ++i) {
+    const OpenMesh::Vec3d& q = poly.point(VH(static_cast<int>(out_vertex[i])));
+    OpenMesh::Vec3d nn = out_normal[i];
+    const double len = nn.norm();
+    // glTF requires unit normals; a vertex whose faces have no area gets +z.
+    nn = len > 0 && std::isfinite(len) ? nn / len : OpenMesh::Vec3d(0, 0, 1);
+    for (int k = 0; k < 3; ++k) {
+      positions[3 * i + k] = static_cast<float>(q[k]);
+      normals[3 * i + k] = static_cast<float>(nn[k]);
+      // The bounds must be those of the stored floats.
+      lo[k] = std::min(lo[k], static_cast<double>(positions[3 * i + k]));
+      hi[k] = std::max(hi[k], static_cast<double>(positions[3 * i + k]));
+    }
+  }
+  if (structure) {
+    colors.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto c = region_color(out_group[i], structure->region_kind[out_group[i]]);
+      std::copy(c.begin(), c.end(), colors.begin() + 3 * i);
+    }
+  }
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "pamesh " + std::to_string(PAM_VERSION_MAJOR) + "." +
+                          std::to_string(PAM_VERSION_MINOR) + "." +
+                          std::to_string(PAM_VERSION_PATCH);
+  model.buffers.emplace_back();
+  model.buffers[0].data.reserve(4 * (positions.size() + normals.size() + colors.size() +
+                                     triangles.size()));
+  std::vector<unsigned char> bytes;
+  auto pack = [&](const auto& v) -> const std::vector<unsigned char>& {
+    bytes.clear();
+    append_bytes(bytes, v);
+    return bytes;
+  };
+
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  const int position_accessor = add_accessor(model, pack(positions), kArrayBuffer,
+                                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  model.accessors[position_accessor].minValues = lo;
+  model.accessors[position_accessor].maxValues = hi;
+  primitive.attributes["POSITION"] = position_accessor;
+  primitive.attributes["NORMAL"] = add_accessor(model, pack(normals), kArrayBuffer,
+                                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  if (structure)
+    primitive.attributes["COLOR_0"] = add_accessor(
+        model, pack(colors), kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  primitive.indices = add_accessor(model, pack(triangles), kElementArrayBuffer,
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                   triangles.size());
+
+  tinygltf::Material material;
+  material.name = "pam";
+  material.doubleSided = false;
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.7;
+  model.materials.push_back(material);
+  primitive.material = 0;
+
+  tinygltf::Mesh gltf_mesh;
+  gltf_mesh.name = "pam";
+  gltf_mesh.primitives.push_back(primitive);
+  model.meshes.push_back(gltf_mesh);
+  tinygltf::Node node;
+  node.name = "pam";
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes.push_back(0);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+
+  // Written next to the target and renamed over it, so a failed export never
+  // leaves a truncated file where a good one was. The buffer is embedded: a
+  // data URI in .gltf, the BIN chunk in .glb.
+  namespace fs = std::filesystem;
+  const std::string partial = path + ".partial";
+  tinygltf::TinyGLTF writer;
+  std::error_code ec;
+  bool ok = !fs::is_directory(path, ec) &&
+            writer.WriteGltfSceneToFile(&model, partial, /*embedImages=*/true,
+                                        /*embedBuffers=*/true, /*prettyPrint=*/!binary,
+                                        /*writeBinary=*/binary);
+  if (ok) {
+    fs::rename(partial, path, ec);
+    ok = !ec;
+  }
+  if (!ok) {
+    fs::remove(partial, ec);
+    const fs::path parent = fs::path(path).parent_path();
+    const char* why = fs::is_directory(path, ec) ? "is a directory"
+                      : !parent.empty() && !fs::is_directory(parent, ec)
+                          ? "no such directory"
+                          : "the file could not be written";
+    throw IoError("cannot write '" + path + "': " + why);
+  }
+}
+
+}  // namespace pam
