@@ -1,0 +1,711 @@
+"""pamesh.Mesh: a PAM handle with numpy arrays in and out.
+
+Every array a Mesh returns is a fresh copy the caller owns. Inputs are
+converted and checked here (shapes, element types, index ranges that C
+types cannot hold) so that bad input raises ValueError, TypeError or the
+matching pamesh error and never reaches C malformed.
+"""
+
+from __future__ import annotations
+
+import operator
+import os
+from typing import List, Optional, Tuple, Union
+
+import numpy as np
+
+from . import capi as _c
+from ._errors import Error, InvalidArgumentError, OutOfRangeError, _from_status
+from ._types import Counts, EdgeKind, JournalInfo, Violation
+
+_U32_MAX = 0xFFFFFFFF
+_I32_MIN, _I32_MAX = -(2**31), 2**31 - 1
+_I64_MAX = 2**63 - 1
+
+PathLike = Union[str, bytes, "os.PathLike[str]", "os.PathLike[bytes]"]
+Seed = Optional[Tuple[int, int, Union[EdgeKind, int, str]]]
+
+
+def _check(status: int, violation=None) -> None:
+    """Raise the exception matching a failed status."""
+    if status != _c.PAM_OK:
+        raise _from_status(status, violation)
+
+
+def _violation_of(record) -> Optional[Violation]:
+    return None if record.rule == _c.PAM_RULE_NONE else Violation._from_c(record)
+
+
+def _new_violation():
+    record = _c.pam_violation()
+    _c.pam_violation_init(record)
+    return record
+
+
+# --- input conversion ----------------------------------------------------------
+
+
+def _float_array(values, name: str, columns: int) -> np.ndarray:
+    """values as a C-contiguous float64 array of shape (n, columns)."""
+    array = np.asarray(values)
+    if array.size == 0 and array.dtype == object:
+        array = array.astype(np.float64)
+    if array.dtype.kind not in "biuf":
+        raise TypeError(f"{name} must hold real numbers, not {array.dtype}")
+    array = np.ascontiguousarray(array, dtype=np.float64)
+    if array.size == 0 and array.ndim == 1:
+        array = array.reshape(0, columns)
+    if array.ndim != 2 or array.shape[1] != columns:
+        raise ValueError(f"{name} must have shape (n, {columns}), not {array.shape}")
+    return array
+
+
+def _index_array(values, name: str, *, negative=ValueError) -> np.ndarray:
+    """values as a C-contiguous 1-D uint32 array of ids.
+
+    Negative entries raise `negative` (a ValueError or OutOfRangeError
+    class); entries above the uint32 range raise the same.
+    """
+    array = np.asarray(values)
+    if array.size == 0:
+        return np.zeros(0, dtype=np.uint32)
+    if array.dtype.kind not in "iu":
+        raise TypeError(f"{name} must hold integers, not {array.dtype}")
+    if array.ndim != 1:
+        raise ValueError(f"{name} must be one-dimensional, not of shape {array.shape}")
+    low, high = int(array.min()), int(array.max())
+    if low < 0:
+        raise negative(f"{name} holds the negative id {low}")
+    if high > _U32_MAX:
+        raise negative(f"{name} holds the id {high}, beyond the uint32 range")
+    return np.ascontiguousarray(array, dtype=np.uint32)
+
+
+def _faces_arrays(faces) -> Tuple[np.ndarray, np.ndarray]:
+    """Face sizes and flat indices from an (m, k) integer array or a
+    sequence of vertex-index sequences."""
+    if isinstance(faces, np.ndarray) and faces.ndim == 2:
+        if faces.dtype.kind not in "iu":
+            raise TypeError(f"faces must hold integers, not {faces.dtype}")
+        sizes = np.full(faces.shape[0], faces.shape[1], dtype=np.uint32)
+        return sizes, _index_array(faces.reshape(-1), "faces")
+    if isinstance(faces, np.ndarray) and faces.ndim != 1:
+        raise ValueError(f"a face array must have shape (m, 3) or (m, 4), not {faces.shape}")
+    if isinstance(faces, (str, bytes)):
+        raise TypeError("faces must be a sequence of vertex-index sequences")
+    sizes: List[int] = []
+    flat: List[np.ndarray] = []
+    for i, face in enumerate(faces):
+        corners = np.asarray(face)
+        if corners.ndim != 1:
+            raise ValueError(f"face {i} must be a sequence of vertex indices")
+        sizes.append(corners.size)
+        flat.append(_index_array(corners, f"face {i}"))
+    indices = np.concatenate(flat) if flat else np.zeros(0, dtype=np.uint32)
+    return np.asarray(sizes, dtype=np.uint32), np.ascontiguousarray(indices, dtype=np.uint32)
+
+
+def _label_options(seed: Seed):
+    """A pam_label_options for a seed (a, b, kind), or None for no seed."""
+    if seed is None:
+        return None
+    try:
+        a, b, kind = seed
+    except (TypeError, ValueError):
+        raise TypeError("seed must be None or a tuple (vertex_a, vertex_b, kind)") from None
+    a, b = operator.index(a), operator.index(b)
+    for name, vertex in (("vertex_a", a), ("vertex_b", b)):
+        if not 0 <= vertex <= _I64_MAX:
+            # The library reports seeds naming no vertex the same way.
+            raise InvalidArgumentError(f"seed {name} {vertex} is not a vertex id")
+    if isinstance(kind, str):
+        try:
+            kind = EdgeKind[kind.upper()]
+        except KeyError:
+            raise ValueError(f"seed kind must be 'rib' or 'spine', not {kind!r}") from None
+    kind = EdgeKind(operator.index(kind))
+    options = _c.pam_label_options()
+    _c.pam_label_options_init(options)
+    options.seed_vertex_a = a
+    options.seed_vertex_b = b
+    options.seed_kind = int(kind)
+    return options
+
+
+def _u32(value, name: str) -> int:
+    value = operator.index(value)
+    if not 0 <= value <= _U32_MAX:
+        raise ValueError(f"{name} must be in [0, {_U32_MAX}], not {value}")
+    return value
+
+
+def _c_int(value, name: str) -> int:
+    value = operator.index(value)
+    if not _I32_MIN <= value <= _I32_MAX:
+        raise ValueError(f"{name} must fit a C int, not {value}")
+    return value
+
+
+def _real(value, name: str) -> float:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a real number, not {type(value).__name__}") from None
+
+
+def _path(path: PathLike):
+    path = os.fspath(path)
+    if (b"\0" if isinstance(path, bytes) else "\0") in path:
+        raise ValueError("path contains a NUL character")
+    return path
+
+
+# --- the mesh ------------------------------------------------------------------------
+
+
+class Mesh:
+    """A Polar-Annular Mesh with its derived structure and undo journal.
+
+    Create one with Mesh.from_polygons, Mesh.from_arrays, Mesh.load or the
+    fixtures (Mesh.capsule, torus, octahedron, junction). The handle is
+    freed by close(), by leaving a ``with`` block, or when the object is
+    garbage collected. A Mesh is used by one thread at a time.
+    """
+
+    __slots__ = ("_handle", "__weakref__")
+
+    def __init__(self) -> None:
+        raise TypeError(
+            "create meshes with Mesh.from_polygons, Mesh.load or a fixture such as pamesh.capsule()"
+        )
+
+    @classmethod
+    def _adopt(cls, handle) -> "Mesh":
+        mesh = object.__new__(cls)
+        mesh._handle = handle
+        return mesh
+
+    @classmethod
+    def _create(cls, result) -> "Mesh":
+        status, handle = result
+        _check(status)
+        return cls._adopt(handle)
+
+    # --- construction ------------------------------------------------------------
+
+    @classmethod
+    def from_polygons(cls, positions, faces, seed: Seed = None) -> "Mesh":
+        """Build and label a PAM from vertex positions and faces.
+
+        positions: (n, 3) real numbers. faces: an (m, 3) or (m, 4) integer
+        array, or a sequence of vertex-index sequences (triangles and quads,
+        counter-clockwise seen from outside). seed: None, or an edge
+        (vertex_a, vertex_b, kind) with kind an EdgeKind, 0/1 or
+        "rib"/"spine" — needed for pure-quad and pure-triangle meshes.
+
+        Raises InvalidMeshError (not a closed manifold) or NotPamError
+        (breaks Definition 1), both with ``violation`` set;
+        AmbiguousLabellingError when a seed is needed; NonFiniteError.
+        """
+        sizes, indices = _faces_arrays(faces)
+        return cls.from_arrays(positions, sizes, indices, seed=seed)
+
+    @classmethod
+    def from_arrays(cls, positions, face_sizes, face_indices, seed: Seed = None) -> "Mesh":
+        """Like from_polygons, with faces as one size per face plus the flat
+        list of their vertex indices (the layout of pam.h)."""
+        positions = _float_array(positions, "positions", 3)
+        sizes = _index_array(face_sizes, "face_sizes")
+        indices = _index_array(face_indices, "face_indices")
+        if int(sizes.sum(dtype=np.uint64)) != indices.size:
+            raise ValueError(
+                f"face sizes add up to {int(sizes.sum(dtype=np.uint64))} "
+                f"but {indices.size} face indices were given"
+            )
+        options = _label_options(seed)
+        violation = _new_violation()
+        status, handle = _c.pam_mesh_create_from_polygons(violation, positions, sizes, indices, options)
+        _check(status, _violation_of(violation))
+        return cls._adopt(handle)
+
+    @classmethod
+    def load(cls, path: PathLike, seed: Seed = None) -> "Mesh":
+        """Load an OBJ, PLY or OFF file (by extension) and label it.
+
+        Raises PamIOError for a missing or unreadable file, otherwise as
+        from_polygons."""
+        options = _label_options(seed)
+        violation = _new_violation()
+        status, handle = _c.pam_mesh_create_from_file(violation, _path(path), options)
+        _check(status, _violation_of(violation))
+        return cls._adopt(handle)
+
+    @classmethod
+    def capsule(cls, rib_loops: int = 4, spines: int = 8, radius: float = 1.0,
+                length: float = 4.0) -> "Mesh":
+        """The capsule of Figure 4b along the z axis: `rib_loops` loops of
+        `spines` vertices between two polar fans."""
+        options = _c.pam_capsule_options()
+        _c.pam_capsule_options_init(options)
+        options.rib_loops = _u32(rib_loops, "rib_loops")
+        options.spines = _u32(spines, "spines")
+        options.radius = _real(radius, "radius")
+        options.length = _real(length, "length")
+        return cls._create(_c.pam_mesh_create_capsule(options))
+
+    @classmethod
+    def torus(cls, major_segments: int = 16, minor_segments: int = 8, major_radius: float = 2.0,
+              minor_radius: float = 0.5, ribs_around_tube: bool = True) -> "Mesh":
+        """A quad torus around the z axis (Figure 4a). With ribs_around_tube
+        the rib loops are the small circles around the tube (a skeleton cycle
+        of major_segments nodes), otherwise they run around the z axis."""
+        options = _c.pam_torus_options()
+        _c.pam_torus_options_init(options)
+        options.major_segments = _u32(major_segments, "major_segments")
+        options.minor_segments = _u32(minor_segments, "minor_segments")
+        options.major_radius = _real(major_radius, "major_radius")
+        options.minor_radius = _real(minor_radius, "minor_radius")
+        options.ribs_around_tube = 1 if ribs_around_tube else 0
+        return cls._create(_c.pam_mesh_create_torus(options))
+
+    @classmethod
+    def octahedron(cls, size: float = 1.0, pole_axis: int = 2) -> "Mesh":
+        """The octahedron of Figure 4c with half-diagonal `size` and its
+        poles on axis `pole_axis` (0 = x, 1 = y, 2 = z)."""
+        return cls._create(
+            _c.pam_mesh_create_octahedron(_real(size, "size"), _c_int(pole_axis, "pole_axis"))
+        )
+
+    @classmethod
+    def junction(cls, arc_vertices: int = 3, loops_per_branch: int = 3, branch_length: float = 3.0,
+                 radius: float = 0.6) -> "Mesh":
+        """Three capped branches meeting at a junction (Figure 4d)."""
+        options = _c.pam_junction_options()
+        _c.pam_junction_options_init(options)
+        options.arc_vertices = _u32(arc_vertices, "arc_vertices")
+        options.loops_per_branch = _u32(loops_per_branch, "loops_per_branch")
+        options.branch_length = _real(branch_length, "branch_length")
+        options.radius = _real(radius, "radius")
+        return cls._create(_c.pam_mesh_create_junction(options))
+
+    def clone(self) -> "Mesh":
+        """A deep copy of positions, connectivity and labels, with an empty journal."""
+        return self._create(_c.pam_mesh_clone(self._h))
+
+    __copy__ = clone
+
+    def __deepcopy__(self, memo) -> "Mesh":
+        return self.clone()
+
+    # --- lifetime ----------------------------------------------------------------
+
+    @property
+    def _h(self):
+        handle = self._handle
+        if handle is None:
+            raise ValueError("operation on a closed pamesh.Mesh")
+        return handle
+
+    @property
+    def closed(self) -> bool:
+        return self._handle is None
+
+    def close(self) -> None:
+        """Free the mesh now. Further use raises ValueError; closing twice is harmless."""
+        handle, self._handle = self._handle, None
+        if handle is not None:
+            _c.pam_mesh_destroy(handle)
+
+    def __enter__(self) -> "Mesh":
+        self._h
+        return self
+
+    def __exit__(self, *exc_info) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        handle = getattr(self, "_handle", None)
+        if handle is not None:
+            self._handle = None
+            destroy = getattr(_c, "pam_mesh_destroy", None)
+            if destroy is not None:  # None during interpreter shutdown
+                destroy(handle)
+
+    def __repr__(self) -> str:
+        if self._handle is None:
+            return "<pamesh.Mesh (closed)>"
+        c = self.counts
+        return (
+            f"<pamesh.Mesh {c.vertices} vertices, {c.faces} faces "
+            f"({c.triangles} triangles, {c.quads} quads), {c.poles} poles, "
+            f"{c.rib_loops} rib loops>"
+        )
+
+    # --- reading -----------------------------------------------------------------
+
+    def _fetch(self, function, dtype, row: Tuple[int, ...] = ()) -> np.ndarray:
+        """Query-then-fill one array."""
+        handle = self._h
+        status, count = function(None, handle)
+        _check(status)
+        out = np.empty((count,) + row, dtype=dtype)
+        status, count = function(out, handle)
+        _check(status)
+        return out[:count]
+
+    @property
+    def counts(self) -> Counts:
+        """Element counts (vertices, faces, poles, regions, rib loops, ...)."""
+        record = _c.pam_counts()
+        record.struct_size = 0  # 0: the size this module was built with
+        _check(_c.pam_mesh_get_counts(record, self._h))
+        return Counts._from_c(record)
+
+    @property
+    def positions(self) -> np.ndarray:
+        """Vertex positions, an (n, 3) float64 copy. Assigning an (n, 3)
+        array moves every vertex (one journal step)."""
+        return self._fetch(_c.pam_mesh_get_positions, np.float64, (3,))
+
+    @positions.setter
+    def positions(self, positions) -> None:
+        self.set_positions(None, positions)
+
+    def set_positions(self, ids, positions) -> None:
+        """Move vertices `ids` (None: all, in order) to `positions` ((k, 3)).
+
+        Raises OutOfRangeError for a bad id, NonFiniteError for NaN/inf,
+        ValueError when the shapes disagree. One journal step."""
+        positions = _float_array(positions, "positions", 3)
+        if ids is not None:
+            ids = _index_array(ids, "ids", negative=OutOfRangeError)
+            if ids.shape[0] != positions.shape[0]:
+                raise ValueError(f"{ids.shape[0]} ids but {positions.shape[0]} positions")
+        _check(_c.pam_mesh_set_positions(self._h, ids, positions))
+
+    @property
+    def face_sizes(self) -> np.ndarray:
+        """The corner count (3 or 4) of every face, uint32."""
+        handle = self._h
+        status, faces, _ = _c.pam_mesh_get_faces(None, None, handle)
+        _check(status)
+        sizes = np.empty(faces, dtype=np.uint32)
+        status, faces, _ = _c.pam_mesh_get_faces(sizes, None, handle)
+        _check(status)
+        return sizes[:faces]
+
+    @property
+    def face_indices(self) -> np.ndarray:
+        """The vertex indices of all faces, flat and in face order, uint32."""
+        handle = self._h
+        status, _, count = _c.pam_mesh_get_faces(None, None, handle)
+        _check(status)
+        indices = np.empty(count, dtype=np.uint32)
+        status, _, count = _c.pam_mesh_get_faces(None, indices, handle)
+        _check(status)
+        return indices[:count]
+
+    def _faces_both(self) -> Tuple[np.ndarray, np.ndarray]:
+        handle = self._h
+        status, faces, count = _c.pam_mesh_get_faces(None, None, handle)
+        _check(status)
+        sizes = np.empty(faces, dtype=np.uint32)
+        indices = np.empty(count, dtype=np.uint32)
+        status, faces, count = _c.pam_mesh_get_faces(sizes, indices, handle)
+        _check(status)
+        return sizes[:faces], indices[:count]
+
+    @property
+    def faces(self) -> List[Tuple[int, ...]]:
+        """Every face as a tuple of vertex ids, counter-clockwise from outside."""
+        sizes, indices = self._faces_both()
+        ends = np.cumsum(sizes, dtype=np.int64)
+        flat = indices.tolist()
+        starts = [0] + ends[:-1].tolist()
+        return [tuple(flat[s:e]) for s, e in zip(starts, ends.tolist())]
+
+    def _edges_both(self) -> Tuple[np.ndarray, np.ndarray]:
+        handle = self._h
+        status, count = _c.pam_mesh_get_edges(None, None, handle)
+        _check(status)
+        vertices = np.empty((count, 2), dtype=np.uint32)
+        kinds = np.empty(count, dtype=np.uint8)
+        status, count = _c.pam_mesh_get_edges(vertices, kinds, handle)
+        _check(status)
+        return vertices[:count], kinds[:count]
+
+    @property
+    def edges(self) -> np.ndarray:
+        """The end vertices of every edge, (m, 2) uint32."""
+        return self._edges_both()[0]
+
+    @property
+    def edge_kinds(self) -> np.ndarray:
+        """The kind of every edge (EdgeKind values), uint8."""
+        return self._edges_both()[1]
+
+    def edge_kind(self, edge: int) -> EdgeKind:
+        """The kind of one edge; OutOfRangeError for a bad id."""
+        status, kind = _c.pam_mesh_get_edge_kind(self._h, self._id(edge, "edge"))
+        _check(status)
+        return EdgeKind(kind)
+
+    def find_edge(self, vertex_a: int, vertex_b: int) -> int:
+        """The id of the edge joining two vertices; OutOfRangeError if there is none."""
+        status, edge = _c.pam_mesh_find_edge(
+            self._h, self._id(vertex_a, "vertex_a"), self._id(vertex_b, "vertex_b")
+        )
+        _check(status)
+        return edge
+
+    @staticmethod
+    def _id(value, name: str) -> int:
+        value = operator.index(value)
+        if not 0 <= value <= _U32_MAX:
+            raise OutOfRangeError(f"{name} {value} is not an element id")
+        return value
+
+    @property
+    def poles(self) -> np.ndarray:
+        """Pole vertex ids, ascending, uint32."""
+        return self._fetch(_c.pam_mesh_get_poles, np.uint32)
+
+    @property
+    def face_regions(self) -> np.ndarray:
+        """The region id of every face, uint32."""
+        return self._fetch(_c.pam_mesh_get_face_regions, np.uint32)
+
+    @property
+    def region_kinds(self) -> np.ndarray:
+        """The kind of every region (RegionKind values), uint8."""
+        return self._fetch(_c.pam_mesh_get_region_kinds, np.uint8)
+
+    @property
+    def face_coregions(self) -> np.ndarray:
+        """The co-region id of every face (faces connected across ribs), uint32."""
+        return self._fetch(_c.pam_mesh_get_face_coregions, np.uint32)
+
+    @property
+    def edge_rib_loops(self) -> np.ndarray:
+        """The rib loop of every edge, -1 for spine edges, int32."""
+        return self._fetch(_c.pam_mesh_get_edge_rib_loops, np.int32)
+
+    # --- the skeleton --------------------------------------------------------------
+
+    def _nodes_both(self) -> Tuple[np.ndarray, np.ndarray]:
+        handle = self._h
+        status, count = _c.pam_skeleton_get_nodes(None, None, handle)
+        _check(status)
+        positions = np.empty((count, 3), dtype=np.float64)
+        kinds = np.empty(count, dtype=np.uint8)
+        status, count = _c.pam_skeleton_get_nodes(positions, kinds, handle)
+        _check(status)
+        return positions[:count], kinds[:count]
+
+    @property
+    def skeleton_nodes(self) -> np.ndarray:
+        """Skeleton node positions (barycentres), (k, 3) float64: rib loops
+        first (node i is rib loop i), then poles in ascending vertex order."""
+        return self._nodes_both()[0]
+
+    @property
+    def skeleton_node_kinds(self) -> np.ndarray:
+        """The kind of every skeleton node (NodeKind values), uint8."""
+        return self._nodes_both()[1]
+
+    @property
+    def skeleton_arcs(self) -> np.ndarray:
+        """One arc per region joining its two nodes, smaller first, (a, 2) uint32."""
+        return self._fetch(_c.pam_skeleton_get_arcs, np.uint32, (2,))
+
+    @property
+    def vertex_nodes(self) -> np.ndarray:
+        """The skeleton node of every vertex, uint32."""
+        return self._fetch(_c.pam_skeleton_get_vertex_nodes, np.uint32)
+
+    # --- validation ------------------------------------------------------------------
+
+    def validate(self, check_positions: bool = True) -> Optional[Violation]:
+        """None for a valid PAM, else the first Violation found. With
+        check_positions, NaN/infinite coordinates count as violations."""
+        options = _c.pam_validate_options()
+        _c.pam_validate_options_init(options)
+        options.check_positions = 1 if check_positions else 0
+        violation = _new_violation()
+        status = _c.pam_mesh_validate(violation, self._h, options)
+        if status == _c.PAM_ERR_NOT_PAM:
+            return Violation._from_c(violation)
+        _check(status)
+        return None
+
+    # --- editing ---------------------------------------------------------------------
+
+    def transform(self, matrix) -> None:
+        """Apply the affine map given as a 4x4 matrix (last row 0 0 0 1,
+        invertible, finite) to every vertex. One journal step."""
+        matrix = np.asarray(matrix)
+        if matrix.dtype.kind not in "biuf":
+            raise TypeError(f"matrix must hold real numbers, not {matrix.dtype}")
+        if matrix.shape != (4, 4):
+            raise ValueError(f"matrix must have shape (4, 4), not {matrix.shape}")
+        _check(_c.pam_mesh_transform(self._h, np.ascontiguousarray(matrix, dtype=np.float64).reshape(16)))
+
+    def load_into(self, path: PathLike, seed: Seed = None) -> None:
+        """Replace this mesh by a file's contents (ids are renumbered); on
+        failure it is unchanged. One journal step, so undo() restores it."""
+        options = _label_options(seed)
+        violation = _new_violation()
+        status = _c.pam_mesh_load(self._h, violation, _path(path), options)
+        _check(status, _violation_of(violation))
+
+    # --- files -----------------------------------------------------------------------
+
+    def save(self, path: PathLike) -> None:
+        """Save as OBJ, PLY or OFF (by extension). Labels are recomputed on load."""
+        _check(_c.pam_mesh_save(self._h, _path(path)))
+
+    def export_gltf(self, path: PathLike, region_colors: bool = True,
+                    binary: Optional[bool] = None) -> None:
+        """Export glTF 2.0 (triangulated, with normals, optionally coloured
+        by region). binary None chooses by extension (.glb binary, .gltf text)."""
+        options = _c.pam_gltf_options()
+        _c.pam_gltf_options_init(options)
+        options.region_colors = 1 if region_colors else 0
+        options.binary = -1 if binary is None else (1 if binary else 0)
+        _check(_c.pam_mesh_export_gltf(self._h, _path(path), options))
+
+    # --- the undo journal ---------------------------------------------------------------
+
+    def undo(self) -> None:
+        """Undo the newest step: NothingToUndoError when there is none,
+        GroupStateError inside an open group."""
+        _check(_c.pam_journal_undo(self._h))
+
+    def redo(self) -> None:
+        """Redo the newest undone step: NothingToRedoError when there is none."""
+        _check(_c.pam_journal_redo(self._h))
+
+    def begin_group(self, name: Optional[str] = None) -> None:
+        """Open a group: steps until the matching end_group become one step."""
+        if name is not None:
+            if not isinstance(name, str):
+                raise TypeError(f"group name must be a str or None, not {type(name).__name__}")
+            if "\0" in name:
+                raise ValueError("group name contains a NUL character")
+        _check(_c.pam_journal_begin_group(self._h, name))
+
+    def end_group(self) -> None:
+        """Close the innermost group; GroupStateError if none is open."""
+        _check(_c.pam_journal_end_group(self._h))
+
+    def group(self, name: Optional[str] = None) -> "_Group":
+        """A context manager folding the edits of its block into one journal
+        step; the group is closed even when the block raises."""
+        return _Group(self, name)
+
+    @property
+    def journal_info(self) -> JournalInfo:
+        record = _c.pam_journal_info()
+        record.struct_size = 0
+        _check(_c.pam_journal_get_info(record, self._h))
+        return JournalInfo._from_c(record)
+
+    @property
+    def journal_budget(self) -> int:
+        """The journal's memory budget in bytes; the oldest steps are
+        dropped beyond it (0 disables undo)."""
+        return self.journal_info.budget_bytes
+
+    @journal_budget.setter
+    def journal_budget(self, budget: int) -> None:
+        budget = operator.index(budget)
+        if budget < 0 or budget > 2**64 - 1:
+            raise ValueError(f"journal budget must be a byte count, not {budget}")
+        _check(_c.pam_journal_set_budget(self._h, budget))
+
+    def clear_journal(self) -> None:
+        """Drop every undo and redo step (not allowed inside a group)."""
+        _check(_c.pam_journal_clear(self._h))
+
+    @property
+    def can_undo(self) -> bool:
+        return self.journal_info.undo_steps > 0
+
+    @property
+    def can_redo(self) -> bool:
+        return self.journal_info.redo_steps > 0
+
+    @property
+    def undo_name(self) -> Optional[str]:
+        """The name of the step undo() would revert, or None when there is none."""
+        handle = self._h
+        status, length = _c.pam_journal_get_undo_name(None, handle)
+        if status == _c.PAM_ERR_NOTHING_TO_UNDO:
+            return None
+        _check(status)
+        buffer = bytearray(length + 1)
+        status, length = _c.pam_journal_get_undo_name(buffer, handle)
+        _check(status)
+        return bytes(buffer[:length]).decode("utf-8", errors="replace")
+
+
+class _Group:
+    """with mesh.group(name): ... — see Mesh.group."""
+
+    __slots__ = ("_mesh", "_name")
+
+    def __init__(self, mesh: Mesh, name: Optional[str]) -> None:
+        self._mesh = mesh
+        self._name = name
+
+    def __enter__(self) -> Mesh:
+        self._mesh.begin_group(self._name)
+        return self._mesh
+
+    def __exit__(self, exc_type, exc, traceback) -> bool:
+        try:
+            self._mesh.end_group()
+        except Error:
+            # Closing failed while the block's own exception is in flight:
+            # that exception is the one to report.
+            if exc_type is None:
+                raise
+        return False
+
+
+# Module-level spellings of the constructors.
+def from_polygons(positions, faces, seed: Seed = None) -> Mesh:
+    """See Mesh.from_polygons."""
+    return Mesh.from_polygons(positions, faces, seed=seed)
+
+
+def from_arrays(positions, face_sizes, face_indices, seed: Seed = None) -> Mesh:
+    """See Mesh.from_arrays."""
+    return Mesh.from_arrays(positions, face_sizes, face_indices, seed=seed)
+
+
+def load(path: PathLike, seed: Seed = None) -> Mesh:
+    """See Mesh.load."""
+    return Mesh.load(path, seed=seed)
+
+
+def capsule(rib_loops: int = 4, spines: int = 8, radius: float = 1.0, length: float = 4.0) -> Mesh:
+    """See Mesh.capsule."""
+    return Mesh.capsule(rib_loops, spines, radius, length)
+
+
+def torus(major_segments: int = 16, minor_segments: int = 8, major_radius: float = 2.0,
+          minor_radius: float = 0.5, ribs_around_tube: bool = True) -> Mesh:
+    """See Mesh.torus."""
+    return Mesh.torus(major_segments, minor_segments, major_radius, minor_radius, ribs_around_tube)
+
+
+def octahedron(size: float = 1.0, pole_axis: int = 2) -> Mesh:
+    """See Mesh.octahedron."""
+    return Mesh.octahedron(size, pole_axis)
+
+
+def junction(arc_vertices: int = 3, loops_per_branch: int = 3, branch_length: float = 3.0,
+             radius: float = 0.6) -> Mesh:
+    """See Mesh.junction."""
+    return Mesh.junction(arc_vertices, loops_per_branch, branch_length, radius)
