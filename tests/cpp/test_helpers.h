@@ -63,3 +63,32 @@ inline std::vector<std::uint32_t> face_of(const PolygonArrays& a, std::size_t f)
 }
 
 }  // namespace pam::test
+
+namespace pam::test {
+
+// The raw connectivity of every element, for exact comparisons of undo/redo
+// of topology changes (ids included).
+struct Kernel {
+  std::vector<int> vertex_halfedge, next, prev, to, face, face_halfedge;
+  std::vector<double> positions;
+  std::vector<std::uint8_t> kinds;
+  bool operator==(const Kernel&) const = default;
+};
+
+inline Kernel kernel_of(const Mesh& mesh) {
+  const PolyMesh& m = mesh.poly();
+  Kernel k;
+  k.positions = flat_positions(mesh);
+  for (VH v : m.vertices()) k.vertex_halfedge.push_back(m.halfedge_handle(v).idx());
+  for (HH h : m.halfedges()) {
+    k.next.push_back(m.next_halfedge_handle(h).idx());
+    k.prev.push_back(m.prev_halfedge_handle(h).idx());
+    k.to.push_back(m.to_vertex_handle(h).idx());
+    k.face.push_back(m.face_handle(h).idx());
+  }
+  for (FH f : m.faces()) k.face_halfedge.push_back(m.halfedge_handle(f).idx());
+  for (EH e : m.edges()) k.kinds.push_back(std::uint8_t(mesh.kind(e)));
+  return k;
+}
+
+}  // namespace pam::test
