@@ -1,0 +1,559 @@
+// The Swift face of a pam_mesh handle: construction, reading, editing, files
+// and the undo journal. Every call maps to one pam.h call (or a query-then-fill
+// pair) and throws PAMError when the library reports a failure.
+import CPAMesh
+
+/// A Polar-Annular Mesh with its derived structure (regions, rib loops,
+/// skeleton) and its undo journal.
+///
+/// A `Mesh` owns one library handle, freed when the object is released. Like
+/// the handle, one mesh may be used by one thread at a time; distinct meshes
+/// are independent. Element ids are the dense indices `0..<n` of the current
+/// mesh. Each successful edit appends one undo step; a failed edit changes
+/// nothing.
+public final class Mesh {
+    /// The `pam_mesh*`; never nil, owned by this object.
+    let handle: OpaquePointer
+
+    private init(handle: OpaquePointer) {
+        self.handle = handle
+    }
+
+    deinit {
+        pam_mesh_destroy(handle)
+    }
+
+    /// The library version loaded at run time, e.g. "0.1.0".
+    public static var libraryVersion: String { String(cString: pam_version()) }
+
+    /// The run-time version as major * 10000 + minor * 100 + patch.
+    public static var libraryVersionNumber: Int { Int(pam_version_number()) }
+
+    // MARK: - Creating meshes
+
+    /// Runs a create call and takes ownership of the handle it returns.
+    private static func create(_ call: (UnsafeMutablePointer<OpaquePointer?>) -> pam_status) throws -> OpaquePointer {
+        var out: OpaquePointer?
+        try check(call(&out))
+        guard let out else {
+            throw PAMError(status: .internalError, message: "the library reported success but returned no mesh")
+        }
+        return out
+    }
+
+    /// Builds and labels a PAM from vertex positions and triangle/quad faces
+    /// (vertex indices counter-clockwise seen from outside).
+    ///
+    /// - Parameter seed: a labelled edge; needed when the labelling is
+    ///   ambiguous (pure-quad or pure-triangle meshes).
+    /// - Throws: `PAMError` with `.invalidMesh` or `.notPAM` and a
+    ///   `violation` naming input indices, `.ambiguousLabelling` when a seed
+    ///   is needed, `.nonFinite` for NaN/infinite coordinates.
+    /// - Complexity: O(n log n) in the number of face corners.
+    public convenience init(positions: [SIMD3<Double>], faces: [[UInt32]], seed: LabelSeed? = nil) throws {
+        let flat = flatten(positions)
+        var sizes = [UInt32]()
+        sizes.reserveCapacity(faces.count)
+        var indices = [UInt32]()
+        indices.reserveCapacity(faces.count * 4)
+        for face in faces {
+            sizes.append(try uint32(face.count, "face size"))
+            indices.append(contentsOf: face)
+        }
+        var options = LabelSeed.options(seed)
+        var violation = pam_violation()
+        pam_violation_init(&violation)
+        let status = flat.withUnsafeBufferPointer { p in
+            sizes.withUnsafeBufferPointer { s in
+                indices.withUnsafeBufferPointer { i in
+                    var out: OpaquePointer?
+                    let status = pam_mesh_create_from_polygons(&out, &violation, p.baseAddress, positions.count,
+                                                               s.baseAddress, s.count, i.baseAddress, i.count,
+                                                               &options)
+                    return (status, out)
+                }
+            }
+        }
+        try check(status.0, violation: violation)
+        guard let handle = status.1 else {
+            throw PAMError(status: .internalError, message: "the library reported success but returned no mesh")
+        }
+        self.init(handle: handle)
+    }
+
+    /// Loads an OBJ, PLY or OFF file (chosen by extension) and labels it.
+    /// - Throws: `PAMError` with `.io` for a missing or unreadable file,
+    ///   otherwise as `init(positions:faces:seed:)`.
+    public convenience init(contentsOf path: String, seed: LabelSeed? = nil) throws {
+        var options = LabelSeed.options(seed)
+        var violation = pam_violation()
+        pam_violation_init(&violation)
+        var out: OpaquePointer?
+        let status = pam_mesh_create_from_file(&out, &violation, path, &options)
+        try check(status, violation: violation)
+        guard let out else {
+            throw PAMError(status: .internalError, message: "the library reported success but returned no mesh")
+        }
+        self.init(handle: out)
+    }
+
+    /// A deep copy of positions, connectivity and labels, with an empty journal.
+    public func clone() throws -> Mesh {
+        Mesh(handle: try Mesh.create { pam_mesh_clone($0, handle) })
+    }
+
+    /// The capsule of Figure 4b: `ribLoops` rib loops of `spines` vertices
+    /// each along the z axis, capped by two polar fans. It has
+    /// 2·spines triangles and (ribLoops − 1)·spines quads.
+    /// - Throws: `.invalidArgument` for ribLoops < 1, spines < 3, or a
+    ///   non-positive radius or length.
+    public static func capsule(ribLoops: Int = 4, spines: Int = 8,
+                               radius: Double = 1, length: Double = 4) throws -> Mesh {
+        var o = pam_capsule_options()
+        pam_capsule_options_init(&o)
+        o.rib_loops = try uint32(ribLoops, "ribLoops")
+        o.spines = try uint32(spines, "spines")
+        o.radius = radius
+        o.length = length
+        return Mesh(handle: try create { pam_mesh_create_capsule($0, &o) })
+    }
+
+    /// A quad torus (Figure 4a) around the z axis. With `ribsAroundTube` the
+    /// rib loops are the small circles around the tube (the skeleton is a
+    /// cycle of `majorSegments` nodes); otherwise they run around the z axis
+    /// (a cycle of `minorSegments` nodes).
+    /// - Throws: `.invalidArgument` for fewer than 3 segments or radii
+    ///   outside 0 < minorRadius < majorRadius.
+    public static func torus(majorSegments: Int = 16, minorSegments: Int = 8,
+                             majorRadius: Double = 2, minorRadius: Double = 0.5,
+                             ribsAroundTube: Bool = true) throws -> Mesh {
+        var o = pam_torus_options()
+        pam_torus_options_init(&o)
+        o.major_segments = try uint32(majorSegments, "majorSegments")
+        o.minor_segments = try uint32(minorSegments, "minorSegments")
+        o.major_radius = majorRadius
+        o.minor_radius = minorRadius
+        o.ribs_around_tube = ribsAroundTube ? 1 : 0
+        return Mesh(handle: try create { pam_mesh_create_torus($0, &o) })
+    }
+
+    /// The octahedron of Figure 4c with half-diagonal `size` and its two
+    /// poles on `poleAxis`.
+    public static func octahedron(size: Double = 1, poleAxis: Axis = .z) throws -> Mesh {
+        Mesh(handle: try create { pam_mesh_create_octahedron($0, size, poleAxis.rawValue) })
+    }
+
+    /// Three branches meeting at a junction (Figure 4d): the skeleton has one
+    /// junction node of degree 3 and three pole leaves. Each branch has
+    /// `loopsPerBranch` rib loops of 2·(arcVertices + 1) vertices and a cap.
+    public static func junction(arcVertices: Int = 3, loopsPerBranch: Int = 3,
+                                branchLength: Double = 3, radius: Double = 0.6) throws -> Mesh {
+        var o = pam_junction_options()
+        pam_junction_options_init(&o)
+        o.arc_vertices = try uint32(arcVertices, "arcVertices")
+        o.loops_per_branch = try uint32(loopsPerBranch, "loopsPerBranch")
+        o.branch_length = branchLength
+        o.radius = radius
+        return Mesh(handle: try create { pam_mesh_create_junction($0, &o) })
+    }
+
+    // MARK: - Reading
+
+    /// Element counts. O(1) when the derived structure is cached, O(n) after
+    /// a topology change.
+    public var counts: Counts {
+        get throws {
+            var c = pam_counts()
+            c.struct_size = MemoryLayout<pam_counts>.size
+            try check(pam_mesh_get_counts(&c, handle))
+            return Counts(c)
+        }
+    }
+
+    /// Vertex positions, indexed by vertex id. O(vertices).
+    public var positions: [SIMD3<Double>] {
+        get throws {
+            let flat = try fetch(width: 3, 0.0) { pam_mesh_get_positions($0, $1, $2, handle) }
+            return unflatten(flat)
+        }
+    }
+
+    /// Faces as vertex-id lists (3 or 4 ids, counter-clockwise seen from
+    /// outside), indexed by face id. O(faces).
+    public var faces: [[UInt32]] {
+        get throws {
+            var faceCount = 0
+            var indexCount = 0
+            try check(pam_mesh_get_faces(nil, 0, nil, 0, &faceCount, &indexCount, handle))
+            var sizes = [UInt32](repeating: 0, count: faceCount)
+            var indices = [UInt32](repeating: 0, count: indexCount)
+            if faceCount > 0 {
+                try sizes.withUnsafeMutableBufferPointer { s in
+                    try indices.withUnsafeMutableBufferPointer { i in
+                        try check(pam_mesh_get_faces(s.baseAddress, s.count, i.baseAddress, i.count,
+                                                     &faceCount, &indexCount, handle))
+                    }
+                }
+            }
+            var result = [[UInt32]]()
+            result.reserveCapacity(faceCount)
+            var start = 0
+            for size in sizes {
+                let end = start + Int(size)
+                guard end <= indices.count else {
+                    throw PAMError(status: .internalError, message: "face sizes exceed the index list")
+                }
+                result.append(Array(indices[start..<end]))
+                start = end
+            }
+            return result
+        }
+    }
+
+    /// Edges by their end vertices, indexed by edge id.
+    public var edges: [Edge] {
+        get throws {
+            let flat = try fetch(width: 2, UInt32(0)) { pam_mesh_get_edges($0, nil, $1, $2, handle) }
+            return stride(from: 0, to: flat.count, by: 2).map { Edge(flat[$0], flat[$0 + 1]) }
+        }
+    }
+
+    /// The rib/spine label of every edge, indexed by edge id.
+    public var edgeKinds: [EdgeKind] {
+        get throws {
+            let raw = try fetch(width: 1, UInt8(0)) { pam_mesh_get_edges(nil, $0, $1, $2, handle) }
+            return try raw.map { try decode(EdgeKind.self, $0) }
+        }
+    }
+
+    /// The label of one edge. Throws `.outOfRange` for a bad id.
+    public func edgeKind(_ edge: UInt32) throws -> EdgeKind {
+        var kind = pam_edge_kind(rawValue: 0)
+        try check(pam_mesh_get_edge_kind(&kind, handle, edge))
+        return try decode(EdgeKind.self, UInt8(truncatingIfNeeded: kind.rawValue))
+    }
+
+    /// The id of the edge joining two vertices. Throws `.outOfRange` if an id
+    /// is bad or the vertices are not adjacent. O(valence).
+    public func findEdge(_ a: UInt32, _ b: UInt32) throws -> UInt32 {
+        var edge: UInt32 = 0
+        try check(pam_mesh_find_edge(&edge, handle, a, b))
+        return edge
+    }
+
+    /// Pole vertex ids, ascending.
+    public var poles: [UInt32] {
+        get throws { try fetch(width: 1, UInt32(0)) { pam_mesh_get_poles($0, $1, $2, handle) } }
+    }
+
+    /// The region id of every face.
+    public var faceRegions: [UInt32] {
+        get throws { try fetch(width: 1, UInt32(0)) { pam_mesh_get_face_regions($0, $1, $2, handle) } }
+    }
+
+    /// The kind of every region, indexed by region id.
+    public var regionKinds: [RegionKind] {
+        get throws {
+            let raw = try fetch(width: 1, UInt8(0)) { pam_mesh_get_region_kinds($0, $1, $2, handle) }
+            return try raw.map { try decode(RegionKind.self, $0) }
+        }
+    }
+
+    /// The co-region id of every face (faces connected across rib edges).
+    public var faceCoregions: [UInt32] {
+        get throws { try fetch(width: 1, UInt32(0)) { pam_mesh_get_face_coregions($0, $1, $2, handle) } }
+    }
+
+    /// The rib loop of every edge; -1 for spine edges.
+    public var edgeRibLoops: [Int32] {
+        get throws { try fetch(width: 1, Int32(0)) { pam_mesh_get_edge_rib_loops($0, $1, $2, handle) } }
+    }
+
+    // MARK: - The line skeleton
+
+    /// Skeleton node positions (barycentres of their vertices): rib loops
+    /// first (node i is rib loop i), then poles in ascending vertex order.
+    public var skeletonNodes: [SIMD3<Double>] {
+        get throws {
+            let flat = try fetch(width: 3, 0.0) { pam_skeleton_get_nodes($0, nil, $1, $2, handle) }
+            return unflatten(flat)
+        }
+    }
+
+    /// The kind of every skeleton node.
+    public var skeletonNodeKinds: [NodeKind] {
+        get throws {
+            let raw = try fetch(width: 1, UInt8(0)) { pam_skeleton_get_nodes(nil, $0, $1, $2, handle) }
+            return try raw.map { try decode(NodeKind.self, $0) }
+        }
+    }
+
+    /// Skeleton arcs, one per region (arc i is region i).
+    public var skeletonArcs: [SkeletonArc] {
+        get throws {
+            let flat = try fetch(width: 2, UInt32(0)) { pam_skeleton_get_arcs($0, $1, $2, handle) }
+            return stride(from: 0, to: flat.count, by: 2).map { SkeletonArc(flat[$0], flat[$0 + 1]) }
+        }
+    }
+
+    /// The skeleton node of every vertex.
+    public var vertexNodes: [UInt32] {
+        get throws {
+            try fetch(width: 1, UInt32(0)) { pam_skeleton_get_vertex_nodes($0, $1, $2, handle) }
+        }
+    }
+
+    // MARK: - Validation
+
+    /// Checks every rule of Definition 1 and its §3 consequences.
+    /// - Returns: nil for a valid PAM, else the first violation found.
+    /// - Throws: `PAMError` only when the check itself fails.
+    /// - Complexity: O(n).
+    public func validate(checkPositions: Bool = true) throws -> Violation? {
+        var options = pam_validate_options()
+        pam_validate_options_init(&options)
+        options.check_positions = checkPositions ? 1 : 0
+        var v = pam_violation()
+        pam_violation_init(&v)
+        let status = pam_mesh_validate(&v, handle, &options)
+        let code = Int32(truncatingIfNeeded: status.rawValue)
+        if code == PAMStatus.ok.rawValue { return nil }
+        if code == PAMStatus.notPAM.rawValue {
+            // The record always names a rule on NOT_PAM; fall back to the
+            // message so a violation is never lost.
+            let message = String(cString: pam_last_error_message())
+            return Violation(v) ?? Violation(rule: .unknown, ruleCode: -1, element: .none, ids: [],
+                                             message: message)
+        }
+        try check(status)
+        return nil
+    }
+
+    // MARK: - Editing (journaled)
+
+    /// Moves every vertex: `positions[i]` becomes vertex i's position.
+    /// - Throws: `.invalidArgument` when the count differs from the vertex
+    ///   count, `.nonFinite` for NaN/infinite coordinates; the mesh is then
+    ///   unchanged.
+    /// - Complexity: O(vertices); one journal step.
+    public func setPositions(_ positions: [SIMD3<Double>]) throws {
+        let flat = flatten(positions)
+        try withNonNull(flat) { p in
+            try check(pam_mesh_set_positions(handle, nil, positions.count, p))
+        }
+    }
+
+    /// Moves the vertices `ids[k]` to `positions[k]`.
+    /// - Throws: `.invalidArgument` when the arrays' lengths differ,
+    ///   `.outOfRange` for a bad id, `.nonFinite` for NaN/infinite
+    ///   coordinates; the mesh is then unchanged.
+    /// - Complexity: O(ids.count); one journal step.
+    public func setPositions(ids: [UInt32], _ positions: [SIMD3<Double>]) throws {
+        guard ids.count == positions.count else {
+            throw invalidArgument("setPositions: \(ids.count) ids but \(positions.count) positions")
+        }
+        let flat = flatten(positions)
+        try withNonNull(ids) { i in
+            try withNonNull(flat) { p in
+                try check(pam_mesh_set_positions(handle, i, ids.count, p))
+            }
+        }
+    }
+
+    /// Applies the affine map p' = A p + t given as a row-major 4×4 matrix
+    /// (16 numbers) whose last row is 0 0 0 1, with A invertible.
+    /// - Throws: `.invalidArgument` for a wrong size, last row or singular A;
+    ///   the mesh is then unchanged.
+    /// - Complexity: O(vertices); one journal step.
+    public func transform(_ matrix: [Double]) throws {
+        guard matrix.count == 16 else {
+            throw invalidArgument("transform: the matrix has \(matrix.count) entries, not 16")
+        }
+        try matrix.withUnsafeBufferPointer { m in
+            try check(pam_mesh_transform(handle, m.baseAddress!))
+        }
+    }
+
+    /// `transform(_:)` with the matrix given as its four rows.
+    public func transform(rows r0: SIMD4<Double>, _ r1: SIMD4<Double>,
+                          _ r2: SIMD4<Double>, _ r3: SIMD4<Double>) throws {
+        var m = [Double]()
+        m.reserveCapacity(16)
+        for r in [r0, r1, r2, r3] { m.append(contentsOf: [r.x, r.y, r.z, r.w]) }
+        try transform(m)
+    }
+
+    /// Replaces the mesh by the contents of an OBJ/PLY/OFF file. Ids are
+    /// renumbered. On failure the mesh is unchanged. One journal step.
+    public func load(contentsOf path: String, seed: LabelSeed? = nil) throws {
+        var options = LabelSeed.options(seed)
+        var violation = pam_violation()
+        pam_violation_init(&violation)
+        let status = pam_mesh_load(handle, &violation, path, &options)
+        try check(status, violation: violation)
+    }
+
+    // MARK: - Files
+
+    /// Saves as OBJ, PLY or OFF (by extension), keeping triangles and quads;
+    /// labels are recomputed on load. Throws `.io` on failure.
+    public func save(to path: String) throws {
+        try check(pam_mesh_save(handle, path))
+    }
+
+    /// Exports glTF 2.0 (triangulated, with normals).
+    /// - Parameters:
+    ///   - regionColors: colour each region distinctly (COLOR_0).
+    ///   - binary: nil chooses by extension (.glb binary, .gltf text).
+    /// - Throws: `.io` on failure.
+    public func exportGLTF(to path: String, regionColors: Bool = true, binary: Bool? = nil) throws {
+        var options = pam_gltf_options()
+        pam_gltf_options_init(&options)
+        options.region_colors = regionColors ? 1 : 0
+        options.binary = binary.map { $0 ? 1 : 0 } ?? -1
+        try check(pam_mesh_export_gltf(handle, path, &options))
+    }
+
+    // MARK: - The undo journal
+
+    /// Undoes the newest step, restoring bit-identical state.
+    /// Throws `.nothingToUndo` when the journal is empty, `.groupState`
+    /// inside an open group.
+    public func undo() throws {
+        try check(pam_journal_undo(handle))
+    }
+
+    /// Redoes the newest undone step. Throws `.nothingToRedo` when there is
+    /// none; any new edit clears the redo list.
+    public func redo() throws {
+        try check(pam_journal_redo(handle))
+    }
+
+    /// Opens a group: every step until the matching `endGroup()` folds into
+    /// one step named `name`. Groups nest; only the outermost makes a step.
+    /// For gestures that span several events; prefer `group(_:_:)` when the
+    /// edits run in one scope.
+    public func beginGroup(_ name: String? = nil) throws {
+        if let name {
+            try check(pam_journal_begin_group(handle, name))
+        } else {
+            try check(pam_journal_begin_group(handle, nil))
+        }
+    }
+
+    /// Closes the innermost group. Throws `.groupState` without an open
+    /// group. An empty group leaves no step.
+    public func endGroup() throws {
+        try check(pam_journal_end_group(handle))
+    }
+
+    /// Runs `body` inside a journal group, so its edits undo as one step.
+    /// The group is closed even when `body` throws; the edits `body` made
+    /// before throwing then stay applied, as one step that `undo()` reverts.
+    /// - Throws: what `body` throws (it wins over a failure to close the
+    ///   group), or the `PAMError` of opening or closing the group.
+    ///   (Not `rethrows`: opening and closing can fail on their own.)
+    public func group<T>(_ name: String? = nil, _ body: () throws -> T) throws -> T {
+        try beginGroup(name)
+        let result: T
+        do {
+            result = try body()
+        } catch {
+            try? endGroup()
+            throw error
+        }
+        try endGroup()
+        return result
+    }
+
+    /// The journal's step counts, size and budget.
+    public var journalInfo: JournalInfo {
+        get throws {
+            var info = pam_journal_info()
+            info.struct_size = MemoryLayout<pam_journal_info>.size
+            try check(pam_journal_get_info(&info, handle))
+            return JournalInfo(undoSteps: info.undo_steps, redoSteps: info.redo_steps, bytes: info.bytes,
+                               budgetBytes: info.budget_bytes, groupDepth: info.group_depth)
+        }
+    }
+
+    /// Sets the journal's memory budget in bytes; the oldest steps are
+    /// dropped until it fits. 0 disables undo. The default is 256 MiB.
+    public func setJournalBudget(_ bytes: Int) throws {
+        guard bytes >= 0 else { throw invalidArgument("setJournalBudget: negative budget \(bytes)") }
+        try check(pam_journal_set_budget(handle, bytes))
+    }
+
+    /// Drops every undo and redo step. Throws `.groupState` inside a group.
+    public func clearJournal() throws {
+        try check(pam_journal_clear(handle))
+    }
+
+    /// The name of the step `undo()` would revert ("" for an unnamed step),
+    /// or nil when there is nothing to undo.
+    public var undoName: String? {
+        get throws {
+            var length = 0
+            let status = pam_journal_get_undo_name(nil, 0, &length, handle)
+            if Int32(truncatingIfNeeded: status.rawValue) == PAMStatus.nothingToUndo.rawValue { return nil }
+            try check(status)
+            var buffer = [CChar](repeating: 0, count: length + 1)
+            try buffer.withUnsafeMutableBufferPointer { b in
+                try check(pam_journal_get_undo_name(b.baseAddress, b.count, &length, handle))
+            }
+            return String(decoding: buffer.prefix(length).map { UInt8(bitPattern: $0) }, as: UTF8.self)
+        }
+    }
+}
+
+// MARK: - Helpers
+
+/// Runs a query-then-fill getter: once without a buffer to learn the element
+/// count n, then with a buffer of n·width values and capacity n.
+private func fetch<T>(width: Int, _ zero: T,
+                      _ call: (UnsafeMutablePointer<T>?, Int, UnsafeMutablePointer<Int>) -> pam_status) throws -> [T] {
+    var count = 0
+    try check(call(nil, 0, &count))
+    if count == 0 { return [] }
+    var buffer = [T](repeating: zero, count: count * width)
+    let capacity = count
+    try buffer.withUnsafeMutableBufferPointer { b in
+        try check(call(b.baseAddress, capacity, &count))
+    }
+    guard count == capacity else {
+        throw PAMError(status: .internalError, message: "the element count changed between query and fill")
+    }
+    return buffer
+}
+
+/// SIMD3<Double> is padded to four lanes, so positions cross as packed triples.
+private func flatten(_ points: [SIMD3<Double>]) -> [Double] {
+    var flat = [Double]()
+    flat.reserveCapacity(points.count * 3)
+    for p in points { flat.append(p.x); flat.append(p.y); flat.append(p.z) }
+    return flat
+}
+
+private func unflatten(_ flat: [Double]) -> [SIMD3<Double>] {
+    stride(from: 0, to: flat.count - 2, by: 3).map { SIMD3(flat[$0], flat[$0 + 1], flat[$0 + 2]) }
+}
+
+/// Passes an array's storage, never NULL: for the C API a NULL pointer can
+/// mean something else ("all vertices"), and an empty array's base address
+/// may be NULL.
+private func withNonNull<T, R>(_ array: [T], _ body: (UnsafePointer<T>) throws -> R) throws -> R {
+    try array.withUnsafeBufferPointer { b in
+        if let base = b.baseAddress { return try body(base) }
+        let dummy = UnsafeMutablePointer<T>.allocate(capacity: 1)
+        defer { dummy.deallocate() }
+        return try body(UnsafePointer(dummy))
+    }
+}
+
+/// Maps a kind byte from the library; an unknown value is a library bug.
+private func decode<K: RawRepresentable>(_ type: K.Type, _ raw: UInt8) throws -> K where K.RawValue == UInt8 {
+    guard let kind = K(rawValue: raw) else {
+        throw PAMError(status: .internalError, message: "unknown \(K.self) value \(raw) from the library")
+    }
+    return kind
+}

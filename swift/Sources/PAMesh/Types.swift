@@ -1,0 +1,112 @@
+// Value types the Mesh API returns: element kinds, counts, pairs of ids.
+import CPAMesh
+
+/// §3: rib edges bound regions; spine edges run in the generator direction.
+public enum EdgeKind: UInt8, Sendable, CaseIterable {
+    case rib = 0
+    case spine = 1
+}
+
+/// A polar region is a fan of triangles around a pole; an annular region a ring of quads.
+public enum RegionKind: UInt8, Sendable, CaseIterable {
+    case polar = 0
+    case annular = 1
+}
+
+/// A skeleton node is a pole, a simple rib loop, or a complex rib loop where
+/// three or more regions meet (a junction).
+public enum NodeKind: UInt8, Sendable, CaseIterable {
+    case pole = 0
+    case loop = 1
+    case junction = 2
+}
+
+/// A coordinate axis (for the octahedron's poles).
+public enum Axis: Int32, Sendable, CaseIterable {
+    case x = 0
+    case y = 1
+    case z = 2
+}
+
+/// An edge by its two end vertices, as the library lists it.
+public struct Edge: Hashable, Sendable {
+    public var v0: UInt32
+    public var v1: UInt32
+    public init(_ v0: UInt32, _ v1: UInt32) {
+        self.v0 = v0
+        self.v1 = v1
+    }
+}
+
+/// A skeleton arc: one per region, joining the nodes on its two sides
+/// (smaller node first). Arc i is region i.
+public struct SkeletonArc: Hashable, Sendable {
+    public var node0: UInt32
+    public var node1: UInt32
+    public init(_ node0: UInt32, _ node1: UInt32) {
+        self.node0 = node0
+        self.node1 = node1
+    }
+}
+
+/// The rib/spine label of one seed edge, for meshes whose labelling is
+/// ambiguous without one (pure-quad tori, pure-triangle bipyramids).
+public struct LabelSeed: Hashable, Sendable {
+    public var vertexA: UInt32
+    public var vertexB: UInt32
+    public var kind: EdgeKind
+    public init(_ vertexA: UInt32, _ vertexB: UInt32, kind: EdgeKind) {
+        self.vertexA = vertexA
+        self.vertexB = vertexB
+        self.kind = kind
+    }
+
+    /// The C options struct; no seed when `seed` is nil.
+    static func options(_ seed: LabelSeed?) -> pam_label_options {
+        var o = pam_label_options()
+        pam_label_options_init(&o)
+        if let seed {
+            o.seed_vertex_a = Int64(seed.vertexA)
+            o.seed_vertex_b = Int64(seed.vertexB)
+            o.seed_kind = pam_edge_kind(rawValue: numericCast(seed.kind.rawValue))
+        }
+        return o
+    }
+}
+
+/// Element counts (`pam_counts`).
+public struct Counts: Hashable, Sendable {
+    public var vertices = 0, edges = 0, faces = 0
+    public var triangles = 0, quads = 0
+    public var ribEdges = 0, spineEdges = 0
+    public var poles = 0
+    public var regions = 0, polarRegions = 0, annularRegions = 0
+    public var coregions = 0
+    public var ribLoops = 0
+    public var skeletonNodes = 0, skeletonArcs = 0
+
+    public init() {}
+
+    init(_ c: pam_counts) {
+        vertices = c.vertices; edges = c.edges; faces = c.faces
+        triangles = c.triangles; quads = c.quads
+        ribEdges = c.rib_edges; spineEdges = c.spine_edges
+        poles = c.poles
+        regions = c.regions; polarRegions = c.polar_regions; annularRegions = c.annular_regions
+        coregions = c.coregions
+        ribLoops = c.rib_loops
+        skeletonNodes = c.skeleton_nodes; skeletonArcs = c.skeleton_arcs
+    }
+}
+
+/// The state of a mesh's undo journal (`pam_journal_info`).
+public struct JournalInfo: Hashable, Sendable {
+    public var undoSteps: Int
+    public var redoSteps: Int
+    /// Memory held by all steps.
+    public var bytes: Int
+    /// The oldest steps are dropped beyond this.
+    public var budgetBytes: Int
+    /// Open groups.
+    public var groupDepth: Int
+}
