@@ -400,6 +400,34 @@ PAM_API pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const
                                  const pam_label_options* options);
 
 /* ------------------------------------------------------------------ */
+/* Primitive operations (§3.1, journaled)                             */
+/* ------------------------------------------------------------------ */
+
+/* Refine the region (polar fan or annular ring) containing `face`
+ * (Figure 5a): a vertex on every spine edge of the region at parameter t in
+ * (0, 1) — measured from the rib loop of a polar region, and from the side
+ * holding the region's smallest vertex id of an annular one — joined into a
+ * new rib loop. The n new vertices are appended (ids first..first+n-1, n =
+ * faces of the region); existing ids keep their numbers.
+ * out_first_new_vertex and out_new_vertex_count may be NULL.
+ * Errors: PAM_ERR_OUT_OF_RANGE (bad face), PAM_ERR_INVALID_ARGUMENT (t),
+ * PAM_ERR_NOT_PAM (the face's region is not a ring or fan); the mesh is
+ * then unchanged. One journal step. Cost O(region), independent of the
+ * mesh size. */
+PAM_API pam_status pam_mesh_refine_region(uint32_t* out_first_new_vertex,
+                                          size_t* out_new_vertex_count, pam_mesh* mesh,
+                                          uint32_t face, double t);
+
+/* Refine the co-region containing `face` (Figure 5b): every rib edge of the
+ * co-region is split at parameter t in (0, 1), measured from the co-region's
+ * side holding its smallest vertex id, and its faces are split by new spine
+ * edges (a fan triangle by a spine to its pole). New vertices are appended
+ * as for pam_mesh_refine_region. Same errors, journal and cost rules. */
+PAM_API pam_status pam_mesh_refine_coregion(uint32_t* out_first_new_vertex,
+                                            size_t* out_new_vertex_count, pam_mesh* mesh,
+                                            uint32_t face, double t);
+
+/* ------------------------------------------------------------------ */
 /* Files                                                              */
 /* ------------------------------------------------------------------ */
 

@@ -9,6 +9,8 @@
 #include "mesh/build_mesh.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "ops/refine_coregion.h"
+#include "ops/refine_region.h"
 
 #include <cmath>
 #include <cstring>
@@ -612,6 +614,55 @@ pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const char* p
     mesh->journal.replace(mesh->mesh, std::move(loaded), std::string("load ") + path);
     return PAM_OK;
   });
+}
+
+// --- primitive operations ---------------------------------------------------------
+
+}  // extern "C"
+
+namespace {
+
+template <class Op>
+pam_status refine_call(const char* fn, uint32_t* out_first, size_t* out_count, pam_mesh* mesh,
+                       uint32_t face, double t, Op&& op) {
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (face >= mesh->mesh.n_faces())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": face " + std::to_string(face) +
+                                            " out of range (" + std::to_string(mesh->mesh.n_faces()) +
+                                            " faces)");
+    PAM_REQUIRE(std::isfinite(t) && t > 0 && t < 1, fn,
+                "t must lie strictly between 0 and 1, got " + std::to_string(t));
+    try {
+      const std::size_t first = mesh->mesh.n_vertices();
+      const std::size_t n = op(mesh->mesh, &mesh->journal, pam::FH(int(face)), t);
+      if (out_first) *out_first = std::uint32_t(first);
+      if (out_count) *out_count = n;
+      return PAM_OK;
+    } catch (const std::domain_error& e) {
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());
+    }
+  });
+}
+
+}  // namespace
+
+extern "C" {
+
+pam_status pam_mesh_refine_region(uint32_t* out_first, size_t* out_count, pam_mesh* mesh,
+                                  uint32_t face, double t) {
+  return refine_call("pam_mesh_refine_region", out_first, out_count, mesh, face, t,
+                     [](pam::Mesh& m, pam::Journal* j, pam::FH f, double tt) {
+                       return pam::refine_region(m, j, f, tt).new_vertices.size();
+                     });
+}
+
+pam_status pam_mesh_refine_coregion(uint32_t* out_first, size_t* out_count, pam_mesh* mesh,
+                                    uint32_t face, double t) {
+  return refine_call("pam_mesh_refine_coregion", out_first, out_count, mesh, face, t,
+                     [](pam::Mesh& m, pam::Journal* j, pam::FH f, double tt) {
+                       return pam::refine_coregion(m, j, f, tt).new_vertices.size();
+                     });
 }
 
 // --- files --------------------------------------------------------------------
