@@ -13,13 +13,14 @@ std::size_t KernelRecords::bytes() const {
 void ElementSet::add_star(const PolyMesh& m, VH v) {
   vertices.push_back(v.idx());
   for (HH h : m.voh_range(v)) {
-    for (HH x : {h, m.opposite_halfedge_handle(h)}) {
-      halfedges.push_back(x.idx());
-      // The half-edges before and after, whose next/prev point here.
-      halfedges.push_back(m.next_halfedge_handle(x).idx());
-      halfedges.push_back(m.prev_halfedge_handle(x).idx());
-      if (FH f = m.face_handle(x); f.is_valid()) faces.push_back(f.idx());
-    }
+    const HH o = m.opposite_halfedge_handle(h);
+    halfedges.push_back(h.idx());
+    halfedges.push_back(o.idx());
+    // The half-edges just outside the star whose next/prev point into it
+    // (the others, next(o) and prev(h), are outgoing/incoming at v too).
+    halfedges.push_back(m.next_halfedge_handle(h).idx());
+    halfedges.push_back(m.prev_halfedge_handle(o).idx());
+    if (FH f = m.face_handle(h); f.is_valid()) faces.push_back(f.idx());
     edges.push_back(m.edge_handle(h).idx());
     vertices.push_back(m.to_vertex_handle(h).idx());
   }
@@ -76,7 +77,13 @@ void restore(Mesh& mesh, const KernelRecords& r) {
 }
 
 LocalEdit::LocalEdit(Mesh& mesh, std::span<const VH> vertices) : mesh_(mesh) {
-  for (VH v : vertices) set_.add_star(mesh.poly(), v);
+  // Each star once: a pole can be named by every face of its fan.
+  std::vector<int> ids;
+  ids.reserve(vertices.size());
+  for (VH v : vertices) ids.push_back(v.idx());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (int v : ids) set_.add_star(mesh.poly(), VH(v));
   set_.normalize();
   before_ = capture(mesh, set_);
 }
@@ -91,7 +98,7 @@ std::unique_ptr<Step> LocalEdit::finish(std::string name) {
     after.halfedges.push_back(int(2 * e + 1));
   }
   for (std::size_t f = before_.n_faces; f < m.n_faces(); ++f) after.faces.push_back(int(f));
-  after.normalize();
+  // Created ids are larger than every saved one, so `after` stays sorted.
   mesh_.topology_changed();
   return std::make_unique<LocalPatchStep>(std::move(name), std::move(before_), capture(mesh_, after));
 }
