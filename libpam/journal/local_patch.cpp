@@ -103,6 +103,30 @@ std::unique_ptr<Step> LocalEdit::finish(std::string name) {
   return std::make_unique<LocalPatchStep>(std::move(name), std::move(before_), capture(mesh_, after));
 }
 
+void LocalEdit::touch(VH v) {
+  ElementSet star;
+  star.add_star(mesh_.poly(), v);
+  star.normalize();
+  ElementSet fresh;
+  auto add_missing = [](std::vector<int>& have, const std::vector<int>& want, std::vector<int>& out) {
+    for (int id : want) {
+      auto it = std::lower_bound(have.begin(), have.end(), id);
+      if (it != have.end() && *it == id) continue;
+      have.insert(it, id);
+      out.push_back(id);
+    }
+  };
+  add_missing(set_.vertices, star.vertices, fresh.vertices);
+  add_missing(set_.halfedges, star.halfedges, fresh.halfedges);
+  add_missing(set_.edges, star.edges, fresh.edges);
+  add_missing(set_.faces, star.faces, fresh.faces);
+  KernelRecords more = capture(mesh_, fresh);
+  before_.vertices.insert(before_.vertices.end(), more.vertices.begin(), more.vertices.end());
+  before_.halfedges.insert(before_.halfedges.end(), more.halfedges.begin(), more.halfedges.end());
+  before_.edges.insert(before_.edges.end(), more.edges.begin(), more.edges.end());
+  before_.faces.insert(before_.faces.end(), more.faces.begin(), more.faces.end());
+}
+
 void LocalEdit::rollback() { restore(mesh_, before_); }
 
 }  // namespace pam

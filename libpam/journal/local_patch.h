@@ -76,6 +76,9 @@ class LocalPatchStep final : public Step {
 class LocalEdit {
  public:
   LocalEdit(Mesh& mesh, std::span<const VH> vertices);
+  // Save the star of v too (elements not saved yet), before the operation
+  // changes any of it; elements already saved are left alone. O(star log).
+  void touch(VH v);
   std::unique_ptr<Step> finish(std::string name);
   void rollback();
 

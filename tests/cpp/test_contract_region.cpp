@@ -1,0 +1,120 @@
+// Region contraction (§3.1): validity, counts, the skeleton losing one node,
+// refusals that leave the mesh unchanged, and exact undo/redo.
+#include "journal/journal.h"
+#include "mesh/fixtures.h"
+#include "mesh/validate.h"
+#include "ops/contract_region.h"
+#include "ops/refine_region.h"
+#include "test_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace pam;
+using pam::test::Kernel;
+using pam::test::kernel_of;
+
+TEST(OpsContractRegion, EveryRegionOfEveryFixtureContractsOrIsRefused) {
+  std::vector<Mesh> fixtures;
+  fixtures.push_back(make_capsule(4, 7));
+  fixtures.push_back(make_capsule(2, 5));
+  fixtures.push_back(make_torus(8, 5, 2, 0.5, true));
+  fixtures.push_back(make_torus(8, 5, 2, 0.5, false));
+  fixtures.push_back(make_octahedron());
+  fixtures.push_back(make_junction(2, 2));
+  int fixture = 0, contracted = 0, refused = 0;
+  for (const Mesh& original : fixtures) {
+    const Structure st0 = original.structure();
+    for (std::uint32_t r = 0; r < st0.region_kind.size(); ++r) {
+      Mesh m = original;
+      FH face;
+      std::size_t region_faces = 0;
+      for (FH f : m.poly().faces())
+        if (st0.face_region[f.idx()] == r) {
+          if (!face.is_valid()) face = f;
+          ++region_faces;
+        }
+      SCOPED_TRACE("fixture " + std::to_string(fixture) + " region " + std::to_string(r));
+      const Kernel before = kernel_of(m);
+      Journal j;
+      try {
+        contract_region(m, &j, face);
+      } catch (const std::domain_error& e) {
+        ++refused;
+        EXPECT_TRUE(kernel_of(m) == before) << e.what();
+        EXPECT_EQ(j.undo_count(), 0u);
+        continue;
+      }
+      ++contracted;
+      ASSERT_FALSE(validate(m)) << validate(m).message;
+      const Structure& st = m.structure();
+      EXPECT_EQ(m.n_faces(), original.n_faces() - region_faces);
+      EXPECT_EQ(m.n_vertices(), original.n_vertices() - region_faces);
+      EXPECT_EQ(st.skeleton.node_count(), st0.skeleton.node_count() - 1);
+      EXPECT_EQ(st.region_kind.size(), st0.region_kind.size() - 1);
+      EXPECT_EQ(st.poles.size(), st0.poles.size());
+      const Kernel after = kernel_of(m);
+      ASSERT_TRUE(j.undo(m));
+      EXPECT_TRUE(kernel_of(m) == before);
+      ASSERT_TRUE(j.redo(m));
+      EXPECT_TRUE(kernel_of(m) == after);
+    }
+    ++fixture;
+  }
+  EXPECT_GT(contracted, 15);
+  // The octahedron's fans and the 2-loop capsule's fans have no ring beyond.
+  EXPECT_GT(refused, 0);
+}
+
+TEST(OpsContractRegion, ContractionUndoesRefinementGeometry) {
+  Mesh m = make_capsule(3, 8);
+  const std::size_t nf = m.n_faces();
+  auto res = refine_region(m, nullptr, FH(int(8 + 3)), 0.5);  // an annular region
+  ASSERT_EQ(m.n_faces(), nf + 8);
+  // Contracting the new region (which contains a face with a new vertex)
+  // restores the counts and the skeleton.
+  FH f;
+  for (FH g : m.poly().faces())
+    for (VH v : m.poly().fv_range(g))
+      if (v == res.new_vertices[0] && !f.is_valid()) f = g;
+  contract_region(m, nullptr, f);
+  ASSERT_FALSE(validate(m)) << validate(m).message;
+  EXPECT_EQ(m.n_faces(), nf);
+  EXPECT_EQ(m.structure().skeleton.node_count(), 3u + 2u);
+}
+
+TEST(OpsContractRegion, RandomRefineContractSequencesUndoExactly) {
+  const std::uint64_t seed = 99;
+  std::mt19937_64 rng(seed);
+  Mesh m = make_junction(2, 3);
+  Journal j;
+  std::vector<Kernel> states{kernel_of(m)};
+  int contractions = 0;
+  for (int i = 0; i < 200; ++i) {
+    const FH f(int(rng() % m.n_faces()));
+    const Kernel before = kernel_of(m);
+    if (rng() % 2) {
+      refine_region(m, &j, f, 0.5);
+    } else {
+      try {
+        contract_region(m, &j, f);
+        ++contractions;
+      } catch (const std::domain_error&) {
+        ASSERT_TRUE(kernel_of(m) == before) << "seed " << seed << " step " << i;
+        continue;
+      }
+    }
+    ASSERT_FALSE(validate(m)) << "seed " << seed << " step " << i << ": " << validate(m).message;
+    states.push_back(kernel_of(m));
+  }
+  EXPECT_GT(contractions, 20);
+  for (std::size_t i = states.size() - 1; i > 0; --i) {
+    ASSERT_TRUE(j.undo(m));
+    ASSERT_TRUE(kernel_of(m) == states[i - 1]) << "seed " << seed << " undo to " << i - 1;
+  }
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    ASSERT_TRUE(j.redo(m));
+    ASSERT_TRUE(kernel_of(m) == states[i]) << "seed " << seed << " redo to " << i;
+  }
+}
