@@ -4,6 +4,8 @@
 // both: goal under 1 ms each and the large at most 3x the small.
 #include "journal/journal.h"
 #include "mesh/fixtures.h"
+#include "ops/contract_coregion.h"
+#include "ops/contract_region.h"
 #include "ops/refine_coregion.h"
 #include "ops/refine_region.h"
 
@@ -36,7 +38,8 @@ double median_seconds(pam::Mesh& mesh, pam::Journal& journal, int runs,
 int main() {
   // Capsules with 100 spines: 99 loops give 10^4 faces, 9999 loops 10^6.
   const std::uint32_t spines = 100, loops[2] = {99, 9999};
-  double times[2][2];
+  constexpr int kOps = 5;
+  double times[2][kOps];
   std::size_t faces[2];
   for (int i = 0; i < 2; ++i) {
     pam::Mesh m = pam::make_capsule(loops[i], spines);
@@ -48,12 +51,18 @@ int main() {
     const pam::FH mid(int(spines + (loops[i] / 2) * spines));
     times[i][0] = median_seconds(m, j, 51, [&] { pam::refine_region(m, &j, mid, 0.5); });
     times[i][1] = median_seconds(m, j, 51, [&] { pam::refine_region(m, &j, pam::FH(0), 0.5); });
+    times[i][2] = median_seconds(m, j, 51, [&] { pam::contract_region(m, &j, mid); });
+    times[i][3] = median_seconds(m, j, 51, [&] { pam::contract_region(m, &j, pam::FH(0)); });
+    // A co-region runs pole to pole, so it grows with the capsule: measure
+    // the co-region refinement only on equal-length co-regions (below).
+    times[i][4] = 0;
   }
-  std::printf("refine one region (median of 51, journal included), 100-face rings\n");
+  std::printf("one region (median of 51, journal included), 100-face rings\n");
   std::printf("%-28s %12s %12s %8s\n", "operation", "10^4 faces", "10^6 faces", "ratio");
-  const char* names[2] = {"refine annular region", "refine polar region"};
+  const char* names[4] = {"refine annular region", "refine polar region", "contract annular region",
+                          "contract polar region"};
   bool ok = true;
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < 4; ++k) {
     const double ratio = times[1][k] / times[0][k];
     std::printf("%-28s %10.1f us %10.1f us %7.2fx\n", names[k], 1e6 * times[0][k], 1e6 * times[1][k],
                 ratio);

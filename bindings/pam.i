@@ -181,14 +181,16 @@ static void pamesh_release_buffer(Py_buffer* view) {
     %append_output(PyLong_FromSize_t(value$argnum));
 }
 %apply size_t* PAMESH_OUT_SIZE { size_t* out_count, size_t* out_face_count,
-                                 size_t* out_index_count, size_t* out_length };
+                                 size_t* out_index_count, size_t* out_length,
+                                 size_t* out_new_vertex_count };
 
-%typemap(in, numinputs=0) uint32_t* out_edge (uint32_t value = 0) {
+%typemap(in, numinputs=0) uint32_t* PAMESH_OUT_ID (uint32_t value = 0) {
     $1 = &value;
 }
-%typemap(argout) uint32_t* out_edge {
+%typemap(argout) uint32_t* PAMESH_OUT_ID {
     %append_output(PyLong_FromUnsignedLong((unsigned long)value$argnum));
 }
+%apply uint32_t* PAMESH_OUT_ID { uint32_t* out_edge, uint32_t* out_first_new_vertex };
 
 %typemap(in, numinputs=0) pam_edge_kind* out (pam_edge_kind value = PAM_EDGE_RIB) {
     $1 = &value;

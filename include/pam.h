@@ -427,6 +427,25 @@ PAM_API pam_status pam_mesh_refine_coregion(uint32_t* out_first_new_vertex,
                                             size_t* out_new_vertex_count, pam_mesh* mesh,
                                             uint32_t face, double t);
 
+/* Contract the region containing `face` (the inverse of refinement, §3.1):
+ * every spine edge of an annular region collapses to its midpoint, merging
+ * its two rib loops; a polar region's loop merges into its pole (at the
+ * midpoint of pole and loop barycentre) and the ring beyond becomes the fan.
+ * Renumbers: freed vertex, edge and face ids are filled by moving the last
+ * elements of each kind into them.
+ * Errors: PAM_ERR_OUT_OF_RANGE (bad face); PAM_ERR_NOT_PAM when the result
+ * would break Definition 1 or the manifold (the message says which: the
+ * region's sides are one loop, a double edge, no ring beyond a fan, a fan at
+ * a junction); the mesh is then unchanged. One journal step; cost O(region). */
+PAM_API pam_status pam_mesh_contract_region(pam_mesh* mesh, uint32_t face);
+
+/* Contract the co-region containing `face`: every rib edge of it collapses
+ * to its midpoint, so the spines on its two sides merge; the poles at its
+ * ends lose one spine. Renumbers as pam_mesh_contract_region. Refused
+ * (PAM_ERR_NOT_PAM, mesh unchanged) when a rib loop would drop below three
+ * vertices, a pole below three spines, or a double edge would form. */
+PAM_API pam_status pam_mesh_contract_coregion(pam_mesh* mesh, uint32_t face);
+
 /* ------------------------------------------------------------------ */
 /* Files                                                              */
 /* ------------------------------------------------------------------ */

@@ -9,6 +9,8 @@
 #include "mesh/build_mesh.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "ops/contract_coregion.h"
+#include "ops/contract_region.h"
 #include "ops/refine_coregion.h"
 #include "ops/refine_region.h"
 
@@ -645,9 +647,36 @@ pam_status refine_call(const char* fn, uint32_t* out_first, size_t* out_count, p
   });
 }
 
+template <class Op>
+pam_status contract_call(const char* fn, pam_mesh* mesh, uint32_t face, Op&& op) {
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (face >= mesh->mesh.n_faces())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": face " + std::to_string(face) +
+                                            " out of range (" + std::to_string(mesh->mesh.n_faces()) +
+                                            " faces)");
+    try {
+      op(mesh->mesh, &mesh->journal, pam::FH(int(face)));
+      return PAM_OK;
+    } catch (const std::domain_error& e) {
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());
+    }
+  });
+}
+
 }  // namespace
 
 extern "C" {
+
+pam_status pam_mesh_contract_region(pam_mesh* mesh, uint32_t face) {
+  return contract_call("pam_mesh_contract_region", mesh, face,
+                       [](pam::Mesh& m, pam::Journal* j, pam::FH f) { pam::contract_region(m, j, f); });
+}
+
+pam_status pam_mesh_contract_coregion(pam_mesh* mesh, uint32_t face) {
+  return contract_call("pam_mesh_contract_coregion", mesh, face,
+                       [](pam::Mesh& m, pam::Journal* j, pam::FH f) { pam::contract_coregion(m, j, f); });
+}
 
 pam_status pam_mesh_refine_region(uint32_t* out_first, size_t* out_count, pam_mesh* mesh,
                                   uint32_t face, double t) {

@@ -84,6 +84,7 @@ LocalEdit::LocalEdit(Mesh& mesh, std::span<const VH> vertices) : mesh_(mesh) {
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   for (int v : ids) set_.add_star(mesh.poly(), VH(v));
+  starred_.insert(ids.begin(), ids.end());
   set_.normalize();
   before_ = capture(mesh, set_);
 }
@@ -98,28 +99,31 @@ std::unique_ptr<Step> LocalEdit::finish(std::string name) {
     after.halfedges.push_back(int(2 * e + 1));
   }
   for (std::size_t f = before_.n_faces; f < m.n_faces(); ++f) after.faces.push_back(int(f));
-  // Created ids are larger than every saved one, so `after` stays sorted.
+  // Created ids are larger than every saved one, so nothing repeats.
   mesh_.topology_changed();
   return std::make_unique<LocalPatchStep>(std::move(name), std::move(before_), capture(mesh_, after));
 }
 
 void LocalEdit::touch(VH v) {
+  if (!starred_.insert(v.idx()).second) return;  // a high-valence pole is touched often
+  if (have_[0].empty()) {  // first touch: index what the constructor saved
+    have_[0].insert(set_.vertices.begin(), set_.vertices.end());
+    have_[1].insert(set_.halfedges.begin(), set_.halfedges.end());
+    have_[2].insert(set_.edges.begin(), set_.edges.end());
+    have_[3].insert(set_.faces.begin(), set_.faces.end());
+  }
   ElementSet star;
   star.add_star(mesh_.poly(), v);
-  star.normalize();
   ElementSet fresh;
-  auto add_missing = [](std::vector<int>& have, const std::vector<int>& want, std::vector<int>& out) {
-    for (int id : want) {
-      auto it = std::lower_bound(have.begin(), have.end(), id);
-      if (it != have.end() && *it == id) continue;
-      have.insert(it, id);
-      out.push_back(id);
-    }
-  };
-  add_missing(set_.vertices, star.vertices, fresh.vertices);
-  add_missing(set_.halfedges, star.halfedges, fresh.halfedges);
-  add_missing(set_.edges, star.edges, fresh.edges);
-  add_missing(set_.faces, star.faces, fresh.faces);
+  std::vector<int>* have_lists[4] = {&set_.vertices, &set_.halfedges, &set_.edges, &set_.faces};
+  const std::vector<int>* want[4] = {&star.vertices, &star.halfedges, &star.edges, &star.faces};
+  std::vector<int>* out[4] = {&fresh.vertices, &fresh.halfedges, &fresh.edges, &fresh.faces};
+  for (int kind = 0; kind < 4; ++kind)
+    for (int id : *want[kind])
+      if (have_[kind].insert(id).second) {
+        have_lists[kind]->push_back(id);
+        out[kind]->push_back(id);
+      }
   KernelRecords more = capture(mesh_, fresh);
   before_.vertices.insert(before_.vertices.end(), more.vertices.begin(), more.vertices.end());
   before_.halfedges.insert(before_.halfedges.end(), more.halfedges.begin(), more.halfedges.end());

@@ -18,6 +18,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace pam {
@@ -84,7 +85,9 @@ class LocalEdit {
 
  private:
   Mesh& mesh_;
-  ElementSet set_;
+  ElementSet set_;  // saved ids (not kept sorted after touch)
+  std::unordered_set<int> have_[4];  // membership of set_'s four kinds
+  std::unordered_set<int> starred_;  // vertices whose whole star is saved
   KernelRecords before_;
 };
 

@@ -31,18 +31,19 @@ std::vector<int> neighbours(const PolyMesh& m, VH v) {
 // After the surgery, before compaction: the merged vertex's star must still
 // be a manifold disc of triangles and quads without repeated vertices.
 void check_merged_star(const PolyMesh& m, VH v) {
-  std::unordered_set<int> seen;
+  std::vector<int> seen;
   for (HH h : m.voh_range(v)) {
-    if (!seen.insert(m.to_vertex_handle(h).idx()).second)
+    const int to = m.to_vertex_handle(h).idx();
+    if (std::find(seen.begin(), seen.end(), to) != seen.end())
       throw std::domain_error("contract_region: vertex " + s(v.idx()) + " would be joined twice to vertex " +
-                              s(m.to_vertex_handle(h).idx()) + " (not a manifold PAM)");
+                              s(to) + " (not a manifold PAM)");
+    seen.push_back(to);
     const FH f = m.face_handle(h);
-    std::unordered_set<int> corners;
-    int n = 0;
+    int corners[5], n = 0;
     for (VH c : m.fv_range(f)) {
-      ++n;
-      if (!corners.insert(c.idx()).second || n > 4)
+      if (n == 4 || std::find(corners, corners + n, c.idx()) != corners + n)
         throw std::domain_error("contract_region: face " + s(f.idx()) + " would repeat a vertex or grow past a quad");
+      corners[n++] = c.idx();
     }
     if (n < 3) throw std::domain_error("contract_region: face " + s(f.idx()) + " would collapse");
   }
@@ -90,11 +91,10 @@ ContractResult contract_annular(Mesh& mesh, Journal* journal, const RegionWalk& 
                               "(vertex " + s(v) + "); contracting it would collapse the loop");
   // No vertex may end up joined twice to the same neighbour.
   for (std::size_t k = 0; k < n; ++k) {
-    std::unordered_set<int> na;
-    for (int u : neighbours(m, a[k])) na.insert(u);
+    const std::vector<int> na = neighbours(m, a[k]);
     for (int u : neighbours(m, b[k])) {
       if (u == a[k].idx() || side_b.count(u)) continue;  // the spine, or a rib that merges
-      if (na.count(u))
+      if (std::find(na.begin(), na.end(), u) != na.end())
         throw std::domain_error("contract_region: vertices " + s(a[k].idx()) + " and " +
                                 s(b[k].idx()) + " share neighbour " + s(u) +
                                 "; merging them would make a double edge (not a manifold PAM)");

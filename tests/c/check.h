@@ -175,5 +175,11 @@ void test_file_round_trip(void);
 void test_file_errors(void);
 void test_load(void);
 void test_gltf_export(void);
+void test_refine_region_every_region(void);
+void test_refine_coregion_every_coregion(void);
+void test_refine_sequences_undo_redo(void);
+void test_refine_null_out_pointers(void);
+void test_refine_errors_change_nothing(void);
+void test_refine_in_group(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

@@ -162,6 +162,12 @@ static const test_case k_tests[] = {
     TEST(test_file_errors),
     TEST(test_load),
     TEST(test_gltf_export),
+    TEST(test_refine_region_every_region),
+    TEST(test_refine_coregion_every_coregion),
+    TEST(test_refine_sequences_undo_redo),
+    TEST(test_refine_null_out_pointers),
+    TEST(test_refine_errors_change_nothing),
+    TEST(test_refine_in_group),
 };
 
 int main(int argc, char** argv) {

@@ -550,6 +550,39 @@ class Mesh:
             raise ValueError(f"matrix must have shape (4, 4), not {matrix.shape}")
         _check(_c.pam_mesh_transform(self._h, np.ascontiguousarray(matrix, dtype=np.float64).reshape(16)))
 
+    # --- primitive operations (§3.1) ---------------------------------------------------
+
+    def _refine(self, function, face, t) -> np.ndarray:
+        status, first, count = function(self._h, self._id(face, "face"), _real(t, "t"))
+        _check(status)
+        return np.arange(first, first + count, dtype=np.uint32)
+
+    def refine_region(self, face: int, t: float = 0.5) -> np.ndarray:
+        """Refine the region (polar fan or annular ring) containing `face`
+        (Figure 5a): a new vertex on every spine of the region at parameter
+        t in (0, 1) — from the rib loop of a polar region, from the side
+        holding the smallest vertex id of an annular one — joined into a new
+        rib loop. The region becomes two; the skeleton gains a node.
+
+        Returns the ids of the new vertices (one per face of the region), a
+        uint32 array; they are appended, so existing ids keep their numbers.
+        Raises OutOfRangeError for a bad face, InvalidArgumentError for t
+        outside (0, 1) or NaN; the mesh is then unchanged. One journal step;
+        cost O(region)."""
+        return self._refine(_c.pam_mesh_refine_region, face, t)
+
+    def refine_coregion(self, face: int, t: float = 0.5) -> np.ndarray:
+        """Refine the co-region containing `face` (Figure 5b): every rib of
+        the co-region is split at parameter t in (0, 1), measured from the
+        co-region's side holding its smallest vertex id, and its faces are
+        split by new spines (a fan triangle by a spine to its pole). The
+        co-region becomes two; the skeleton's nodes and arcs are unchanged.
+
+        Returns the ids of the new vertices (one per rib of the co-region),
+        appended as for refine_region. Errors, journal and cost as
+        refine_region."""
+        return self._refine(_c.pam_mesh_refine_coregion, face, t)
+
     def load_into(self, path: PathLike, seed: Seed = None) -> None:
         """Replace this mesh by a file's contents (ids are renumbered); on
         failure it is unchanged. One journal step, so undo() restores it."""

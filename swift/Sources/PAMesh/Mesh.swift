@@ -383,6 +383,52 @@ public final class Mesh {
         try transform(m)
     }
 
+    // MARK: - Primitive operations (§3.1, journaled)
+
+    /// Refines the region (polar fan or annular ring) containing `face`
+    /// (Figure 5a): a new vertex on every spine edge of the region at
+    /// parameter `t` — measured from the rib loop of a polar region, and from
+    /// the side holding the region's smallest vertex id of an annular one —
+    /// joined into a new rib loop. The region becomes two and the skeleton
+    /// gains a node.
+    /// - Returns: the ids of the new vertices, one per face of the region.
+    ///   They are appended (`counts.vertices` before the call onwards), so
+    ///   existing ids keep their numbers.
+    /// - Throws: `.outOfRange` for a bad face, `.invalidArgument` for `t`
+    ///   outside (0, 1) or NaN; the mesh and journal are then unchanged.
+    /// - Complexity: O(region), independent of the mesh size; one journal step.
+    @discardableResult
+    public func refineRegion(face: UInt32, t: Double = 0.5) throws -> [UInt32] {
+        try refine { pam_mesh_refine_region($0, $1, handle, face, t) }
+    }
+
+    /// Refines the co-region containing `face` (Figure 5b): every rib edge of
+    /// the co-region is split at parameter `t`, measured from the co-region's
+    /// side holding its smallest vertex id, and its faces are split by new
+    /// spine edges (a fan triangle by a spine to its pole). The co-region
+    /// becomes two; the skeleton's nodes and arcs are unchanged.
+    /// - Returns: the ids of the new vertices, one per rib of the co-region,
+    ///   appended as for `refineRegion(face:t:)`.
+    /// - Throws: as `refineRegion(face:t:)`.
+    /// - Complexity: O(co-region); one journal step.
+    @discardableResult
+    public func refineCoregion(face: UInt32, t: Double = 0.5) throws -> [UInt32] {
+        try refine { pam_mesh_refine_coregion($0, $1, handle, face, t) }
+    }
+
+    /// Runs a refinement and turns its (first, count) result into the ids.
+    private func refine(_ call: (UnsafeMutablePointer<UInt32>, UnsafeMutablePointer<Int>) -> pam_status) throws
+        -> [UInt32] {
+        var first: UInt32 = 0
+        var count = 0
+        try check(call(&first, &count))
+        guard count >= 0, UInt64(first) + UInt64(count) <= UInt64(UInt32.max) + 1 else {
+            throw PAMError(status: .internalError,
+                           message: "the library returned new vertices [\(first), +\(count)) beyond the id range")
+        }
+        return (0..<count).map { first + UInt32($0) }
+    }
+
     /// Replaces the mesh by the contents of an OBJ/PLY/OFF file. Ids are
     /// renumbered. On failure the mesh is unchanged. One journal step.
     public func load(contentsOf path: String, seed: LabelSeed? = nil) throws {

@@ -1,0 +1,760 @@
+/*
+ * tests/c — the primitive operations of §3.1 through the C ABI:
+ * pam_mesh_refine_region (Figure 5a) and pam_mesh_refine_coregion
+ * (Figure 5b). Every region and every co-region of every fixture is refined
+ * on a fresh mesh and checked from the outside: validity and the full
+ * structural check, the exact growth of every count, the appended vertex
+ * range, where each new vertex sits, an unchanged skeleton shape (co-region),
+ * pole valences, one journal step, and bit-identical undo/redo. Rejected
+ * calls must leave the mesh and the journal untouched.
+ */
+#include "check.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef pam_status (*refine_fn)(uint32_t*, size_t*, pam_mesh*, uint32_t, double);
+
+static pam_journal_info journal_info(const pam_mesh* m) {
+    pam_journal_info info;
+    memset(&info, 0, sizeof info);
+    info.struct_size = sizeof info;
+    CHECK_OK(pam_journal_get_info(&info, m));
+    return info;
+}
+
+static int journal_same(const pam_journal_info* a, const pam_journal_info* b) {
+    return a->undo_steps == b->undo_steps && a->redo_steps == b->redo_steps && a->bytes == b->bytes &&
+           a->group_depth == b->group_depth;
+}
+
+/* The call must fail with `status` and leave state and journal as they were. */
+#define CHECK_REJECTED_UNCHANGED(call, status, state, mesh)                                  \
+    do {                                                                                     \
+        const pam_journal_info before_ = journal_info(mesh);                                 \
+        CHECK_STATUS(call, status);                                                          \
+        CHECK(state_matches(state, mesh), "a rejected call changed the mesh");               \
+        const pam_journal_info after_ = journal_info(mesh);                                  \
+        CHECK(journal_same(&before_, &after_),                                               \
+              "a rejected call changed the journal (%zu/%zu/%zu -> %zu/%zu/%zu)",            \
+              before_.undo_steps, before_.redo_steps, before_.bytes, after_.undo_steps,      \
+              after_.redo_steps, after_.bytes);                                              \
+    } while (0)
+
+static void* xcalloc(size_t n, size_t size) {
+    void* p = calloc(n ? n : 1, size ? size : 1);
+    if (!p) {
+        fprintf(stderr, "out of memory\n");
+        exit(2);
+    }
+    return p;
+}
+
+/* ---- the fixtures --------------------------------------------------------- */
+
+typedef struct fixture {
+    const char* name;
+    long long euler; /* V - E + F */
+    pam_status (*make)(pam_mesh** out);
+} fixture;
+
+static pam_status make_capsule(pam_mesh** out) { return pam_mesh_create_capsule(out, NULL); }
+
+static pam_status make_capsule_1x5(pam_mesh** out) {
+    pam_capsule_options o;
+    pam_capsule_options_init(&o);
+    o.rib_loops = 1;
+    o.spines = 5;
+    return pam_mesh_create_capsule(out, &o);
+}
+
+static pam_status make_torus(pam_mesh** out) { return pam_mesh_create_torus(out, NULL); }
+
+static pam_status make_torus_along_z(pam_mesh** out) {
+    pam_torus_options o;
+    pam_torus_options_init(&o);
+    o.major_segments = 5;
+    o.minor_segments = 7;
+    o.ribs_around_tube = 0;
+    return pam_mesh_create_torus(out, &o);
+}
+
+static pam_status make_octahedron(pam_mesh** out) { return pam_mesh_create_octahedron(out, 1.0, 2); }
+
+static pam_status make_octahedron_x(pam_mesh** out) { return pam_mesh_create_octahedron(out, 2.0, 0); }
+
+static pam_status make_junction(pam_mesh** out) { return pam_mesh_create_junction(out, NULL); }
+
+static pam_status make_junction_1x1(pam_mesh** out) {
+    pam_junction_options o;
+    pam_junction_options_init(&o);
+    o.arc_vertices = 1;
+    o.loops_per_branch = 1;
+    return pam_mesh_create_junction(out, &o);
+}
+
+static const fixture k_fixtures[] = {
+    {"capsule", 2, make_capsule},
+    {"capsule 1x5", 2, make_capsule_1x5},
+    {"torus", 0, make_torus},
+    {"torus along z", 0, make_torus_along_z},
+    {"octahedron", 2, make_octahedron},
+    {"octahedron x", 2, make_octahedron_x},
+    {"junction", 2, make_junction},
+    {"junction 1x1", 2, make_junction_1x1},
+};
+#define FIXTURE_COUNT (sizeof k_fixtures / sizeof k_fixtures[0])
+
+/* ---- everything the checks need to know about a mesh ----------------------- */
+
+typedef struct layout {
+    mesh_state s;
+    pam_counts c;
+    size_t* face_offset;     /* [F] first corner of each face in s.indices */
+    uint32_t* face_region;   /* [F] */
+    uint32_t* face_coregion; /* [F] */
+    uint8_t* region_kind;    /* [regions] */
+    uint8_t* is_pole;        /* [V] */
+    uint32_t* poles;         /* [poles] */
+    uint32_t* valence;       /* [V] edges at each vertex */
+    uint32_t* vertex_node;   /* [V] */
+    uint8_t* node_kind;      /* [nodes] */
+    uint32_t* arcs;          /* [2 * arcs] */
+} layout;
+
+static void layout_free(layout* L) {
+    state_free(&L->s);
+    free(L->face_offset);
+    free(L->face_region);
+    free(L->face_coregion);
+    free(L->region_kind);
+    free(L->is_pole);
+    free(L->poles);
+    free(L->valence);
+    free(L->vertex_node);
+    free(L->node_kind);
+    free(L->arcs);
+    memset(L, 0, sizeof *L);
+}
+
+static int layout_capture(layout* L, const pam_mesh* m) {
+    memset(L, 0, sizeof *L);
+    if (!state_capture(&L->s, m)) return 0;
+    L->c = get_counts(m);
+    const size_t V = L->s.vertex_count, F = L->s.face_count, E = L->s.edge_count;
+    size_t n = 0;
+    L->face_offset = (size_t*)xcalloc(F, sizeof(size_t));
+    for (size_t f = 1; f < F; ++f) L->face_offset[f] = L->face_offset[f - 1] + L->s.sizes[f - 1];
+    L->face_region = (uint32_t*)xcalloc(F, sizeof(uint32_t));
+    L->face_coregion = (uint32_t*)xcalloc(F, sizeof(uint32_t));
+    L->region_kind = (uint8_t*)xcalloc(L->c.regions, 1);
+    L->is_pole = (uint8_t*)xcalloc(V, 1);
+    L->poles = (uint32_t*)xcalloc(L->c.poles, sizeof(uint32_t));
+    L->valence = (uint32_t*)xcalloc(V, sizeof(uint32_t));
+    L->vertex_node = (uint32_t*)xcalloc(V, sizeof(uint32_t));
+    L->node_kind = (uint8_t*)xcalloc(L->c.skeleton_nodes, 1);
+    L->arcs = (uint32_t*)xcalloc(2 * L->c.skeleton_arcs, sizeof(uint32_t));
+    int ok = CHECK_OK(pam_mesh_get_face_regions(L->face_region, F, &n, m)) &&
+             CHECK_OK(pam_mesh_get_face_coregions(L->face_coregion, F, &n, m)) &&
+             CHECK_OK(pam_mesh_get_region_kinds(L->region_kind, L->c.regions, &n, m)) &&
+             CHECK_OK(pam_mesh_get_poles(L->poles, L->c.poles, &n, m)) &&
+             CHECK_OK(pam_skeleton_get_vertex_nodes(L->vertex_node, V, &n, m)) &&
+             CHECK_OK(pam_skeleton_get_nodes(NULL, L->node_kind, L->c.skeleton_nodes, &n, m)) &&
+             CHECK_OK(pam_skeleton_get_arcs(L->arcs, L->c.skeleton_arcs, &n, m));
+    for (size_t i = 0; ok && i < L->c.poles; ++i)
+        if (L->poles[i] < V) L->is_pole[L->poles[i]] = 1;
+    for (size_t e = 0; e < E; ++e)
+        for (int k = 0; k < 2; ++k)
+            if (L->s.edge_vertices[2 * e + k] < V) ++L->valence[L->s.edge_vertices[2 * e + k]];
+    return ok;
+}
+
+/* The edge (a, b) of a captured state, or -1. */
+static long long state_edge(const mesh_state* s, uint32_t a, uint32_t b) {
+    for (size_t e = 0; e < s->edge_count; ++e) {
+        const uint32_t x = s->edge_vertices[2 * e], y = s->edge_vertices[2 * e + 1];
+        if ((x == a && y == b) || (x == b && y == a)) return (long long)e;
+    }
+    return -1;
+}
+
+/* The neighbours of v across edges of `kind` (at most `capacity`); returns
+ * how many there are. */
+static size_t neighbours(const mesh_state* s, uint32_t v, uint8_t kind, uint32_t* out, size_t capacity) {
+    size_t n = 0;
+    for (size_t e = 0; e < s->edge_count; ++e) {
+        if (s->edge_kinds[e] != kind) continue;
+        const uint32_t x = s->edge_vertices[2 * e], y = s->edge_vertices[2 * e + 1];
+        if (x != v && y != v) continue;
+        if (n < capacity) out[n] = x == v ? y : x;
+        ++n;
+    }
+    return n;
+}
+
+/* Which end of the old edge (a, b) a new vertex at p sits t from: 0 for a
+ * (p = a + t (b - a)), 1 for b, 2 when both fit (t = 1/2), -1 for neither. */
+static int placement(const double* positions, uint32_t a, uint32_t b, const double* p, double t) {
+    const double* pa = positions + 3 * (size_t)a;
+    const double* pb = positions + 3 * (size_t)b;
+    int from_a = 1, from_b = 1;
+    for (int k = 0; k < 3; ++k) {
+        const double scale = 1.0 + fabs(pa[k]) + fabs(pb[k]);
+        from_a &= fabs(p[k] - (pa[k] + t * (pb[k] - pa[k]))) <= 1e-12 * scale;
+        from_b &= fabs(p[k] - (pb[k] + t * (pa[k] - pb[k]))) <= 1e-12 * scale;
+    }
+    return from_a && from_b ? 2 : from_a ? 0 : from_b ? 1 : -1;
+}
+
+static int counts_equal(const pam_counts* a, const pam_counts* b) {
+    return a->vertices == b->vertices && a->edges == b->edges && a->faces == b->faces &&
+           a->triangles == b->triangles && a->quads == b->quads && a->rib_edges == b->rib_edges &&
+           a->spine_edges == b->spine_edges && a->poles == b->poles && a->regions == b->regions &&
+           a->polar_regions == b->polar_regions && a->annular_regions == b->annular_regions &&
+           a->coregions == b->coregions && a->rib_loops == b->rib_loops &&
+           a->skeleton_nodes == b->skeleton_nodes && a->skeleton_arcs == b->skeleton_arcs;
+}
+
+/* Expected growth of every count. */
+typedef struct growth {
+    long long vertices, edges, faces, triangles, quads, rib_edges, spine_edges, regions,
+        polar_regions, annular_regions, coregions, rib_loops, skeleton_nodes, skeleton_arcs;
+} growth;
+
+static void check_growth(const pam_counts* b, const pam_counts* a, const growth* g, const char* what) {
+#define GROW(field)                                                                            \
+    CHECK((long long)a->field - (long long)b->field == g->field, "%s: " #field " %zu -> %zu, expected %+lld", \
+          what, b->field, a->field, g->field)
+    GROW(vertices);
+    GROW(edges);
+    GROW(faces);
+    GROW(triangles);
+    GROW(quads);
+    GROW(rib_edges);
+    GROW(spine_edges);
+    GROW(regions);
+    GROW(polar_regions);
+    GROW(annular_regions);
+    GROW(coregions);
+    GROW(rib_loops);
+    GROW(skeleton_nodes);
+    GROW(skeleton_arcs);
+#undef GROW
+    CHECK(a->poles == b->poles, "%s: poles %zu -> %zu", what, b->poles, a->poles);
+}
+
+/* After a successful refinement from state `b` to `a` (one journal step on
+ * top of `j0`): undo gives b exactly, redo gives a exactly. */
+static void check_undo_redo(pam_mesh* m, const layout* b, const layout* a, const pam_journal_info* j0,
+                            const char* what) {
+    const pam_journal_info j1 = journal_info(m);
+    CHECK(j1.undo_steps == j0->undo_steps + 1 && j1.redo_steps == 0,
+          "%s: journal %zu/%zu -> %zu/%zu, expected one new step and no redo", what, j0->undo_steps,
+          j0->redo_steps, j1.undo_steps, j1.redo_steps);
+    CHECK(j1.bytes > j0->bytes, "%s: the step holds no bytes (%zu -> %zu)", what, j0->bytes, j1.bytes);
+    if (!CHECK_OK(pam_journal_undo(m))) return;
+    CHECK(state_matches(&b->s, m), "%s: undo is not bit-identical", what);
+    pam_counts c = get_counts(m);
+    CHECK(counts_equal(&c, &b->c), "%s: undo did not restore the counts", what);
+    CHECK_EQ(journal_info(m).redo_steps, 1);
+    if (!CHECK_OK(pam_journal_redo(m))) return;
+    CHECK(state_matches(&a->s, m), "%s: redo is not bit-identical", what);
+    c = get_counts(m);
+    CHECK(counts_equal(&c, &a->c), "%s: redo did not restore the counts", what);
+    check_pam_structure(m, what, (long long)a->s.vertex_count - (long long)a->s.edge_count +
+                                     (long long)a->s.face_count);
+}
+
+/* ---- region refinement ----------------------------------------------------- */
+
+/* Refines the region of `face` and checks everything; returns 1 when the
+ * call succeeded. */
+static int check_refine_region(pam_mesh* m, uint32_t face, double t, const char* what, long long euler) {
+    layout b, a;
+    if (!layout_capture(&b, m)) {
+        layout_free(&b);
+        return 0;
+    }
+    const size_t V0 = b.s.vertex_count, F0 = b.s.face_count;
+    const uint32_t region = b.face_region[face];
+    const int polar = b.region_kind[region] == PAM_REGION_POLAR;
+    size_t n = 0;
+    uint32_t smallest = UINT32_MAX; /* the region's smallest vertex id */
+    for (size_t f = 0; f < F0; ++f) {
+        if (b.face_region[f] != region) continue;
+        ++n;
+        for (uint32_t i = 0; i < b.s.sizes[f]; ++i) {
+            const uint32_t v = b.s.indices[b.face_offset[f] + i];
+            if (v < smallest) smallest = v;
+        }
+    }
+    const pam_journal_info j0 = journal_info(m);
+
+    uint32_t first = UINT32_MAX;
+    size_t count = (size_t)-1;
+    const int ok = CHECK_OK(pam_mesh_refine_region(&first, &count, m, face, t));
+    if (!ok) {
+        CHECK(state_matches(&b.s, m), "%s: a failed refinement changed the mesh", what);
+        layout_free(&b);
+        return 0;
+    }
+    CHECK(first == V0, "%s: first new vertex %u, expected %zu (appended)", what, first, V0);
+    CHECK(count == n, "%s: %zu new vertices, expected one per face of the region (%zu)", what, count, n);
+    check_pam_structure(m, what, euler);
+    if (!layout_capture(&a, m)) {
+        layout_free(&a);
+        layout_free(&b);
+        return 1;
+    }
+    const growth g = {
+        .vertices = (long long)n, .edges = 2 * (long long)n, .faces = (long long)n, .triangles = 0,
+        .quads = (long long)n, .rib_edges = (long long)n, .spine_edges = (long long)n, .regions = 1,
+        .polar_regions = 0, .annular_regions = 1, .coregions = 0, .rib_loops = 1,
+        .skeleton_nodes = 1, .skeleton_arcs = 1,
+    };
+    check_growth(&b.c, &a.c, &g, what);
+    CHECK(a.s.vertex_count == V0 + count, "%s: %zu vertices after adding %zu to %zu", what,
+          a.s.vertex_count, count, V0);
+    CHECK(memcmp(a.s.positions, b.s.positions, 3 * V0 * sizeof(double)) == 0,
+          "%s: an existing vertex moved", what);
+    CHECK(a.c.poles == b.c.poles && memcmp(a.poles, b.poles, b.c.poles * sizeof(uint32_t)) == 0,
+          "%s: the poles changed", what);
+    /* Old vertices keep their valence: the end of a split spine trades it
+     * for the half leading to the new vertex. */
+    size_t valence_failures = 0;
+    for (size_t v = 0; v < V0; ++v) valence_failures += a.valence[v] != b.valence[v];
+    CHECK(valence_failures == 0, "%s: %zu old vertices changed valence", what, valence_failures);
+
+    /* Each new vertex splits an old spine of the region at t, measured from
+     * the rib loop (polar) or from the side holding the region's smallest
+     * vertex id (annular); its two ribs join it to other new vertices, and
+     * all of them form one new simple rib loop. */
+    size_t placement_failures = 0, link_failures = 0, loop_failures = 0;
+    const uint32_t new_node = count ? a.vertex_node[first] : 0;
+    for (size_t i = 0; i < count && first == V0; ++i) {
+        const uint32_t v = (uint32_t)(V0 + i);
+        uint32_t sp[8], rb[8];
+        const size_t ns = neighbours(&a.s, v, PAM_EDGE_SPINE, sp, 8);
+        const size_t nr = neighbours(&a.s, v, PAM_EDGE_RIB, rb, 8);
+        if (ns != 2 || nr != 2 || sp[0] >= V0 || sp[1] >= V0 || rb[0] < V0 || rb[1] < V0) {
+            ++link_failures;
+            continue;
+        }
+        const long long old = state_edge(&b.s, sp[0], sp[1]);
+        if (old < 0 || b.s.edge_kinds[old] != PAM_EDGE_SPINE) {
+            ++link_failures;
+            continue;
+        }
+        const int end = placement(b.s.positions, sp[0], sp[1], a.s.positions + 3 * (size_t)v, t);
+        if (end < 0) {
+            ++placement_failures;
+            continue;
+        }
+        if (end == 2) continue; /* t = 1/2: both ends fit */
+        const uint32_t from = sp[end], to = sp[1 - end];
+        if (polar) {
+            placement_failures += b.is_pole[from] || !b.is_pole[to];
+        } else if (b.vertex_node[sp[0]] != b.vertex_node[sp[1]]) {
+            placement_failures += b.vertex_node[from] != b.vertex_node[smallest];
+        }
+    }
+    CHECK(link_failures == 0, "%s: %zu new vertices not on an old spine between two new ribs", what,
+          link_failures);
+    CHECK(placement_failures == 0, "%s: %zu new vertices not at t = %g from the right side", what,
+          placement_failures, t);
+    for (size_t i = 0; i < count && first == V0; ++i)
+        loop_failures += a.vertex_node[V0 + i] != new_node;
+    CHECK(loop_failures == 0, "%s: the new vertices are not one rib loop", what);
+    CHECK(new_node < a.c.rib_loops && a.node_kind[new_node] == PAM_NODE_LOOP,
+          "%s: the new rib loop is node %u of kind %u", what, new_node,
+          new_node < a.c.skeleton_nodes ? a.node_kind[new_node] : 255u);
+
+    check_undo_redo(m, &b, &a, &j0, what);
+    layout_free(&a);
+    layout_free(&b);
+    return 1;
+}
+
+/* ---- co-region refinement -------------------------------------------------- */
+
+static int check_refine_coregion(pam_mesh* m, uint32_t face, double t, const char* what, long long euler) {
+    layout b, a;
+    if (!layout_capture(&b, m)) {
+        layout_free(&b);
+        return 0;
+    }
+    const size_t V0 = b.s.vertex_count, F0 = b.s.face_count, E0 = b.s.edge_count;
+    const uint32_t coregion = b.face_coregion[face];
+    /* Faces, triangles, ribs, and the triangles at each pole of the co-region. */
+    size_t faces = 0, tris = 0, ribs = 0;
+    uint8_t* rib_in = (uint8_t*)xcalloc(E0, 1);
+    uint32_t* pole_tris = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
+    uint32_t smallest = UINT32_MAX; /* the co-region's smallest vertex id */
+    for (size_t f = 0; f < F0; ++f) {
+        if (b.face_coregion[f] != coregion) continue;
+        ++faces;
+        tris += b.s.sizes[f] == 3;
+        const uint32_t k = b.s.sizes[f];
+        for (uint32_t i = 0; i < k; ++i) {
+            const uint32_t v = b.s.indices[b.face_offset[f] + i];
+            const uint32_t w = b.s.indices[b.face_offset[f] + (i + 1) % k];
+            if (v < smallest) smallest = v;
+            if (b.is_pole[v]) ++pole_tris[v];
+            const long long e = state_edge(&b.s, v, w);
+            if (e >= 0 && b.s.edge_kinds[e] == PAM_EDGE_RIB && !rib_in[e]) {
+                rib_in[e] = 1;
+                ++ribs;
+            }
+        }
+    }
+    const pam_journal_info j0 = journal_info(m);
+
+    uint32_t first = UINT32_MAX;
+    size_t count = (size_t)-1;
+    if (!CHECK_OK(pam_mesh_refine_coregion(&first, &count, m, face, t))) {
+        CHECK(state_matches(&b.s, m), "%s: a failed refinement changed the mesh", what);
+        free(rib_in);
+        free(pole_tris);
+        layout_free(&b);
+        return 0;
+    }
+    CHECK(first == V0, "%s: first new vertex %u, expected %zu (appended)", what, first, V0);
+    CHECK(count == ribs, "%s: %zu new vertices, expected one per rib of the co-region (%zu)", what, count,
+          ribs);
+    check_pam_structure(m, what, euler);
+    if (!layout_capture(&a, m)) {
+        layout_free(&a);
+        layout_free(&b);
+        free(rib_in);
+        free(pole_tris);
+        return 1;
+    }
+    const growth g = {
+        .vertices = (long long)ribs, .edges = (long long)(ribs + faces), .faces = (long long)faces,
+        .triangles = (long long)tris, .quads = (long long)(faces - tris), .rib_edges = (long long)ribs,
+        .spine_edges = (long long)faces, .regions = 0, .polar_regions = 0, .annular_regions = 0,
+        .coregions = 1, .rib_loops = 0, .skeleton_nodes = 0, .skeleton_arcs = 0,
+    };
+    check_growth(&b.c, &a.c, &g, what);
+    CHECK(a.s.vertex_count == V0 + count, "%s: %zu vertices after adding %zu to %zu", what,
+          a.s.vertex_count, count, V0);
+    CHECK(memcmp(a.s.positions, b.s.positions, 3 * V0 * sizeof(double)) == 0,
+          "%s: an existing vertex moved", what);
+    /* The skeleton keeps its nodes and arcs. */
+    CHECK(a.c.skeleton_nodes == b.c.skeleton_nodes &&
+              memcmp(a.node_kind, b.node_kind, b.c.skeleton_nodes) == 0,
+          "%s: the skeleton's node kinds changed", what);
+    CHECK(a.c.skeleton_arcs == b.c.skeleton_arcs &&
+              memcmp(a.arcs, b.arcs, 2 * b.c.skeleton_arcs * sizeof(uint32_t)) == 0,
+          "%s: the skeleton's arcs changed", what);
+    CHECK(a.c.poles == b.c.poles && memcmp(a.poles, b.poles, b.c.poles * sizeof(uint32_t)) == 0,
+          "%s: the poles changed", what);
+    /* Each pole gains one spine per co-region triangle at it. Every other
+     * old vertex keeps its valence: the end of a split rib trades that rib
+     * for the half leading to the new vertex, and new spines only join new
+     * vertices to each other or to a pole. */
+    size_t valence_failures = 0;
+    for (size_t v = 0; v < V0; ++v) {
+        const uint32_t want = b.valence[v] + (b.is_pole[v] ? pole_tris[v] : 0);
+        valence_failures += a.valence[v] != want;
+    }
+    CHECK(valence_failures == 0, "%s: %zu old vertices with an unexpected valence", what, valence_failures);
+
+    /* Each new vertex splits an old rib of the co-region at t, all measured
+     * from one side (the one holding the smallest vertex id); its two spines
+     * lead to other new vertices or to a pole. */
+    size_t placement_failures = 0, link_failures = 0;
+    uint8_t* side = (uint8_t*)xcalloc(V0, 1); /* 1: a `from` end, 2: a `to` end */
+    for (size_t i = 0; i < count && first == V0; ++i) {
+        const uint32_t v = (uint32_t)(V0 + i);
+        uint32_t sp[8], rb[8];
+        const size_t ns = neighbours(&a.s, v, PAM_EDGE_SPINE, sp, 8);
+        const size_t nr = neighbours(&a.s, v, PAM_EDGE_RIB, rb, 8);
+        if (ns != 2 || nr != 2 || rb[0] >= V0 || rb[1] >= V0) {
+            ++link_failures;
+            continue;
+        }
+        for (int k = 0; k < 2; ++k) link_failures += sp[k] < V0 && !b.is_pole[sp[k]];
+        const long long old = state_edge(&b.s, rb[0], rb[1]);
+        if (old < 0 || !rib_in[old]) {
+            ++link_failures;
+            continue;
+        }
+        const int end = placement(b.s.positions, rb[0], rb[1], a.s.positions + 3 * (size_t)v, t);
+        if (end < 0) {
+            ++placement_failures;
+            continue;
+        }
+        if (end == 2) continue;
+        const uint32_t from = rb[end], to = rb[1 - end];
+        placement_failures += side[from] == 2 || side[to] == 1;
+        side[from] = 1;
+        side[to] = 2;
+    }
+    if (t != 0.5 && smallest < V0 && !b.is_pole[smallest])
+        placement_failures += side[smallest] != 1;
+    CHECK(link_failures == 0, "%s: %zu new vertices not on an old rib of the co-region", what,
+          link_failures);
+    CHECK(placement_failures == 0, "%s: %zu new vertices not at t = %g from the smallest id's side", what,
+          placement_failures, t);
+
+    check_undo_redo(m, &b, &a, &j0, what);
+    free(side);
+    free(rib_in);
+    free(pole_tris);
+    layout_free(&a);
+    layout_free(&b);
+    return 1;
+}
+
+/* ---- the tests -------------------------------------------------------------- */
+
+/* The first face of every region (regions == 1) or co-region (0) of a mesh;
+ * caller frees. */
+static uint32_t* first_faces(const pam_mesh* m, int regions, size_t* out_count) {
+    const pam_counts c = get_counts(m);
+    const size_t groups = regions ? c.regions : c.coregions;
+    uint32_t* ids = (uint32_t*)xcalloc(c.faces, sizeof(uint32_t));
+    uint32_t* first = (uint32_t*)xcalloc(groups, sizeof(uint32_t));
+    size_t n = 0;
+    if (regions) CHECK_OK(pam_mesh_get_face_regions(ids, c.faces, &n, m));
+    else CHECK_OK(pam_mesh_get_face_coregions(ids, c.faces, &n, m));
+    for (size_t g = 0; g < groups; ++g) first[g] = UINT32_MAX;
+    for (size_t f = c.faces; f-- > 0;)
+        if (ids[f] < groups) first[ids[f]] = (uint32_t)f;
+    free(ids);
+    *out_count = groups;
+    return first;
+}
+
+static const double k_params[3] = {0.25, 0.5, 0.7};
+
+void test_refine_region_every_region(void) {
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        pam_mesh* probe = NULL;
+        if (!CHECK_OK(k_fixtures[fx].make(&probe))) continue;
+        size_t groups = 0;
+        uint32_t* faces = first_faces(probe, 1, &groups);
+        pam_mesh_destroy(probe);
+        CHECK(groups > 0, "%s has no regions", k_fixtures[fx].name);
+        for (size_t g = 0; g < groups; ++g) {
+            pam_mesh* m = NULL;
+            if (!CHECK_OK(k_fixtures[fx].make(&m))) break;
+            char what[128];
+            const double t = k_params[g % 3];
+            snprintf(what, sizeof what, "%s, region %zu (face %u), t = %g", k_fixtures[fx].name, g, faces[g], t);
+            CHECK(faces[g] != UINT32_MAX, "%s: region without faces", what);
+            if (faces[g] != UINT32_MAX) check_refine_region(m, faces[g], t, what, k_fixtures[fx].euler);
+            pam_mesh_destroy(m);
+        }
+        free(faces);
+    }
+}
+
+void test_refine_coregion_every_coregion(void) {
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        pam_mesh* probe = NULL;
+        if (!CHECK_OK(k_fixtures[fx].make(&probe))) continue;
+        size_t groups = 0;
+        uint32_t* faces = first_faces(probe, 0, &groups);
+        pam_mesh_destroy(probe);
+        CHECK(groups > 0, "%s has no co-regions", k_fixtures[fx].name);
+        for (size_t g = 0; g < groups; ++g) {
+            pam_mesh* m = NULL;
+            if (!CHECK_OK(k_fixtures[fx].make(&m))) break;
+            char what[128];
+            const double t = k_params[g % 3];
+            snprintf(what, sizeof what, "%s, co-region %zu (face %u), t = %g", k_fixtures[fx].name, g,
+                     faces[g], t);
+            CHECK(faces[g] != UINT32_MAX, "%s: co-region without faces", what);
+            if (faces[g] != UINT32_MAX) check_refine_coregion(m, faces[g], t, what, k_fixtures[fx].euler);
+            pam_mesh_destroy(m);
+        }
+        free(faces);
+    }
+}
+
+/* Refinements stacked on one mesh (on new faces too), then all undone and
+ * redone, comparing every intermediate state exactly. A refinement after an
+ * undo clears the redo list. */
+void test_refine_sequences_undo_redo(void) {
+    rng_seed(0x0D5);
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        pam_mesh* m = NULL;
+        if (!CHECK_OK(k_fixtures[fx].make(&m))) continue;
+        enum { STEPS = 8 };
+        mesh_state states[STEPS + 1];
+        size_t done = 0;
+        state_capture(&states[0], m);
+        for (size_t i = 0; i < STEPS; ++i) {
+            const size_t F = states[i].face_count;
+            /* Alternate with a random kind; half of the faces are new ones. */
+            const uint32_t face = rng_below(2) ? (uint32_t)(F - 1 - rng_below((uint32_t)(F / 4 + 1)))
+                                               : rng_below((uint32_t)F);
+            const double t = rng_range(0.1, 0.9);
+            char what[128];
+            const int region = (int)rng_below(2);
+            snprintf(what, sizeof what, "%s, step %zu: %s of face %u, t = %.3f", k_fixtures[fx].name, i,
+                     region ? "region" : "co-region", face, t);
+            const int ok = region ? check_refine_region(m, face, t, what, k_fixtures[fx].euler)
+                                  : check_refine_coregion(m, face, t, what, k_fixtures[fx].euler);
+            if (!ok) break;
+            state_capture(&states[i + 1], m);
+            ++done;
+        }
+        CHECK_EQ(journal_info(m).undo_steps, done);
+        for (size_t i = done; i > 0; --i) {
+            if (!CHECK_OK(pam_journal_undo(m))) break;
+            CHECK(state_matches(&states[i - 1], m), "%s: undo to step %zu is not bit-identical",
+                  k_fixtures[fx].name, i - 1);
+        }
+        CHECK_STATUS(pam_journal_undo(m), PAM_ERR_NOTHING_TO_UNDO);
+        for (size_t i = 1; i <= done; ++i) {
+            if (!CHECK_OK(pam_journal_redo(m))) break;
+            CHECK(state_matches(&states[i], m), "%s: redo to step %zu is not bit-identical",
+                  k_fixtures[fx].name, i);
+        }
+        CHECK_STATUS(pam_journal_redo(m), PAM_ERR_NOTHING_TO_REDO);
+        /* Undo two steps, refine: the redo list is gone. */
+        if (done >= 2) {
+            CHECK_OK(pam_journal_undo(m));
+            CHECK_OK(pam_journal_undo(m));
+            CHECK_EQ(journal_info(m).redo_steps, 2);
+            CHECK_OK(pam_mesh_refine_region(NULL, NULL, m, 0, 0.5));
+            CHECK_EQ(journal_info(m).redo_steps, 0);
+            CHECK_EQ(journal_info(m).undo_steps, done - 1);
+            CHECK_STATUS(pam_journal_redo(m), PAM_ERR_NOTHING_TO_REDO);
+            CHECK_OK(pam_journal_undo(m));
+            CHECK(state_matches(&states[done - 2], m), "%s: undo after a new refinement", k_fixtures[fx].name);
+        }
+        for (size_t i = 0; i <= done; ++i) state_free(&states[i]);
+        pam_mesh_destroy(m);
+    }
+}
+
+/* Both out-pointers may be NULL, alone or together; the result is the same
+ * mesh as with them. */
+void test_refine_null_out_pointers(void) {
+    static const refine_fn fns[2] = {pam_mesh_refine_region, pam_mesh_refine_coregion};
+    static const char* names[2] = {"refine_region", "refine_coregion"};
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        for (int k = 0; k < 2; ++k) {
+            pam_mesh* ref = NULL;
+            if (!CHECK_OK(k_fixtures[fx].make(&ref))) continue;
+            const uint32_t face = (uint32_t)(get_counts(ref).faces / 2);
+            uint32_t first = 0;
+            size_t count = 0;
+            CHECK_OK(fns[k](&first, &count, ref, face, 0.4));
+            mesh_state want;
+            state_capture(&want, ref);
+            CHECK(count > 0 && first + count == want.vertex_count, "%s %s: [%u, +%zu) of %zu vertices",
+                  k_fixtures[fx].name, names[k], first, count, want.vertex_count);
+            for (int variant = 0; variant < 3; ++variant) {
+                pam_mesh* m = NULL;
+                if (!CHECK_OK(k_fixtures[fx].make(&m))) continue;
+                uint32_t f2 = UINT32_MAX;
+                size_t c2 = (size_t)-1;
+                if (variant == 0) {
+                    CHECK_OK(fns[k](NULL, NULL, m, face, 0.4));
+                } else if (variant == 1) {
+                    CHECK_OK(fns[k](&f2, NULL, m, face, 0.4));
+                    CHECK_EQ(f2, first);
+                } else {
+                    CHECK_OK(fns[k](NULL, &c2, m, face, 0.4));
+                    CHECK_EQ(c2, count);
+                }
+                CHECK(state_matches(&want, m), "%s %s: NULL out-pointers (variant %d) gave another mesh",
+                      k_fixtures[fx].name, names[k], variant);
+                CHECK_EQ(journal_info(m).undo_steps, 1);
+                CHECK_OK(pam_journal_undo(m));
+                CHECK_EQ(get_counts(m).vertices, first);
+                pam_mesh_destroy(m);
+            }
+            state_free(&want);
+            pam_mesh_destroy(ref);
+        }
+    }
+}
+
+/* Bad faces, bad parameters and a NULL mesh are rejected with the stated
+ * status, and nothing changes: not the mesh, not the undo or redo list, not
+ * the journal's size. */
+void test_refine_errors_change_nothing(void) {
+    static const refine_fn fns[2] = {pam_mesh_refine_region, pam_mesh_refine_coregion};
+    const double bad_t[] = {0.0, 1.0, NAN, -0.0, -0.25, 1.5, INFINITY, -INFINITY, -NAN, nextafter(1.0, 2.0)};
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        pam_mesh* m = NULL;
+        if (!CHECK_OK(k_fixtures[fx].make(&m))) continue;
+        /* A journal with an undo and a redo step to keep intact. */
+        CHECK_OK(pam_mesh_refine_region(NULL, NULL, m, 0, 0.5));
+        CHECK_OK(pam_mesh_refine_coregion(NULL, NULL, m, 0, 0.5));
+        CHECK_OK(pam_journal_undo(m));
+        const pam_journal_info j = journal_info(m);
+        CHECK(j.undo_steps == 1 && j.redo_steps == 1, "%s: journal %zu/%zu", k_fixtures[fx].name,
+              j.undo_steps, j.redo_steps);
+        mesh_state cur;
+        state_capture(&cur, m);
+        const uint32_t F = (uint32_t)cur.face_count;
+        for (int k = 0; k < 2; ++k) {
+            uint32_t first = 7;
+            size_t count = 7;
+            CHECK_REJECTED_UNCHANGED(fns[k](&first, &count, m, F, 0.5), PAM_ERR_OUT_OF_RANGE, &cur, m);
+            {
+                const char* msg = pam_last_error_message();
+                CHECK(strstr(msg, "face") != NULL, "the message names the face: \"%s\"", msg);
+            }
+            CHECK_REJECTED_UNCHANGED(fns[k](&first, &count, m, F + 1000, 0.5), PAM_ERR_OUT_OF_RANGE, &cur, m);
+            CHECK_REJECTED_UNCHANGED(fns[k](&first, &count, m, UINT32_MAX, 0.5), PAM_ERR_OUT_OF_RANGE, &cur, m);
+            CHECK_REJECTED_UNCHANGED(fns[k](NULL, NULL, m, F, 0.5), PAM_ERR_OUT_OF_RANGE, &cur, m);
+            for (size_t i = 0; i < sizeof bad_t / sizeof bad_t[0]; ++i) {
+                CHECK_REJECTED_UNCHANGED(fns[k](&first, &count, m, 0, bad_t[i]), PAM_ERR_INVALID_ARGUMENT,
+                                         &cur, m);
+                CHECK_REJECTED_UNCHANGED(fns[k](NULL, NULL, m, F - 1, bad_t[i]), PAM_ERR_INVALID_ARGUMENT,
+                                         &cur, m);
+            }
+            CHECK_STATUS(fns[k](&first, &count, NULL, 0, 0.5), PAM_ERR_INVALID_ARGUMENT);
+            CHECK_STATUS(fns[k](NULL, NULL, NULL, 0, 0.5), PAM_ERR_INVALID_ARGUMENT);
+            CHECK(state_matches(&cur, m), "a call on a NULL mesh changed another mesh");
+        }
+        /* The redo step survived every rejection. */
+        if (CHECK_OK(pam_journal_redo(m))) check_pam_structure(m, k_fixtures[fx].name, k_fixtures[fx].euler);
+        state_free(&cur);
+        pam_mesh_destroy(m);
+    }
+}
+
+/* Inside a journal group the refinements fold into the group's one step; a
+ * rejected refinement inside the group adds nothing to it. */
+void test_refine_in_group(void) {
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_junction(&m, NULL))) return;
+    mesh_state s0;
+    state_capture(&s0, m);
+    CHECK_OK(pam_journal_begin_group(m, "refine twice"));
+    uint32_t first = 0;
+    size_t count = 0;
+    CHECK_OK(pam_mesh_refine_region(&first, &count, m, 0, 0.3));
+    CHECK_EQ(first, s0.vertex_count);
+    mesh_state s1;
+    state_capture(&s1, m);
+    CHECK_STATUS(pam_mesh_refine_coregion(NULL, NULL, m, (uint32_t)s1.face_count, 0.5), PAM_ERR_OUT_OF_RANGE);
+    CHECK(state_matches(&s1, m), "a rejected refinement in a group changed the mesh");
+    uint32_t first2 = 0;
+    CHECK_OK(pam_mesh_refine_coregion(&first2, &count, m, (uint32_t)(s1.face_count - 1), 0.6));
+    CHECK_EQ(first2, s1.vertex_count);
+    CHECK_OK(pam_journal_end_group(m));
+    check_pam_structure(m, "junction after a group of refinements", 2);
+    mesh_state s2;
+    state_capture(&s2, m);
+    CHECK_EQ(journal_info(m).undo_steps, 1);
+    CHECK_OK(pam_journal_undo(m));
+    CHECK(state_matches(&s0, m), "undo of a refinement group is not bit-identical");
+    CHECK_OK(pam_journal_redo(m));
+    CHECK(state_matches(&s2, m), "redo of a refinement group is not bit-identical");
+    state_free(&s0);
+    state_free(&s1);
+    state_free(&s2);
+    pam_mesh_destroy(m);
+}
