@@ -74,12 +74,16 @@ Violation validate(const Mesh& mesh, const ValidateOptions& options) {
   // Every half-edge of a closed mesh lies in exactly one face.
   if (corners != m.n_halfedges())
     for (HH h : m.halfedges())
-      if (m.is_boundary(h))
+      if (m.is_boundary(h) &&
+          !(options.allow_rib_boundaries && K[h.idx() >> 1] == EdgeKind::Rib))
         return make_violation(Rule::OpenBoundary, Element::Edge, m.edge_handle(h).idx(), -1,
                               "edge " + s(m.edge_handle(h).idx()) + " (vertices " +
                                   s(m.from_vertex_handle(h).idx()) + "-" +
                                   s(m.to_vertex_handle(h).idx()) +
-                                  ") has a face on one side only: the mesh is not closed");
+                                  ") has a face on one side only: " +
+                                  (options.allow_rib_boundaries
+                                       ? "an open PAM may have boundary loops of rib edges only"
+                                       : "the mesh is not closed"));
   for (std::size_t e = 0; e < m.n_edges(); ++e)
     if (K[e] == EdgeKind::Unlabelled)
       return make_violation(Rule::UnlabelledEdge, Element::Edge, std::int64_t(e), -1,
@@ -117,18 +121,21 @@ Violation validate(const Mesh& mesh, const ValidateOptions& options) {
   for (VH v : m.vertices()) {
     HH first = m.halfedge_handle(v), h = first;
     bool has_rib = false, has_repeat = false;
+    // Consecutive edges around v enclose the face of opposite(h); across a
+    // boundary gap (open PAMs) there is no face and no alternation to keep.
+    auto across_gap = [&](HH hh) { return m.is_boundary(m.opposite_halfedge_handle(hh)); };
     do {
       HH next = m.cw_rotated_halfedge_handle(h);
       const EdgeKind a = kind_of(h);
       has_rib |= a == EdgeKind::Rib;
-      has_repeat |= a == kind_of(next);
+      has_repeat |= a == kind_of(next) && !across_gap(h);
       h = next;
     } while (h != first);
     if (!has_rib || !has_repeat) continue;
     do {
       HH next = m.cw_rotated_halfedge_handle(h);
       const EdgeKind a = kind_of(h), b = kind_of(next);
-      if (a == b) {
+      if (a == b && !across_gap(h)) {
         if (a == EdgeKind::Spine) {
           EH rib;
           for (HH r : m.voh_range(v))

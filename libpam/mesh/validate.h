@@ -8,6 +8,9 @@ namespace pam {
 
 struct ValidateOptions {
   bool check_positions = true;  // reject NaN / infinite coordinates
+  // An open PAM (§3.1, after an incision or a cut): boundary loops made of
+  // rib edges are accepted, and nothing else that is open.
+  bool allow_rib_boundaries = false;
 };
 
 // Returns the first violated rule with element ids, or an empty Violation.

@@ -1,0 +1,139 @@
+// libpam/ops — incision along a rib path (§3.1, Figure 5c).
+//
+// For path half-edges h_i (v_i-1 -> v_i, their faces on side A) with twins
+// o_i (faces G_i on side B): h_i keeps its edge and o_i becomes a boundary
+// half-edge of side A; a new edge (x_i, y_i) takes o_i's place in G_i (x_i)
+// and bounds side B (y_i). Interior path vertices are copied for side B; the
+// boundary loop runs o_n ... o_1 along A and y_1 ... y_n along B.
+#include "ops/incise.h"
+
+#include "journal/local_patch.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+namespace pam {
+namespace {
+
+std::string s(long long v) { return std::to_string(v); }
+
+}  // namespace
+
+InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
+  PolyMesh& m = mesh.poly();
+  const std::size_t n = path.size() - 1;
+  if (path.size() < 2) throw std::invalid_argument("incise: the path needs at least two vertices");
+  std::unordered_set<int> seen;
+  for (VH v : path) {
+    if (!v.is_valid() || std::size_t(v.idx()) >= m.n_vertices())
+      throw std::invalid_argument("incise: vertex " + s(v.idx()) + " out of range");
+    if (!seen.insert(v.idx()).second)
+      throw std::invalid_argument("incise: vertex " + s(v.idx()) + " appears twice in the path");
+  }
+  std::vector<HH> h(n + 1), o(n + 1);  // 1-based
+  for (std::size_t i = 1; i <= n; ++i) {
+    h[i] = m.find_halfedge(path[i - 1], path[i]);
+    if (!h[i].is_valid())
+      throw std::invalid_argument("incise: vertices " + s(path[i - 1].idx()) + " and " +
+                                  s(path[i].idx()) + " are not joined by an edge");
+    if (mesh.kind(h[i]) != EdgeKind::Rib)
+      throw std::invalid_argument("incise: edge " + s(path[i - 1].idx()) + "-" + s(path[i].idx()) +
+                                  " is a spine; an incision follows rib edges");
+    o[i] = m.opposite_halfedge_handle(h[i]);
+    if (m.is_boundary(h[i]) || m.is_boundary(o[i]))
+      throw std::invalid_argument("incise: edge " + s(path[i - 1].idx()) + "-" + s(path[i].idx()) +
+                                  " is already on a boundary");
+  }
+  for (VH v : path)
+    if (m.is_boundary(v))
+      throw std::invalid_argument("incise: vertex " + s(v.idx()) + " is already on a boundary");
+  // Side B's incoming half-edges at each interior vertex, by rotating from
+  // o_i (leaving v_i) through side B until o_i+1 (entering v_i).
+  std::vector<std::vector<HH>> redirect(n + 1);
+  for (std::size_t i = 1; i < n; ++i) {
+    HH g = o[i];
+    for (std::size_t guard = 0;; ++guard) {
+      const HH p = m.prev_halfedge_handle(g);
+      if (p == o[i + 1]) break;
+      if (p == h[i] || guard > m.valence(path[i]))
+        throw std::invalid_argument("incise: the path turns back at vertex " + s(path[i].idx()) +
+                                    "; it must follow one side of a rib loop");
+      redirect[i].push_back(p);
+      g = m.opposite_halfedge_handle(p);
+    }
+  }
+
+  LocalEdit edit(mesh, path);
+  InciseResult result;
+  try {
+    std::vector<VH> w(n + 1);
+    w[0] = path[0];
+    w[n] = path[n];
+    for (std::size_t i = 1; i < n; ++i) {
+      w[i] = m.add_vertex(m.point(path[i]));
+      result.new_vertices.push_back(w[i]);
+    }
+    std::vector<HH> x(n + 1), y(n + 1);
+    std::vector<HH> on(n + 1), op(n + 1);
+    std::vector<FH> of(n + 1);
+    for (std::size_t i = 1; i <= n; ++i) {
+      on[i] = m.next_halfedge_handle(o[i]);
+      op[i] = m.prev_halfedge_handle(o[i]);
+      of[i] = m.face_handle(o[i]);
+    }
+    for (std::size_t i = 1; i <= n; ++i) {
+      // new_edge(a, b): first half-edge a -> b, second b -> a.
+      x[i] = m.new_edge(w[i], w[i - 1]);
+      y[i] = m.opposite_halfedge_handle(x[i]);
+      mesh.kinds_data()[m.edge_handle(x[i]).idx()] = EdgeKind::Rib;
+    }
+    for (std::size_t i = 1; i < n; ++i)
+      for (HH p : redirect[i]) m.set_vertex_handle(p, w[i]);
+    for (std::size_t i = 1; i <= n; ++i) {
+      // x_i replaces o_i in G_i; the neighbours may be o's of the path.
+      const HH nx = on[i], px = op[i];
+      m.set_face_handle(x[i], of[i]);
+      m.set_next_halfedge_handle(x[i], nx);
+      m.set_next_halfedge_handle(px, x[i]);
+      if (m.halfedge_handle(of[i]) == o[i]) m.set_halfedge_handle(of[i], x[i]);
+    }
+    // The boundary loop: o_n -> ... -> o_1 -> y_1 -> ... -> y_n -> o_n.
+    for (std::size_t i = 1; i <= n; ++i) m.set_face_handle(o[i], FH());
+    for (std::size_t i = n; i > 1; --i) m.set_next_halfedge_handle(o[i], o[i - 1]);
+    m.set_next_halfedge_handle(o[1], y[1]);
+    for (std::size_t i = 1; i < n; ++i) m.set_next_halfedge_handle(y[i], y[i + 1]);
+    m.set_next_halfedge_handle(y[n], o[n]);
+    // Boundary vertices point at their outgoing boundary half-edge.
+    for (std::size_t i = 1; i <= n; ++i) m.set_halfedge_handle(path[i], o[i]);
+    for (std::size_t i = 0; i < n; ++i) m.set_halfedge_handle(w[i], y[i + 1]);
+    result.boundary = o[n];
+  } catch (...) {
+    edit.rollback();
+    throw;
+  }
+  auto step = edit.finish("incise");
+  if (journal) journal->record(std::move(step));
+  return result;
+}
+
+std::vector<std::vector<HH>> boundary_loops(const Mesh& mesh) {
+  const PolyMesh& m = mesh.poly();
+  std::vector<std::vector<HH>> loops;
+  std::vector<std::uint8_t> seen(m.n_halfedges(), 0);
+  for (HH h : m.halfedges()) {
+    if (!m.is_boundary(h) || seen[h.idx()]) continue;
+    std::vector<HH> loop;
+    HH g = h;
+    do {
+      seen[g.idx()] = 1;
+      loop.push_back(g);
+      g = m.next_halfedge_handle(g);
+    } while (g != h && loop.size() <= m.n_halfedges());
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+}  // namespace pam

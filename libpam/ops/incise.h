@@ -1,0 +1,33 @@
+// libpam/ops — opening a PAM (§3.1, Figure 5c): an incision along n
+// consecutive rib edges of one rib loop opens a boundary loop of 2n rib
+// edges; the result is an open PAM until a feature or a cap closes it.
+#pragma once
+
+#include "journal/journal.h"
+#include "mesh/mesh.h"
+
+#include <vector>
+
+namespace pam {
+
+struct InciseResult {
+  HH boundary;                   // one boundary half-edge of the new loop
+  std::vector<VH> new_vertices;  // the copies of the n-1 interior path vertices
+};
+
+// Split the rib path v_0 - v_1 - ... - v_n (vertex ids, consecutive vertices
+// joined by rib edges of one rib loop, n >= 1, no vertex repeated, v_0 != v_n).
+// The faces of the path's half-edges (on the left of the walked direction,
+// seen from outside) keep the path's vertices; the faces on its right get
+// new copies of v_1..v_{n-1} at the same positions and n new rib edges. Preconditions: a labelled closed PAM around the path.
+// Changes: appends n-1 vertices and n edges; one LocalPatchStep.
+// Cost: O(n + stars of the path). Errors: std::invalid_argument naming the
+// bad vertex or edge (not adjacent, not a rib, repeated, path on a boundary);
+// the mesh is then unchanged.
+InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path);
+
+// Every boundary loop as its half-edges in order (next after next), each
+// loop starting at its smallest half-edge id. O(n).
+std::vector<std::vector<HH>> boundary_loops(const Mesh& mesh);
+
+}  // namespace pam
