@@ -343,6 +343,9 @@ PAM_API pam_status pam_mesh_get_edge_rib_loops(int32_t* out_loops, size_t capaci
 typedef struct pam_validate_options {
     size_t struct_size;
     int check_positions; /* also reject NaN/infinite coordinates; default 1 */
+    /* Accept an open PAM (after pam_mesh_incise): boundary loops made of rib
+     * edges, and nothing else that is open. Default 0. Added in 0.1. */
+    int allow_rib_boundaries;
 } pam_validate_options;
 PAM_API void pam_validate_options_init(pam_validate_options* options);
 
@@ -445,6 +448,38 @@ PAM_API pam_status pam_mesh_contract_region(pam_mesh* mesh, uint32_t face);
  * (PAM_ERR_NOT_PAM, mesh unchanged) when a rib loop would drop below three
  * vertices, a pole below three spines, or a double edge would form. */
 PAM_API pam_status pam_mesh_contract_coregion(pam_mesh* mesh, uint32_t face);
+
+/* Open a PAM (Figure 5c): cut along the rib path path[0] - ... - path[n]
+ * (path_count = n + 1 >= 2 vertex ids, consecutive ones joined by rib edges,
+ * no vertex repeated). The faces to the left of the walked direction (seen
+ * from outside) keep the path's vertices; those to the right get copies of
+ * the n - 1 interior vertices, appended at first..first+n-2. The result is an
+ * open PAM with one more boundary loop, of 2n rib edges; validate it with
+ * allow_rib_boundaries, close it with pam_mesh_cap_boundary.
+ * out_first_new_vertex may be NULL. Errors: PAM_ERR_INVALID_ARGUMENT naming
+ * the bad vertex or edge (a spine, not adjacent, repeated, already on a
+ * boundary), PAM_ERR_OUT_OF_RANGE (bad id); mesh unchanged. One journal step. */
+PAM_API pam_status pam_mesh_incise(uint32_t* out_first_new_vertex, pam_mesh* mesh,
+                                   const uint32_t* path, size_t path_count);
+
+/* Boundary loops of an open PAM. For each loop, the vertex ids in order
+ * (each loop's vertices are the origins of its boundary half-edges, walking
+ * with the hole on the left); out_sizes[i] is the length of loop i.
+ * Query-then-fill for both buffers, as pam_mesh_get_faces. Cost O(n). */
+PAM_API pam_status pam_mesh_get_boundary_loops(uint32_t* out_sizes, size_t loop_capacity,
+                                               uint32_t* out_vertices, size_t vertex_capacity,
+                                               size_t* out_loop_count, size_t* out_vertex_count,
+                                               const pam_mesh* mesh);
+
+/* Close the boundary loop through boundary edge (vertex_a -> vertex_b, in
+ * the loop's order as pam_mesh_get_boundary_loops lists it) with a polar
+ * region: a new pole joined to every loop vertex by a spine. position:
+ * double[3] or NULL for the loop's centroid. The pole's id is appended.
+ * Errors: PAM_ERR_INVALID_ARGUMENT (not a boundary edge in that direction,
+ * a loop shorter than 3 or with a spine), PAM_ERR_NON_FINITE; unchanged.
+ * One journal step. */
+PAM_API pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uint32_t vertex_a,
+                                         uint32_t vertex_b, const double* position);
 
 /* ------------------------------------------------------------------ */
 /* Files                                                              */

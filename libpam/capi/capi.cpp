@@ -9,13 +9,17 @@
 #include "mesh/build_mesh.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "ops/cap.h"
 #include "ops/contract_coregion.h"
 #include "ops/contract_region.h"
 #include "ops/refine_coregion.h"
+#include "ops/incise.h"
 #include "ops/refine_region.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
+#include <optional>
 #include <new>
 #include <string>
 #include <vector>
@@ -178,7 +182,7 @@ void pam_junction_options_init(pam_junction_options* o) {
   if (o) *o = {sizeof(*o), 3, 3, 3.0, 0.6};
 }
 void pam_validate_options_init(pam_validate_options* o) {
-  if (o) *o = {sizeof(*o), 1};
+  if (o) *o = {sizeof(*o), 1, 0};
 }
 void pam_gltf_options_init(pam_gltf_options* o) {
   if (o) *o = {sizeof(*o), 1, -1};
@@ -474,9 +478,16 @@ pam_status pam_mesh_validate(pam_violation* violation, const pam_mesh* mesh,
   const char* fn = "pam_mesh_validate";
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
-    if (!options_ok(options, sizeof(pam_validate_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    // Callers built against an older header pass a shorter struct: read
+    // the fields it has.
+    const std::size_t v0 = offsetof(pam_validate_options, check_positions) + sizeof(int);
+    if (!options_ok(options, v0, fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
     pam::ValidateOptions vo;
-    if (options) vo.check_positions = options->check_positions != 0;
+    if (options) {
+      vo.check_positions = options->check_positions != 0;
+      if (options->struct_size >= offsetof(pam_validate_options, allow_rib_boundaries) + sizeof(int))
+        vo.allow_rib_boundaries = options->allow_rib_boundaries != 0;
+    }
     pam::Violation v = pam::validate(mesh->mesh, vo);
     if (!v) return PAM_OK;
     fill_violation(violation, v);
@@ -676,6 +687,89 @@ pam_status pam_mesh_contract_region(pam_mesh* mesh, uint32_t face) {
 pam_status pam_mesh_contract_coregion(pam_mesh* mesh, uint32_t face) {
   return contract_call("pam_mesh_contract_coregion", mesh, face,
                        [](pam::Mesh& m, pam::Journal* j, pam::FH f) { pam::contract_coregion(m, j, f); });
+}
+
+pam_status pam_mesh_incise(uint32_t* out_first, pam_mesh* mesh, const uint32_t* path,
+                           size_t path_count) {
+  const char* fn = "pam_mesh_incise";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(path, fn, "path is NULL");
+    PAM_REQUIRE(path_count >= 2, fn, "the path needs at least 2 vertices");
+    std::vector<pam::VH> vs;
+    for (std::size_t i = 0; i < path_count; ++i) {
+      if (path[i] >= mesh->mesh.n_vertices())
+        return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": path[" + std::to_string(i) + "] = " +
+                                              std::to_string(path[i]) + " out of range (" +
+                                              std::to_string(mesh->mesh.n_vertices()) + " vertices)");
+      vs.emplace_back(int(path[i]));
+    }
+    const std::size_t first = mesh->mesh.n_vertices();
+    pam::incise(mesh->mesh, &mesh->journal, vs);
+    if (out_first) *out_first = std::uint32_t(first);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_get_boundary_loops(uint32_t* out_sizes, size_t loop_capacity,
+                                       uint32_t* out_vertices, size_t vertex_capacity,
+                                       size_t* out_loop_count, size_t* out_vertex_count,
+                                       const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_boundary_loops";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(out_loop_count, fn, "out_loop_count is NULL");
+    PAM_REQUIRE(out_vertex_count, fn, "out_vertex_count is NULL");
+    const auto loops = pam::boundary_loops(mesh->mesh);
+    std::size_t total = 0;
+    for (const auto& l : loops) total += l.size();
+    *out_loop_count = loops.size();
+    *out_vertex_count = total;
+    if (out_sizes && loop_capacity < loops.size())
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": sizes buffer holds " +
+                                                std::to_string(loop_capacity) + ", " +
+                                                std::to_string(loops.size()) + " needed");
+    if (out_vertices && vertex_capacity < total)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": vertex buffer holds " +
+                                                std::to_string(vertex_capacity) + ", " +
+                                                std::to_string(total) + " needed");
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      if (out_sizes) out_sizes[i] = std::uint32_t(loops[i].size());
+      for (pam::HH h : loops[i]) {
+        if (out_vertices) out_vertices[at] = std::uint32_t(mesh->mesh.poly().from_vertex_handle(h).idx());
+        ++at;
+      }
+    }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uint32_t a, uint32_t b,
+                                 const double* position) {
+  const char* fn = "pam_mesh_cap_boundary";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const std::size_t nv = mesh->mesh.n_vertices();
+    if (a >= nv || b >= nv)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
+                                            " out of range (" + std::to_string(nv) + " vertices)");
+    const pam::PolyMesh& m = mesh->mesh.poly();
+    const pam::HH h = m.find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
+    PAM_REQUIRE(h.is_valid() && m.is_boundary(h), fn,
+                "vertices " + std::to_string(a) + " -> " + std::to_string(b) +
+                    " are not a boundary edge in the loop's direction");
+    std::optional<OpenMesh::Vec3d> p;
+    if (position) {
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(position[c]))
+          return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": position[" + std::to_string(c) + "] is not finite");
+      p = OpenMesh::Vec3d(position[0], position[1], position[2]);
+    }
+    const pam::VH pole = pam::cap_boundary(mesh->mesh, &mesh->journal, h, p);
+    if (out_pole) *out_pole = std::uint32_t(pole.idx());
+    return PAM_OK;
+  });
 }
 
 pam_status pam_mesh_refine_region(uint32_t* out_first, size_t* out_count, pam_mesh* mesh,
