@@ -455,7 +455,10 @@ PAM_API pam_status pam_mesh_contract_coregion(pam_mesh* mesh, uint32_t face);
  * from outside) keep the path's vertices; those to the right get copies of
  * the n - 1 interior vertices, appended at first..first+n-2. The result is an
  * open PAM with one more boundary loop, of 2n rib edges; validate it with
- * allow_rib_boundaries, close it with pam_mesh_cap_boundary.
+ * allow_rib_boundaries, close it with pam_mesh_cap_boundary. A closed path
+ * (path[n] == path[0], n >= 3) cuts a whole rib loop: all n vertices are
+ * copied and two boundary loops of n edges remain (two pieces when the
+ * loop separates the model).
  * out_first_new_vertex may be NULL. Errors: PAM_ERR_INVALID_ARGUMENT naming
  * the bad vertex or edge (a spine, not adjacent, repeated, already on a
  * boundary), PAM_ERR_OUT_OF_RANGE (bad id); mesh unchanged. One journal step. */

@@ -23,10 +23,14 @@ std::string s(long long v) { return std::to_string(v); }
 
 InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
   PolyMesh& m = mesh.poly();
-  const std::size_t n = path.size() - 1;
   if (path.size() < 2) throw std::invalid_argument("incise: the path needs at least two vertices");
+  const std::size_t n = path.size() - 1;
+  // A closed path (last vertex = first) cuts a whole loop: every vertex is
+  // copied and the cut leaves two boundary loops.
+  const bool closed = path.size() >= 4 && path.front() == path.back();
   std::unordered_set<int> seen;
-  for (VH v : path) {
+  for (std::size_t i = 0; i < (closed ? n : n + 1); ++i) {
+    const VH v = path[i];
     if (!v.is_valid() || std::size_t(v.idx()) >= m.n_vertices())
       throw std::invalid_argument("incise: vertex " + s(v.idx()) + " out of range");
     if (!seen.insert(v.idx()).second)
@@ -49,11 +53,12 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
   for (VH v : path)
     if (m.is_boundary(v))
       throw std::invalid_argument("incise: vertex " + s(v.idx()) + " is already on a boundary");
-  // Side B's incoming half-edges at each interior vertex, by rotating from
+  // Side B's incoming half-edges at each copied vertex, by rotating from
   // o_i (leaving v_i) through side B until o_i+1 (entering v_i).
   std::vector<std::vector<HH>> redirect(n + 1);
-  for (std::size_t i = 1; i < n; ++i) {
-    HH g = o[i];
+  const std::size_t first_copy = closed ? 0 : 1;
+  for (std::size_t i = first_copy; i < n; ++i) {
+    HH g = o[i == 0 ? n : i];
     for (std::size_t guard = 0;; ++guard) {
       const HH p = m.prev_halfedge_handle(g);
       if (p == o[i + 1]) break;
@@ -71,10 +76,11 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
     std::vector<VH> w(n + 1);
     w[0] = path[0];
     w[n] = path[n];
-    for (std::size_t i = 1; i < n; ++i) {
+    for (std::size_t i = first_copy; i < n; ++i) {
       w[i] = m.add_vertex(m.point(path[i]));
       result.new_vertices.push_back(w[i]);
     }
+    if (closed) w[n] = w[0];
     std::vector<HH> x(n + 1), y(n + 1);
     std::vector<HH> on(n + 1), op(n + 1);
     std::vector<FH> of(n + 1);
@@ -89,7 +95,7 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
       y[i] = m.opposite_halfedge_handle(x[i]);
       mesh.kinds_data()[m.edge_handle(x[i]).idx()] = EdgeKind::Rib;
     }
-    for (std::size_t i = 1; i < n; ++i)
+    for (std::size_t i = first_copy; i < n; ++i)
       for (HH p : redirect[i]) m.set_vertex_handle(p, w[i]);
     for (std::size_t i = 1; i <= n; ++i) {
       // x_i replaces o_i in G_i; the neighbours may be o's of the path.
@@ -99,16 +105,18 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
       m.set_next_halfedge_handle(px, x[i]);
       if (m.halfedge_handle(of[i]) == o[i]) m.set_halfedge_handle(of[i], x[i]);
     }
-    // The boundary loop: o_n -> ... -> o_1 -> y_1 -> ... -> y_n -> o_n.
+    // Open path, one loop: o_n -> ... -> o_1 -> y_1 -> ... -> y_n -> o_n.
+    // Closed path, two: o_n -> ... -> o_1 -> o_n and y_1 -> ... -> y_n -> y_1.
     for (std::size_t i = 1; i <= n; ++i) m.set_face_handle(o[i], FH());
     for (std::size_t i = n; i > 1; --i) m.set_next_halfedge_handle(o[i], o[i - 1]);
-    m.set_next_halfedge_handle(o[1], y[1]);
+    m.set_next_halfedge_handle(o[1], closed ? o[n] : y[1]);
     for (std::size_t i = 1; i < n; ++i) m.set_next_halfedge_handle(y[i], y[i + 1]);
-    m.set_next_halfedge_handle(y[n], o[n]);
+    m.set_next_halfedge_handle(y[n], closed ? y[1] : o[n]);
     // Boundary vertices point at their outgoing boundary half-edge.
     for (std::size_t i = 1; i <= n; ++i) m.set_halfedge_handle(path[i], o[i]);
     for (std::size_t i = 0; i < n; ++i) m.set_halfedge_handle(w[i], y[i + 1]);
     result.boundary = o[n];
+    result.other_boundary = closed ? y[1] : HH();
   } catch (...) {
     edit.rollback();
     throw;

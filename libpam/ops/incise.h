@@ -11,12 +11,16 @@
 namespace pam {
 
 struct InciseResult {
-  HH boundary;                   // one boundary half-edge of the new loop
-  std::vector<VH> new_vertices;  // the copies of the n-1 interior path vertices
+  HH boundary;                   // one boundary half-edge of the new loop (side kept)
+  HH other_boundary;             // a closed cut's second loop (side copied), else invalid
+  std::vector<VH> new_vertices;  // the copies of the path's interior (or, closed, all) vertices
 };
 
 // Split the rib path v_0 - v_1 - ... - v_n (vertex ids, consecutive vertices
-// joined by rib edges of one rib loop, n >= 1, no vertex repeated, v_0 != v_n).
+// joined by rib edges of one rib loop, n >= 1, no vertex repeated). When
+// v_n = v_0 (n >= 3) the path is closed: the whole loop is cut, every vertex
+// is copied, and two boundary loops of n rib edges remain (the model falls
+// in two pieces when the loop separates it).
 // The faces of the path's half-edges (on the left of the walked direction,
 // seen from outside) keep the path's vertices; the faces on its right get
 // new copies of v_1..v_{n-1} at the same positions and n new rib edges. Preconditions: a labelled closed PAM around the path.

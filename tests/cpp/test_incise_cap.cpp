@@ -143,3 +143,30 @@ TEST(OpsInciseCap, RandomIncisionsAndCapsStayValid) {
     ASSERT_TRUE(kernel_of(m) == states[i - 1]) << "seed " << seed;
   }
 }
+
+TEST(OpsInciseCap, CuttingAWholeLoopAndCappingBothSidesGivesTwoPams) {
+  Mesh m = make_capsule(4, 6);
+  // Rib loop 1 (vertices 7..12 of the capsule's second loop).
+  std::vector<VH> loop;
+  for (int j = 0; j < 6; ++j) loop.push_back(VH(1 + 6 + j));
+  loop.push_back(loop.front());
+  const Kernel start = kernel_of(m);
+  Journal j;
+  InciseResult cut = incise(m, &j, loop);
+  ASSERT_FALSE(validate(m, kOpen)) << validate(m, kOpen).message;
+  auto loops = boundary_loops(m);
+  ASSERT_EQ(loops.size(), 2u);
+  EXPECT_EQ(loops[0].size(), 6u);
+  EXPECT_EQ(loops[1].size(), 6u);
+  EXPECT_EQ(cut.new_vertices.size(), 6u);
+  cap_boundary(m, &j, cut.boundary);
+  cap_boundary(m, &j, cut.other_boundary);
+  ASSERT_FALSE(validate(m)) << validate(m).message;
+  // Two capsules: four poles, two paths in the skeleton.
+  const Structure& st = m.structure();
+  EXPECT_EQ(st.poles.size(), 4u);
+  EXPECT_EQ(st.rib_loop_count, 5u);
+  EXPECT_EQ(st.skeleton.node_count() - st.skeleton.arcs.size(), 2u);  // two trees
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(j.undo(m));
+  EXPECT_TRUE(kernel_of(m) == start);
+}
