@@ -112,6 +112,16 @@ void Journal::end_group() {
   record(std::move(g));
 }
 
+void Journal::absorb(Journal&& other, std::string name) {
+  if (other.undo_.empty()) return;
+  auto group = std::make_unique<GroupStep>(std::move(name));
+  for (auto& step : other.undo_) group->add(std::move(step));
+  other.undo_.clear();
+  other.redo_.clear();
+  other.bytes_ = 0;
+  record(std::move(group));
+}
+
 void Journal::set_budget(std::size_t bytes) {
   budget_ = bytes;
   enforce_budget();

@@ -101,6 +101,18 @@ class Journal {
   void end_group();
   std::size_t group_depth() const { return open_.size(); }
 
+  // Move every undo step of `other` (oldest first) into one group step of
+  // this journal named `name` (nothing if `other` is empty). Lets an
+  // operation made of several steps run on a scratch journal, roll back
+  // through it on failure, and land as one step on success.
+  void absorb(Journal&& other, std::string name);
+  // Undo every step (for rolling back a scratch journal). Throws
+  // std::logic_error inside an open group.
+  void undo_all(Mesh& mesh) {
+    while (undo(mesh)) {
+    }
+  }
+
   void set_budget(std::size_t bytes);
   std::size_t budget() const { return budget_; }
   std::size_t bytes() const { return bytes_; }

@@ -17,7 +17,7 @@ std::string vid(std::uint32_t v) { return "vertex " + std::to_string(v); }
 }  // namespace
 
 Violation check_polygons(std::span<const double> positions, std::span<const std::uint32_t> sizes,
-                         std::span<const std::uint32_t> indices) {
+                         std::span<const std::uint32_t> indices, bool allow_boundary) {
   const std::size_t nv = positions.size() / 3, nf = sizes.size();
   for (std::size_t i = 0; i < positions.size(); ++i)
     if (!std::isfinite(positions[i]))
@@ -97,7 +97,7 @@ Violation check_polygons(std::span<const double> positions, std::span<const std:
                                   std::to_string(o.face) + " and " +
                                   std::to_string(out[k + 1].face) +
                                   "): more than two faces or inconsistent orientation");
-      if (!find_out(o.to, v))
+      if (!allow_boundary && !find_out(o.to, v))
         return make_violation(Rule::OpenBoundary, Element::Vertex, v, o.to,
                               "edge " + std::to_string(v) + "-" + std::to_string(o.to) +
                                   " has a face only on one side (face " + std::to_string(o.face) +
@@ -106,15 +106,25 @@ Violation check_polygons(std::span<const double> positions, std::span<const std:
 
   // Disc-like stars (Definition 1 (iii)): rotating from one corner of v to the
   // next (across the edge to the previous vertex) must visit all corners of v.
+  // On a boundary the corners form a chain instead: it starts at the corner
+  // whose edge has no twin, and there may be only one such corner.
   for (std::uint32_t v = 0; v < nv; ++v) {
     const std::uint32_t n = start[v + 1] - start[v];
-    const Out* o = &out[start[v]];
+    const Out* first = &out[start[v]];
+    std::uint32_t chain_starts = 0;
+    if (allow_boundary)
+      for (std::uint32_t k = start[v]; k < start[v + 1]; ++k)
+        if (!find_out(out[k].to, v)) {
+          first = &out[k];
+          ++chain_starts;
+        }
+    const Out* o = first;
     std::uint32_t steps = 0;
     do {
       o = find_out(v, o->prev);
       ++steps;
-    } while (o != &out[start[v]] && steps <= n);
-    if (steps != n)
+    } while (o && o != first && steps <= n);
+    if (chain_starts > 1 || steps != n)
       return make_violation(Rule::NonManifoldVertex, Element::Vertex, v, -1,
                             "the faces at " + vid(v) +
                                 " do not form a single disc (Definition 1 (iii)): " +
@@ -147,7 +157,7 @@ Mesh build_unlabelled(std::span<const double> positions, std::span<const std::ui
 }
 
 Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t> sizes,
-               std::span<const std::uint32_t> indices, const LabelOptions& options) {
+               std::span<const std::uint32_t> indices, const LabelOptions& options, bool open_pam) {
   if (positions.size() % 3 != 0)
     throw std::invalid_argument("positions must hold 3 coordinates per vertex, got " +
                                 std::to_string(positions.size()) + " values");
@@ -158,7 +168,7 @@ Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t>
                                 std::to_string(indices.size()) + " indices were given");
   if (positions.size() / 3 >= std::size_t(INT32_MAX) || indices.size() >= std::size_t(INT32_MAX))
     throw std::invalid_argument("mesh too large for 32-bit ids");
-  Violation v = check_polygons(positions, sizes, indices);
+  Violation v = check_polygons(positions, sizes, indices, open_pam);
   if (v.rule == Rule::NonFinitePosition) throw NonFiniteError(v.message);
   if (v) throw NotPamError(std::move(v), true);
   Mesh mesh = build_unlabelled(positions, sizes, indices);
@@ -169,7 +179,9 @@ Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t>
     case LabelResult::Status::Ambiguous: throw AmbiguousLabellingError(r.message);
     case LabelResult::Status::BadSeed: throw std::invalid_argument(r.message);
   }
-  if (Violation bad = validate(mesh)) throw NotPamError(std::move(bad), false);
+  ValidateOptions vo;
+  vo.allow_rib_boundaries = open_pam;
+  if (Violation bad = validate(mesh, vo)) throw NotPamError(std::move(bad), false);
   return mesh;
 }
 

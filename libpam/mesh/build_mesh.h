@@ -41,14 +41,19 @@ struct NonFiniteError : std::runtime_error {
 // manifold mesh of triangles and quads with disc-like vertex stars and no
 // unused vertex (Definition 1 (iii)). Returns the first violation (input
 // ids) or an empty one. Cost O(c log c) for c corners.
+// With allow_boundary, edges with one face are accepted (an open PAM's
+// boundary loops) provided every boundary vertex's faces form one fan.
 Violation check_polygons(std::span<const double> positions, std::span<const std::uint32_t> sizes,
-                         std::span<const std::uint32_t> indices);
+                         std::span<const std::uint32_t> indices, bool allow_boundary = false);
 
 // Build, label (§3) and validate a PAM. Throws NotPamError,
 // AmbiguousLabellingError, NonFiniteError or std::invalid_argument (array
 // sizes). Vertex and face ids equal input ids.
+// With open_pam, boundary loops of rib edges are accepted (§3.1: a PAM
+// feature to attach, or a model cut open).
 Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t> sizes,
-               std::span<const std::uint32_t> indices, const LabelOptions& options = {});
+               std::span<const std::uint32_t> indices, const LabelOptions& options = {},
+               bool open_pam = false);
 
 // Build the OpenMesh connectivity only (input must pass check_polygons); all
 // edges Unlabelled.

@@ -59,6 +59,35 @@ Mesh make_capsule(std::uint32_t rib_loops, std::uint32_t spines, double radius, 
   return build(capsule_polygons(rib_loops, spines, radius, length), {1, 2, EdgeKind::Rib});
 }
 
+PolygonArrays branch_polygons(std::uint32_t R, std::uint32_t S, double radius, double length) {
+  if (R < 1 || S < 3) throw std::invalid_argument("branch needs rib_loops >= 1 and spines >= 3");
+  if (!(radius > 0) || !(length > 0) || !std::isfinite(radius) || !std::isfinite(length))
+    throw std::invalid_argument("branch radius and length must be positive and finite");
+  PolygonArrays a;
+  // Loop i at height i * length / R (loop 0 is the open base), radius
+  // tapering to the cap; the pole last.
+  for (std::uint32_t i = 0; i < R; ++i) {
+    const double z = length * i / R, r = radius * std::cos(0.5 * kPi * i / R);
+    for (std::uint32_t j = 0; j < S; ++j) {
+      const double phi = 2 * kPi * j / S;
+      push(a, {r * std::cos(phi), r * std::sin(phi), z});
+    }
+  }
+  push(a, {0, 0, length});
+  const std::uint32_t pole = R * S;
+  auto at = [&](std::uint32_t i, std::uint32_t j) { return i * S + (j % S); };
+  for (std::uint32_t i = 0; i + 1 < R; ++i)
+    for (std::uint32_t j = 0; j < S; ++j) face(a, {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+  for (std::uint32_t j = 0; j < S; ++j) face(a, {pole, at(R - 1, j), at(R - 1, j + 1)});
+  return a;
+}
+
+Mesh make_branch(std::uint32_t rib_loops, std::uint32_t spines, double radius, double length) {
+  const PolygonArrays a = branch_polygons(rib_loops, spines, radius, length);
+  // Edge 0-1 lies on the open base loop, a rib.
+  return build_pam(a.positions, a.sizes, a.indices, {0, 1, EdgeKind::Rib}, true);
+}
+
 PolygonArrays torus_polygons(std::uint32_t M, std::uint32_t m, double R, double r) {
   if (M < 3 || m < 3) throw std::invalid_argument("torus needs at least 3 segments each way");
   if (!(r > 0) || !(R > r) || !std::isfinite(R))

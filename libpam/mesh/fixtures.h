@@ -27,12 +27,21 @@ Mesh make_octahedron(double size = 1.0, int pole_axis = 2);
 Mesh make_junction(std::uint32_t arc_vertices = 3, std::uint32_t loops_per_branch = 3,
                    double branch_length = 3.0, double radius = 0.6);
 
+// A PAM feature to attach (§3.1, Figure 5c): a capsule without its south
+// fan, open at its first rib loop of `spines` rib edges (vertices 0..spines-1,
+// the boundary), with `rib_loops` loops in all and a polar cap at the top.
+// Its base is centred at the origin in the z = 0 plane, extending along +z.
+Mesh make_branch(std::uint32_t rib_loops, std::uint32_t spines, double radius = 0.5,
+                 double length = 2.0);
+
 // Polygon arrays of the same shapes (for tests of the builders and labelling).
 PolygonArrays capsule_polygons(std::uint32_t rib_loops, std::uint32_t spines, double radius = 1.0,
                                double length = 4.0);
 PolygonArrays torus_polygons(std::uint32_t major_segments, std::uint32_t minor_segments,
                              double major_radius = 2.0, double minor_radius = 0.5);
 PolygonArrays octahedron_polygons(double size = 1.0, int pole_axis = 2);
+PolygonArrays branch_polygons(std::uint32_t rib_loops, std::uint32_t spines, double radius = 0.5,
+                              double length = 2.0);
 PolygonArrays junction_polygons(std::uint32_t arc_vertices = 3, std::uint32_t loops_per_branch = 3,
                                 double branch_length = 3.0, double radius = 0.6);
 

@@ -51,6 +51,11 @@ class Labeller {
     for (EH e : m_.edges()) {
       HH h0 = m_.halfedge_handle(e, 0), h1 = m_.halfedge_handle(e, 1);
       const unsigned n0 = deg(m_.face_handle(h0)), n1 = deg(m_.face_handle(h1));
+      if (n0 == 0 || n1 == 0) {
+        // A boundary edge of an open PAM (§3.1): only rib loops may be open.
+        if (!set(e.idx(), kRib, [&](int) { return false; })) return fail_;
+        continue;
+      }
       if (n0 == n1) continue;
       HH tri = n0 == 3 ? h0 : h1;
       if (!set_apex(m_.face_handle(tri), opposite_vertex(tri))) return fail_;

@@ -23,12 +23,13 @@ Structure compute_structure(const Mesh& mesh) {
   std::vector<std::uint8_t> rib_degree(nv, 0);
   for (std::size_t e = 0; e < m.n_edges(); ++e) {
     HH h(int(2 * e));
-    const std::uint32_t f0 = m.face_handle(h).idx(), f1 = m.opposite_face_handle(h).idx();
+    const int f0 = m.face_handle(h).idx(), f1 = m.opposite_face_handle(h).idx();
+    const bool inner = f0 >= 0 && f1 >= 0;  // boundary edges of open PAMs join nothing
     if (kinds[e] == EdgeKind::Spine) {
-      regions.unite(f0, f1);
+      if (inner) regions.unite(std::uint32_t(f0), std::uint32_t(f1));
       continue;
     }
-    coregions.unite(f0, f1);
+    if (inner) coregions.unite(std::uint32_t(f0), std::uint32_t(f1));
     const std::uint32_t a = m.from_vertex_handle(h).idx(), b = m.to_vertex_handle(h).idx();
     loops.unite(a, b);
     rib_degree[a] = std::uint8_t(std::min(255, rib_degree[a] + 1));

@@ -85,6 +85,9 @@ ContractResult contract_annular(Mesh& mesh, Journal* journal, const RegionWalk& 
     side_a.insert(a[k].idx());
     side_b.insert(b[k].idx());
   }
+  if (side_a.size() != n || side_b.size() != n)
+    throw std::domain_error("contract_region: a side of the region passes a vertex twice; "
+                            "merging its spines would pinch the surface");
   for (int v : side_a)
     if (side_b.count(v))
       throw std::domain_error("contract_region: both sides of the region are the same rib loop "

@@ -46,6 +46,25 @@ CoregionWalk walk_coregion(const Mesh& mesh, FH face) {
     while (true) {
       const HH o = m.opposite_halfedge_handle(back);
       const FH g = m.face_handle(o);
+      if (!g.is_valid()) {
+        // A boundary behind: find the fan triangle ahead instead and walk
+        // from it, so the chain ends at the boundary (open at both ends is
+        // not supported).
+        HH ahead = start;
+        std::size_t guard = 0;
+        while (true) {
+          const HH o2 = m.opposite_halfedge_handle(ahead);
+          const FH g2 = m.face_handle(o2);
+          if (!g2.is_valid() || ++guard > limit) return {};
+          if (m.valence(g2) == 3) {
+            start = o2;
+            break;
+          }
+          ahead = opposite_rib(m, o2);
+          if (mesh.kind(ahead) != EdgeKind::Rib) return {};
+        }
+        break;
+      }
       if (g == face) break;  // a ring
       if (m.valence(g) == 3) {
         start = o;  // g is the first face; its only rib leads on
@@ -65,6 +84,11 @@ CoregionWalk walk_coregion(const Mesh& mesh, FH face) {
     w.ribs.push_back(h);
     const HH o = m.opposite_halfedge_handle(h);
     const FH g = m.face_handle(o);
+    if (!g.is_valid()) {  // a boundary rib of an open PAM
+      if (m.valence(m.face_handle(start)) != 3) return {};  // open at both ends
+      w.open_end = true;
+      return w;
+    }
     if (g == m.face_handle(start) && m.valence(g) == 4 && o == opposite_rib(m, start)) {
       w.closed = true;
       return w;

@@ -17,10 +17,14 @@ struct RefineCoregionResult {
 // a chain from fan triangle to fan triangle, or a closed ring of quads.
 // ribs[i] is the rib half-edge of faces[i] leading to faces[i+1] (for a
 // chain, ribs has one entry fewer than faces). O(co-region).
+// On an open PAM a chain may end at a boundary rib instead of a second fan
+// triangle: then `open_end` is set and ribs has as many entries as faces
+// (the last rib is the boundary one).
 struct CoregionWalk {
   std::vector<FH> faces;
   std::vector<HH> ribs;
   bool closed = false;
+  bool open_end = false;
 };
 CoregionWalk walk_coregion(const Mesh& mesh, FH face);
 
