@@ -266,6 +266,13 @@ typedef struct pam_junction_options {
 PAM_API void pam_junction_options_init(pam_junction_options* options);
 PAM_API pam_status pam_mesh_create_junction(pam_mesh** out, const pam_junction_options* options);
 
+/* A PAM feature to attach (§3.1, Figure 5c): an open capsule, its base rib
+ * loop of `spines` edges (vertices 0..spines-1) left open, `rib_loops` loops
+ * in all and a polar cap; base centred at the origin in z = 0, along +z.
+ * spines >= 3, rib_loops >= 1, radius and length > 0. */
+PAM_API pam_status pam_mesh_create_branch(pam_mesh** out, uint32_t rib_loops, uint32_t spines,
+                                          double radius, double length);
+
 /* ------------------------------------------------------------------ */
 /* Reading meshes                                                     */
 /* ------------------------------------------------------------------ */
@@ -483,6 +490,19 @@ PAM_API pam_status pam_mesh_get_boundary_loops(uint32_t* out_sizes, size_t loop_
  * One journal step. */
 PAM_API pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uint32_t vertex_a,
                                          uint32_t vertex_b, const double* position);
+
+/* Close the boundary loop through boundary edge vertex_a -> vertex_b (in
+ * loop order) with a PAM feature: `feature` (not modified) must be an open
+ * PAM with exactly one boundary loop, of rib edges. Feature loop vertex i
+ * (its loop order as pam_mesh_get_boundary_loops lists it) meets target
+ * loop vertex (rotation - i) mod n. When the rib counts differ, co-regions
+ * reaching the smaller loop are refined until they match (odd differences
+ * included). Feature positions are used as given. New ids are appended.
+ * Errors: PAM_ERR_INVALID_ARGUMENT naming the problem (not a boundary edge,
+ * feature not an open PAM with one loop, counts that cannot be matched);
+ * mesh and journal unchanged. One journal step. Cost O(feature + loop). */
+PAM_API pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t vertex_a, uint32_t vertex_b,
+                                           const pam_mesh* feature, int32_t rotation);
 
 /* ------------------------------------------------------------------ */
 /* Files                                                              */

@@ -9,6 +9,7 @@
 #include "mesh/build_mesh.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "ops/attach_feature.h"
 #include "ops/cap.h"
 #include "ops/contract_coregion.h"
 #include "ops/contract_region.h"
@@ -283,6 +284,15 @@ pam_status pam_mesh_create_junction(pam_mesh** out, const pam_junction_options* 
     if (!o) o = &d;
     return make_handle(out, pam::make_junction(o->arc_vertices, o->loops_per_branch,
                                                o->branch_length, o->radius));
+  });
+}
+
+pam_status pam_mesh_create_branch(pam_mesh** out, uint32_t rib_loops, uint32_t spines, double radius,
+                                  double length) {
+  const char* fn = "pam_mesh_create_branch";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    return make_handle(out, pam::make_branch(rib_loops, spines, radius, length));
   });
 }
 
@@ -768,6 +778,26 @@ pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uint32_t a,
     }
     const pam::VH pole = pam::cap_boundary(mesh->mesh, &mesh->journal, h, p);
     if (out_pole) *out_pole = std::uint32_t(pole.idx());
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t a, uint32_t b, const pam_mesh* feature,
+                                   int32_t rotation) {
+  const char* fn = "pam_mesh_attach_feature";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(feature, fn, "feature is NULL");
+    PAM_REQUIRE(feature != mesh, fn, "a mesh cannot be attached to itself");
+    const std::size_t nv = mesh->mesh.n_vertices();
+    if (a >= nv || b >= nv)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
+                                            " out of range (" + std::to_string(nv) + " vertices)");
+    const pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
+    PAM_REQUIRE(h.is_valid() && mesh->mesh.poly().is_boundary(h), fn,
+                "vertices " + std::to_string(a) + " -> " + std::to_string(b) +
+                    " are not a boundary edge in the loop's direction");
+    pam::attach_feature(mesh->mesh, &mesh->journal, h, feature->mesh, rotation);
     return PAM_OK;
   });
 }
