@@ -504,6 +504,17 @@ PAM_API pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uin
 PAM_API pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t vertex_a, uint32_t vertex_b,
                                            const pam_mesh* feature, int32_t rotation);
 
+/* Remove a feature (§3.1): cut at the rib loop through rib edge vertex_a ->
+ * vertex_b, delete the side that the face of a -> b lies on, and cap the
+ * kept side with a new polar region (pole at the loop centroid). The kept
+ * side keeps its ids except where deleted slots are refilled by moving last
+ * elements. Errors: PAM_ERR_INVALID_ARGUMENT (not an interior rib edge),
+ * PAM_ERR_NOT_PAM (the loop is part of a junction — stitching is not
+ * supported yet — or does not separate the model); mesh unchanged.
+ * One journal step. Cost O(removed side + loop). */
+PAM_API pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, uint32_t vertex_a,
+                                           uint32_t vertex_b);
+
 /* ------------------------------------------------------------------ */
 /* Files                                                              */
 /* ------------------------------------------------------------------ */

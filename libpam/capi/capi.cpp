@@ -16,6 +16,7 @@
 #include "ops/refine_coregion.h"
 #include "ops/incise.h"
 #include "ops/refine_region.h"
+#include "ops/remove_feature.h"
 
 #include <cmath>
 #include <cstddef>
@@ -799,6 +800,26 @@ pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t a, uint32_t b, const
                     " are not a boundary edge in the loop's direction");
     pam::attach_feature(mesh->mesh, &mesh->journal, h, feature->mesh, rotation);
     return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, uint32_t a, uint32_t b) {
+  const char* fn = "pam_mesh_remove_feature";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const std::size_t nv = mesh->mesh.n_vertices();
+    if (a >= nv || b >= nv)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
+                                            " out of range (" + std::to_string(nv) + " vertices)");
+    const pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
+    PAM_REQUIRE(h.is_valid(), fn, "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not adjacent");
+    try {
+      const pam::RemoveFeatureResult r = pam::remove_feature(mesh->mesh, &mesh->journal, h);
+      if (out_pole) *out_pole = std::uint32_t(r.pole.idx());
+      return PAM_OK;
+    } catch (const std::domain_error& e) {
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());
+    }
   });
 }
 

@@ -47,10 +47,18 @@ Violation validate(const Mesh& mesh, const ValidateOptions& options) {
     int ribs = 0;
     HH h0 = m.halfedge_handle(f), h = h0;
     do {
+      // The half-edge structure itself must be consistent (a guard against
+      // corrupted connectivity; a built mesh always passes).
+      const HH nx = m.next_halfedge_handle(h);
+      if (m.face_handle(h) != f || m.prev_halfedge_handle(nx) != h ||
+          m.to_vertex_handle(h) != m.to_vertex_handle(m.opposite_halfedge_handle(nx)))
+        return make_violation(Rule::NonManifoldEdge, Element::Face, f.idx(), h.idx(),
+                              "face " + s(f.idx()) + " has inconsistent connectivity at half-edge " +
+                                  s(h.idx()));
       if (n < 4) k[n] = kind_of(h);
       ribs += kind_of(h) == EdgeKind::Rib;
       ++n;
-      h = m.next_halfedge_handle(h);
+      h = nx;
     } while (h != h0 && n < 5);
     degree[f.idx()] = std::uint8_t(n);
     corners += n;

@@ -181,5 +181,12 @@ void test_refine_sequences_undo_redo(void);
 void test_refine_null_out_pointers(void);
 void test_refine_errors_change_nothing(void);
 void test_refine_in_group(void);
+void test_contract_region_every_region(void);
+void test_contract_coregion_every_coregion(void);
+void test_contract_until_refused(void);
+void test_contract_after_refine(void);
+void test_contract_errors_change_nothing(void);
+void test_contract_random_sequence_undo_redo(void);
+void test_contract_region_junction_side_twice(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

@@ -168,6 +168,13 @@ static const test_case k_tests[] = {
     TEST(test_refine_null_out_pointers),
     TEST(test_refine_errors_change_nothing),
     TEST(test_refine_in_group),
+    TEST(test_contract_region_every_region),
+    TEST(test_contract_coregion_every_coregion),
+    TEST(test_contract_until_refused),
+    TEST(test_contract_after_refine),
+    TEST(test_contract_errors_change_nothing),
+    TEST(test_contract_random_sequence_undo_redo),
+    TEST(test_contract_region_junction_side_twice),
 };
 
 int main(int argc, char** argv) {

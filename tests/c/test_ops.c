@@ -7,6 +7,12 @@
  * range, where each new vertex sits, an unchanged skeleton shape (co-region),
  * pole valences, one journal step, and bit-identical undo/redo. Rejected
  * calls must leave the mesh and the journal untouched.
+ *
+ * Their inverses, pam_mesh_contract_region and pam_mesh_contract_coregion,
+ * are run on every region and co-region too: each call either contracts
+ * (then the result is predicted from the old mesh — which vertices merge
+ * where, every face and edge, the renumbering of faces — and undo/redo are
+ * exact) or is refused with PAM_ERR_NOT_PAM and changes nothing.
  */
 #include "check.h"
 
@@ -58,6 +64,11 @@ typedef struct fixture {
     const char* name;
     long long euler; /* V - E + F */
     pam_status (*make)(pam_mesh** out);
+    /* How many regions and co-regions contraction must refuse (each tried on
+     * a fresh mesh), from §3.1: a fan with no ring of quads beyond it has
+     * nothing to become the new fan, and a co-region crossing a rib loop of
+     * three vertices would leave a loop of two. */
+    size_t refused_regions, refused_coregions;
 } fixture;
 
 static pam_status make_capsule(pam_mesh** out) { return pam_mesh_create_capsule(out, NULL); }
@@ -67,6 +78,24 @@ static pam_status make_capsule_1x5(pam_mesh** out) {
     pam_capsule_options_init(&o);
     o.rib_loops = 1;
     o.spines = 5;
+    return pam_mesh_create_capsule(out, &o);
+}
+
+/* Two rib loops: the fans have a ring beyond them. */
+static pam_status make_capsule_2x8(pam_mesh** out) {
+    pam_capsule_options o;
+    pam_capsule_options_init(&o);
+    o.rib_loops = 2;
+    o.spines = 8;
+    return pam_mesh_create_capsule(out, &o);
+}
+
+/* Three spines: every rib loop has three vertices, the fewest allowed. */
+static pam_status make_capsule_3x3(pam_mesh** out) {
+    pam_capsule_options o;
+    pam_capsule_options_init(&o);
+    o.rib_loops = 3;
+    o.spines = 3;
     return pam_mesh_create_capsule(out, &o);
 }
 
@@ -96,14 +125,22 @@ static pam_status make_junction_1x1(pam_mesh** out) {
 }
 
 static const fixture k_fixtures[] = {
-    {"capsule", 2, make_capsule},
-    {"capsule 1x5", 2, make_capsule_1x5},
-    {"torus", 0, make_torus},
-    {"torus along z", 0, make_torus_along_z},
-    {"octahedron", 2, make_octahedron},
-    {"octahedron x", 2, make_octahedron_x},
-    {"junction", 2, make_junction},
-    {"junction 1x1", 2, make_junction_1x1},
+    /* 4 loops of 8: every ring and fan merges, every co-region leaves 7 spines. */
+    {"capsule", 2, make_capsule, 0, 0},
+    /* One loop: both fans face each other, no ring beyond. */
+    {"capsule 1x5", 2, make_capsule_1x5, 2, 0},
+    {"capsule 2x8", 2, make_capsule_2x8, 0, 0},
+    /* Loops of 3 vertices: no co-region can go. */
+    {"capsule 3x3", 2, make_capsule_3x3, 0, 3},
+    /* 16 rib loops of 8 vertices; along z 7 loops of 5. */
+    {"torus", 0, make_torus, 0, 0},
+    {"torus along z", 0, make_torus_along_z, 0, 0},
+    /* One loop of 4 between two fans: the fans are refused; a co-region
+     * leaves the triangular bipyramid. */
+    {"octahedron", 2, make_octahedron, 2, 0},
+    {"octahedron x", 2, make_octahedron_x, 2, 0},
+    {"junction", 2, make_junction, 0, 0},
+    {"junction 1x1", 2, make_junction_1x1, 0, 0},
 };
 #define FIXTURE_COUNT (sizeof k_fixtures / sizeof k_fixtures[0])
 
@@ -756,5 +793,691 @@ void test_refine_in_group(void) {
     state_free(&s0);
     state_free(&s1);
     state_free(&s2);
+    pam_mesh_destroy(m);
+}
+
+/* ---- contraction ------------------------------------------------------------ */
+
+typedef pam_status (*contract_fn)(pam_mesh*, uint32_t);
+
+static const contract_fn k_contract[2] = {pam_mesh_contract_region, pam_mesh_contract_coregion};
+static const char* const k_contract_name[2] = {"contract_region", "contract_coregion"};
+
+/* What a contraction call did. */
+typedef enum contract_outcome { CONTRACTED, REFUSED, BROKEN } contract_outcome;
+
+static uint32_t uf_find(uint32_t* parent, uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+}
+
+/* Union keeping the smaller id as the root, so a class is named by its
+ * smallest old vertex. */
+static void uf_union(uint32_t* parent, uint32_t a, uint32_t b) {
+    a = uf_find(parent, a);
+    b = uf_find(parent, b);
+    if (a < b) parent[b] = a;
+    else if (b < a) parent[a] = b;
+}
+
+/* A face as a cycle of vertex classes, rotated to start at its smallest
+ * class (orientation kept), with consecutive repeats dropped. */
+typedef struct cycle {
+    uint32_t n;
+    uint32_t v[4];
+} cycle;
+
+static cycle make_cycle(const uint32_t* corners, uint32_t k, const uint32_t* cls) {
+    uint32_t raw[8];
+    uint32_t n = 0;
+    for (uint32_t i = 0; i < k && i < 8; ++i) {
+        const uint32_t c = cls[corners[i]];
+        if (n == 0 || raw[n - 1] != c) raw[n++] = c;
+    }
+    while (n > 1 && raw[n - 1] == raw[0]) --n;
+    cycle out;
+    memset(&out, 0xFF, sizeof out);
+    out.n = n;
+    if (n > 4) return out; /* not a triangle or quad: never equal to a real face */
+    uint32_t start = 0;
+    for (uint32_t i = 1; i < n; ++i)
+        if (raw[i] < raw[start]) start = i;
+    for (uint32_t i = 0; i < n; ++i) out.v[i] = raw[(start + i) % n];
+    return out;
+}
+
+static int cycle_equal(const cycle* a, const cycle* b) {
+    if (a->n != b->n) return 0;
+    for (uint32_t i = 0; i < a->n && i < 4; ++i)
+        if (a->v[i] != b->v[i]) return 0;
+    return 1;
+}
+
+/* An edge between two classes with its kind; sorted by (a, b). */
+typedef struct class_edge {
+    uint32_t a, b;
+    uint8_t kind;
+} class_edge;
+
+static int class_edge_cmp(const void* x, const void* y) {
+    const class_edge* p = (const class_edge*)x;
+    const class_edge* q = (const class_edge*)y;
+    if (p->a != q->a) return p->a < q->a ? -1 : 1;
+    if (p->b != q->b) return p->b < q->b ? -1 : 1;
+    return (int)p->kind - (int)q->kind;
+}
+
+/* The edges of a state mapped to classes, sorted, without self-loops. */
+static class_edge* class_edges(const mesh_state* s, const uint32_t* cls, size_t* out_n) {
+    class_edge* out = (class_edge*)xcalloc(s->edge_count, sizeof(class_edge));
+    size_t n = 0;
+    for (size_t e = 0; e < s->edge_count; ++e) {
+        const uint32_t x = cls[s->edge_vertices[2 * e]], y = cls[s->edge_vertices[2 * e + 1]];
+        if (x == y) continue;
+        out[n].a = x < y ? x : y;
+        out[n].b = x < y ? y : x;
+        out[n].kind = s->edge_kinds[e];
+        ++n;
+    }
+    qsort(out, n, sizeof(class_edge), class_edge_cmp);
+    *out_n = n;
+    return out;
+}
+
+/* Checks the contracted mesh `a` against the old mesh `b`:
+ *  - the vertices of each collapsing edge (spines of an annular region, ribs
+ *    of a co-region) or of a polar region (its loop and pole) form one class,
+ *    every other old vertex a class of its own; the new mesh has exactly one
+ *    vertex per class;
+ *  - an untouched vertex keeps its exact position, and its id if that id is
+ *    still below the vertex count (only the last vertices move, into freed
+ *    slots); a merged class sits at the midpoint of its edge, or, for a fan,
+ *    halfway between the pole and its loop's barycentre;
+ *  - every face outside the removed ones survives with its classes (a quad
+ *    beyond a fan loses its loop rib and becomes a triangle), at the id
+ *    predicted by filling each freed face slot, from the highest, with the
+ *    current last face;
+ *  - the edges are the old ones mapped to classes, merged pairwise, with
+ *    their kinds. */
+static void check_contracted_shape(const layout* b, const layout* a, const uint8_t* dead_face,
+                                   uint32_t* parent, int polar_pole, const char* what) {
+    const size_t V0 = b->s.vertex_count, F0 = b->s.face_count, V1 = a->s.vertex_count,
+                 F1 = a->s.face_count;
+    uint32_t* cls_b = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
+    uint32_t* members = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
+    double* centre = (double*)xcalloc(3 * V0, sizeof(double)); /* per root */
+    for (uint32_t v = 0; v < V0; ++v) {
+        const uint32_t r = uf_find(parent, v);
+        cls_b[v] = r;
+        ++members[r];
+        if (polar_pole < 0 || v != (uint32_t)polar_pole)
+            for (int k = 0; k < 3; ++k) centre[3 * r + k] += b->s.positions[3 * v + k];
+    }
+    size_t classes = 0;
+    for (uint32_t v = 0; v < V0; ++v) {
+        if (cls_b[v] != v) continue;
+        ++classes;
+        if (members[v] < 2) continue;
+        if (polar_pole >= 0 && uf_find(parent, (uint32_t)polar_pole) == v) {
+            /* The pole moves halfway to its loop's barycentre. */
+            for (int k = 0; k < 3; ++k)
+                centre[3 * v + k] = 0.5 * (b->s.positions[3 * (size_t)polar_pole + k] +
+                                           centre[3 * v + k] / (double)(members[v] - 1));
+        } else {
+            for (int k = 0; k < 3; ++k) centre[3 * v + k] /= (double)members[v];
+        }
+    }
+    CHECK(classes == V1, "%s: %zu vertices after contraction, expected %zu (one per merged class)", what,
+          V1, classes);
+
+    /* Each new vertex to its class. */
+    uint32_t* cls_a = (uint32_t*)xcalloc(V1, sizeof(uint32_t));
+    uint8_t* used = (uint8_t*)xcalloc(V0, 1);
+    size_t kept_failures = 0, match_failures = 0, repeat_failures = 0;
+    for (uint32_t w = 0; w < V1; ++w) {
+        const double* p = a->s.positions + 3 * (size_t)w;
+        uint32_t found = UINT32_MAX;
+        if (w < V0 && members[cls_b[w]] == 1) {
+            /* Untouched and below the new count: same id, same bits. */
+            if (memcmp(p, b->s.positions + 3 * (size_t)w, 3 * sizeof(double)) == 0) found = w;
+            else ++kept_failures;
+        } else {
+            size_t hits = 0;
+            for (uint32_t v = 0; v < V0; ++v) {
+                if (cls_b[v] != v) continue;
+                int hit;
+                if (members[v] == 1) {
+                    /* An untouched vertex may only move down from the top. */
+                    hit = v >= V1 && memcmp(p, b->s.positions + 3 * (size_t)v, 3 * sizeof(double)) == 0;
+                } else {
+                    hit = 1;
+                    for (int k = 0; k < 3; ++k)
+                        hit &= fabs(p[k] - centre[3 * v + k]) <= 1e-12 * (1.0 + fabs(centre[3 * v + k]));
+                }
+                if (hit) {
+                    found = v;
+                    ++hits;
+                }
+            }
+            if (hits != 1) {
+                ++match_failures;
+                found = UINT32_MAX;
+            }
+        }
+        if (found == UINT32_MAX) {
+            cls_a[w] = (uint32_t)(V0 + w); /* a class no old vertex has */
+            continue;
+        }
+        repeat_failures += used[found];
+        used[found] = 1;
+        cls_a[w] = found;
+    }
+    CHECK(kept_failures == 0, "%s: %zu untouched vertices below the new vertex count moved or changed id",
+          what, kept_failures);
+    CHECK(match_failures == 0,
+          "%s: %zu vertices are neither a merged edge at its midpoint nor an untouched vertex moved down from "
+          "the top", what, match_failures);
+    CHECK(repeat_failures == 0, "%s: %zu classes appear twice", what, repeat_failures);
+
+    /* Faces: old face slot[i] now has id i. */
+    size_t* slot = (size_t*)xcalloc(F0, sizeof(size_t));
+    size_t live = F0;
+    for (size_t f = 0; f < F0; ++f) slot[f] = f;
+    for (size_t f = F0; f-- > 0;) {
+        if (!dead_face[f]) continue;
+        --live;
+        if (f != live) slot[f] = slot[live];
+    }
+    CHECK(live == F1, "%s: %zu faces, expected %zu", what, F1, live);
+    size_t face_failures = 0;
+    for (size_t i = 0; i < F1 && i < live; ++i) {
+        const size_t f = slot[i];
+        const cycle want = make_cycle(b->s.indices + b->face_offset[f], b->s.sizes[f], cls_b);
+        const cycle got = make_cycle(a->s.indices + a->face_offset[i], a->s.sizes[i], cls_a);
+        if (!cycle_equal(&want, &got) || want.n < 3 || got.n != a->s.sizes[i]) {
+            if (face_failures == 0)
+                fprintf(stderr, "  %s: face %zu (old face %zu) is not the old face with merged vertices\n",
+                        what, i, f);
+            ++face_failures;
+        }
+    }
+    CHECK(face_failures == 0, "%s: %zu faces differ from the prediction", what, face_failures);
+
+    /* Edges: the old ones between classes, each merged pair once. */
+    size_t nb = 0, na = 0;
+    class_edge* eb = class_edges(&b->s, cls_b, &nb);
+    class_edge* ea = class_edges(&a->s, cls_a, &na);
+    size_t unique = 0, kind_conflicts = 0;
+    for (size_t i = 0; i < nb; ++i) {
+        if (unique > 0 && eb[unique - 1].a == eb[i].a && eb[unique - 1].b == eb[i].b) {
+            kind_conflicts += eb[unique - 1].kind != eb[i].kind;
+            continue;
+        }
+        eb[unique++] = eb[i];
+    }
+    CHECK(kind_conflicts == 0, "%s: %zu merging edge pairs have different kinds", what, kind_conflicts);
+    CHECK(na == a->s.edge_count, "%s: %zu edges join a vertex to itself", what, a->s.edge_count - na);
+    int edges_ok = na == unique;
+    for (size_t i = 0; edges_ok && i < na; ++i)
+        edges_ok = ea[i].a == eb[i].a && ea[i].b == eb[i].b && ea[i].kind == eb[i].kind;
+    CHECK(edges_ok, "%s: the edges (%zu) are not the old ones merged (%zu)", what, na, unique);
+
+    free(eb);
+    free(ea);
+    free(slot);
+    free(used);
+    free(cls_a);
+    free(centre);
+    free(members);
+    free(cls_b);
+}
+
+/* Contracts the region (coregion = 0) or co-region (1) of `face` and checks
+ * the result. A refusal must be PAM_ERR_NOT_PAM with a message and leave the
+ * mesh and journal as they were. */
+static contract_outcome check_contract(pam_mesh* m, uint32_t face, int coregion, const char* what,
+                                       long long euler) {
+    layout b, a;
+    if (!layout_capture(&b, m)) {
+        layout_free(&b);
+        return BROKEN;
+    }
+    const size_t V0 = b.s.vertex_count, F0 = b.s.face_count;
+    const uint32_t label = coregion ? b.face_coregion[face] : b.face_region[face];
+    const int polar = !coregion && b.region_kind[label] == PAM_REGION_POLAR;
+    uint8_t* dead_face = (uint8_t*)xcalloc(F0, 1);
+    uint32_t* parent = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
+    uint8_t* rib_seen = (uint8_t*)xcalloc(b.s.edge_count, 1);
+    for (uint32_t v = 0; v < V0; ++v) parent[v] = v;
+    size_t nf = 0, tris = 0, ribs = 0;
+    int pole = -1;
+    for (size_t f = 0; f < F0; ++f) {
+        if ((coregion ? b.face_coregion[f] : b.face_region[f]) != label) continue;
+        dead_face[f] = 1;
+        ++nf;
+        tris += b.s.sizes[f] == 3;
+        const uint32_t k = b.s.sizes[f];
+        const uint32_t* c = b.s.indices + b.face_offset[f];
+        for (uint32_t i = 0; i < k; ++i) {
+            const uint32_t v = c[i], w = c[(i + 1) % k];
+            if (polar) {
+                /* The fan's loop and pole become one vertex. */
+                uf_union(parent, v, w);
+                if (b.is_pole[v]) pole = (int)v;
+                continue;
+            }
+            const long long e = state_edge(&b.s, v, w);
+            if (e < 0) continue;
+            const uint8_t kind = b.s.edge_kinds[e];
+            if (kind == PAM_EDGE_RIB && !rib_seen[e]) {
+                rib_seen[e] = 1;
+                ++ribs;
+            }
+            /* A region's spines collapse; a co-region's ribs collapse. */
+            if (kind == (coregion ? PAM_EDGE_RIB : PAM_EDGE_SPINE)) uf_union(parent, v, w);
+        }
+    }
+    free(rib_seen);
+    if (polar) CHECK(pole >= 0, "%s: a polar region without a pole", what);
+    const pam_journal_info j0 = journal_info(m);
+
+    const pam_status status = k_contract[coregion](m, face);
+    if (status != PAM_OK) {
+        char message[512];
+        snprintf(message, sizeof message, "%s", pam_last_error_message());
+        CHECK_STATUS(status, PAM_ERR_NOT_PAM);
+        CHECK(strstr(message, k_contract_name[coregion]) != NULL, "%s: the refusal does not name %s: \"%s\"",
+              what, k_contract_name[coregion], message);
+        CHECK(state_matches(&b.s, m), "%s: a refused contraction changed the mesh (%s)", what, message);
+        const pam_journal_info j1 = journal_info(m);
+        CHECK(journal_same(&j0, &j1), "%s: a refused contraction changed the journal", what);
+        pam_counts c = get_counts(m);
+        CHECK(counts_equal(&c, &b.c), "%s: a refused contraction changed the counts", what);
+        free(dead_face);
+        free(parent);
+        layout_free(&b);
+        return status == PAM_ERR_NOT_PAM ? REFUSED : BROKEN;
+    }
+    check_pam_structure(m, what, euler);
+    if (!layout_capture(&a, m)) {
+        layout_free(&a);
+        layout_free(&b);
+        free(dead_face);
+        free(parent);
+        return BROKEN;
+    }
+    const long long n = (long long)nf;
+    growth g;
+    if (!coregion) {
+        /* A ring's quads go and its two loops merge; a fan's triangles go and
+         * the quads of the ring beyond become the fan. Either way one loop,
+         * one annular region and n quads fewer. */
+        const growth r = {
+            .vertices = -n, .edges = -2 * n, .faces = -n, .triangles = 0, .quads = -n, .rib_edges = -n,
+            .spine_edges = -n, .regions = -1, .polar_regions = 0, .annular_regions = -1, .coregions = 0,
+            .rib_loops = -1, .skeleton_nodes = -1, .skeleton_arcs = -1,
+        };
+        g = r;
+    } else {
+        /* One vertex per rib; the spines on the two sides merge (one per face). */
+        const long long rr = (long long)ribs, t3 = (long long)tris;
+        const growth r = {
+            .vertices = -rr, .edges = -(rr + n), .faces = -n, .triangles = -t3, .quads = -(n - t3),
+            .rib_edges = -rr, .spine_edges = -n, .regions = 0, .polar_regions = 0, .annular_regions = 0,
+            .coregions = -1, .rib_loops = 0, .skeleton_nodes = 0, .skeleton_arcs = 0,
+        };
+        g = r;
+    }
+    check_growth(&b.c, &a.c, &g, what);
+    CHECK(a.c.poles == b.c.poles, "%s: poles %zu -> %zu", what, b.c.poles, a.c.poles);
+    if (coregion) {
+        /* The skeleton keeps its nodes: as many of each kind (loops are
+         * numbered by their smallest vertex, which renumbering may change). */
+        size_t kinds_b[3] = {0, 0, 0}, kinds_a[3] = {0, 0, 0};
+        for (size_t i = 0; i < b.c.skeleton_nodes; ++i) kinds_b[b.node_kind[i] % 3]++;
+        for (size_t i = 0; i < a.c.skeleton_nodes; ++i) kinds_a[a.node_kind[i] % 3]++;
+        CHECK(memcmp(kinds_a, kinds_b, sizeof kinds_a) == 0,
+              "%s: nodes (poles, loops, junctions) %zu/%zu/%zu -> %zu/%zu/%zu", what, kinds_b[0], kinds_b[1],
+              kinds_b[2], kinds_a[0], kinds_a[1], kinds_a[2]);
+    }
+    check_contracted_shape(&b, &a, dead_face, parent, polar ? pole : -1, what);
+    /* Inside an open group the step folds into the group; the caller checks
+     * the group's undo. */
+    if (j0.group_depth == 0) check_undo_redo(m, &b, &a, &j0, what);
+    free(dead_face);
+    free(parent);
+    layout_free(&a);
+    layout_free(&b);
+    return CONTRACTED;
+}
+
+/* Every region (coregion = 0) or co-region (1) of every fixture, each on a
+ * fresh mesh: the fixture's expected number of refusals, and the named ones
+ * (see k_fixtures) in particular. */
+static void contract_every_group(int coregion) {
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        const fixture* F = &k_fixtures[fx];
+        pam_mesh* probe = NULL;
+        if (!CHECK_OK(F->make(&probe))) continue;
+        size_t groups = 0;
+        uint32_t* faces = first_faces(probe, !coregion, &groups);
+        const pam_counts c = get_counts(probe);
+        uint8_t* kinds = (uint8_t*)xcalloc(c.regions, 1);
+        size_t n = 0;
+        CHECK_OK(pam_mesh_get_region_kinds(kinds, c.regions, &n, probe));
+        uint32_t* face_region = (uint32_t*)xcalloc(c.faces, sizeof(uint32_t));
+        CHECK_OK(pam_mesh_get_face_regions(face_region, c.faces, &n, probe));
+        pam_mesh_destroy(probe);
+        size_t refused = 0, contracted = 0, refused_annular = 0;
+        for (size_t g = 0; g < groups; ++g) {
+            if (!CHECK(faces[g] != UINT32_MAX, "%s: group %zu without faces", F->name, g)) continue;
+            pam_mesh* m = NULL;
+            if (!CHECK_OK(F->make(&m))) break;
+            char what[160];
+            snprintf(what, sizeof what, "%s, %s %zu (face %u)", F->name, coregion ? "co-region" : "region", g,
+                     faces[g]);
+            const contract_outcome r = check_contract(m, faces[g], coregion, what, F->euler);
+            CHECK(r != BROKEN, "%s: the contraction failed unexpectedly", what);
+            if (r == REFUSED) {
+                ++refused;
+                refused_annular += !coregion && kinds[face_region[faces[g]]] != PAM_REGION_POLAR;
+            }
+            contracted += r == CONTRACTED;
+            pam_mesh_destroy(m);
+        }
+        const size_t want = coregion ? F->refused_coregions : F->refused_regions;
+        CHECK(refused == want, "%s: %zu of %zu %s refused, expected %zu", F->name, refused, groups,
+              coregion ? "co-regions" : "regions", want);
+        CHECK(contracted + refused == groups, "%s: %zu contracted + %zu refused of %zu", F->name, contracted,
+              refused, groups);
+        /* The fixtures' refusals are all fans without a ring beyond. */
+        CHECK(refused_annular == 0, "%s: %zu rings refused", F->name, refused_annular);
+        free(face_region);
+        free(kinds);
+        free(faces);
+    }
+}
+
+void test_contract_region_every_region(void) { contract_every_group(0); }
+
+void test_contract_coregion_every_coregion(void) { contract_every_group(1); }
+
+/* Contracting over and over on one mesh until the library refuses: the
+ * refusal comes exactly where §3.1 says the result would stop being a PAM,
+ * and the whole chain undoes and redoes exactly. */
+void test_contract_until_refused(void) {
+    typedef struct chain {
+        const char* name;
+        pam_status (*make)(pam_mesh**);
+        long long euler;
+        int coregion;
+        int annular_first; /* contract the first annular region, else face 0's region */
+        size_t steps;      /* contractions that must succeed before the refusal */
+    } chain;
+    static const chain chains[] = {
+        /* 4 loops -> 1; then each fan faces the other fan: no ring beyond. */
+        {"capsule, rings", make_capsule, 2, 0, 1, 3},
+        /* The lower fan eats the rings one by one, then faces the upper fan. */
+        {"capsule, lower fan", make_capsule, 2, 0, 0, 3},
+        /* 8 spines -> 3; a fourth would leave loops of two vertices. */
+        {"capsule, co-regions", make_capsule, 2, 1, 0, 5},
+        /* 7 loops -> 3; 2 would make two rings between the same loops, whose
+         * spines would be double edges. */
+        {"torus along z, regions", make_torus_along_z, 0, 0, 0, 4},
+        /* 5 spines around each loop -> 3. */
+        {"torus along z, co-regions", make_torus_along_z, 0, 1, 0, 2},
+        /* A branch is eaten until its fan reaches the junction loop. */
+        {"junction, face 0", make_junction, 2, 0, 0, 4},
+        {"octahedron, co-regions", make_octahedron, 2, 1, 0, 1},
+    };
+    for (size_t c = 0; c < sizeof chains / sizeof chains[0]; ++c) {
+        const chain* C = &chains[c];
+        pam_mesh* m = NULL;
+        if (!CHECK_OK(C->make(&m))) continue;
+        enum { MAX_STEPS = 16 };
+        mesh_state states[MAX_STEPS + 1];
+        state_capture(&states[0], m);
+        size_t done = 0;
+        contract_outcome r = CONTRACTED;
+        while (done < MAX_STEPS) {
+            uint32_t face = 0;
+            if (C->annular_first) {
+                const pam_counts k = get_counts(m);
+                uint8_t* kinds = (uint8_t*)xcalloc(k.regions, 1);
+                uint32_t* regions = (uint32_t*)xcalloc(k.faces, sizeof(uint32_t));
+                size_t n = 0;
+                CHECK_OK(pam_mesh_get_region_kinds(kinds, k.regions, &n, m));
+                CHECK_OK(pam_mesh_get_face_regions(regions, k.faces, &n, m));
+                for (size_t f = 0; f < k.faces; ++f)
+                    if (kinds[regions[f]] == PAM_REGION_ANNULAR) {
+                        face = (uint32_t)f;
+                        break;
+                    }
+                free(kinds);
+                free(regions);
+            }
+            char what[160];
+            snprintf(what, sizeof what, "%s, step %zu (face %u)", C->name, done, face);
+            r = check_contract(m, face, C->coregion, what, C->euler);
+            if (r != CONTRACTED) break;
+            state_capture(&states[++done], m);
+        }
+        CHECK(r == REFUSED, "%s: the chain ended with %s", C->name, r == BROKEN ? "an error" : "no refusal");
+        CHECK(done == C->steps, "%s: %zu contractions before the refusal, expected %zu", C->name, done, C->steps);
+        CHECK_EQ(journal_info(m).undo_steps, done);
+        for (size_t i = done; i > 0; --i) {
+            if (!CHECK_OK(pam_journal_undo(m))) break;
+            CHECK(state_matches(&states[i - 1], m), "%s: undo to step %zu is not bit-identical", C->name, i - 1);
+        }
+        for (size_t i = 1; i <= done; ++i) {
+            if (!CHECK_OK(pam_journal_redo(m))) break;
+            CHECK(state_matches(&states[i], m), "%s: redo to step %zu is not bit-identical", C->name, i);
+        }
+        CHECK_STATUS(pam_journal_redo(m), PAM_ERR_NOTHING_TO_REDO);
+        for (size_t i = 0; i <= done; ++i) state_free(&states[i]);
+        pam_mesh_destroy(m);
+    }
+}
+
+/* A refinement followed by contracting the part it created gives back the
+ * old counts (§3.1: the operations are inverses up to positions), and both
+ * in one journal group undo as one exact step. */
+void test_contract_after_refine(void) {
+    static const refine_fn refine[2] = {pam_mesh_refine_region, pam_mesh_refine_coregion};
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        const fixture* F = &k_fixtures[fx];
+        for (int k = 0; k < 2; ++k) {
+            pam_mesh* m = NULL;
+            if (!CHECK_OK(F->make(&m))) continue;
+            mesh_state s0;
+            state_capture(&s0, m);
+            const pam_counts c0 = get_counts(m);
+            const uint32_t face = (uint32_t)(c0.faces / 3);
+            CHECK_OK(pam_journal_begin_group(m, "refine and contract"));
+            CHECK_OK(refine[k](NULL, NULL, m, face, 0.4));
+            /* The new faces are appended; the first one lies in the new part. */
+            char what[160];
+            snprintf(what, sizeof what, "%s, %s after refining face %u", F->name, k_contract_name[k], face);
+            const contract_outcome r = check_contract(m, (uint32_t)c0.faces, k, what, F->euler);
+            CHECK(r == CONTRACTED, "%s: refused or failed", what);
+            CHECK_OK(pam_journal_end_group(m));
+            const pam_counts c1 = get_counts(m);
+            CHECK(counts_equal(&c0, &c1), "%s: the counts did not come back", what);
+            check_pam_structure(m, what, F->euler);
+            mesh_state s1;
+            state_capture(&s1, m);
+            CHECK_EQ(journal_info(m).undo_steps, 1);
+            CHECK_OK(pam_journal_undo(m));
+            CHECK(state_matches(&s0, m), "%s: undo of the group is not bit-identical", what);
+            CHECK_OK(pam_journal_redo(m));
+            CHECK(state_matches(&s1, m), "%s: redo of the group is not bit-identical", what);
+            state_free(&s1);
+            state_free(&s0);
+            pam_mesh_destroy(m);
+        }
+    }
+}
+
+/* A NULL mesh, a face out of range and refusals change nothing: not the
+ * mesh, not the undo or redo list. */
+void test_contract_errors_change_nothing(void) {
+    for (size_t fx = 0; fx < FIXTURE_COUNT; ++fx) {
+        pam_mesh* m = NULL;
+        if (!CHECK_OK(k_fixtures[fx].make(&m))) continue;
+        CHECK_OK(pam_mesh_refine_region(NULL, NULL, m, 0, 0.5));
+        CHECK_OK(pam_mesh_refine_coregion(NULL, NULL, m, 0, 0.5));
+        CHECK_OK(pam_journal_undo(m));
+        mesh_state cur;
+        state_capture(&cur, m);
+        const uint32_t F = (uint32_t)cur.face_count;
+        for (int k = 0; k < 2; ++k) {
+            CHECK_REJECTED_UNCHANGED(k_contract[k](m, F), PAM_ERR_OUT_OF_RANGE, &cur, m);
+            {
+                const char* msg = pam_last_error_message();
+                CHECK(strstr(msg, "face") != NULL, "the message names the face: \"%s\"", msg);
+            }
+            CHECK_REJECTED_UNCHANGED(k_contract[k](m, F + 1000), PAM_ERR_OUT_OF_RANGE, &cur, m);
+            CHECK_REJECTED_UNCHANGED(k_contract[k](m, UINT32_MAX), PAM_ERR_OUT_OF_RANGE, &cur, m);
+            CHECK_STATUS(k_contract[k](NULL, 0), PAM_ERR_INVALID_ARGUMENT);
+            CHECK_STATUS(k_contract[k](NULL, UINT32_MAX), PAM_ERR_INVALID_ARGUMENT);
+            CHECK(state_matches(&cur, m), "a call on a NULL mesh changed another mesh");
+        }
+        CHECK_EQ(journal_info(m).redo_steps, 1);
+        if (CHECK_OK(pam_journal_redo(m))) check_pam_structure(m, k_fixtures[fx].name, k_fixtures[fx].euler);
+        state_free(&cur);
+        pam_mesh_destroy(m);
+    }
+    /* A refusal keeps a pending redo step. */
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_octahedron(&m, 1.0, 2))) return;
+    CHECK_OK(pam_mesh_refine_coregion(NULL, NULL, m, 0, 0.5));
+    CHECK_OK(pam_journal_undo(m));
+    mesh_state cur;
+    state_capture(&cur, m);
+    CHECK_REJECTED_UNCHANGED(pam_mesh_contract_region(m, 0), PAM_ERR_NOT_PAM, &cur, m);
+    CHECK_REJECTED_UNCHANGED(pam_mesh_contract_region(m, 7), PAM_ERR_NOT_PAM, &cur, m);
+    CHECK_EQ(journal_info(m).redo_steps, 1);
+    CHECK_OK(pam_journal_redo(m));
+    check_pam_structure(m, "octahedron after a refused contraction and a redo", 2);
+    state_free(&cur);
+    pam_mesh_destroy(m);
+}
+
+/* 100 random refinements and contractions of both kinds on the junction,
+ * each checked (refusals must change nothing), then all undone and redone
+ * comparing every state exactly. */
+void test_contract_random_sequence_undo_redo(void) {
+    rng_seed(0xC0A7AC7);
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_junction(&m, NULL))) return;
+    enum { CALLS = 100 };
+    mesh_state* states = (mesh_state*)xcalloc(CALLS + 1, sizeof(mesh_state));
+    state_capture(&states[0], m);
+    size_t done = 0, refused = 0, ok_by_op[4] = {0, 0, 0, 0};
+    static const char* op_names[4] = {"refine region", "refine co-region", "contract region",
+                                      "contract co-region"};
+    for (size_t i = 0; i < CALLS; ++i) {
+        const uint32_t F = (uint32_t)states[done].face_count;
+        const uint32_t face = rng_below(F);
+        const uint32_t op = rng_below(4);
+        const double t = rng_range(0.1, 0.9);
+        char what[160];
+        snprintf(what, sizeof what, "junction, call %zu: %s of face %u (t = %.3f)", i, op_names[op], face, t);
+        int ok = 0;
+        if (op == 0) ok = check_refine_region(m, face, t, what, 2);
+        else if (op == 1) ok = check_refine_coregion(m, face, t, what, 2);
+        else {
+            const contract_outcome r = check_contract(m, face, (int)(op - 2), what, 2);
+            CHECK(r != BROKEN, "%s: failed unexpectedly", what);
+            ok = r == CONTRACTED;
+            refused += r == REFUSED;
+            if (r == REFUSED)
+                CHECK(state_matches(&states[done], m), "%s: the refusal changed the mesh", what);
+        }
+        if (!ok) continue;
+        ++ok_by_op[op];
+        state_capture(&states[++done], m);
+        CHECK_EQ(journal_info(m).undo_steps, done);
+    }
+    CHECK(ok_by_op[0] > 0 && ok_by_op[1] > 0 && ok_by_op[2] > 0 && ok_by_op[3] > 0,
+          "every operation must succeed at least once (%zu, %zu, %zu, %zu)", ok_by_op[0], ok_by_op[1],
+          ok_by_op[2], ok_by_op[3]);
+    CHECK(refused > 0, "the sequence never met a refusal");
+    CHECK_EQ(done + refused, CALLS);
+    for (size_t i = done; i > 0; --i) {
+        if (!CHECK_OK(pam_journal_undo(m))) break;
+        CHECK(state_matches(&states[i - 1], m), "undo to step %zu is not bit-identical", i - 1);
+    }
+    CHECK_STATUS(pam_journal_undo(m), PAM_ERR_NOTHING_TO_UNDO);
+    for (size_t i = 1; i <= done; ++i) {
+        if (!CHECK_OK(pam_journal_redo(m))) break;
+        CHECK(state_matches(&states[i], m), "redo to step %zu is not bit-identical", i);
+    }
+    CHECK_STATUS(pam_journal_redo(m), PAM_ERR_NOTHING_TO_REDO);
+    check_pam_structure(m, "junction after the random sequence", 2);
+    for (size_t i = 0; i <= done; ++i) state_free(&states[i]);
+    free(states);
+    pam_mesh_destroy(m);
+}
+
+/* An annular region between a simple loop and a junction loop whose
+ * junction side passes through one vertex twice (two of the region's spines
+ * end at it), reached from junction 1x1 by 13 operations (t = 1/2). Merging
+ * the spines identifies two vertices of the simple loop with that vertex;
+ * the contraction must either be refused or give exactly that mesh. */
+void test_contract_region_junction_side_twice(void) {
+    typedef struct step {
+        int op; /* 0 refine region, 1 refine co-region, 2 contract region, 3 contract co-region */
+        uint32_t face;
+    } step;
+    static const step steps[] = {{0, 22}, {0, 11}, {3, 25}, {1, 6}, {0, 2}, {2, 5}, {2, 20},
+                                 {1, 20}, {2, 3}, {3, 19}, {1, 10}, {0, 5}, {3, 18}};
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(make_junction_1x1(&m))) return;
+    for (size_t i = 0; i < sizeof steps / sizeof steps[0]; ++i) {
+        const step* s = &steps[i];
+        pam_status st;
+        if (s->op == 0) st = pam_mesh_refine_region(NULL, NULL, m, s->face, 0.5);
+        else if (s->op == 1) st = pam_mesh_refine_coregion(NULL, NULL, m, s->face, 0.5);
+        else st = k_contract[s->op - 2](m, s->face);
+        if (!CHECK(st == PAM_OK, "step %zu (op %d, face %u): %s: %s", i, s->op, s->face, pam_status_name(st),
+                   pam_last_error_message())) {
+            pam_mesh_destroy(m);
+            return;
+        }
+    }
+    check_pam_structure(m, "junction 1x1 after 13 steps", 2);
+    /* Face 27's region: 6 quads, 6 spines, but only 5 distinct vertices on
+     * its junction side. */
+    layout L;
+    if (layout_capture(&L, m)) {
+        const uint32_t region = L.face_region[27];
+        uint32_t* spine_ends = (uint32_t*)xcalloc(L.s.vertex_count, sizeof(uint32_t));
+        size_t spines = 0, shared = 0;
+        for (size_t e = 0; e < L.s.edge_count; ++e) {
+            if (L.s.edge_kinds[e] != PAM_EDGE_SPINE) continue;
+            const uint32_t x = L.s.edge_vertices[2 * e], y = L.s.edge_vertices[2 * e + 1];
+            int in_region = 0;
+            for (size_t f = 0; f < L.s.face_count && !in_region; ++f) {
+                if (L.face_region[f] != region) continue;
+                int hx = 0, hy = 0;
+                for (uint32_t i = 0; i < L.s.sizes[f]; ++i) {
+                    hx |= L.s.indices[L.face_offset[f] + i] == x;
+                    hy |= L.s.indices[L.face_offset[f] + i] == y;
+                }
+                in_region = hx && hy;
+            }
+            if (!in_region) continue;
+            ++spines;
+            shared += ++spine_ends[x] == 2;
+            shared += ++spine_ends[y] == 2;
+        }
+        CHECK(spines == 6 && shared == 1, "the set-up changed: %zu spines, %zu vertices on two of them", spines,
+              shared);
+        free(spine_ends);
+    }
+    layout_free(&L);
+    const contract_outcome r = check_contract(m, 27, 0, "junction 1x1, region of face 27", 2);
+    CHECK(r != BROKEN, "contracting the region of face 27 failed unexpectedly");
     pam_mesh_destroy(m);
 }

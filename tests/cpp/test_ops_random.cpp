@@ -1,5 +1,6 @@
 // Randomized sequences of the §3.1 operations on every fixture: refine and
-// contract regions and co-regions, incise + cap, cut + attach. Every step is
+// contract regions and co-regions, incise + cap, cut + attach, remove a
+// feature. Every step is
 // validated; each sequence is then undone and compared bit for bit with its
 // start. Seeded (PAMESH_TEST_SEED overrides); the seed is printed.
 #include "journal/journal.h"
@@ -12,6 +13,7 @@
 #include "ops/incise.h"
 #include "ops/refine_coregion.h"
 #include "ops/refine_region.h"
+#include "ops/remove_feature.h"
 #include "test_helpers.h"
 
 #include <gtest/gtest.h>
@@ -58,13 +60,13 @@ std::vector<VH> simple_loop(const Mesh& mesh, HH h) {
 }
 
 // One random operation; false if it was refused (mesh unchanged).
-const char* const kOpNames[6] = {"refine region", "refine co-region", "contract region",
-                                 "contract co-region", "incise + cap", "cut + attach"};
+const char* const kOpNames[7] = {"refine region", "refine co-region", "contract region",
+                                 "contract co-region", "incise + cap", "cut + attach", "remove"};
 
 bool random_op(Mesh& m, Journal& j, std::mt19937_64& rng, int& op) {
   const FH f(int(rng() % m.n_faces()));
   const HH h(int(rng() % m.poly().n_halfedges()));
-  op = int(rng() % 6);
+  op = int(rng() % 7);
   try {
     switch (op) {
       case 0: refine_region(m, &j, f, 0.2 + 0.6 * double(rng() % 1000) / 1000); return true;
@@ -79,6 +81,10 @@ bool random_op(Mesh& m, Journal& j, std::mt19937_64& rng, int& op) {
         cap_boundary(m, &j, r.boundary);
         return true;
       }
+      case 6:
+        if (m.kind(h) != EdgeKind::Rib) return false;
+        remove_feature(m, &j, h);
+        return true;
       default: {  // cut a whole loop + attach a branch on each side
         if (m.kind(h) != EdgeKind::Rib) return false;
         auto loop = simple_loop(m, h);

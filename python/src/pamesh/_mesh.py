@@ -583,6 +583,34 @@ class Mesh:
         refine_region."""
         return self._refine(_c.pam_mesh_refine_coregion, face, t)
 
+    def contract_region(self, face: int) -> None:
+        """Contract the region containing `face`, the inverse of
+        refine_region: every spine of an annular region collapses to its
+        midpoint, merging its two rib loops; a polar region's loop merges
+        into its pole (moved halfway to the loop's barycentre) and the ring
+        beyond becomes the fan. The region's n faces and n vertices go; the
+        skeleton loses a node and an arc.
+
+        Ids are renumbered: each freed vertex, edge and face id is filled by
+        moving the last element of its kind into it. Raises OutOfRangeError
+        for a bad face and NotPamError (with the library's reason) when the
+        result would not be a PAM, e.g. a fan with no ring of quads beyond
+        it; the mesh and journal are then unchanged. One journal step; cost
+        O(region)."""
+        _check(_c.pam_mesh_contract_region(self._h, self._id(face, "face")))
+
+    def contract_coregion(self, face: int) -> None:
+        """Contract the co-region containing `face`, the inverse of
+        refine_coregion: every rib of it collapses to its midpoint, so the
+        spines on its two sides merge and the poles at its ends lose one
+        spine. Its faces and one vertex per rib go; the skeleton keeps its
+        nodes and arcs. Renumbers as contract_region. Raises OutOfRangeError
+        for a bad face and NotPamError when a rib loop would drop below
+        three vertices, a pole below three spines, or a double edge would
+        form; the mesh and journal are then unchanged. One journal step;
+        cost O(co-region)."""
+        _check(_c.pam_mesh_contract_coregion(self._h, self._id(face, "face")))
+
     def load_into(self, path: PathLike, seed: Seed = None) -> None:
         """Replace this mesh by a file's contents (ids are renumbered); on
         failure it is unchanged. One journal step, so undo() restores it."""

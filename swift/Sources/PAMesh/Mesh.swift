@@ -416,6 +416,36 @@ public final class Mesh {
         try refine { pam_mesh_refine_coregion($0, $1, handle, face, t) }
     }
 
+    /// Contracts the region containing `face`, the inverse of
+    /// `refineRegion(face:t:)`: every spine edge of an annular region
+    /// collapses to its midpoint, merging its two rib loops; a polar region's
+    /// loop merges into its pole (moved halfway to the loop's barycentre) and
+    /// the ring beyond becomes the fan. The region's n faces and n vertices
+    /// go; the skeleton loses a node and an arc.
+    ///
+    /// Ids are renumbered: each freed vertex, edge and face id is filled by
+    /// moving the last element of its kind into it.
+    /// - Throws: `.outOfRange` for a bad face; `.notPAM`, with the library's
+    ///   reason, when the result would not be a PAM (e.g. a fan with no ring
+    ///   of quads beyond it). The mesh and journal are then unchanged.
+    /// - Complexity: O(region); one journal step.
+    public func contractRegion(face: UInt32) throws {
+        try check(pam_mesh_contract_region(handle, face))
+    }
+
+    /// Contracts the co-region containing `face`, the inverse of
+    /// `refineCoregion(face:t:)`: every rib edge of it collapses to its
+    /// midpoint, so the spines on its two sides merge and the poles at its
+    /// ends lose one spine. Its faces and one vertex per rib go; the
+    /// skeleton keeps its nodes and arcs. Renumbers as `contractRegion(face:)`.
+    /// - Throws: `.outOfRange` for a bad face; `.notPAM` when a rib loop would
+    ///   drop below three vertices, a pole below three spines, or a double
+    ///   edge would form. The mesh and journal are then unchanged.
+    /// - Complexity: O(co-region); one journal step.
+    public func contractCoregion(face: UInt32) throws {
+        try check(pam_mesh_contract_coregion(handle, face))
+    }
+
     /// Runs a refinement and turns its (first, count) result into the ids.
     private func refine(_ call: (UnsafeMutablePointer<UInt32>, UnsafeMutablePointer<Int>) -> pam_status) throws
         -> [UInt32] {

@@ -1,7 +1,9 @@
 // Primitive operations of §3.1 through the Swift API: refineRegion (Figure 5a)
 // and refineCoregion (Figure 5b) on every fixture — validity, counts, the
 // returned ids, where the new vertices sit, the skeleton, exact undo/redo —
-// and rejected calls that change neither the mesh nor the journal.
+// and rejected calls that change neither the mesh nor the journal. Their
+// inverses contractRegion and contractCoregion either contract (valid result,
+// counts, exact undo/redo) or throw .notPAM and change nothing.
 import XCTest
 import PAMesh
 
@@ -375,5 +377,239 @@ final class OpsTests: XCTestCase {
         XCTAssertEqual(try MeshState(mesh), before)
         try mesh.redo()
         XCTAssertEqual(try MeshState(mesh), after)
+    }
+
+    // MARK: - Contraction
+
+    /// The refinement fixtures and two more capsules, with how many regions
+    /// and co-regions contraction must refuse (each tried on a fresh mesh): a
+    /// fan needs a ring of quads beyond it to become the new fan, and a
+    /// co-region crossing loops of three vertices would leave loops of two.
+    private var contractionFixtures: [(name: String, euler: Int, make: () throws -> Mesh,
+                                       refusedRegions: Int, refusedCoregions: Int)] {
+        let refusals: [String: (Int, Int)] = [
+            "capsule 1x5": (2, 0), "octahedron": (2, 0), "octahedron x": (2, 0),
+        ]
+        var all = fixtures.map { f in
+            (name: f.name, euler: f.euler, make: f.make, refusedRegions: refusals[f.name]?.0 ?? 0,
+             refusedCoregions: refusals[f.name]?.1 ?? 0)
+        }
+        all.append((name: "capsule 2x8", euler: 2, make: { try Mesh.capsule(ribLoops: 2, spines: 8) },
+                    refusedRegions: 0, refusedCoregions: 0))
+        all.append((name: "capsule 3x3", euler: 2, make: { try Mesh.capsule(ribLoops: 3, spines: 3) },
+                    refusedRegions: 0, refusedCoregions: 3))
+        return all
+    }
+
+    private func kindTally(_ kinds: [NodeKind]) -> [NodeKind: Int] {
+        kinds.reduce(into: [:]) { $0[$1, default: 0] += 1 }
+    }
+
+    /// Contracts the region (or co-region) of `face`. Returns true when it
+    /// contracted (and was checked), false when it was refused with .notPAM
+    /// and changed nothing.
+    @discardableResult
+    private func checkContract(_ mesh: Mesh, face: UInt32, coregion: Bool, euler: Int, _ what: String) throws
+        -> Bool {
+        let before = try MeshState(mesh)
+        let counts = try mesh.counts
+        let journal = try mesh.journalInfo
+        let table = try edgeTable(mesh)
+        let faces = try mesh.faces
+        let labels = coregion ? try mesh.faceCoregions : try mesh.faceRegions
+        let members = labels.indices.filter { labels[$0] == labels[Int(face)] }
+        let nodeKinds = kindTally(try mesh.skeletonNodeKinds)
+        let polar = try !coregion && mesh.regionKinds[Int(labels[Int(face)])] == .polar
+        let poles = Set(try mesh.poles)
+        var want = counts
+        let n = members.count
+        if coregion {
+            // One vertex per rib; the spines on the two sides merge, one per face.
+            var ribs = Set<Edge>()
+            for f in members {
+                let corners = faces[f]
+                for (i, v) in corners.enumerated() {
+                    let k = key(v, corners[(i + 1) % corners.count])
+                    if table[k] == .rib { ribs.insert(k) }
+                }
+            }
+            let triangles = members.filter { faces[$0].count == 3 }.count
+            want.vertices -= ribs.count; want.edges -= ribs.count + n; want.faces -= n
+            want.triangles -= triangles; want.quads -= n - triangles
+            want.ribEdges -= ribs.count; want.spineEdges -= n; want.coregions -= 1
+        } else {
+            // A ring's loops merge, or a fan's loop merges into its pole and the
+            // ring beyond becomes the fan: n quads, a loop and an annular region fewer.
+            want.vertices -= n; want.edges -= 2 * n; want.faces -= n; want.quads -= n
+            want.ribEdges -= n; want.spineEdges -= n; want.regions -= 1; want.annularRegions -= 1
+            want.ribLoops -= 1; want.skeletonNodes -= 1; want.skeletonArcs -= 1
+        }
+
+        do {
+            if coregion { try mesh.contractCoregion(face: face) } else { try mesh.contractRegion(face: face) }
+        } catch let error as PAMError {
+            XCTAssertEqual(error.status, .notPAM, "\(what): \(error)")
+            XCTAssertEqual(error.code, PAMStatus.notPAM.rawValue, what)
+            XCTAssertTrue(error.message.contains(coregion ? "contract_coregion" : "contract_region"),
+                          "\(what): message \(error.message)")
+            XCTAssertEqual(try MeshState(mesh), before, "\(what): a refusal changed the mesh")
+            XCTAssertEqual(try mesh.journalInfo, journal, "\(what): a refusal changed the journal")
+            XCTAssertEqual(try mesh.counts, counts, what)
+            return false
+        }
+        XCTAssertNil(try mesh.validate(), what)
+        let after = try mesh.counts
+        XCTAssertEqual(after, want, "\(what): counts")
+        XCTAssertEqual(after.vertices - after.edges + after.faces, euler, what)
+        if coregion {
+            XCTAssertEqual(kindTally(try mesh.skeletonNodeKinds), nodeKinds, "\(what): the skeleton's nodes changed")
+        }
+        // Surviving faces below the new count keep their ids; each freed slot
+        // takes the current last face, from the highest slot down. Corners are
+        // renumbered, but sizes are predictable: a quad beyond a fan loses
+        // its two loop corners to the pole and becomes a triangle.
+        let newFaces = try mesh.faces
+        var loop = Set<UInt32>()
+        if polar {
+            for f in members { for v in faces[f] where !poles.contains(v) { loop.insert(v) } }
+        }
+        var slot = Array(0..<faces.count)
+        var live = faces.count
+        for f in members.sorted(by: >) {
+            live -= 1
+            if f != live { slot[f] = slot[live] }
+        }
+        XCTAssertEqual(newFaces.count, live, what)
+        for i in 0..<min(live, newFaces.count) {
+            let old = faces[slot[i]]
+            let onLoop = old.filter { loop.contains($0) }.count
+            let size = old.count - onLoop + (onLoop > 0 ? 1 : 0)
+            XCTAssertEqual(newFaces[i].count, size, "\(what): face \(i) (old face \(slot[i])) size")
+        }
+        try checkUndoRedo(mesh, before: before, counts: counts, journal: journal, what)
+        return true
+    }
+
+    private func contractEveryGroup(coregion: Bool) throws {
+        for fixture in contractionFixtures {
+            let probe = try fixture.make()
+            let labels = coregion ? try probe.faceCoregions : try probe.faceRegions
+            let regions = try probe.faceRegions
+            let kinds = try probe.regionKinds
+            var refused = [UInt32]()
+            for (i, face) in firstFaces(labels).enumerated() {
+                let what = "\(fixture.name), \(coregion ? "co-region" : "region") \(i) (face \(face))"
+                if try !checkContract(try fixture.make(), face: face, coregion: coregion, euler: fixture.euler, what) {
+                    refused.append(face)
+                }
+            }
+            XCTAssertEqual(refused.count, coregion ? fixture.refusedCoregions : fixture.refusedRegions,
+                           "\(fixture.name): refused at faces \(refused)")
+            if !coregion {
+                XCTAssertTrue(refused.allSatisfy { kinds[Int(regions[Int($0)])] == .polar },
+                              "\(fixture.name): only fans are refused")
+            }
+        }
+    }
+
+    func testContractEveryRegionOfEveryFixture() throws { try contractEveryGroup(coregion: false) }
+
+    func testContractEveryCoregionOfEveryFixture() throws { try contractEveryGroup(coregion: true) }
+
+    func testContractionRefusals() throws {
+        // Either fan of the octahedron: the other fan is beyond its loop.
+        let octahedron = try Mesh.octahedron()
+        let state = try MeshState(octahedron)
+        for face in firstFaces(try octahedron.faceRegions) {
+            let error = assertPAMError(try octahedron.contractRegion(face: face))
+            XCTAssertEqual(error?.status, .notPAM)
+            XCTAssertFalse(error?.message.isEmpty ?? true)
+            XCTAssertEqual(try MeshState(octahedron), state)
+            XCTAssertEqual(try octahedron.journalInfo.undoSteps, 0)
+        }
+        // Two rib loops: a fan has a ring of quads beyond it and goes; then
+        // the two fans face each other.
+        let capsule = try Mesh.capsule(ribLoops: 2)
+        try capsule.contractRegion(face: 0)
+        XCTAssertNil(try capsule.validate())
+        XCTAssertEqual(try capsule.counts.ribLoops, 1)
+        XCTAssertEqual(try capsule.counts.poles, 2)
+        XCTAssertEqual(assertPAMError(try capsule.contractRegion(face: 0))?.status, .notPAM)
+        // Three spines: every co-region would leave loops of two vertices.
+        let thin = try Mesh.capsule(ribLoops: 3, spines: 3)
+        for face in firstFaces(try thin.faceCoregions) {
+            XCTAssertEqual(assertPAMError(try thin.contractCoregion(face: face))?.status, .notPAM)
+        }
+        XCTAssertEqual(try thin.journalInfo.undoSteps, 0)
+    }
+
+    func testContractionErrorsChangeNothing() throws {
+        for fixture in contractionFixtures {
+            let mesh = try fixture.make()
+            try mesh.refineRegion(face: 0)
+            try mesh.refineCoregion(face: 0)
+            try mesh.undo()
+            let state = try MeshState(mesh)
+            let journal = try mesh.journalInfo
+            let faces = UInt32(try mesh.counts.faces)
+            let contractions: [(String, (UInt32) throws -> Void)] = [
+                ("contractRegion", { try mesh.contractRegion(face: $0) }),
+                ("contractCoregion", { try mesh.contractCoregion(face: $0) }),
+            ]
+            for (name, contract) in contractions {
+                for face in [faces, faces + 1000, UInt32.max] {
+                    let error = assertPAMError(try contract(face))
+                    XCTAssertEqual(error?.status, .outOfRange, "\(fixture.name), \(name)(\(face))")
+                    XCTAssertTrue(error?.message.contains("face") ?? false, "\(String(describing: error))")
+                    XCTAssertEqual(try MeshState(mesh), state, "\(fixture.name), \(name)(\(face)) changed the mesh")
+                    XCTAssertEqual(try mesh.journalInfo, journal, "\(fixture.name), \(name)(\(face)) changed the journal")
+                }
+            }
+            try mesh.redo()
+            XCTAssertNil(try mesh.validate(), fixture.name)
+        }
+    }
+
+    /// A seeded mix of refinements and contractions on the small junction,
+    /// each checked, then all undone and redone bit for bit.
+    func testRandomRefinementsAndContractionsUndoAndRedoExactly() throws {
+        var rng = SplitMix64(seed: 0xC0A7_AC7E_D000_0003)
+        let mesh = try Mesh.junction(arcVertices: 1, loopsPerBranch: 1)
+        var states = [try MeshState(mesh)]
+        var succeeded = [0, 0, 0, 0], refused = 0
+        let names = ["refine region", "refine co-region", "contract region", "contract co-region"]
+        for call in 0..<60 {
+            let face = UInt32(rng.below(try mesh.counts.faces))
+            let op = rng.below(4)
+            let t = rng.uniform(0.1, 0.9)
+            let what = "call \(call): \(names[op]) of face \(face), t = \(t)"
+            switch op {
+            case 0: try checkRefineRegion(mesh, face: face, t: t, euler: 2, what)
+            case 1: try checkRefineCoregion(mesh, face: face, t: t, euler: 2, what)
+            default:
+                if try !checkContract(mesh, face: face, coregion: op == 3, euler: 2, what) {
+                    refused += 1
+                    XCTAssertEqual(try MeshState(mesh), states.last, "\(what): refused but changed")
+                    continue
+                }
+            }
+            succeeded[op] += 1
+            states.append(try MeshState(mesh))
+            XCTAssertEqual(try mesh.journalInfo.undoSteps, states.count - 1, what)
+        }
+        XCTAssertTrue(succeeded.allSatisfy { $0 > 0 }, "every operation succeeds at least once: \(succeeded)")
+        XCTAssertGreaterThan(refused, 0, "the sequence never met a refusal")
+        let steps = states.count - 1
+        for step in stride(from: steps, to: 0, by: -1) {
+            try mesh.undo()
+            XCTAssertEqual(try MeshState(mesh), states[step - 1], "undo to \(step - 1)")
+        }
+        XCTAssertEqual(assertPAMError(try mesh.undo())?.status, .nothingToUndo)
+        for step in 1...steps {
+            try mesh.redo()
+            XCTAssertEqual(try MeshState(mesh), states[step], "redo to \(step)")
+        }
+        XCTAssertEqual(assertPAMError(try mesh.redo())?.status, .nothingToRedo)
+        XCTAssertNil(try mesh.validate())
     }
 }

@@ -1,0 +1,101 @@
+// libpam/ops — feature removal (§3.1).
+//
+// The loop is cut with a closed incision walked against `rib`, so the side
+// that is kept keeps its vertex ids and the removed side, now a separate
+// piece, holds the copies; that piece is deleted whole (nothing else refers
+// to it), and the kept boundary is capped. The three steps run on a scratch
+// journal and land as one.
+#include "ops/remove_feature.h"
+
+#include "journal/local_patch.h"
+#include "ops/cap.h"
+#include "ops/incise.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+namespace pam {
+
+RemoveFeatureResult remove_feature(Mesh& mesh, Journal* journal, HH rib) {
+  PolyMesh& m = mesh.poly();
+  if (!rib.is_valid() || std::size_t(rib.idx()) >= m.n_halfedges() || mesh.kind(rib) != EdgeKind::Rib ||
+      m.is_boundary(rib) || m.is_boundary(m.opposite_halfedge_handle(rib)))
+    throw std::invalid_argument("remove_feature: half-edge " + std::to_string(rib.idx()) +
+                                " is not an interior rib half-edge");
+  // The loop through rib, in rib's direction.
+  std::vector<VH> loop{m.from_vertex_handle(rib)};
+  HH h = rib;
+  for (std::size_t guard = 0; guard <= m.n_vertices(); ++guard) {
+    const VH v = m.to_vertex_handle(h);
+    int ribs = 0;
+    HH next;
+    for (HH o : m.voh_range(v))
+      if (mesh.kind(o) == EdgeKind::Rib) {
+        ++ribs;
+        if (o != m.opposite_halfedge_handle(h)) next = o;
+      }
+    if (ribs != 2)
+      throw std::domain_error("remove_feature: the rib loop through vertex " + std::to_string(v.idx()) +
+                              " is part of a junction; removing a branch there needs stitching, "
+                              "which this version does not do");
+    loop.push_back(v);
+    if (v == loop.front()) break;
+    h = next;
+  }
+  if (loop.size() < 4 || loop.back() != loop.front())
+    throw std::domain_error("remove_feature: the rib loop is not closed");
+  std::reverse(loop.begin(), loop.end());  // walked against rib: its faces are the kept side
+
+  const FH removed_face = m.face_handle(rib), kept_face = m.opposite_face_handle(rib);
+  Journal scratch;
+  scratch.set_budget(SIZE_MAX);
+  RemoveFeatureResult result;
+  try {
+    const InciseResult cut = incise(mesh, &scratch, loop);
+    // The removed piece: faces reachable from removed_face without crossing
+    // the new boundaries.
+    std::unordered_set<int> faces{removed_face.idx()}, vertices, edges;
+    std::vector<FH> stack{removed_face};
+    while (!stack.empty()) {
+      const FH f = stack.back();
+      stack.pop_back();
+      for (HH fh : m.fh_range(f)) {
+        vertices.insert(m.to_vertex_handle(fh).idx());
+        edges.insert(m.edge_handle(fh).idx());
+        const FH g = m.opposite_face_handle(fh);
+        if (g.is_valid() && faces.insert(g.idx()).second) stack.push_back(g);
+      }
+    }
+    if (faces.count(kept_face.idx()))
+      throw std::domain_error("remove_feature: the rib loop does not separate the model, so no "
+                              "side can be removed");
+    std::vector<VH> piece_vertices;
+    for (int v : vertices) piece_vertices.emplace_back(v);
+    {
+      LocalEdit edit(mesh, piece_vertices);
+      try {
+        result.renumbering = remove_unlinked(mesh, edit, {vertices.begin(), vertices.end()},
+                                             {edges.begin(), edges.end()}, {faces.begin(), faces.end()});
+      } catch (...) {
+        edit.rollback();
+        throw;
+      }
+      scratch.record(edit.finish("delete side"));
+    }
+    result.removed_faces = faces.size();
+    // The kept boundary half-edge may have moved in the deletion.
+    HH keep = cut.boundary;
+    for (auto [from, to] : result.renumbering.edges)
+      if (from == keep.idx() >> 1) keep = HH(2 * to + (keep.idx() & 1));
+    result.pole = cap_boundary(mesh, &scratch, keep);
+  } catch (...) {
+    scratch.undo_all(mesh);
+    throw;
+  }
+  if (journal) journal->absorb(std::move(scratch), "remove feature");
+  return result;
+}
+
+}  // namespace pam
