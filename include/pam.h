@@ -386,6 +386,38 @@ PAM_API pam_status pam_skeleton_get_arcs(uint32_t* out_nodes, size_t capacity,
 PAM_API pam_status pam_skeleton_get_vertex_nodes(uint32_t* out_nodes, size_t capacity,
                                                  size_t* out_count, const pam_mesh* mesh);
 
+/* The rib loops joined to rib loop `loop` by an arc (poles excluded),
+ * ascending. PAM_ERR_OUT_OF_RANGE for a bad loop id. O(arcs). */
+PAM_API pam_status pam_skeleton_get_adjacent_loops(uint32_t* out_loops, size_t capacity,
+                                                   size_t* out_count, const pam_mesh* mesh,
+                                                   uint32_t loop);
+
+/* The branch on one side of a rib loop: the skeleton nodes reached from the
+ * face of rib edge vertex_a -> vertex_b without passing that edge's loop,
+ * and their faces and vertices (ascending ids; the loop itself excluded).
+ * Each buffer is query-then-fill with its own capacity and count.
+ * Errors: PAM_ERR_OUT_OF_RANGE (bad ids, not adjacent),
+ * PAM_ERR_INVALID_ARGUMENT (a spine, or a boundary half-edge). O(n). */
+PAM_API pam_status pam_skeleton_get_branch(uint32_t* out_nodes, size_t node_capacity,
+                                           uint32_t* out_faces, size_t face_capacity,
+                                           uint32_t* out_vertices, size_t vertex_capacity,
+                                           size_t* out_node_count, size_t* out_face_count,
+                                           size_t* out_vertex_count, const pam_mesh* mesh,
+                                           uint32_t vertex_a, uint32_t vertex_b);
+
+/* The chain of spine edges from `vertex` to rib loop `loop` along the
+ * skeleton's shortest path, as vertex ids (vertex first, a loop vertex
+ * last; count 0 when the vertex is on the loop). PAM_ERR_OUT_OF_RANGE for
+ * bad ids; PAM_ERR_NOT_PAM when no spine chain leads there. */
+PAM_API pam_status pam_skeleton_get_spine_chain(uint32_t* out_vertices, size_t capacity,
+                                                size_t* out_count, const pam_mesh* mesh,
+                                                uint32_t vertex, uint32_t loop);
+
+/* The rib loop whose barycentre is nearest `point` (double[3], finite).
+ * PAM_ERR_NOT_PAM when the mesh has no rib loop. O(vertices). */
+PAM_API pam_status pam_skeleton_find_nearest_loop(uint32_t* out_loop, const pam_mesh* mesh,
+                                                  const double point[3]);
+
 /* ------------------------------------------------------------------ */
 /* Editing (journaled)                                                */
 /* ------------------------------------------------------------------ */

@@ -8,6 +8,7 @@
 #include "journal/journal.h"
 #include "mesh/build_mesh.h"
 #include "mesh/fixtures.h"
+#include "mesh/skeleton_queries.h"
 #include "mesh/validate.h"
 #include "ops/attach_feature.h"
 #include "ops/cap.h"
@@ -553,6 +554,92 @@ pam_status pam_skeleton_get_vertex_nodes(uint32_t* out, size_t capacity, size_t*
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
     return copy_array(out, capacity, out_count, mesh->mesh.structure().skeleton.vertex_node, fn);
+  });
+}
+
+pam_status pam_skeleton_get_adjacent_loops(uint32_t* out, size_t capacity, size_t* out_count,
+                                           const pam_mesh* mesh, uint32_t loop) {
+  const char* fn = "pam_skeleton_get_adjacent_loops";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (loop >= mesh->mesh.structure().rib_loop_count)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": rib loop " + std::to_string(loop) +
+                                            " out of range (" +
+                                            std::to_string(mesh->mesh.structure().rib_loop_count) + " loops)");
+    return copy_array(out, capacity, out_count, pam::adjacent_loops(mesh->mesh, loop), fn);
+  });
+}
+
+pam_status pam_skeleton_get_branch(uint32_t* out_nodes, size_t node_capacity, uint32_t* out_faces,
+                                   size_t face_capacity, uint32_t* out_vertices,
+                                   size_t vertex_capacity, size_t* out_node_count,
+                                   size_t* out_face_count, size_t* out_vertex_count,
+                                   const pam_mesh* mesh, uint32_t a, uint32_t b) {
+  const char* fn = "pam_skeleton_get_branch";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(out_node_count && out_face_count && out_vertex_count, fn, "a count out-pointer is NULL");
+    const std::size_t nv = mesh->mesh.n_vertices();
+    if (a >= nv || b >= nv)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
+                                            " out of range (" + std::to_string(nv) + " vertices)");
+    const pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
+    if (!h.is_valid())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertices " + std::to_string(a) + " and " +
+                                            std::to_string(b) + " are not adjacent");
+    const pam::Branch br = pam::branch_on_side(mesh->mesh, h);
+    *out_node_count = br.nodes.size();
+    *out_face_count = br.faces.size();
+    *out_vertex_count = br.vertices.size();
+    if ((out_nodes && node_capacity < br.nodes.size()) || (out_faces && face_capacity < br.faces.size()) ||
+        (out_vertices && vertex_capacity < br.vertices.size()))
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": a buffer is too small (" +
+                                                std::to_string(br.nodes.size()) + " nodes, " +
+                                                std::to_string(br.faces.size()) + " faces, " +
+                                                std::to_string(br.vertices.size()) + " vertices needed)");
+    if (out_nodes) std::copy(br.nodes.begin(), br.nodes.end(), out_nodes);
+    if (out_faces) std::copy(br.faces.begin(), br.faces.end(), out_faces);
+    if (out_vertices) std::copy(br.vertices.begin(), br.vertices.end(), out_vertices);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_skeleton_get_spine_chain(uint32_t* out, size_t capacity, size_t* out_count,
+                                        const pam_mesh* mesh, uint32_t vertex, uint32_t loop) {
+  const char* fn = "pam_skeleton_get_spine_chain";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (vertex >= mesh->mesh.n_vertices())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(vertex) + " out of range");
+    if (loop >= mesh->mesh.structure().rib_loop_count)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": rib loop " + std::to_string(loop) + " out of range");
+    try {
+      const auto chain = pam::spine_chain(mesh->mesh, pam::VH(int(vertex)), loop);
+      std::vector<std::uint32_t> ids;
+      for (pam::VH v : chain) ids.push_back(std::uint32_t(v.idx()));
+      return copy_array(out, capacity, out_count, ids, fn);
+    } catch (const std::domain_error& e) {
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());
+    }
+  });
+}
+
+pam_status pam_skeleton_find_nearest_loop(uint32_t* out_loop, const pam_mesh* mesh,
+                                          const double point[3]) {
+  const char* fn = "pam_skeleton_find_nearest_loop";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_loop, fn, "out_loop is NULL");
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(point, fn, "point is NULL");
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(point[c]))
+        return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": point[" + std::to_string(c) + "] is not finite");
+    try {
+      *out_loop = pam::nearest_loop(mesh->mesh, OpenMesh::Vec3d(point[0], point[1], point[2]));
+      return PAM_OK;
+    } catch (const std::domain_error& e) {
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());
+    }
   });
 }
 
