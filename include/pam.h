@@ -536,6 +536,19 @@ PAM_API pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uin
 PAM_API pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t vertex_a, uint32_t vertex_b,
                                            const pam_mesh* feature, int32_t rotation);
 
+/* Stitch two boundary loops of one mesh (§3.1): the loop through boundary
+ * edge a1 -> b1 and the loop through a2 -> b2 (each in its loop order) must
+ * differ, have equal lengths and only rib edges. Vertex i of the first
+ * loop (counting from a1) meets vertex (rotation - i) mod n of the second
+ * (counting from a2); merged pairs move to their midpoints and keep the
+ * first loop's ids; the second loop's vertices and edges are removed (ids
+ * renumbered by moving last elements). Errors: PAM_ERR_INVALID_ARGUMENT
+ * (not boundary edges, the same loop, different lengths, spines),
+ * PAM_ERR_NOT_PAM (the stitch would make a double edge or pinch a vertex);
+ * mesh unchanged. One journal step. */
+PAM_API pam_status pam_mesh_stitch_boundaries(pam_mesh* mesh, uint32_t a1, uint32_t b1, uint32_t a2,
+                                              uint32_t b2, int32_t rotation);
+
 /* Remove a feature (§3.1): cut at the rib loop through rib edge vertex_a ->
  * vertex_b, delete the side that the face of a -> b lies on, and cap the
  * kept side with a new polar region (pole at the loop centroid). The kept

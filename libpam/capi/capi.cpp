@@ -18,6 +18,7 @@
 #include "ops/incise.h"
 #include "ops/refine_region.h"
 #include "ops/remove_feature.h"
+#include "ops/stitch.h"
 
 #include <cmath>
 #include <cstddef>
@@ -887,6 +888,30 @@ pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t a, uint32_t b, const
                     " are not a boundary edge in the loop's direction");
     pam::attach_feature(mesh->mesh, &mesh->journal, h, feature->mesh, rotation);
     return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_stitch_boundaries(pam_mesh* mesh, uint32_t a1, uint32_t b1, uint32_t a2,
+                                      uint32_t b2, int32_t rotation) {
+  const char* fn = "pam_mesh_stitch_boundaries";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const std::size_t nv = mesh->mesh.n_vertices();
+    for (uint32_t v : {a1, b1, a2, b2})
+      if (v >= nv)
+        return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(v) +
+                                              " out of range (" + std::to_string(nv) + " vertices)");
+    const pam::PolyMesh& m = mesh->mesh.poly();
+    const pam::HH h1 = m.find_halfedge(pam::VH(int(a1)), pam::VH(int(b1)));
+    const pam::HH h2 = m.find_halfedge(pam::VH(int(a2)), pam::VH(int(b2)));
+    PAM_REQUIRE(h1.is_valid() && m.is_boundary(h1), fn, "a1 -> b1 is not a boundary edge in loop order");
+    PAM_REQUIRE(h2.is_valid() && m.is_boundary(h2), fn, "a2 -> b2 is not a boundary edge in loop order");
+    try {
+      pam::stitch_boundaries(mesh->mesh, &mesh->journal, h1, h2, rotation);
+      return PAM_OK;
+    } catch (const std::domain_error& e) {
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());
+    }
   });
 }
 

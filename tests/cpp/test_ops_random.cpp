@@ -1,6 +1,6 @@
 // Randomized sequences of the §3.1 operations on every fixture: refine and
 // contract regions and co-regions, incise + cap, cut + attach, remove a
-// feature. Every step is
+// feature, cut + stitch. Every step is
 // validated; each sequence is then undone and compared bit for bit with its
 // start. Seeded (PAMESH_TEST_SEED overrides); the seed is printed.
 #include "journal/journal.h"
@@ -14,6 +14,7 @@
 #include "ops/refine_coregion.h"
 #include "ops/refine_region.h"
 #include "ops/remove_feature.h"
+#include "ops/stitch.h"
 #include "test_helpers.h"
 
 #include <gtest/gtest.h>
@@ -60,13 +61,14 @@ std::vector<VH> simple_loop(const Mesh& mesh, HH h) {
 }
 
 // One random operation; false if it was refused (mesh unchanged).
-const char* const kOpNames[7] = {"refine region", "refine co-region", "contract region",
-                                 "contract co-region", "incise + cap", "cut + attach", "remove"};
+const char* const kOpNames[8] = {"refine region", "refine co-region", "contract region",
+                                 "contract co-region", "incise + cap", "cut + attach", "remove",
+                                 "cut + stitch"};
 
 bool random_op(Mesh& m, Journal& j, std::mt19937_64& rng, int& op) {
   const FH f(int(rng() % m.n_faces()));
   const HH h(int(rng() % m.poly().n_halfedges()));
-  op = int(rng() % 7);
+  op = int(rng() % 8);
   try {
     switch (op) {
       case 0: refine_region(m, &j, f, 0.2 + 0.6 * double(rng() % 1000) / 1000); return true;
@@ -85,6 +87,14 @@ bool random_op(Mesh& m, Journal& j, std::mt19937_64& rng, int& op) {
         if (m.kind(h) != EdgeKind::Rib) return false;
         remove_feature(m, &j, h);
         return true;
+      case 7: {  // cut a whole loop and stitch it back with a random twist
+        if (m.kind(h) != EdgeKind::Rib) return false;
+        auto loop = simple_loop(m, h);
+        if (loop.size() < 4) return false;
+        InciseResult r = incise(m, &j, loop);
+        stitch_boundaries(m, &j, r.boundary, r.other_boundary, int(rng() % 5));
+        return true;
+      }
       default: {  // cut a whole loop + attach a branch on each side
         if (m.kind(h) != EdgeKind::Rib) return false;
         auto loop = simple_loop(m, h);
