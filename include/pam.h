@@ -549,6 +549,15 @@ PAM_API pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t vertex_a, ui
 PAM_API pam_status pam_mesh_stitch_boundaries(pam_mesh* mesh, uint32_t a1, uint32_t b1, uint32_t a2,
                                               uint32_t b2, int32_t rotation);
 
+/* Take the connected piece containing `face` out of `mesh` into a new
+ * handle *out_piece (labels kept; it may be an open PAM; its journal is
+ * empty) — after a closed pam_mesh_incise the model is in two pieces and
+ * either can be kept. The piece is deleted from `mesh` (ids renumbered by
+ * moving last elements; one journal step). Errors: PAM_ERR_OUT_OF_RANGE
+ * (bad face), PAM_ERR_INVALID_ARGUMENT (the piece is the whole mesh);
+ * nothing changes then. Cost O(piece). */
+PAM_API pam_status pam_mesh_split_component(pam_mesh** out_piece, pam_mesh* mesh, uint32_t face);
+
 /* Remove a feature (§3.1): cut at the rib loop through rib edge vertex_a ->
  * vertex_b, delete the side that the face of a -> b lies on, and cap the
  * kept side with a new polar region (pole at the loop centroid). The kept

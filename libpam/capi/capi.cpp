@@ -18,6 +18,7 @@
 #include "ops/incise.h"
 #include "ops/refine_region.h"
 #include "ops/remove_feature.h"
+#include "ops/split_component.h"
 #include "ops/stitch.h"
 
 #include <cmath>
@@ -912,6 +913,23 @@ pam_status pam_mesh_stitch_boundaries(pam_mesh* mesh, uint32_t a1, uint32_t b1, 
     } catch (const std::domain_error& e) {
       return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());
     }
+  });
+}
+
+pam_status pam_mesh_split_component(pam_mesh** out_piece, pam_mesh* mesh, uint32_t face) {
+  const char* fn = "pam_mesh_split_component";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_piece, fn, "out_piece is NULL");
+    PAM_MESH_REQUIRED(fn);
+    if (face >= mesh->mesh.n_faces())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": face " + std::to_string(face) + " out of range (" +
+                                            std::to_string(mesh->mesh.n_faces()) + " faces)");
+    // Allocate the handle first so nothing can fail after the mesh changed.
+    auto holder = std::make_unique<pam_mesh>();
+    pam::SplitResult r = pam::split_component(mesh->mesh, &mesh->journal, pam::FH(int(face)));
+    holder->mesh = std::move(r.piece);
+    *out_piece = holder.release();
+    return PAM_OK;
   });
 }
 
