@@ -24,8 +24,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#include <optional>
+#include <memory>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
