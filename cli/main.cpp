@@ -272,6 +272,48 @@ int cmd_info(int argc, char** argv) {
   return print_summary(mesh.get(), /*list_skeleton=*/false) ? kExitOk : kExitFailure;
 }
 
+// §3.1 in action: open a capsule along two rib edges of its middle loop and
+// attach a branch (an open capsule of 4 ribs) there, through the C ABI.
+pam_status make_capsule_with_branch(pam_mesh** out) {
+  pam_capsule_options o;
+  pam_capsule_options_init(&o);
+  o.rib_loops = 5;
+  pam_mesh* body = nullptr;
+  pam_status st = pam_mesh_create_capsule(&body, &o);
+  if (st != PAM_OK) return st;
+  MeshPtr owner(body);
+  // Capsule vertex ids: 0 = south pole, loop i vertex j = 1 + i*spines + j.
+  const uint32_t loop = 2, first = 1 + loop * o.spines;
+  const uint32_t path[3] = {first, first + 1, first + 2};
+  if ((st = pam_mesh_incise(nullptr, body, path, 3)) != PAM_OK) return st;
+  // Place the branch: its base (z = 0, radius 0.5) at the middle of the cut,
+  // pointing outwards along the cut's direction from the axis.
+  double p[3 * 3];
+  for (int k = 0; k < 3; ++k) {
+    size_t n = 0;
+    std::vector<double> all;
+    pam_mesh_get_positions(nullptr, 0, &n, body);
+    all.resize(3 * n);
+    pam_mesh_get_positions(all.data(), n, &n, body);
+    for (int c = 0; c < 3; ++c) p[3 * k + c] = all[3 * path[k] + c];
+  }
+  double nx = p[3], ny = p[4];
+  const double len = std::sqrt(nx * nx + ny * ny);
+  nx /= len;
+  ny /= len;
+  pam_mesh* branch = nullptr;
+  if ((st = pam_mesh_create_branch(&branch, 3, 4, 0.3, 1.5)) != PAM_OK) return st;
+  MeshPtr branch_owner(branch);
+  // Rotate +z onto (nx, ny, 0) about the axis (-ny, nx, 0), then translate.
+  const double m[16] = {ny * ny, -nx * ny, nx, p[3], -nx * ny, nx * nx, ny, p[4],
+                        -nx,     -ny,      0,  p[5], 0,        0,       0,  1};
+  if ((st = pam_mesh_transform(branch, m)) != PAM_OK) return st;
+  // The incision's boundary loop runs through path[2] -> path[1] on the kept side.
+  if ((st = pam_mesh_attach_feature(body, path[2], path[1], branch, 0)) != PAM_OK) return st;
+  *out = owner.release();
+  return PAM_OK;
+}
+
 struct DemoMesh {
   std::string name;
   MeshPtr mesh;
@@ -319,6 +361,8 @@ int cmd_demo(int argc, char** argv) {
   pam_junction_options_init(&junction);
   st = pam_mesh_create_junction(&m, &junction);
   add("junction", st, m);
+  st = make_capsule_with_branch(&m);
+  add("capsule_branch", st, m);
 
   std::size_t written = 0;
   bool first = true;

@@ -50,7 +50,7 @@ run 0 help && expect "usage: pamesh info FILE"
 
 # --- demo -------------------------------------------------------------------------
 if run 0 demo "$demo"; then
-  expect "wrote 11 files to"
+  expect "wrote 13 files to"
   expect "$(cd "$demo" && pwd)"
   expect "== capsule"
   expect "== junction"
@@ -58,7 +58,7 @@ if run 0 demo "$demo"; then
   expect "valid PAM"
   if grep -qF "not a PAM" <<<"$out"; then fail "demo reported an invalid fixture"; fi
 fi
-for name in capsule torus_tube_ribs torus_axis_ribs octahedron junction; do
+for name in capsule torus_tube_ribs torus_axis_ribs octahedron junction capsule_branch; do
   for ext in obj glb; do
     f="$demo/$name.$ext"
     [[ -s "$f" ]] || fail "missing or empty: $f"
@@ -70,7 +70,7 @@ grep -qF '"asset"' "$demo/capsule.gltf" || fail "capsule.gltf is not glTF JSON"
 grep -qF 'data:application/octet-stream;base64,' "$demo/capsule.gltf" ||
   fail "capsule.gltf does not embed its buffer"
 n_files=$( (find "$demo" -type f 2>/dev/null || true) | wc -l)
-[[ $n_files -eq 11 ]] || fail "demo wrote $n_files files, expected 11"
+[[ $n_files -eq 13 ]] || fail "demo wrote $n_files files, expected 13"
 
 # --- info on written files ------------------------------------------------------
 # The default capsule: 4 rib loops of 8 vertices and two poles.
