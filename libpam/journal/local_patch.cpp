@@ -92,6 +92,10 @@ LocalEdit::LocalEdit(Mesh& mesh, std::span<const VH> vertices) : mesh_(mesh) {
 std::unique_ptr<Step> LocalEdit::finish(std::string name) {
   const PolyMesh& m = mesh_.poly();
   ElementSet after = set_;
+  after.vertices.insert(after.vertices.end(), added_.vertices.begin(), added_.vertices.end());
+  after.halfedges.insert(after.halfedges.end(), added_.halfedges.begin(), added_.halfedges.end());
+  after.edges.insert(after.edges.end(), added_.edges.begin(), added_.edges.end());
+  after.faces.insert(after.faces.end(), added_.faces.begin(), added_.faces.end());
   for (std::size_t v = before_.n_vertices; v < m.n_vertices(); ++v) after.vertices.push_back(int(v));
   for (std::size_t e = before_.n_edges; e < m.n_edges(); ++e) {
     after.edges.push_back(int(e));
@@ -106,24 +110,21 @@ std::unique_ptr<Step> LocalEdit::finish(std::string name) {
 
 void LocalEdit::touch(VH v) {
   if (!starred_.insert(v.idx()).second) return;  // a high-valence pole is touched often
-  if (have_[0].empty()) {  // first touch: index what the constructor saved
-    have_[0].insert(set_.vertices.begin(), set_.vertices.end());
-    have_[1].insert(set_.halfedges.begin(), set_.halfedges.end());
-    have_[2].insert(set_.edges.begin(), set_.edges.end());
-    have_[3].insert(set_.faces.begin(), set_.faces.end());
-  }
   ElementSet star;
   star.add_star(mesh_.poly(), v);
   ElementSet fresh;
-  std::vector<int>* have_lists[4] = {&set_.vertices, &set_.halfedges, &set_.edges, &set_.faces};
+  const std::vector<int>* base[4] = {&set_.vertices, &set_.halfedges, &set_.edges, &set_.faces};
+  std::vector<int>* extra_lists[4] = {&added_.vertices, &added_.halfedges, &added_.edges, &added_.faces};
   const std::vector<int>* want[4] = {&star.vertices, &star.halfedges, &star.edges, &star.faces};
   std::vector<int>* out[4] = {&fresh.vertices, &fresh.halfedges, &fresh.edges, &fresh.faces};
   for (int kind = 0; kind < 4; ++kind)
-    for (int id : *want[kind])
-      if (have_[kind].insert(id).second) {
-        have_lists[kind]->push_back(id);
-        out[kind]->push_back(id);
-      }
+    for (int id : *want[kind]) {
+      // set_ is sorted (from the constructor); later additions are hashed.
+      if (std::binary_search(base[kind]->begin(), base[kind]->end(), id)) continue;
+      if (!have_[kind].insert(id).second) continue;
+      extra_lists[kind]->push_back(id);
+      out[kind]->push_back(id);
+    }
   KernelRecords more = capture(mesh_, fresh);
   before_.vertices.insert(before_.vertices.end(), more.vertices.begin(), more.vertices.end());
   before_.halfedges.insert(before_.halfedges.end(), more.halfedges.begin(), more.halfedges.end());

@@ -85,8 +85,9 @@ class LocalEdit {
 
  private:
   Mesh& mesh_;
-  ElementSet set_;  // saved ids (not kept sorted after touch)
-  std::unordered_set<int> have_[4];  // membership of set_'s four kinds
+  ElementSet set_;    // ids saved by the constructor, sorted
+  ElementSet added_;  // ids saved later by touch()
+  std::unordered_set<int> have_[4];  // membership of added_'s four kinds
   std::unordered_set<int> starred_;  // vertices whose whole star is saved
   KernelRecords before_;
 };
