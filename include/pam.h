@@ -527,9 +527,11 @@ PAM_API pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uin
  * loop order) with a PAM feature: `feature` (not modified) must be an open
  * PAM with exactly one boundary loop, of rib edges. Feature loop vertex i
  * (its loop order as pam_mesh_get_boundary_loops lists it) meets target
- * loop vertex (rotation - i) mod n. When the rib counts differ, co-regions
- * reaching the smaller loop are refined until they match (odd differences
- * included). Feature positions are used as given. New ids are appended.
+ * loop vertex (rotation - i) mod n. When the rib counts differ, a copy of
+ * the feature is adjusted first: co-regions reaching its loop are refined
+ * (feature smaller) or contracted (feature larger), one loop edge per step,
+ * so odd differences work too. Feature positions are used as given. New
+ * ids are appended.
  * Errors: PAM_ERR_INVALID_ARGUMENT naming the problem (not a boundary edge,
  * feature not an open PAM with one loop, counts that cannot be matched);
  * mesh and journal unchanged. One journal step. Cost O(feature + loop). */

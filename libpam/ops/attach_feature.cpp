@@ -9,6 +9,7 @@
 
 #include "journal/local_patch.h"
 #include "mesh/validate.h"
+#include "ops/contract_coregion.h"
 #include "ops/incise.h"
 #include "ops/refine_coregion.h"
 
@@ -29,6 +30,22 @@ std::vector<HH> loop_of(const PolyMesh& m, HH b) {
     h = m.next_halfedge_handle(h);
   } while (h != b && loop.size() <= m.n_halfedges());
   return loop;
+}
+
+// Contract the co-region reaching boundary half-edge b (one loop edge fewer).
+void contract_at(Mesh& mesh, HH b) {
+  const PolyMesh& m = mesh.poly();
+  const FH f = m.opposite_face_handle(b);
+  const CoregionWalk w = walk_coregion(mesh, f);
+  if (w.faces.empty() || !w.open_end)
+    throw std::invalid_argument("attach_feature: the co-region at boundary edge " +
+                                s(m.edge_handle(b).idx()) +
+                                " does not run from a fan to the boundary; cannot contract it");
+  try {
+    contract_coregion(mesh, nullptr, f);
+  } catch (const std::domain_error& e) {
+    throw std::invalid_argument(std::string("attach_feature: cannot shrink the feature's loop: ") + e.what());
+  }
 }
 
 // Refine the co-region reaching boundary half-edge b (one more loop edge).
@@ -75,9 +92,10 @@ AttachResult attach_feature(Mesh& mesh, Journal* journal, HH boundary, const Mes
         refine_at(feature, nullptr, boundary_loops(feature)[0][result.refinements % k]);
         ++k;
       } else {
-        const auto loop = loop_of(m, boundary);
-        refine_at(mesh, &scratch, loop[result.refinements % n]);
-        ++n;
+        // A larger feature is contracted (it averages, §3.1) rather than the
+        // target refined.
+        contract_at(feature, boundary_loops(feature)[0][result.refinements % k]);
+        --k;
       }
       ++result.refinements;
     }

@@ -99,6 +99,11 @@ ContractResult contract_coregion(Mesh& mesh, Journal* journal, FH face) {
     for (std::size_t i = 0; i < nr; ++i) {
       HH h = survivor(keep_v[i]);
       if (!h.is_valid()) h = survivor(dead_v[i]);
+      // A boundary vertex keeps a boundary out-half-edge (OpenMesh's
+      // convention): after the collapse, the one following the removed
+      // boundary half-edge.
+      if (w.open_end && i + 1 == nr)
+        h = m.next_halfedge_handle(m.opposite_halfedge_handle(w.ribs[i]));
       new_out.emplace_back(keep_v[i], h);
     }
     for (VH p : poles) new_out.emplace_back(p, survivor(p));
@@ -127,6 +132,11 @@ ContractResult contract_coregion(Mesh& mesh, Journal* journal, FH face) {
       m.set_next_halfedge_handle(keep[i], gn[i]);
       m.set_next_halfedge_handle(gp[i], keep[i]);
       if (m.halfedge_handle(gf[i]) == g) m.set_halfedge_handle(gf[i], keep[i]);
+    }
+    if (w.open_end) {
+      // The collapsed boundary rib leaves its boundary loop.
+      const HH b = m.opposite_halfedge_handle(w.ribs.back());
+      m.set_next_halfedge_handle(m.prev_halfedge_handle(b), m.next_halfedge_handle(b));
     }
     for (const auto& [v, h] : new_out) m.set_halfedge_handle(v, h);
     for (std::size_t i = 0; i < nr; ++i) {

@@ -11,7 +11,8 @@
 namespace pam {
 
 // Contract the co-region containing `face` (a chain from fan triangle to fan
-// triangle, or a ring of quads). Each rib keeps its first vertex (in walk
+// triangle, a ring of quads, or on an open PAM a chain from a fan to a
+// boundary loop, which then loses one edge). Each rib keeps its first vertex (in walk
 // order) at the pair's midpoint; poles at the chain's ends lose one spine.
 // Preconditions: a labelled PAM.
 // Changes: removes the co-region's faces, its rib edges, one spine per face
