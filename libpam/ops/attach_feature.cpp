@@ -22,16 +22,6 @@ namespace {
 
 std::string s(long long v) { return std::to_string(v); }
 
-std::vector<HH> loop_of(const PolyMesh& m, HH b) {
-  std::vector<HH> loop;
-  HH h = b;
-  do {
-    loop.push_back(h);
-    h = m.next_halfedge_handle(h);
-  } while (h != b && loop.size() <= m.n_halfedges());
-  return loop;
-}
-
 // Contract the co-region reaching boundary half-edge b (one loop edge fewer).
 void contract_at(Mesh& mesh, HH b) {
   const PolyMesh& m = mesh.poly();
@@ -68,7 +58,7 @@ AttachResult attach_feature(Mesh& mesh, Journal* journal, HH boundary, const Mes
   if (!boundary.is_valid() || std::size_t(boundary.idx()) >= m.n_halfedges() || !m.is_boundary(boundary))
     throw std::invalid_argument("attach_feature: half-edge " + s(boundary.idx()) +
                                 " is not a boundary half-edge");
-  for (HH h : loop_of(m, boundary))
+  for (HH h : boundary_loop(m, boundary))
     if (mesh.kind(h) != EdgeKind::Rib)
       throw std::invalid_argument("attach_feature: the target loop has spine edge " +
                                   s(m.edge_handle(h).idx()) + "; features attach to rib loops");
@@ -86,7 +76,7 @@ AttachResult attach_feature(Mesh& mesh, Journal* journal, HH boundary, const Mes
   Journal scratch;
   scratch.set_budget(SIZE_MAX);
   try {
-    std::size_t k = boundary_loops(feature)[0].size(), n = loop_of(m, boundary).size();
+    std::size_t k = boundary_loops(feature)[0].size(), n = boundary_loop(m, boundary).size();
     while (k != n) {
       if (k < n) {
         refine_at(feature, nullptr, boundary_loops(feature)[0][result.refinements % k]);
@@ -101,7 +91,7 @@ AttachResult attach_feature(Mesh& mesh, Journal* journal, HH boundary, const Mes
     }
     const PolyMesh& fm = feature.poly();
     const std::vector<HH> floop = boundary_loops(feature)[0];
-    const std::vector<HH> tloop = loop_of(m, boundary);
+    const std::vector<HH> tloop = boundary_loop(m, boundary);
     const int nn = int(tloop.size());
     std::vector<VH> target_ring(nn);
     for (int j = 0; j < nn; ++j) target_ring[j] = m.from_vertex_handle(tloop[j]);

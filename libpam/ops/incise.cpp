@@ -126,19 +126,24 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
   return result;
 }
 
+std::vector<HH> boundary_loop(const PolyMesh& m, HH b) {
+  std::vector<HH> loop;
+  HH h = b;
+  do {
+    loop.push_back(h);
+    h = m.next_halfedge_handle(h);
+  } while (h != b && loop.size() <= m.n_halfedges());
+  return loop;
+}
+
 std::vector<std::vector<HH>> boundary_loops(const Mesh& mesh) {
   const PolyMesh& m = mesh.poly();
   std::vector<std::vector<HH>> loops;
   std::vector<std::uint8_t> seen(m.n_halfedges(), 0);
   for (HH h : m.halfedges()) {
     if (!m.is_boundary(h) || seen[h.idx()]) continue;
-    std::vector<HH> loop;
-    HH g = h;
-    do {
-      seen[g.idx()] = 1;
-      loop.push_back(g);
-      g = m.next_halfedge_handle(g);
-    } while (g != h && loop.size() <= m.n_halfedges());
+    std::vector<HH> loop = boundary_loop(m, h);
+    for (HH g : loop) seen[g.idx()] = 1;
     loops.push_back(std::move(loop));
   }
   return loops;

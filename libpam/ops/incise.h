@@ -30,6 +30,10 @@ struct InciseResult {
 // the mesh is then unchanged.
 InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path);
 
+// The boundary loop through boundary half-edge b, from b in next order.
+// O(loop).
+std::vector<HH> boundary_loop(const PolyMesh& m, HH b);
+
 // Every boundary loop as its half-edges in order (next after next), each
 // loop starting at its smallest half-edge id. O(n).
 std::vector<std::vector<HH>> boundary_loops(const Mesh& mesh);

@@ -7,6 +7,7 @@
 #include "ops/stitch.h"
 
 #include "journal/local_patch.h"
+#include "ops/incise.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -18,16 +19,6 @@ namespace {
 
 std::string s(long long v) { return std::to_string(v); }
 
-std::vector<HH> loop_from(const PolyMesh& m, HH b) {
-  std::vector<HH> loop;
-  HH h = b;
-  do {
-    loop.push_back(h);
-    h = m.next_halfedge_handle(h);
-  } while (h != b && loop.size() <= m.n_halfedges());
-  return loop;
-}
-
 }  // namespace
 
 Renumbering stitch_boundaries(Mesh& mesh, Journal* journal, HH first, HH second, int rotation) {
@@ -35,7 +26,7 @@ Renumbering stitch_boundaries(Mesh& mesh, Journal* journal, HH first, HH second,
   for (HH h : {first, second})
     if (!h.is_valid() || std::size_t(h.idx()) >= m.n_halfedges() || !m.is_boundary(h))
       throw std::invalid_argument("stitch_boundaries: half-edge " + s(h.idx()) + " is not a boundary half-edge");
-  const std::vector<HH> b = loop_from(m, first), c = loop_from(m, second);
+  const std::vector<HH> b = boundary_loop(m, first), c = boundary_loop(m, second);
   if (std::find(b.begin(), b.end(), second) != b.end())
     throw std::invalid_argument("stitch_boundaries: both half-edges are on the same boundary loop");
   if (b.size() != c.size())

@@ -16,13 +16,7 @@ using pam::test::Kernel;
 using pam::test::kernel_of;
 
 TEST(OpsContractCoregion, EveryCoregionOfEveryFixtureContractsOrIsRefused) {
-  std::vector<Mesh> fixtures;
-  fixtures.push_back(make_capsule(4, 7));
-  fixtures.push_back(make_capsule(2, 5));
-  fixtures.push_back(make_torus(8, 5, 2, 0.5, true));
-  fixtures.push_back(make_torus(8, 5, 2, 0.5, false));
-  fixtures.push_back(make_octahedron());
-  fixtures.push_back(make_junction(2, 2));
+  const std::vector<Mesh> fixtures = pam::test::op_fixtures();
   int fixture = 0, contracted = 0, refused = 0;
   for (const Mesh& original : fixtures) {
     const Structure st0 = original.structure();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mesh/build_mesh.h"
+#include "mesh/fixtures.h"
 #include "mesh/mesh.h"
 
 #include <cstring>
@@ -89,6 +90,24 @@ inline Kernel kernel_of(const Mesh& mesh) {
   for (FH f : m.faces()) k.face_halfedge.push_back(m.halfedge_handle(f).idx());
   for (EH e : m.edges()) k.kinds.push_back(std::uint8_t(mesh.kind(e)));
   return k;
+}
+
+}  // namespace pam::test
+
+namespace pam::test {
+
+// The fixtures every operation test runs on: capsules (with and without
+// rings), both labellings of a torus, the octahedron and a junction.
+inline std::vector<Mesh> op_fixtures() {
+  std::vector<Mesh> out;
+  out.push_back(make_capsule(4, 7));
+  out.push_back(make_capsule(2, 5));
+  out.push_back(make_capsule(1, 5));
+  out.push_back(make_torus(8, 5, 2, 0.5, true));
+  out.push_back(make_torus(8, 5, 2, 0.5, false));
+  out.push_back(make_octahedron());
+  out.push_back(make_junction(2, 2));
+  return out;
 }
 
 }  // namespace pam::test

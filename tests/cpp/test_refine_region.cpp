@@ -14,24 +14,10 @@ using namespace pam;
 using pam::test::Kernel;
 using pam::test::kernel_of;
 
-namespace {
-
-std::vector<Mesh> fixtures() {
-  std::vector<Mesh> out;
-  out.push_back(make_capsule(3, 7));
-  out.push_back(make_capsule(1, 5));
-  out.push_back(make_torus(8, 5, 2, 0.5, true));
-  out.push_back(make_torus(8, 5, 2, 0.5, false));
-  out.push_back(make_octahedron());
-  out.push_back(make_junction(2, 2));
-  return out;
-}
-
-}  // namespace
 
 TEST(OpsRefineRegion, EveryRegionOfEveryFixture) {
   int fixture = 0;
-  for (const Mesh& original : fixtures()) {
+  for (const Mesh& original : pam::test::op_fixtures()) {
     const Structure st0 = original.structure();
     for (std::uint32_t r = 0; r < st0.region_kind.size(); ++r) {
       Mesh m = original;
