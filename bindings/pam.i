@@ -19,7 +19,9 @@
  *    C is derived from the buffer's length, so C can never write past it.
  *    Two buffers sharing one capacity (edges, skeleton nodes) are two
  *    arguments; the smaller capacity is passed. pam_mesh_set_positions
- *    takes (mesh, ids or None, positions).
+ *    takes (mesh, ids or None, positions), pam_mesh_incise (mesh, path)
+ *    with path a uint32 buffer, and pam_mesh_cap_boundary's position is
+ *    exactly 3 float64 or None.
  *  - Paths accept str, bytes and os.PathLike (file-system encoding).
  *  - Structs (options, counts, violations, journal info) are proxy classes;
  *    call the matching *_init function before use, as in C.
@@ -156,6 +158,13 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_skeleton_get_arcs__out_nodes 2
 #define PAMESH_ROWS_pam_skeleton_get_vertex_nodes__out_nodes 1
 #define PAMESH_ROWS_pam_journal_get_undo_name__out_name 1
+#define PAMESH_ROWS_pam_mesh_get_boundary_loops__out_sizes 1
+#define PAMESH_ROWS_pam_mesh_get_boundary_loops__out_vertices 1
+#define PAMESH_ROWS_pam_skeleton_get_adjacent_loops__out_loops 1
+#define PAMESH_ROWS_pam_skeleton_get_branch__out_nodes 1
+#define PAMESH_ROWS_pam_skeleton_get_branch__out_faces 1
+#define PAMESH_ROWS_pam_skeleton_get_branch__out_vertices 1
+#define PAMESH_ROWS_pam_skeleton_get_spine_chain__out_vertices 1
 %}
 
 %include "stdint.i"
@@ -173,6 +182,7 @@ static void pamesh_release_buffer(Py_buffer* view) {
                        ? SWIG_NewPointerObj(SWIG_as_voidptr(handle$argnum), $descriptor(pam_mesh*), 0)
                        : SWIG_Py_Void());
 }
+%apply pam_mesh** out { pam_mesh** out_piece };
 
 %typemap(in, numinputs=0) size_t* PAMESH_OUT_SIZE (size_t value = 0) {
     $1 = &value;
@@ -182,7 +192,8 @@ static void pamesh_release_buffer(Py_buffer* view) {
 }
 %apply size_t* PAMESH_OUT_SIZE { size_t* out_count, size_t* out_face_count,
                                  size_t* out_index_count, size_t* out_length,
-                                 size_t* out_new_vertex_count };
+                                 size_t* out_new_vertex_count, size_t* out_loop_count,
+                                 size_t* out_vertex_count, size_t* out_node_count };
 
 %typemap(in, numinputs=0) uint32_t* PAMESH_OUT_ID (uint32_t value = 0) {
     $1 = &value;
@@ -190,7 +201,8 @@ static void pamesh_release_buffer(Py_buffer* view) {
 %typemap(argout) uint32_t* PAMESH_OUT_ID {
     %append_output(PyLong_FromUnsignedLong((unsigned long)value$argnum));
 }
-%apply uint32_t* PAMESH_OUT_ID { uint32_t* out_edge, uint32_t* out_first_new_vertex };
+%apply uint32_t* PAMESH_OUT_ID { uint32_t* out_edge, uint32_t* out_first_new_vertex,
+                                uint32_t* out_pole, uint32_t* out_loop };
 
 %typemap(in, numinputs=0) pam_edge_kind* out (pam_edge_kind value = PAM_EDGE_RIB) {
     $1 = &value;
@@ -233,11 +245,23 @@ PAMESH_OUT_BUFFER(char, PAMESH_UNSIGNED)
     (uint32_t* out_poles, size_t capacity),
     (uint32_t* out_regions, size_t capacity),
     (uint32_t* out_coregions, size_t capacity),
-    (uint32_t* out_nodes, size_t capacity)
+    (uint32_t* out_nodes, size_t capacity),
+    (uint32_t* out_sizes, size_t loop_capacity),
+    (uint32_t* out_vertices, size_t vertex_capacity),
+    (uint32_t* out_loops, size_t capacity),
+    (uint32_t* out_nodes, size_t node_capacity),
+    (uint32_t* out_faces, size_t face_capacity),
+    (uint32_t* out_vertices, size_t capacity)
 };
 %apply (uint8_t* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (uint8_t* out_kinds, size_t capacity) };
 %apply (int32_t* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (int32_t* out_loops, size_t capacity) };
 %apply (char* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (char* out_name, size_t capacity) };
+
+/* pam_mesh_get_boundary_loops, pam_skeleton_get_branch and
+ * pam_skeleton_get_spine_chain give out_vertices its own capacity, so they
+ * take the multi-argument typemaps above (SWIG matches the longest parameter
+ * sequence first), not the shared-row out_vertices typemap below, which
+ * belongs to pam_mesh_get_edges. */
 
 /* Two buffers sharing one capacity in rows (pam_mesh_get_edges,
  * pam_skeleton_get_nodes). The first buffer has its own typemap, the kinds
@@ -303,6 +327,9 @@ PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 3, positions, vertex_count)
 PAMESH_IN_BUFFER(uint32_t, PAMESH_UNSIGNED, 1, face_sizes, face_count)
 PAMESH_IN_BUFFER(uint32_t, PAMESH_UNSIGNED, 1, face_indices, index_count)
 
+/* pam_mesh_incise: the path's vertex ids, uint32, its length from the buffer. */
+PAMESH_IN_BUFFER(uint32_t, PAMESH_UNSIGNED, 1, path, path_count)
+
 /* pam_mesh_set_positions(mesh, ids, count, positions): Python passes
  * (mesh, ids or None, positions). count is the number of position rows; ids,
  * when given, must name exactly that many vertices (checked once both
@@ -340,6 +367,41 @@ PAMESH_IN_BUFFER_REVERSED(double, PAMESH_FLOAT, 3, positions, count)
     view$argnum.obj = NULL;
 }
 %typemap(freearg) const double matrix[16] {
+    pamesh_release_buffer(&view$argnum);
+}
+
+/* The pole position of pam_mesh_cap_boundary: exactly 3 float64, or None
+ * for the C NULL (the loop's centroid). */
+%typemap(in) const double* position (Py_buffer view, size_t rows = 0) {
+    if (pamesh_get_buffer($input, &view, PAMESH_FLOAT, sizeof(double), 0, 3, "position", &rows) < 0)
+        SWIG_fail;
+    if (view.obj != NULL && rows != 1) {
+        PyErr_SetString(PyExc_ValueError, "argument 'position' must be None or hold exactly 3 float64");
+        SWIG_fail;
+    }
+    $1 = ($1_ltype)view.buf;
+}
+%typemap(arginit) const double* position {
+    view$argnum.obj = NULL;
+}
+%typemap(freearg) const double* position {
+    pamesh_release_buffer(&view$argnum);
+}
+
+/* The query point of pam_skeleton_find_nearest_loop: exactly 3 float64 (or None). */
+%typemap(in) const double point[3] (Py_buffer view, size_t rows = 0) {
+    if (pamesh_get_buffer($input, &view, PAMESH_FLOAT, sizeof(double), 0, 3, "point", &rows) < 0)
+        SWIG_fail;
+    if (view.obj != NULL && rows != 1) {
+        PyErr_SetString(PyExc_ValueError, "argument 'point' must be None or hold exactly 3 float64");
+        SWIG_fail;
+    }
+    $1 = ($1_ltype)view.buf;
+}
+%typemap(arginit) const double point[3] {
+    view$argnum.obj = NULL;
+}
+%typemap(freearg) const double point[3] {
     pamesh_release_buffer(&view$argnum);
 }
 

@@ -188,5 +188,20 @@ void test_contract_after_refine(void);
 void test_contract_errors_change_nothing(void);
 void test_contract_random_sequence_undo_redo(void);
 void test_contract_region_junction_side_twice(void);
+void test_branch_fixture(void);
+void test_validate_open_options(void);
+void test_incise_path_and_cap(void);
+void test_cap_position_and_null_out(void);
+void test_incise_whole_loop_two_capsules(void);
+void test_boundary_loops_buffers(void);
+void test_incise_and_cap_errors_change_nothing(void);
+void test_incise_and_attach_branch(void);
+void test_cut_and_attach_both_sides(void);
+void test_attach_errors_change_nothing(void);
+void test_attach_rotations(void);
+void test_remove_feature_capsule(void);
+void test_remove_feature_junction_branch(void);
+void test_remove_feature_errors_change_nothing(void);
+void test_open_close_random_sequence_undo_redo(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

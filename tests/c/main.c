@@ -175,6 +175,21 @@ static const test_case k_tests[] = {
     TEST(test_contract_errors_change_nothing),
     TEST(test_contract_random_sequence_undo_redo),
     TEST(test_contract_region_junction_side_twice),
+    TEST(test_branch_fixture),
+    TEST(test_validate_open_options),
+    TEST(test_incise_path_and_cap),
+    TEST(test_cap_position_and_null_out),
+    TEST(test_incise_whole_loop_two_capsules),
+    TEST(test_boundary_loops_buffers),
+    TEST(test_incise_and_cap_errors_change_nothing),
+    TEST(test_incise_and_attach_branch),
+    TEST(test_cut_and_attach_both_sides),
+    TEST(test_attach_errors_change_nothing),
+    TEST(test_attach_rotations),
+    TEST(test_remove_feature_capsule),
+    TEST(test_remove_feature_junction_branch),
+    TEST(test_remove_feature_errors_change_nothing),
+    TEST(test_open_close_random_sequence_undo_redo),
 };
 
 int main(int argc, char** argv) {

@@ -36,6 +36,7 @@ from ._errors import (
 )
 from ._mesh import (
     Mesh,
+    branch,
     capsule,
     from_arrays,
     from_polygons,
@@ -97,6 +98,7 @@ __all__ = [
     "Rule",
     "Status",
     "Violation",
+    "branch",
     "capi",
     "capsule",
     "error_class",

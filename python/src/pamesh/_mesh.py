@@ -167,7 +167,7 @@ class Mesh:
     """A Polar-Annular Mesh with its derived structure and undo journal.
 
     Create one with Mesh.from_polygons, Mesh.from_arrays, Mesh.load or the
-    fixtures (Mesh.capsule, torus, octahedron, junction). The handle is
+    fixtures (Mesh.capsule, torus, octahedron, junction, branch). The handle is
     freed by close(), by leaving a ``with`` block, or when the object is
     garbage collected. A Mesh is used by one thread at a time.
     """
@@ -287,6 +287,23 @@ class Mesh:
         options.branch_length = _real(branch_length, "branch_length")
         options.radius = _real(radius, "radius")
         return cls._create(_c.pam_mesh_create_junction(options))
+
+    @classmethod
+    def branch(cls, rib_loops: int, spines: int, radius: float = 0.5,
+               length: float = 2.0) -> "Mesh":
+        """A PAM feature to attach (§3.1, Figure 5c): an open capsule whose
+        base rib loop of `spines` edges (vertices 0..spines-1) is left open,
+        with `rib_loops` loops in all and a polar cap; the base is centred at
+        the origin in z = 0 and the branch extends along +z. It is an open
+        PAM: validate it with allow_rib_boundaries=True, attach it with
+        attach_feature. InvalidArgumentError for spines < 3, rib_loops < 1
+        or a radius or length that is not positive."""
+        return cls._create(
+            _c.pam_mesh_create_branch(
+                _u32(rib_loops, "rib_loops"), _u32(spines, "spines"),
+                _real(radius, "radius"), _real(length, "length"),
+            )
+        )
 
     def clone(self) -> "Mesh":
         """A deep copy of positions, connectivity and labels, with an empty journal."""
@@ -525,12 +542,17 @@ class Mesh:
 
     # --- validation ------------------------------------------------------------------
 
-    def validate(self, check_positions: bool = True) -> Optional[Violation]:
+    def validate(self, check_positions: bool = True, *,
+                 allow_rib_boundaries: bool = False) -> Optional[Violation]:
         """None for a valid PAM, else the first Violation found. With
-        check_positions, NaN/infinite coordinates count as violations."""
+        check_positions, NaN/infinite coordinates count as violations. With
+        allow_rib_boundaries, an open PAM (after incise, or a branch) is
+        accepted: boundary loops of rib edges and nothing else open; without
+        it an open mesh reports Rule.OPEN_BOUNDARY."""
         options = _c.pam_validate_options()
         _c.pam_validate_options_init(options)
         options.check_positions = 1 if check_positions else 0
+        options.allow_rib_boundaries = 1 if allow_rib_boundaries else 0
         violation = _new_violation()
         status = _c.pam_mesh_validate(violation, self._h, options)
         if status == _c.PAM_ERR_NOT_PAM:
@@ -610,6 +632,113 @@ class Mesh:
         form; the mesh and journal are then unchanged. One journal step;
         cost O(co-region)."""
         _check(_c.pam_mesh_contract_coregion(self._h, self._id(face, "face")))
+
+    # --- opening and closing (§3.1, Figure 5c) ---------------------------------------
+
+    @property
+    def _vertex_count(self) -> int:
+        status, count = _c.pam_mesh_get_positions(None, self._h)
+        _check(status)
+        return count
+
+    def incise(self, path) -> np.ndarray:
+        """Cut along the rib path path[0] - ... - path[n] (n + 1 >= 2 vertex
+        ids, consecutive ones joined by rib edges, none repeated). The faces
+        to the left of the walked direction keep the path's vertices; those
+        to the right get copies of the n - 1 interior vertices. The mesh is
+        then an open PAM with one more boundary loop, of 2n rib edges
+        (validate with allow_rib_boundaries=True; close with cap_boundary or
+        attach_feature). A closed path (path[-1] == path[0], n >= 3) cuts a
+        whole rib loop: all n vertices are copied and two boundary loops of
+        n edges remain (two pieces when the loop separates the model).
+
+        Returns the ids of the copies, a uint32 array; they are appended.
+        Raises InvalidArgumentError naming the bad vertex or edge (a spine,
+        not adjacent, repeated, already on a boundary, fewer than two
+        vertices) and OutOfRangeError for a bad id; the mesh is then
+        unchanged. One journal step."""
+        path = _index_array(path, "path", negative=OutOfRangeError)
+        status, first = _c.pam_mesh_incise(self._h, path)
+        _check(status)
+        return np.arange(first, self._vertex_count, dtype=np.uint32)
+
+    @property
+    def boundary_loops(self) -> List[np.ndarray]:
+        """The boundary loops of an open PAM (empty for a closed one): for
+        each loop its vertex ids in order, a uint32 array, walking with the
+        hole on the left; consecutive ids (cyclically) are boundary edges
+        in the direction cap_boundary and attach_feature expect."""
+        handle = self._h
+        status, loops, total = _c.pam_mesh_get_boundary_loops(None, None, handle)
+        _check(status)
+        sizes = np.empty(loops, dtype=np.uint32)
+        vertices = np.empty(total, dtype=np.uint32)
+        status, loops, total = _c.pam_mesh_get_boundary_loops(sizes, vertices, handle)
+        _check(status)
+        ends = np.cumsum(sizes[:loops], dtype=np.int64)
+        return [a.copy() for a in np.split(vertices[:total], ends[:-1])] if loops else []
+
+    def cap_boundary(self, vertex_a: int, vertex_b: int, position=None) -> int:
+        """Close the boundary loop through boundary edge vertex_a -> vertex_b
+        (in the loop's order, as boundary_loops lists it) with a polar
+        region: a new pole joined to every loop vertex by a spine, at
+        `position` (3 real numbers) or, with None, at the loop's centroid.
+
+        Returns the pole's id (appended). Raises InvalidArgumentError (not a
+        boundary edge in that direction, a loop shorter than 3 or with a
+        spine), OutOfRangeError (bad id), NonFiniteError (NaN or infinite
+        position); the mesh is then unchanged. One journal step."""
+        if position is not None:
+            point = np.asarray(position)
+            if point.dtype.kind not in "biuf":
+                raise TypeError(f"position must hold real numbers, not {point.dtype}")
+            if point.shape != (3,):
+                raise ValueError(f"position must have shape (3,), not {point.shape}")
+            position = np.ascontiguousarray(point, dtype=np.float64)
+        status, pole = _c.pam_mesh_cap_boundary(
+            self._h, self._id(vertex_a, "vertex_a"), self._id(vertex_b, "vertex_b"), position
+        )
+        _check(status)
+        return pole
+
+    def attach_feature(self, vertex_a: int, vertex_b: int, feature: "Mesh", rotation: int = 0) -> None:
+        """Close the boundary loop through boundary edge vertex_a -> vertex_b
+        (in loop order) with a copy of `feature`, an open PAM with exactly
+        one boundary loop of rib edges (e.g. pamesh.branch()); `feature` is
+        not modified. Feature loop vertex i (in its boundary_loops order)
+        meets target loop vertex (rotation - i) mod n. When the rib counts
+        differ, co-regions reaching the smaller loop are refined until they
+        match. Feature positions are used as given; new ids are appended.
+
+        Raises InvalidArgumentError naming the problem (not a boundary edge,
+        a feature that is not an open PAM with one loop, the mesh itself as
+        feature) and OutOfRangeError (bad id); mesh and journal are then
+        unchanged. One journal step."""
+        if not isinstance(feature, Mesh):
+            raise TypeError(f"feature must be a pamesh.Mesh, not {type(feature).__name__}")
+        _check(
+            _c.pam_mesh_attach_feature(
+                self._h, self._id(vertex_a, "vertex_a"), self._id(vertex_b, "vertex_b"),
+                feature._h, _c_int(rotation, "rotation"),
+            )
+        )
+
+    def remove_feature(self, vertex_a: int, vertex_b: int) -> int:
+        """Remove a feature (§3.1): cut at the rib loop through rib edge
+        vertex_a -> vertex_b, delete the side the face of that half-edge lies
+        on, and cap the kept side with a new pole at the loop's centroid.
+
+        Returns the new pole's id. The kept side keeps its ids except where
+        deleted slots are refilled by moving last elements. Raises
+        InvalidArgumentError (not an interior rib edge), OutOfRangeError
+        (bad id), NotPamError (the loop is part of a junction, or does not
+        separate the model, as on a torus); the mesh is then unchanged. One
+        journal step."""
+        status, pole = _c.pam_mesh_remove_feature(
+            self._h, self._id(vertex_a, "vertex_a"), self._id(vertex_b, "vertex_b")
+        )
+        _check(status)
+        return pole
 
     def load_into(self, path: PathLike, seed: Seed = None) -> None:
         """Replace this mesh by a file's contents (ids are renumbered); on
@@ -764,6 +893,11 @@ def torus(major_segments: int = 16, minor_segments: int = 8, major_radius: float
 def octahedron(size: float = 1.0, pole_axis: int = 2) -> Mesh:
     """See Mesh.octahedron."""
     return Mesh.octahedron(size, pole_axis)
+
+
+def branch(rib_loops: int, spines: int, radius: float = 0.5, length: float = 2.0) -> Mesh:
+    """See Mesh.branch."""
+    return Mesh.branch(rib_loops, spines, radius, length)
 
 
 def junction(arc_vertices: int = 3, loops_per_branch: int = 3, branch_length: float = 3.0,

@@ -157,6 +157,21 @@ public final class Mesh {
         return Mesh(handle: try create { pam_mesh_create_junction($0, &o) })
     }
 
+    /// A PAM feature to attach (§3.1, Figure 5c): an open capsule whose base
+    /// rib loop of `spines` edges (vertices `0..<spines`) is left open, with
+    /// `ribLoops` loops in all and a polar cap; the base is centred at the
+    /// origin in z = 0 and the branch extends along +z. It is an open PAM:
+    /// `validate(allowRibBoundaries: true)` accepts it and
+    /// `attachFeature(a:b:feature:rotation:)` glues it onto a boundary loop.
+    /// - Throws: `.invalidArgument` for ribLoops < 1, spines < 3, or a
+    ///   non-positive radius or length.
+    public static func branch(ribLoops: Int, spines: Int, radius: Double = 0.5,
+                              length: Double = 2) throws -> Mesh {
+        let r = try uint32(ribLoops, "ribLoops")
+        let s = try uint32(spines, "spines")
+        return Mesh(handle: try create { pam_mesh_create_branch($0, r, s, radius, length) })
+    }
+
     // MARK: - Reading
 
     /// Element counts. O(1) when the derived structure is cached, O(n) after
@@ -306,13 +321,19 @@ public final class Mesh {
     // MARK: - Validation
 
     /// Checks every rule of Definition 1 and its §3 consequences.
+    /// - Parameters:
+    ///   - checkPositions: NaN/infinite coordinates count as violations.
+    ///   - allowRibBoundaries: accept an open PAM (after `incise(path:)`, or
+    ///     a `branch`): boundary loops of rib edges and nothing else open.
+    ///     Without it an open mesh reports `.openBoundary`.
     /// - Returns: nil for a valid PAM, else the first violation found.
     /// - Throws: `PAMError` only when the check itself fails.
     /// - Complexity: O(n).
-    public func validate(checkPositions: Bool = true) throws -> Violation? {
+    public func validate(checkPositions: Bool = true, allowRibBoundaries: Bool = false) throws -> Violation? {
         var options = pam_validate_options()
         pam_validate_options_init(&options)
         options.check_positions = checkPositions ? 1 : 0
+        options.allow_rib_boundaries = allowRibBoundaries ? 1 : 0
         var v = pam_violation()
         pam_violation_init(&v)
         let status = pam_mesh_validate(&v, handle, &options)
@@ -457,6 +478,124 @@ public final class Mesh {
                            message: "the library returned new vertices [\(first), +\(count)) beyond the id range")
         }
         return (0..<count).map { first + UInt32($0) }
+    }
+
+    // MARK: - Opening and closing (§3.1, Figure 5c; journaled)
+
+    /// Cuts along the rib path `path[0] - ... - path[n]` (n + 1 ≥ 2 vertex
+    /// ids, consecutive ones joined by rib edges, none repeated). The faces
+    /// to the left of the walked direction (seen from outside) keep the
+    /// path's vertices; those to the right get copies of the n − 1 interior
+    /// vertices. The result is an open PAM with one more boundary loop, of
+    /// 2n rib edges: check it with `validate(allowRibBoundaries: true)`,
+    /// close it with `capBoundary(a:b:position:)` or
+    /// `attachFeature(a:b:feature:rotation:)`. A closed path
+    /// (`path.last == path.first`, n ≥ 3) cuts a whole rib loop: all n
+    /// vertices are copied and two boundary loops of n edges remain (two
+    /// pieces when the loop separates the model).
+    /// - Returns: the ids of the copies; they are appended.
+    /// - Throws: `.invalidArgument` naming the bad vertex or edge (a spine,
+    ///   not adjacent, repeated, already on a boundary, fewer than two
+    ///   vertices), `.outOfRange` for a bad id; the mesh and journal are then
+    ///   unchanged.
+    /// - Complexity: O(path); one journal step.
+    @discardableResult
+    public func incise(path: [UInt32]) throws -> [UInt32] {
+        var first: UInt32 = 0
+        try withNonNull(path) { p in try check(pam_mesh_incise(&first, handle, p, path.count)) }
+        var vertices = 0
+        try check(pam_mesh_get_positions(nil, 0, &vertices, handle))
+        guard UInt64(first) <= UInt64(vertices), vertices <= Int(UInt32.max) + 1 else {
+            throw PAMError(status: .internalError,
+                           message: "the library returned new vertices from \(first) of \(vertices)")
+        }
+        return (Int(first)..<vertices).map { UInt32($0) }
+    }
+
+    /// The boundary loops of an open PAM (empty for a closed one): for each
+    /// loop its vertex ids in order, walking with the hole on the left;
+    /// consecutive ids (cyclically) are boundary edges in the direction
+    /// `capBoundary` and `attachFeature` expect.
+    public var boundaryLoops: [[UInt32]] {
+        get throws {
+            var loops = 0, total = 0
+            try check(pam_mesh_get_boundary_loops(nil, 0, nil, 0, &loops, &total, handle))
+            if loops == 0 { return [] }
+            var sizes = [UInt32](repeating: 0, count: loops)
+            var vertices = [UInt32](repeating: 0, count: total)
+            let (wantLoops, wantTotal) = (loops, total)
+            try sizes.withUnsafeMutableBufferPointer { s in
+                try vertices.withUnsafeMutableBufferPointer { v in
+                    try check(pam_mesh_get_boundary_loops(s.baseAddress, s.count, v.baseAddress, v.count,
+                                                          &loops, &total, handle))
+                }
+            }
+            guard loops == wantLoops, total == wantTotal,
+                  sizes.reduce(0, { $0 + Int($1) }) == total else {
+                throw PAMError(status: .internalError, message: "boundary loop counts changed between query and fill")
+            }
+            var result = [[UInt32]]()
+            result.reserveCapacity(loops)
+            var at = 0
+            for size in sizes {
+                result.append(Array(vertices[at..<(at + Int(size))]))
+                at += Int(size)
+            }
+            return result
+        }
+    }
+
+    /// Closes the boundary loop through boundary edge `a -> b` (in the
+    /// loop's order, as `boundaryLoops` lists it) with a polar region: a new
+    /// pole joined to every loop vertex by a spine, at `position` or, with
+    /// nil, at the loop's centroid.
+    /// - Returns: the new pole's id (appended).
+    /// - Throws: `.invalidArgument` (not a boundary edge in that direction, a
+    ///   loop shorter than 3 or with a spine), `.outOfRange` (bad id),
+    ///   `.nonFinite` (NaN/infinite position); the mesh is then unchanged.
+    /// - Complexity: O(loop); one journal step.
+    @discardableResult
+    public func capBoundary(a: UInt32, b: UInt32, position: SIMD3<Double>? = nil) throws -> UInt32 {
+        var pole: UInt32 = 0
+        if let position {
+            let p = [position.x, position.y, position.z]
+            try p.withUnsafeBufferPointer { try check(pam_mesh_cap_boundary(&pole, handle, a, b, $0.baseAddress)) }
+        } else {
+            try check(pam_mesh_cap_boundary(&pole, handle, a, b, nil))
+        }
+        return pole
+    }
+
+    /// Closes the boundary loop through boundary edge `a -> b` (in loop
+    /// order) with a copy of `feature`, an open PAM with exactly one boundary
+    /// loop of rib edges (e.g. `Mesh.branch`); `feature` is not modified.
+    /// Feature loop vertex i (in its `boundaryLoops` order) meets target loop
+    /// vertex (rotation − i) mod n. When the rib counts differ, the copy's
+    /// co-regions reaching its loop are refined or contracted until they
+    /// match. Feature positions are used as given; new ids are appended.
+    /// - Throws: `.invalidArgument` naming the problem (not a boundary edge,
+    ///   a feature that is not an open PAM with one loop, the mesh itself as
+    ///   feature), `.outOfRange` (bad id); mesh and journal are then unchanged.
+    /// - Complexity: O(feature + loop); one journal step.
+    public func attachFeature(a: UInt32, b: UInt32, feature: Mesh, rotation: Int32 = 0) throws {
+        try check(pam_mesh_attach_feature(handle, a, b, feature.handle, rotation))
+    }
+
+    /// Removes a feature (§3.1): cuts at the rib loop through rib edge
+    /// `a -> b`, deletes the side the face of that half-edge lies on, and caps
+    /// the kept side with a new pole at the loop's centroid. The kept side
+    /// keeps its ids except where deleted slots are refilled by moving last
+    /// elements.
+    /// - Returns: the new pole's id.
+    /// - Throws: `.invalidArgument` (not an interior rib edge), `.outOfRange`
+    ///   (bad id), `.notPAM` (the loop is part of a junction, or does not
+    ///   separate the model, as on a torus); the mesh is then unchanged.
+    /// - Complexity: O(removed side + loop); one journal step.
+    @discardableResult
+    public func removeFeature(a: UInt32, b: UInt32) throws -> UInt32 {
+        var pole: UInt32 = 0
+        try check(pam_mesh_remove_feature(&pole, handle, a, b))
+        return pole
     }
 
     /// Replaces the mesh by the contents of an OBJ/PLY/OFF file. Ids are
