@@ -36,8 +36,8 @@ Structure compute_structure(const Mesh& mesh) {
     rib_degree[b] = std::uint8_t(std::min(255, rib_degree[b] + 1));
   }
   std::uint32_t region_count = 0;
-  st.face_region = regions.dense_labels(region_count);
-  st.face_coregion = coregions.dense_labels(st.coregion_count);
+  st.face_region = regions.take_dense_labels(region_count);
+  st.face_coregion = coregions.take_dense_labels(st.coregion_count);
   st.region_kind.assign(region_count, RegionKind::Annular);
   std::vector<std::uint8_t> region_seen(region_count, 0);
   std::vector<FH> region_face(region_count);
@@ -52,7 +52,7 @@ Structure compute_structure(const Mesh& mesh) {
   // Rib loops numbered in order of their smallest vertex; poles are the
   // vertices without ribs. One find per vertex, then plain lookups.
   std::uint32_t vertex_sets = 0;
-  const std::vector<std::uint32_t> vset = loops.dense_labels(vertex_sets);
+  const std::vector<std::uint32_t> vset = loops.take_dense_labels(vertex_sets);
   const std::uint32_t none = UINT32_MAX;
   std::vector<std::uint32_t> set_loop(vertex_sets, none);
   Skeleton& sk = st.skeleton;

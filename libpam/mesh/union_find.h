@@ -1,6 +1,6 @@
 // libpam/mesh — union-find (disjoint sets) with path halving, where the root
 // of every set is its smallest element: the near-linear grouping behind
-// regions, co-regions and rib loops. Smallest-element roots let dense_labels
+// regions, co-regions and rib loops. Smallest-element roots let take_dense_labels
 // number the sets in one sequential pass with no root-to-label table.
 #pragma once
 
@@ -30,15 +30,20 @@ class UnionFind {
     else parent_[a] = b;
   }
   // Dense labels 0..k-1 in order of each set's smallest element; `count`
-  // receives k. O(n α(n)).
-  std::vector<std::uint32_t> dense_labels(std::uint32_t& count) {
-    std::vector<std::uint32_t> out(parent_.size());
+  // receives k. Consumes the union-find: the labels are written over its own
+  // array (no second allocation), so call it last. O(n α(n)).
+  std::vector<std::uint32_t> take_dense_labels(std::uint32_t& count) {
+    // Ascending, every smaller element already points at its root (the
+    // smallest of its set), so one step compresses each element fully.
+    for (std::uint32_t i = 0; i < parent_.size(); ++i) parent_[i] = parent_[parent_[i]];
     count = 0;
     for (std::uint32_t i = 0; i < parent_.size(); ++i) {
-      const std::uint32_t r = find(i);  // r <= i, so out[r] is already set
-      out[i] = (r == i) ? count++ : out[r];
+      const std::uint32_t r = parent_[i];
+      // A root gets the next label; others copy their root's, written
+      // earlier (roots are smaller than their members).
+      parent_[i] = (r == i) ? count++ : parent_[r];
     }
-    return out;
+    return std::move(parent_);
   }
 
  private:

@@ -123,43 +123,29 @@ Violation validate(const Mesh& mesh, const ValidateOptions& options) {
                                 "(Definition 1 (ii))");
   }
 
-  // Vertices: only spines at a pole; alternation at every other vertex.
-  // One walk around each vertex: consecutive edges must differ, unless the
-  // vertex has no rib at all (a pole).
-  for (VH v : m.vertices()) {
-    HH first = m.halfedge_handle(v), h = first;
-    bool has_rib = false, has_repeat = false;
-    // Consecutive edges around v enclose the face of opposite(h); across a
-    // boundary gap (open PAMs) there is no face and no alternation to keep.
-    auto across_gap = [&](HH hh) { return m.is_boundary(m.opposite_halfedge_handle(hh)); };
-    do {
-      HH next = m.cw_rotated_halfedge_handle(h);
-      const EdgeKind a = kind_of(h);
-      has_rib |= a == EdgeKind::Rib;
-      has_repeat |= a == kind_of(next) && !across_gap(h);
-      h = next;
-    } while (h != first);
-    if (!has_rib || !has_repeat) continue;
-    do {
-      HH next = m.cw_rotated_halfedge_handle(h);
-      const EdgeKind a = kind_of(h), b = kind_of(next);
-      if (a == b && !across_gap(h)) {
-        if (a == EdgeKind::Spine) {
-          EH rib;
-          for (HH r : m.voh_range(v))
-            if (mesh.kind(r) == EdgeKind::Rib) rib = m.edge_handle(r);
-          return make_violation(Rule::RibAtPole, Element::Vertex, v.idx(), rib.idx(),
-                                "vertex " + s(v.idx()) + " is the pole of a fan but rib edge " +
-                                    s(rib.idx()) + " touches it; only spine edges touch a pole (§3)");
-        }
-        return make_violation(Rule::NotAlternating, Element::Vertex, v.idx(),
-                              m.edge_handle(h).idx(),
-                              "the edges around vertex " + s(v.idx()) +
-                                  " do not alternate rib/spine (§3: a non-pole vertex has "
-                                  "valence 2N with alternating kinds)");
-      }
-      h = next;
-    } while (h != first);
+  // Vertices. Consecutive edges around a vertex are the two edges of one face
+  // corner, so alternation at non-poles follows from the face patterns
+  // above (a ring quad alternates at every corner, a fan triangle at its
+  // two rib corners) except at a triangle's apex, where both edges are
+  // spines: that vertex must be a pole, with no rib at all (§3). Two
+  // sequential passes (rib ends, triangle apexes) check it without walking
+  // around vertices.
+  std::vector<std::uint8_t> touches_rib(m.n_vertices(), 0);
+  for (std::size_t e = 0; e < m.n_edges(); ++e)
+    if (K[e] == EdgeKind::Rib) {
+      touches_rib[m.to_vertex_handle(HH(int(2 * e))).idx()] = 1;
+      touches_rib[m.to_vertex_handle(HH(int(2 * e + 1))).idx()] = 1;
+    }
+  for (FH f : m.faces()) {
+    if (degree[f.idx()] != 3) continue;
+    const VH p = apex(f);
+    if (!p.is_valid() || !touches_rib[p.idx()]) continue;
+    EH rib;
+    for (HH r : m.voh_range(p))
+      if (mesh.kind(r) == EdgeKind::Rib) rib = m.edge_handle(r);
+    return make_violation(Rule::RibAtPole, Element::Vertex, p.idx(), rib.idx(),
+                          "vertex " + s(p.idx()) + " is the pole of a fan but rib edge " +
+                              s(rib.idx()) + " touches it; only spine edges touch a pole (§3)");
   }
   return {};
 }
