@@ -562,11 +562,15 @@ PAM_API pam_status pam_mesh_split_component(pam_mesh** out_piece, pam_mesh* mesh
 
 /* Remove a feature (§3.1): cut at the rib loop through rib edge vertex_a ->
  * vertex_b, delete the side that the face of a -> b lies on, and cap the
- * kept side with a new polar region (pole at the loop centroid). The kept
- * side keeps its ids except where deleted slots are refilled by moving last
+ * kept side with a new polar region (pole at the loop centroid; its id in
+ * *out_pole, which may be NULL). When the loop is part of a junction
+ * (Figure 4d) the cut follows the ring of the face's region, and the hole
+ * is stitched shut along its two arcs between the two junction vertices, so
+ * the other branches join; *out_pole is then UINT32_MAX. The kept side
+ * keeps its ids except where deleted slots are refilled by moving last
  * elements. Errors: PAM_ERR_INVALID_ARGUMENT (not an interior rib edge),
- * PAM_ERR_NOT_PAM (the loop is part of a junction — stitching is not
- * supported yet — or does not separate the model); mesh unchanged.
+ * PAM_ERR_NOT_PAM (the cut does not separate the model, or a junction hole
+ * whose two arcs differ in length); mesh unchanged.
  * One journal step. Cost O(removed side + loop). */
 PAM_API pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, uint32_t vertex_a,
                                            uint32_t vertex_b);

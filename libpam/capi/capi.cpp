@@ -946,7 +946,7 @@ pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, uint32_t 
     PAM_REQUIRE(h.is_valid(), fn, "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not adjacent");
     try {
       const pam::RemoveFeatureResult r = pam::remove_feature(mesh->mesh, &mesh->journal, h);
-      if (out_pole) *out_pole = std::uint32_t(r.pole.idx());
+      if (out_pole) *out_pole = r.pole.is_valid() ? std::uint32_t(r.pole.idx()) : UINT32_MAX;
       return PAM_OK;
     } catch (const std::domain_error& e) {
       return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": " + e.what());

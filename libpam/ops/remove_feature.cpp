@@ -10,6 +10,9 @@
 #include "journal/local_patch.h"
 #include "ops/cap.h"
 #include "ops/incise.h"
+#include "ops/refine_region.h"
+#include "ops/split_component.h"
+#include "ops/stitch.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -24,7 +27,10 @@ RemoveFeatureResult remove_feature(Mesh& mesh, Journal* journal, HH rib) {
       m.is_boundary(rib) || m.is_boundary(m.opposite_halfedge_handle(rib)))
     throw std::invalid_argument("remove_feature: half-edge " + std::to_string(rib.idx()) +
                                 " is not an interior rib half-edge");
-  // The loop through rib, in rib's direction.
+  // The loop through rib, in rib's direction; at a junction (a vertex with
+  // more than two ribs) the cut follows the ring of rib's region instead,
+  // and the hole it leaves is zipped shut along its two arcs.
+  bool junction = false;
   std::vector<VH> loop{m.from_vertex_handle(rib)};
   HH h = rib;
   for (std::size_t guard = 0; guard <= m.n_vertices(); ++guard) {
@@ -36,18 +42,31 @@ RemoveFeatureResult remove_feature(Mesh& mesh, Journal* journal, HH rib) {
         ++ribs;
         if (o != m.opposite_halfedge_handle(h)) next = o;
       }
-    if (ribs != 2)
-      throw std::domain_error("remove_feature: the rib loop through vertex " + std::to_string(v.idx()) +
-                              " is part of a junction; removing a branch there needs stitching, "
-                              "which this version does not do");
+    if (ribs != 2) {
+      junction = true;
+      break;
+    }
     loop.push_back(v);
     if (v == loop.front()) break;
     h = next;
   }
+  if (junction) {
+    // The side of the region of face(rib) along the junction loop.
+    const RegionWalk w = walk_region(mesh, m.face_handle(rib));
+    if (w.faces.empty() || w.polar)
+      throw std::domain_error("remove_feature: the region beside the junction is not a ring of quads");
+    loop.assign(1, m.from_vertex_handle(rib));
+    HH c = rib;
+    for (std::size_t k = 0; k < w.faces.size(); ++k) {
+      loop.push_back(m.to_vertex_handle(c));
+      c = m.next_halfedge_handle(m.opposite_halfedge_handle(m.next_halfedge_handle(c)));
+    }
+    if (loop.back() != loop.front())
+      throw std::domain_error("remove_feature: the ring beside the junction does not close");
+  }
   if (loop.size() < 4 || loop.back() != loop.front())
     throw std::domain_error("remove_feature: the rib loop is not closed");
   std::reverse(loop.begin(), loop.end());  // walked against rib: its faces are the kept side
-
   const FH removed_face = m.face_handle(rib), kept_face = m.opposite_face_handle(rib);
   Journal scratch;
   scratch.set_budget(SIZE_MAX);
@@ -89,7 +108,35 @@ RemoveFeatureResult remove_feature(Mesh& mesh, Journal* journal, HH rib) {
     HH keep = cut.boundary;
     for (auto [from, to] : result.renumbering.edges)
       if (from == keep.idx() >> 1) keep = HH(2 * to + (keep.idx() & 1));
-    result.pole = cap_boundary(mesh, &scratch, keep);
+    if (!junction) {
+      result.pole = cap_boundary(mesh, &scratch, keep);
+    } else {
+      // Zip the hole: its two junction vertices (three ribs each) split it
+      // into two arcs of equal length, which are identified.
+      const std::vector<HH> hole = boundary_loop(m, keep);
+      const std::size_t n = hole.size();
+      std::vector<std::size_t> ends;
+      for (std::size_t i = 0; i < n; ++i) {
+        int ribs = 0;
+        for (HH o : m.voh_range(m.from_vertex_handle(hole[i]))) ribs += mesh.kind(o) == EdgeKind::Rib;
+        if (ribs > 2) ends.push_back(i);
+      }
+      if (ends.size() != 2 || 2 * (ends[1] - ends[0]) != n)
+        throw std::domain_error("remove_feature: the hole left at the junction does not split into "
+                                "two arcs of equal length between two junction vertices; refine the "
+                                "co-regions of one side first");
+      const std::size_t half = n / 2, s0 = ends[0];
+      auto at = [&](std::size_t j) { return hole[(s0 + j) % n]; };
+      std::vector<HH> kept, gone;
+      std::vector<std::pair<VH, VH>> merges;
+      for (std::size_t j = 0; j < half; ++j) {
+        kept.push_back(at(j));
+        gone.push_back(at(n - 1 - j));
+        if (j > 0) merges.emplace_back(m.from_vertex_handle(at(n - j)), m.from_vertex_handle(at(j)));
+      }
+      zip_boundary(mesh, &scratch, kept, gone, merges, "remove feature");
+      result.pole = VH();
+    }
   } catch (...) {
     scratch.undo_all(mesh);
     throw;

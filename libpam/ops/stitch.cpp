@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace pam {
@@ -57,58 +58,95 @@ Renumbering stitch_boundaries(Mesh& mesh, Journal* journal, HH first, HH second,
     if (!rev[i].is_valid() || !m.is_boundary(rev[i]))
       throw std::logic_error("stitch_boundaries: loop walk mismatch");
   }
-  // No vertex may be joined twice to a neighbour after the merge.
-  for (int i = 0; i < n; ++i) {
-    std::vector<int> np;
-    for (HH h : m.voh_range(p[i])) np.push_back(m.to_vertex_handle(h).idx());
-    std::unordered_set<int> qs_map;
-    for (HH h : m.voh_range(q[i])) {
-      const VH u = m.to_vertex_handle(h);
-      if (u == q[(i + 1) % n] || u == q[(i + n - 1) % n]) continue;  // loop edges that merge
-      if (std::find(np.begin(), np.end(), u.idx()) != np.end())
-        throw std::domain_error("stitch_boundaries: vertices " + s(p[i].idx()) + " and " + s(q[i].idx()) +
-                                " share neighbour " + s(u.idx()) + "; the stitch would make a double edge");
+  std::vector<std::pair<VH, VH>> merges;
+  for (int i = 0; i < n; ++i) merges.emplace_back(q[i], p[i]);
+  return zip_boundary(mesh, journal, b, rev, merges, "stitch");
+}
+
+Renumbering zip_boundary(Mesh& mesh, Journal* journal, const std::vector<HH>& kept,
+                         const std::vector<HH>& gone, const std::vector<std::pair<VH, VH>>& merges,
+                         const std::string& name) {
+  PolyMesh& m = mesh.poly();
+  const std::size_t n = kept.size();
+  // No vertex may be joined twice to a neighbour after the merge: a merged
+  // pair's neighbours, mapped through the merge, must not meet except along
+  // the boundary edges that are being identified.
+  std::unordered_map<int, int> to_keep;
+  for (auto [dead, keep] : merges) to_keep[dead.idx()] = keep.idx();
+  auto mapped = [&](VH v) {
+    auto it = to_keep.find(v.idx());
+    return it == to_keep.end() ? v.idx() : it->second;
+  };
+  std::unordered_set<long long> glued;  // identified boundary edges, as mapped vertex pairs
+  for (HH h : kept) {
+    const int a = mapped(m.from_vertex_handle(h)), b = mapped(m.to_vertex_handle(h));
+    glued.insert((long long)std::min(a, b) << 32 | std::max(a, b));
+  }
+  for (auto [dead, keep] : merges) {
+    std::vector<int> nk;
+    for (HH h : m.voh_range(keep)) nk.push_back(mapped(m.to_vertex_handle(h)));
+    for (HH h : m.voh_range(dead)) {
+      const int u = mapped(m.to_vertex_handle(h)), k = keep.idx();
+      if (u == k)
+        throw std::domain_error(name + ": vertices " + s(keep.idx()) + " and " + s(dead.idx()) +
+                                " are joined by an edge; merging them would collapse it");
+      if (glued.count((long long)std::min(u, k) << 32 | std::max(u, k))) continue;
+      if (std::find(nk.begin(), nk.end(), u) != nk.end())
+        throw std::domain_error(name + ": vertices " + s(keep.idx()) + " and " + s(dead.idx()) +
+                                " share neighbour " + s(u) + "; merging them would make a double edge");
     }
   }
 
-  std::vector<VH> touched(p);
-  touched.insert(touched.end(), q.begin(), q.end());
+  std::vector<VH> touched;
+  for (auto [dead, keep] : merges) {
+    touched.push_back(dead);
+    touched.push_back(keep);
+  }
+  for (HH h : kept) touched.push_back(m.from_vertex_handle(h));
   LocalEdit edit(mesh, touched);
   Renumbering ren;
   try {
     std::unordered_set<int> dying;
-    for (HH h : rev) dying.insert(m.edge_handle(h).idx());
-    for (int i = 0; i < n; ++i) {
-      m.set_point(p[i], 0.5 * (m.point(p[i]) + m.point(q[i])));
-      for (HH h : m.voh_range(q[i])) {
+    for (HH h : gone) dying.insert(m.edge_handle(h).idx());
+    for (auto [dead, keep] : merges) {
+      m.set_point(keep, 0.5 * (m.point(keep) + m.point(dead)));
+      for (HH h : m.voh_range(dead)) {
         const HH in = m.opposite_halfedge_handle(h);
-        if (!dying.count(m.edge_handle(in).idx())) m.set_vertex_handle(in, p[i]);
+        if (!dying.count(m.edge_handle(in).idx())) m.set_vertex_handle(in, keep);
       }
     }
     std::vector<HH> tn(n), tp(n);
     std::vector<FH> tf(n);
-    for (int i = 0; i < n; ++i) {
-      const HH t = m.opposite_halfedge_handle(rev[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const HH t = m.opposite_halfedge_handle(gone[i]);
       tn[i] = m.next_halfedge_handle(t);
       tp[i] = m.prev_halfedge_handle(t);
       tf[i] = m.face_handle(t);
     }
-    for (int i = 0; i < n; ++i) {
-      const HH t = m.opposite_halfedge_handle(rev[i]);
-      m.set_face_handle(b[i], tf[i]);
-      m.set_next_halfedge_handle(b[i], tn[i]);
-      m.set_next_halfedge_handle(tp[i], b[i]);
-      if (m.halfedge_handle(tf[i]) == t) m.set_halfedge_handle(tf[i], b[i]);
-      m.set_halfedge_handle(p[i], b[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const HH t = m.opposite_halfedge_handle(gone[i]);
+      m.set_face_handle(kept[i], tf[i]);
+      m.set_next_halfedge_handle(kept[i], tn[i]);
+      m.set_next_halfedge_handle(tp[i], kept[i]);
+      if (m.halfedge_handle(tf[i]) == t) m.set_halfedge_handle(tf[i], kept[i]);
     }
+    // The loops are closed now: every vertex on them is interior. A vertex
+    // that only ends kept half-edges (the fold's far end) may still point at
+    // a dying one: give it the twin of a kept half-edge.
+    for (HH h : kept) {
+      const VH to = m.to_vertex_handle(h);
+      if (dying.count(m.edge_handle(m.halfedge_handle(to)).idx()))
+        m.set_halfedge_handle(to, m.opposite_halfedge_handle(h));
+    }
+    for (HH h : kept) m.set_halfedge_handle(m.from_vertex_handle(h), h);
     std::vector<int> dv, de(dying.begin(), dying.end());
-    for (VH v : q) dv.push_back(v.idx());
+    for (auto [dead, keep] : merges) dv.push_back(dead.idx());
     ren = remove_unlinked(mesh, edit, dv, de, {});
   } catch (...) {
     edit.rollback();
     throw;
   }
-  auto step = edit.finish("stitch");
+  auto step = edit.finish(name);
   if (journal) journal->record(std::move(step));
   return ren;
 }

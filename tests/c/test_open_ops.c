@@ -911,11 +911,19 @@ void test_remove_feature_junction_branch(void) {
             const pam_journal_info j0 = journal_info(m);
             const pam_status st = pam_mesh_remove_feature(NULL, m, x, y);
             if (at_junction) {
-                CHECK_STATUS(st, PAM_ERR_NOT_PAM);
-                CHECK(state_matches(&s0, m), "a refused junction removal changed the mesh");
-                const pam_journal_info j1 = journal_info(m);
-                CHECK(journal_same(&j0, &j1), "a refused removal changed the journal");
-                ++refused;
+                /* A branch removed at the junction: the hole is stitched
+                 * shut, the other two branches join into one path. */
+                (void)j0;
+                if (!CHECK_OK(st)) continue;
+                check_pam_structure(m, "junction with a branch stitched away", 2);
+                const pam_counts c = get_counts(m);
+                CHECK_EQ(c.poles, (size_t)2);
+                CHECK_EQ(count_node_kind(m, PAM_NODE_JUNCTION), 0);
+                CHECK_EQ(c.skeleton_nodes, c.skeleton_arcs + 1);
+                CHECK_EQ(c.skeleton_nodes, c0.skeleton_nodes - (o.loops_per_branch + 1));
+                if (CHECK_OK(pam_journal_undo(m))) CHECK(state_matches(&s0, m), "undoing a stitched junction removal");
+                CHECK_OK(pam_journal_clear(m));
+                ++refused; /* counts junction cases */
                 continue;
             }
             if (!CHECK_OK(st)) continue;
@@ -932,7 +940,7 @@ void test_remove_feature_junction_branch(void) {
         if (removed > 8 && refused > 0) break;
     }
     CHECK(removed > 4, "only %zu removals succeeded", removed);
-    CHECK(refused > 0, "no junction rib was tried");
+    CHECK(refused > 0, "no junction rib was tried");  /* `refused` counts junction removals */
     free(vnode);
     free(kinds);
     state_free(&s0);

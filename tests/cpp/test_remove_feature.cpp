@@ -38,8 +38,13 @@ TEST(OpsRemoveFeature, RemovingABranchOfTheJunctionLeavesAValidCapsuleLikeShape)
     // One new pole replaces what was cut off; the skeleton is still a tree.
     EXPECT_EQ(st.skeleton.node_count(), st.skeleton.arcs.size() + 1);
     EXPECT_LT(c.n_faces(), m.n_faces());
-    // The cap adds one triangle per loop edge (the pole's valence).
-    EXPECT_EQ(c.n_faces(), m.n_faces() - r.removed_faces + c.poly().valence(r.pole));
+    // The cap adds one triangle per loop edge (the pole's valence); a
+    // junction hole is stitched instead, adding nothing.
+    if (r.pole.is_valid()) {
+      EXPECT_EQ(c.n_faces(), m.n_faces() - r.removed_faces + c.poly().valence(r.pole));
+    } else {
+      EXPECT_EQ(c.n_faces(), m.n_faces() - r.removed_faces);
+    }
     // Cutting off a branch tip keeps three poles; cutting off the junction
     // side (two branches) leaves the tip's pole and the cap's.
     EXPECT_TRUE(st.poles.size() == 3 || st.poles.size() == 2) << st.poles.size();
@@ -76,7 +81,32 @@ TEST(OpsRemoveFeature, RemovingTheCapsulesEndCountsNodes) {
   EXPECT_EQ(m.n_faces(), 2 * 6 + 4 * 6 - 12 + 6u);
 }
 
-TEST(OpsRemoveFeature, RefusesJunctionLoopsAndNonSeparatingLoops) {
+TEST(OpsRemoveFeature, RemovingABranchAtTheJunctionStitchesTheOtherTwo) {
+  const Mesh original = make_junction(2, 2);
+  const std::size_t nodes0 = original.structure().skeleton.node_count();  // 1 + 3 * 3
+  int done = 0;
+  for (HH h : original.poly().voh_range(VH(0))) {  // J1's theta ribs, one per branch side
+    if (original.kind(h) != EdgeKind::Rib) continue;
+    Mesh m = original;
+    const Kernel start = kernel_of(m);
+    Journal j;
+    remove_feature(m, &j, h);
+    ASSERT_FALSE(validate(m)) << validate(m).message;
+    const Structure& st = m.structure();
+    EXPECT_EQ(st.poles.size(), 2u);
+    EXPECT_EQ(std::count(st.skeleton.node_kind.begin(), st.skeleton.node_kind.end(), NodeKind::Junction), 0);
+    // The branch's two loops and pole are gone; the junction became a loop.
+    EXPECT_EQ(st.skeleton.node_count(), nodes0 - 3);
+    for (auto d : st.skeleton.degrees()) EXPECT_LE(d, 2u);  // a path
+    EXPECT_EQ(j.undo_count(), 1u);
+    ASSERT_TRUE(j.undo(m));
+    EXPECT_TRUE(kernel_of(m) == start);
+    ++done;
+  }
+  EXPECT_EQ(done, 3);
+}
+
+TEST(OpsRemoveFeature, RefusesNonSeparatingLoops) {
   Mesh t = make_torus(8, 5, 2, 0.5, true);
   const Kernel tk = kernel_of(t);
   HH rib;
@@ -85,12 +115,6 @@ TEST(OpsRemoveFeature, RefusesJunctionLoopsAndNonSeparatingLoops) {
   Journal j;
   EXPECT_THROW(remove_feature(t, &j, rib), std::domain_error);
   EXPECT_TRUE(kernel_of(t) == tk);
-  Mesh m = make_junction(2, 2);
-  const Kernel mk = kernel_of(m);
-  HH jr;  // a rib of the junction's theta graph, at J1
-  for (HH h : m.poly().voh_range(VH(0)))
-    if (m.kind(h) == EdgeKind::Rib) jr = h;
-  EXPECT_THROW(remove_feature(m, &j, jr), std::domain_error);
-  EXPECT_TRUE(kernel_of(m) == mk);
   EXPECT_EQ(j.undo_count(), 0u);
+  EXPECT_THROW(remove_feature(t, &j, HH(-1)), std::invalid_argument);
 }

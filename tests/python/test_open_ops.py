@@ -381,8 +381,13 @@ def test_remove_a_junction_branch():
             if kind != pamesh.EdgeKind.RIB:
                 continue
             if kinds[vertex_nodes[a]] == pamesh.NodeKind.JUNCTION:
-                with pytest.raises(pamesh.NotPamError):
-                    m.remove_feature(a, b)
+                # At the junction the hole is stitched: two branches join.
+                m.remove_feature(a, b)
+                assert m.validate() is None
+                c = m.counts
+                assert c.poles == 2 and junctions(m) == 0
+                assert c.skeleton_nodes == c.skeleton_arcs + 1
+                m.undo()
                 assert_same_state(snapshot(m), state)
                 refused += 1
                 continue
