@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using namespace pam;
@@ -49,6 +50,25 @@ TEST(OpsRefineRegion, EveryRegionOfEveryFixture) {
       const std::uint32_t new_node = st.skeleton.vertex_node[res.new_vertices[0].idx()];
       for (VH v : res.new_vertices) EXPECT_EQ(st.skeleton.vertex_node[v.idx()], new_node);
       EXPECT_EQ(st.skeleton.degrees()[new_node], 2u);
+      // ... on the right arc: its neighbours are the nodes the refined
+      // region joined (found again through vertices that kept their ids).
+      {
+        const auto arc0 = st0.skeleton.arcs[r];
+        VH v0, v1;
+        for (VH v : original.poly().vertices()) {
+          if (!v0.is_valid() && st0.skeleton.vertex_node[v.idx()] == arc0[0]) v0 = v;
+          if (!v1.is_valid() && st0.skeleton.vertex_node[v.idx()] == arc0[1]) v1 = v;
+        }
+        std::vector<std::uint32_t> expected{st.skeleton.vertex_node[v0.idx()], st.skeleton.vertex_node[v1.idx()]};
+        std::vector<std::uint32_t> neighbours;
+        for (const auto& a : st.skeleton.arcs) {
+          if (a[0] == new_node) neighbours.push_back(a[1]);
+          if (a[1] == new_node) neighbours.push_back(a[0]);
+        }
+        std::sort(expected.begin(), expected.end());
+        std::sort(neighbours.begin(), neighbours.end());
+        EXPECT_EQ(neighbours, expected);
+      }
       EXPECT_EQ(st.skeleton.node_vertex_count[new_node], region_faces);
       // Old ids keep their positions.
       for (std::size_t v = 0; v < original.n_vertices(); ++v)

@@ -3,6 +3,7 @@
 #include "journal/journal.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "mesh/skeleton_queries.h"
 #include "ops/remove_feature.h"
 #include "test_helpers.h"
 
@@ -27,6 +28,7 @@ TEST(OpsRemoveFeature, RemovingABranchOfTheJunctionLeavesAValidCapsuleLikeShape)
     Mesh c = m;
     Journal j;
     RemoveFeatureResult r;
+    const std::size_t branch_nodes = branch_on_side(m, h).nodes.size();
     try {
       r = remove_feature(c, &j, h);
     } catch (const std::domain_error&) {
@@ -51,7 +53,9 @@ TEST(OpsRemoveFeature, RemovingABranchOfTheJunctionLeavesAValidCapsuleLikeShape)
     const auto junctions = std::count(st.skeleton.node_kind.begin(), st.skeleton.node_kind.end(),
                                       NodeKind::Junction);
     EXPECT_EQ(junctions, st.poles.size() == 3 ? 1 : 0);
-    EXPECT_LE(st.skeleton.node_count(), st0.skeleton.node_count());
+    // Exactly the branch's nodes go; a cap adds its pole.
+    EXPECT_EQ(st.skeleton.node_count(),
+              st0.skeleton.node_count() - branch_nodes + (r.pole.is_valid() ? 1 : 0));
     ASSERT_TRUE(j.undo(c));
     EXPECT_TRUE(kernel_of(c) == start);
     ++removed;
@@ -90,6 +94,8 @@ TEST(OpsRemoveFeature, RemovingABranchAtTheJunctionStitchesTheOtherTwo) {
     Mesh m = original;
     const Kernel start = kernel_of(m);
     Journal j;
+    const std::size_t branch_nodes = branch_on_side(m, h).nodes.size();
+    EXPECT_EQ(branch_nodes, 3u);  // two loops and a pole
     remove_feature(m, &j, h);
     ASSERT_FALSE(validate(m)) << validate(m).message;
     const Structure& st = m.structure();
