@@ -1,0 +1,65 @@
+// libpam/convert — scalar fields on a triangle mesh for the conversion of
+// §4: the harmonic function Δf = 0 with mean-value weights (Floater 2003;
+// the paper, §4 "Scalar Field Generation", prefers them to cotangent weights
+// because they never turn negative) from vertex and loop constraints, solved
+// with Eigen's sparse LU, and the coordinate function along an axis.
+#pragma once
+
+#include "mesh/build_mesh.h"
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace pam {
+
+// A closed triangle mesh as arrays (the conversion's input).
+struct TriangleMesh {
+  Eigen::MatrixX3d positions;  // n x 3
+  Eigen::MatrixX3i triangles;  // m x 3, counter-clockwise from outside
+};
+
+// Thrown for unusable fields or constraints (PAM_ERR_INVALID_ARGUMENT).
+struct FieldError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+struct FieldConstraints {
+  std::vector<std::pair<std::uint32_t, double>> vertices;  // (vertex, value)
+  // Loop constraints: every vertex of a set takes the set's value (§4: an
+  // edge loop held at one non-extremal value guides a shoulder, Figure 8).
+  std::vector<std::pair<std::vector<std::uint32_t>, double>> loops;
+};
+
+// The mean-value Laplacian (rows sum to zero, off-diagonal weights
+// positive): L(i,j) = w_ij = (tan(a/2) + tan(b/2)) / |x_j - x_i| with a, b
+// the angles at x_i beside edge ij. O(m). Throws FieldError for a
+// degenerate triangle (zero-length edge).
+Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh);
+
+// Solve L f = 0 on free vertices with f fixed on constrained ones (each
+// connected component needs a constraint with two distinct values overall).
+// Cost: one sparse LU factorisation. Throws FieldError naming the problem
+// (bad vertex id, conflicting values for one vertex, non-finite value, no or
+// constant constraints, a component without constraints).
+Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints& constraints);
+
+// f(v) = <x_v, axis>. Throws FieldError for a zero or non-finite axis.
+Eigen::VectorXd coordinate_field(const TriangleMesh& mesh, const Eigen::Vector3d& axis);
+
+// max over free vertices of |(L f)_i| / sum_j w_ij: the relative harmonic
+// residual (0 for an exact solution).
+double harmonic_residual(const Eigen::SparseMatrix<double>& laplacian, const Eigen::VectorXd& f,
+                         const std::vector<bool>& constrained);
+
+// The paper's method, for comparison in bench/ (§6, Table 1): Jacobi
+// iterations f_i <- sum_j w_ij f_j / sum_j w_ij from `initial` until the
+// relative residual drops below `tolerance` or `max_iterations` pass.
+// Returns the iterations used.
+int jacobi_harmonic(const Eigen::SparseMatrix<double>& laplacian, const std::vector<bool>& constrained,
+                    Eigen::VectorXd& f, double tolerance, int max_iterations);
+
+}  // namespace pam
