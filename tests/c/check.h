@@ -203,5 +203,15 @@ void test_remove_feature_capsule(void);
 void test_remove_feature_junction_branch(void);
 void test_remove_feature_errors_change_nothing(void);
 void test_open_close_random_sequence_undo_redo(void);
+void test_adjacent_loops(void);
+void test_branch_capsule_sides(void);
+void test_branch_junction_fans(void);
+void test_branch_errors_change_nothing(void);
+void test_spine_chain_capsule(void);
+void test_nearest_loop(void);
+void test_stitch_restores_cut(void);
+void test_stitch_errors_change_nothing(void);
+void test_split_component_after_cut(void);
+void test_split_component_errors_change_nothing(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

@@ -190,6 +190,16 @@ static const test_case k_tests[] = {
     TEST(test_remove_feature_junction_branch),
     TEST(test_remove_feature_errors_change_nothing),
     TEST(test_open_close_random_sequence_undo_redo),
+    TEST(test_adjacent_loops),
+    TEST(test_branch_capsule_sides),
+    TEST(test_branch_junction_fans),
+    TEST(test_branch_errors_change_nothing),
+    TEST(test_spine_chain_capsule),
+    TEST(test_nearest_loop),
+    TEST(test_stitch_restores_cut),
+    TEST(test_stitch_errors_change_nothing),
+    TEST(test_split_component_after_cut),
+    TEST(test_split_component_errors_change_nothing),
 };
 
 int main(int argc, char** argv) {

@@ -46,6 +46,7 @@ from ._mesh import (
     torus,
 )
 from ._types import (
+    Branch,
     Counts,
     EdgeKind,
     Element,
@@ -73,6 +74,7 @@ if capi.pam_version_number() // 10000 != capi.PAM_VERSION_MAJOR:
 
 __all__ = [
     "AmbiguousLabellingError",
+    "Branch",
     "BufferTooSmallError",
     "CancelledError",
     "Counts",

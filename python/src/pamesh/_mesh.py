@@ -16,7 +16,7 @@ import numpy as np
 
 from . import capi as _c
 from ._errors import Error, InvalidArgumentError, OutOfRangeError, _from_status
-from ._types import Counts, EdgeKind, JournalInfo, Violation
+from ._types import Branch, Counts, EdgeKind, JournalInfo, Violation
 
 _U32_MAX = 0xFFFFFFFF
 _I32_MIN, _I32_MAX = -(2**31), 2**31 - 1
@@ -151,6 +151,16 @@ def _real(value, name: str) -> float:
         return float(value)
     except (TypeError, ValueError):
         raise TypeError(f"{name} must be a real number, not {type(value).__name__}") from None
+
+
+def _point3(values, name: str) -> np.ndarray:
+    """values as a C-contiguous float64 array of shape (3,)."""
+    point = np.asarray(values)
+    if point.dtype.kind not in "biuf":
+        raise TypeError(f"{name} must hold real numbers, not {point.dtype}")
+    if point.shape != (3,):
+        raise ValueError(f"{name} must have shape (3,), not {point.shape}")
+    return np.ascontiguousarray(point, dtype=np.float64)
 
 
 def _path(path: PathLike):
@@ -540,6 +550,54 @@ class Mesh:
         """The skeleton node of every vertex, uint32."""
         return self._fetch(_c.pam_skeleton_get_vertex_nodes, np.uint32)
 
+    def adjacent_loops(self, loop: int) -> np.ndarray:
+        """The rib loops joined to rib loop `loop` by a skeleton arc (poles
+        excluded), ascending, uint32. Loop i is skeleton node i. Raises
+        OutOfRangeError for an id that is not a rib loop. Cost O(arcs)."""
+        loop = self._id(loop, "loop")
+        return self._fetch(
+            lambda out, handle: _c.pam_skeleton_get_adjacent_loops(out, handle, loop), np.uint32
+        )
+
+    def branch_on_side(self, vertex_a: int, vertex_b: int) -> Branch:
+        """The branch on one side of a rib loop: the skeleton nodes reached
+        from the face of rib half-edge vertex_a -> vertex_b without crossing
+        that edge's loop, with their faces and vertices (a Branch of three
+        ascending uint32 arrays; the loop itself is in none of them). The
+        opposite half-edge gives the other side.
+
+        Raises OutOfRangeError (bad ids, vertices not adjacent) and
+        InvalidArgumentError (a spine edge, or a boundary half-edge, which
+        has no face). Cost O(n). (Mesh.branch is the open-feature fixture.)"""
+        handle = self._h
+        a, b = self._id(vertex_a, "vertex_a"), self._id(vertex_b, "vertex_b")
+        status, nodes, faces, vertices = _c.pam_skeleton_get_branch(None, None, None, handle, a, b)
+        _check(status)
+        out = [np.empty(n, dtype=np.uint32) for n in (nodes, faces, vertices)]
+        status, nodes, faces, vertices = _c.pam_skeleton_get_branch(*out, handle, a, b)
+        _check(status)
+        return Branch(out[0][:nodes], out[1][:faces], out[2][:vertices])
+
+    def spine_chain(self, vertex: int, loop: int) -> np.ndarray:
+        """The chain of spine edges from `vertex` to rib loop `loop` along
+        the skeleton's shortest path, as vertex ids (uint32): `vertex`
+        first, a vertex of the loop last; empty when `vertex` is on the
+        loop. Raises OutOfRangeError for bad ids and NotPamError when no
+        spine chain leads there (e.g. the loop is in another piece)."""
+        vertex, loop = self._id(vertex, "vertex"), self._id(loop, "loop")
+        return self._fetch(
+            lambda out, handle: _c.pam_skeleton_get_spine_chain(out, handle, vertex, loop), np.uint32
+        )
+
+    def nearest_loop(self, point) -> int:
+        """The rib loop whose barycentre (skeleton_nodes[loop]) is nearest
+        `point` (3 real numbers). Raises NonFiniteError for a NaN or
+        infinite coordinate and NotPamError when the mesh has no rib loop.
+        Cost O(vertices)."""
+        status, loop = _c.pam_skeleton_find_nearest_loop(self._h, _point3(point, "point"))
+        _check(status)
+        return loop
+
     # --- validation ------------------------------------------------------------------
 
     def validate(self, check_positions: bool = True, *,
@@ -689,12 +747,7 @@ class Mesh:
         spine), OutOfRangeError (bad id), NonFiniteError (NaN or infinite
         position); the mesh is then unchanged. One journal step."""
         if position is not None:
-            point = np.asarray(position)
-            if point.dtype.kind not in "biuf":
-                raise TypeError(f"position must hold real numbers, not {point.dtype}")
-            if point.shape != (3,):
-                raise ValueError(f"position must have shape (3,), not {point.shape}")
-            position = np.ascontiguousarray(point, dtype=np.float64)
+            position = _point3(position, "position")
         status, pole = _c.pam_mesh_cap_boundary(
             self._h, self._id(vertex_a, "vertex_a"), self._id(vertex_b, "vertex_b"), position
         )
@@ -723,22 +776,59 @@ class Mesh:
             )
         )
 
-    def remove_feature(self, vertex_a: int, vertex_b: int) -> int:
+    def remove_feature(self, vertex_a: int, vertex_b: int) -> Optional[int]:
         """Remove a feature (§3.1): cut at the rib loop through rib edge
         vertex_a -> vertex_b, delete the side the face of that half-edge lies
-        on, and cap the kept side with a new pole at the loop's centroid.
+        on, and cap the kept side with a new pole at the loop's centroid. At
+        a junction the branch is cut along its ring and the hole stitched
+        shut, so the other branches join and no pole is made.
 
-        Returns the new pole's id. The kept side keeps its ids except where
-        deleted slots are refilled by moving last elements. Raises
-        InvalidArgumentError (not an interior rib edge), OutOfRangeError
-        (bad id), NotPamError (the loop is part of a junction, or does not
-        separate the model, as on a torus); the mesh is then unchanged. One
-        journal step."""
+        Returns the new pole's id, or None when the hole was stitched at a
+        junction. The kept side keeps its ids except where deleted slots are
+        refilled by moving last elements. Raises InvalidArgumentError (not an
+        interior rib edge), OutOfRangeError (bad id), NotPamError (the cut
+        does not separate the model, as on a torus, or a junction hole with
+        arcs of unequal length); the mesh is then unchanged. One journal
+        step."""
         status, pole = _c.pam_mesh_remove_feature(
             self._h, self._id(vertex_a, "vertex_a"), self._id(vertex_b, "vertex_b")
         )
         _check(status)
-        return pole
+        return None if pole == 0xFFFFFFFF else pole
+
+    def stitch_boundaries(self, a1: int, b1: int, a2: int, b2: int, rotation: int = 0) -> None:
+        """Stitch two boundary loops of this mesh (§3.1): the loop through
+        boundary edge a1 -> b1 and the loop through a2 -> b2 (each in its
+        boundary_loops order) must differ, have equal lengths and only rib
+        edges. Vertex i of the first loop (counting from a1) meets vertex
+        (rotation - i) mod n of the second (counting from a2); merged pairs
+        move to their midpoints and keep the first loop's ids. The second
+        loop's vertices and edges are removed and ids renumbered by moving
+        the last elements into the freed slots.
+
+        Raises InvalidArgumentError (not boundary edges in loop order, the
+        same loop, different lengths, spines), OutOfRangeError (bad id),
+        NotPamError (the stitch would make a double edge or pinch a
+        vertex); the mesh and journal are then unchanged. One journal step."""
+        _check(
+            _c.pam_mesh_stitch_boundaries(
+                self._h, self._id(a1, "a1"), self._id(b1, "b1"), self._id(a2, "a2"),
+                self._id(b2, "b2"), _c_int(rotation, "rotation"),
+            )
+        )
+
+    def split_component(self, face: int) -> "Mesh":
+        """Take the connected piece containing `face` out of this mesh and
+        return it as a new Mesh (labels kept; it may be an open PAM; its
+        journal is empty). After incise() along a whole rib loop that
+        separates the model, either piece can be kept this way. The piece is
+        deleted from this mesh, ids renumbered by moving the last elements
+        into the freed slots; one journal step, so undo() restores the
+        piece here (the returned Mesh stays independent).
+
+        Raises OutOfRangeError (bad face) and InvalidArgumentError (the
+        piece is the whole mesh); nothing changes then. Cost O(piece)."""
+        return self._create(_c.pam_mesh_split_component(self._h, self._id(face, "face")))
 
     def load_into(self, path: PathLike, seed: Seed = None) -> None:
         """Replace this mesh by a file's contents (ids are renumbered); on

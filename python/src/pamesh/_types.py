@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-from typing import Tuple, Union
+from typing import NamedTuple, Tuple, Union
+
+import numpy as np
 
 from . import capi as _c
 
@@ -161,3 +163,14 @@ class JournalInfo:
     @classmethod
     def _from_c(cls, record) -> "JournalInfo":
         return cls(**{f.name: int(getattr(record, f.name)) for f in dataclasses.fields(cls)})
+
+
+class Branch(NamedTuple):
+    """The branch on one side of a rib loop (Mesh.branch_on_side): the
+    skeleton nodes, faces and vertices reached from one side without
+    crossing the loop, each an ascending uint32 array; the loop itself is
+    in none of them."""
+
+    nodes: np.ndarray
+    faces: np.ndarray
+    vertices: np.ndarray

@@ -318,6 +318,65 @@ public final class Mesh {
         }
     }
 
+    /// The rib loops joined to rib loop `loop` by a skeleton arc (poles
+    /// excluded), ascending. Loop i is skeleton node i.
+    /// - Throws: `.outOfRange` for an id that is not a rib loop.
+    /// - Complexity: O(arcs).
+    public func adjacentLoops(_ loop: UInt32) throws -> [UInt32] {
+        try fetch(width: 1, UInt32(0)) { pam_skeleton_get_adjacent_loops($0, $1, $2, handle, loop) }
+    }
+
+    /// The branch on one side of a rib loop: the skeleton nodes reached from
+    /// the face of rib half-edge `a -> b` without crossing that edge's loop,
+    /// with their faces and vertices (the loop itself excluded). The
+    /// opposite half-edge `b -> a` gives the other side.
+    /// - Throws: `.outOfRange` (bad ids, vertices not adjacent),
+    ///   `.invalidArgument` (a spine edge, or a boundary half-edge, which has
+    ///   no face).
+    /// - Complexity: O(n).
+    public func branchOnSide(a: UInt32, b: UInt32) throws -> SkeletonBranch {
+        var nodes = 0, faces = 0, vertices = 0
+        try check(pam_skeleton_get_branch(nil, 0, nil, 0, nil, 0, &nodes, &faces, &vertices, handle, a, b))
+        var n = [UInt32](repeating: 0, count: nodes)
+        var f = [UInt32](repeating: 0, count: faces)
+        var v = [UInt32](repeating: 0, count: vertices)
+        let want = (nodes, faces, vertices)
+        // Empty arrays pass NULL with capacity 0: a pure query for that part.
+        try n.withUnsafeMutableBufferPointer { np in
+            try f.withUnsafeMutableBufferPointer { fp in
+                try v.withUnsafeMutableBufferPointer { vp in
+                    try check(pam_skeleton_get_branch(np.baseAddress, np.count, fp.baseAddress, fp.count,
+                                                      vp.baseAddress, vp.count, &nodes, &faces, &vertices,
+                                                      handle, a, b))
+                }
+            }
+        }
+        guard want == (nodes, faces, vertices) else {
+            throw PAMError(status: .internalError, message: "branch counts changed between query and fill")
+        }
+        return SkeletonBranch(nodes: n, faces: f, vertices: v)
+    }
+
+    /// The chain of spine edges from `vertex` to rib loop `loop` along the
+    /// skeleton's shortest path, as vertex ids: `vertex` first, a vertex of
+    /// the loop last; empty when `vertex` is on the loop.
+    /// - Throws: `.outOfRange` for bad ids, `.notPAM` when no spine chain
+    ///   leads there (e.g. the loop is in another piece).
+    public func spineChain(from vertex: UInt32, toLoop loop: UInt32) throws -> [UInt32] {
+        try fetch(width: 1, UInt32(0)) { pam_skeleton_get_spine_chain($0, $1, $2, handle, vertex, loop) }
+    }
+
+    /// The rib loop whose barycentre (`skeletonNodes[loop]`) is nearest `point`.
+    /// - Throws: `.nonFinite` for a NaN or infinite coordinate, `.notPAM`
+    ///   when the mesh has no rib loop.
+    /// - Complexity: O(vertices).
+    public func nearestLoop(to point: SIMD3<Double>) throws -> UInt32 {
+        var loop: UInt32 = 0
+        let p = [point.x, point.y, point.z]
+        try p.withUnsafeBufferPointer { try check(pam_skeleton_find_nearest_loop(&loop, handle, $0.baseAddress)) }
+        return loop
+    }
+
     // MARK: - Validation
 
     /// Checks every rule of Definition 1 and its §3 consequences.
@@ -583,19 +642,53 @@ public final class Mesh {
 
     /// Removes a feature (§3.1): cuts at the rib loop through rib edge
     /// `a -> b`, deletes the side the face of that half-edge lies on, and caps
-    /// the kept side with a new pole at the loop's centroid. The kept side
-    /// keeps its ids except where deleted slots are refilled by moving last
-    /// elements.
-    /// - Returns: the new pole's id.
+    /// the kept side with a new pole at the loop's centroid. At a junction
+    /// the branch is cut along its ring and the hole stitched shut, so the
+    /// other branches join and no pole is made. The kept side keeps its ids
+    /// except where deleted slots are refilled by moving last elements.
+    /// - Returns: the new pole's id, or `UInt32.max` when the hole was
+    ///   stitched at a junction.
     /// - Throws: `.invalidArgument` (not an interior rib edge), `.outOfRange`
-    ///   (bad id), `.notPAM` (the loop is part of a junction, or does not
-    ///   separate the model, as on a torus); the mesh is then unchanged.
+    ///   (bad id), `.notPAM` (the cut does not separate the model, as on a
+    ///   torus, or a junction hole with arcs of unequal length); the mesh is
+    ///   then unchanged.
     /// - Complexity: O(removed side + loop); one journal step.
     @discardableResult
     public func removeFeature(a: UInt32, b: UInt32) throws -> UInt32 {
         var pole: UInt32 = 0
         try check(pam_mesh_remove_feature(&pole, handle, a, b))
         return pole
+    }
+
+    /// Stitches two boundary loops of this mesh (§3.1): the loop through
+    /// boundary edge `a1 -> b1` and the loop through `a2 -> b2` (each in its
+    /// `boundaryLoops` order) must differ, have equal lengths and only rib
+    /// edges. Vertex i of the first loop (counting from `a1`) meets vertex
+    /// (rotation − i) mod n of the second (counting from `a2`); merged pairs
+    /// move to their midpoints and keep the first loop's ids. The second
+    /// loop's vertices and edges are removed and ids renumbered by moving
+    /// the last elements into the freed slots.
+    /// - Throws: `.invalidArgument` (not boundary edges in loop order, the
+    ///   same loop, different lengths, spines), `.outOfRange` (bad id),
+    ///   `.notPAM` (the stitch would make a double edge or pinch a vertex);
+    ///   the mesh and journal are then unchanged.
+    /// - Complexity: O(loop); one journal step.
+    public func stitchBoundaries(a1: UInt32, b1: UInt32, a2: UInt32, b2: UInt32, rotation: Int32 = 0) throws {
+        try check(pam_mesh_stitch_boundaries(handle, a1, b1, a2, b2, rotation))
+    }
+
+    /// Takes the connected piece containing `face` out of this mesh and
+    /// returns it as a new mesh (labels kept; it may be an open PAM; its
+    /// journal is empty). After `incise(path:)` along a whole rib loop that
+    /// separates the model, either piece can be kept this way. The piece is
+    /// deleted here, ids renumbered by moving the last elements into the
+    /// freed slots; `undo()` puts it back (the returned mesh stays
+    /// independent).
+    /// - Throws: `.outOfRange` (bad face), `.invalidArgument` (the piece is
+    ///   the whole mesh); nothing changes then.
+    /// - Complexity: O(piece); one journal step.
+    public func splitComponent(face: UInt32) throws -> Mesh {
+        Mesh(handle: try Mesh.create { pam_mesh_split_component($0, handle, face) })
     }
 
     /// Replaces the mesh by the contents of an OBJ/PLY/OFF file. Ids are

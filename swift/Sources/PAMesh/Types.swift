@@ -49,6 +49,20 @@ public struct SkeletonArc: Hashable, Sendable {
     }
 }
 
+/// The branch on one side of a rib loop (`Mesh.branchOnSide(a:b:)`): the
+/// skeleton nodes, faces and vertices reached from that side without
+/// crossing the loop, each ascending; the loop itself is in none of them.
+public struct SkeletonBranch: Hashable, Sendable {
+    public var nodes: [UInt32]
+    public var faces: [UInt32]
+    public var vertices: [UInt32]
+    public init(nodes: [UInt32], faces: [UInt32], vertices: [UInt32]) {
+        self.nodes = nodes
+        self.faces = faces
+        self.vertices = vertices
+    }
+}
+
 /// The rib/spine label of one seed edge, for meshes whose labelling is
 /// ambiguous without one (pure-quad tori, pure-triangle bipyramids).
 public struct LabelSeed: Hashable, Sendable {

@@ -212,6 +212,14 @@ final class OpenOpsTests: XCTestCase {
         let junctionRib = zip(try junction.edges, try junction.edgeKinds).first {
             $0.1 == .rib && kinds[Int(nodes[Int($0.0.v0)])] == .junction
         }!.0
-        XCTAssertEqual(assertPAMError(try junction.removeFeature(a: junctionRib.v0, b: junctionRib.v1))?.status, .notPAM)
+        // At a junction the branch is cut off and the hole stitched shut:
+        // the other two branches join, no pole is made.
+        let junctionState = try MeshState(junction)
+        try junction.removeFeature(a: junctionRib.v0, b: junctionRib.v1)
+        XCTAssertNil(try junction.validate())
+        XCTAssertEqual(try junctions(junction), 0)
+        XCTAssertEqual(try junction.poles.count, 2)
+        try junction.undo()
+        XCTAssertEqual(try MeshState(junction), junctionState)
     }
 }
