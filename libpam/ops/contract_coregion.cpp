@@ -118,21 +118,9 @@ ContractResult contract_coregion(Mesh& mesh, Journal* journal, FH face) {
         if (!dying_edges.count(m.edge_handle(in).idx())) m.set_vertex_handle(in, keep_v[i]);
       }
     }
-    std::vector<HH> gn(nf), gp(nf);
-    std::vector<FH> gf(nf);
-    for (std::size_t i = 0; i < nf; ++i) {
-      const HH g = m.opposite_halfedge_handle(gone[i]);
-      gn[i] = m.next_halfedge_handle(g);
-      gp[i] = m.prev_halfedge_handle(g);
-      gf[i] = m.face_handle(g);
-    }
-    for (std::size_t i = 0; i < nf; ++i) {
-      const HH g = m.opposite_halfedge_handle(gone[i]);
-      m.set_face_handle(keep[i], gf[i]);
-      m.set_next_halfedge_handle(keep[i], gn[i]);
-      m.set_next_halfedge_handle(gp[i], keep[i]);
-      if (m.halfedge_handle(gf[i]) == g) m.set_halfedge_handle(gf[i], keep[i]);
-    }
+    std::vector<HH> twins(nf);
+    for (std::size_t i = 0; i < nf; ++i) twins[i] = m.opposite_halfedge_handle(gone[i]);
+    take_places(m, keep, twins);
     if (w.open_end) {
       // The collapsed boundary rib leaves its boundary loop.
       const HH b = m.opposite_halfedge_handle(w.ribs.back());

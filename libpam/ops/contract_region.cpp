@@ -123,20 +123,8 @@ ContractResult contract_annular(Mesh& mesh, Journal* journal, const RegionWalk& 
         if (!dying_edges.count(m.edge_handle(in).idx())) m.set_vertex_handle(in, a[k]);
       }
     // r_k's slot replaces T_k in the face beyond side B.
-    std::vector<HH> tn(n), tp(n);
-    std::vector<FH> tf(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      tn[k] = m.next_halfedge_handle(T[k]);
-      tp[k] = m.prev_halfedge_handle(T[k]);
-      tf[k] = m.face_handle(T[k]);
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      m.set_face_handle(r[k], tf[k]);
-      m.set_next_halfedge_handle(r[k], tn[k]);
-      m.set_next_halfedge_handle(tp[k], r[k]);
-      if (m.halfedge_handle(tf[k]) == T[k]) m.set_halfedge_handle(tf[k], r[k]);
-      m.set_halfedge_handle(a[k], r[k]);
-    }
+    take_places(m, r, T);
+    for (std::size_t k = 0; k < n; ++k) m.set_halfedge_handle(a[k], r[k]);
     for (std::size_t k = 0; k < n; ++k) check_merged_star(m, a[k]);
     std::vector<int> dead_v, dead_e(dying_edges.begin(), dying_edges.end()), dead_f;
     for (std::size_t k = 0; k < n; ++k) {

@@ -8,6 +8,7 @@
 #include "ops/incise.h"
 
 #include "journal/local_patch.h"
+#include "ops/remove_elements.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -82,13 +83,6 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
     }
     if (closed) w[n] = w[0];
     std::vector<HH> x(n + 1), y(n + 1);
-    std::vector<HH> on(n + 1), op(n + 1);
-    std::vector<FH> of(n + 1);
-    for (std::size_t i = 1; i <= n; ++i) {
-      on[i] = m.next_halfedge_handle(o[i]);
-      op[i] = m.prev_halfedge_handle(o[i]);
-      of[i] = m.face_handle(o[i]);
-    }
     for (std::size_t i = 1; i <= n; ++i) {
       // new_edge(a, b): first half-edge a -> b, second b -> a.
       x[i] = m.new_edge(w[i], w[i - 1]);
@@ -97,14 +91,8 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
     }
     for (std::size_t i = first_copy; i < n; ++i)
       for (HH p : redirect[i]) m.set_vertex_handle(p, w[i]);
-    for (std::size_t i = 1; i <= n; ++i) {
-      // x_i replaces o_i in G_i; the neighbours may be o's of the path.
-      const HH nx = on[i], px = op[i];
-      m.set_face_handle(x[i], of[i]);
-      m.set_next_halfedge_handle(x[i], nx);
-      m.set_next_halfedge_handle(px, x[i]);
-      if (m.halfedge_handle(of[i]) == o[i]) m.set_halfedge_handle(of[i], x[i]);
-    }
+    // x_i replaces o_i in G_i; the neighbours may be o's of the path.
+    take_places(m, {x.begin() + 1, x.end()}, {o.begin() + 1, o.end()});
     // Open path, one loop: o_n -> ... -> o_1 -> y_1 -> ... -> y_n -> o_n.
     // Closed path, two: o_n -> ... -> o_1 -> o_n and y_1 -> ... -> y_n -> y_1.
     for (std::size_t i = 1; i <= n; ++i) m.set_face_handle(o[i], FH());

@@ -100,4 +100,22 @@ Renumbering remove_unlinked(Mesh& mesh, LocalEdit& edit, std::vector<int> vertic
   return ren;
 }
 
+void take_places(PolyMesh& m, const std::vector<HH>& takers, const std::vector<HH>& replaced) {
+  const std::size_t n = takers.size();
+  std::vector<HH> next(n), prev(n);
+  std::vector<FH> face(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    next[i] = m.next_halfedge_handle(replaced[i]);
+    prev[i] = m.prev_halfedge_handle(replaced[i]);
+    face[i] = m.face_handle(replaced[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    m.set_face_handle(takers[i], face[i]);
+    m.set_next_halfedge_handle(takers[i], next[i]);
+    m.set_next_halfedge_handle(prev[i], takers[i]);
+    if (face[i].is_valid() && m.halfedge_handle(face[i]) == replaced[i])
+      m.set_halfedge_handle(face[i], takers[i]);
+  }
+}
+
 }  // namespace pam

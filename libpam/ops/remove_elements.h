@@ -23,4 +23,11 @@ struct Renumbering {
 Renumbering remove_unlinked(Mesh& mesh, LocalEdit& edit, std::vector<int> vertices,
                             std::vector<int> edges, std::vector<int> faces);
 
+// Put each half-edge takers[i] in the place of replaced[i] in its face loop
+// (next, prev, face, and the face's half-edge pointer). All places are read
+// before any is written, so replaced half-edges may neighbour each other.
+// The replaced half-edges are left dangling for the caller to unlink or
+// reuse. O(k). The shared step of contraction, stitching and incision.
+void take_places(PolyMesh& m, const std::vector<HH>& takers, const std::vector<HH>& replaced);
+
 }  // namespace pam

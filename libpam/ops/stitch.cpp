@@ -115,21 +115,9 @@ Renumbering zip_boundary(Mesh& mesh, Journal* journal, const std::vector<HH>& ke
         if (!dying.count(m.edge_handle(in).idx())) m.set_vertex_handle(in, keep);
       }
     }
-    std::vector<HH> tn(n), tp(n);
-    std::vector<FH> tf(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const HH t = m.opposite_halfedge_handle(gone[i]);
-      tn[i] = m.next_halfedge_handle(t);
-      tp[i] = m.prev_halfedge_handle(t);
-      tf[i] = m.face_handle(t);
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      const HH t = m.opposite_halfedge_handle(gone[i]);
-      m.set_face_handle(kept[i], tf[i]);
-      m.set_next_halfedge_handle(kept[i], tn[i]);
-      m.set_next_halfedge_handle(tp[i], kept[i]);
-      if (m.halfedge_handle(tf[i]) == t) m.set_halfedge_handle(tf[i], kept[i]);
-    }
+    std::vector<HH> twins(n);
+    for (std::size_t i = 0; i < n; ++i) twins[i] = m.opposite_halfedge_handle(gone[i]);
+    take_places(m, kept, twins);
     // The loops are closed now: every vertex on them is interior. A vertex
     // that only ends kept half-edges (the fold's far end) may still point at
     // a dying one: give it the twin of a kept half-edge.
