@@ -22,32 +22,23 @@ namespace {
 
 std::string s(long long v) { return std::to_string(v); }
 
-// Contract the co-region reaching boundary half-edge b (one loop edge fewer).
-void contract_at(Mesh& mesh, HH b) {
-  const PolyMesh& m = mesh.poly();
+// Grow (refine) or shrink (contract) the feature's loop by one edge through
+// the co-region that reaches its boundary half-edge b.
+void resize_loop_at(Mesh& feature, HH b, bool grow) {
+  const PolyMesh& m = feature.poly();
   const FH f = m.opposite_face_handle(b);
-  const CoregionWalk w = walk_coregion(mesh, f);
+  const CoregionWalk w = walk_coregion(feature, f);
   if (w.faces.empty() || !w.open_end)
     throw std::invalid_argument("attach_feature: the co-region at boundary edge " +
                                 s(m.edge_handle(b).idx()) +
-                                " does not run from a fan to the boundary; cannot contract it");
+                                " does not run from a fan to the boundary; cannot " +
+                                (grow ? "refine" : "contract") + " it");
   try {
-    contract_coregion(mesh, nullptr, f);
+    if (grow) refine_coregion(feature, nullptr, f, 0.5);
+    else contract_coregion(feature, nullptr, f);
   } catch (const std::domain_error& e) {
-    throw std::invalid_argument(std::string("attach_feature: cannot shrink the feature's loop: ") + e.what());
+    throw std::invalid_argument(std::string("attach_feature: cannot resize the feature's loop: ") + e.what());
   }
-}
-
-// Refine the co-region reaching boundary half-edge b (one more loop edge).
-void refine_at(Mesh& mesh, Journal* journal, HH b) {
-  const PolyMesh& m = mesh.poly();
-  const FH f = m.opposite_face_handle(b);
-  const CoregionWalk w = walk_coregion(mesh, f);
-  if (w.faces.empty() || !w.open_end)
-    throw std::invalid_argument("attach_feature: the co-region at boundary edge " +
-                                s(m.edge_handle(b).idx()) +
-                                " does not run from a fan to the boundary; cannot refine it");
-  refine_coregion(mesh, journal, f, 0.5);
 }
 
 }  // namespace
@@ -79,12 +70,12 @@ AttachResult attach_feature(Mesh& mesh, Journal* journal, HH boundary, const Mes
     std::size_t k = boundary_loops(feature)[0].size(), n = boundary_loop(m, boundary).size();
     while (k != n) {
       if (k < n) {
-        refine_at(feature, nullptr, boundary_loops(feature)[0][result.refinements % k]);
+        resize_loop_at(feature, boundary_loops(feature)[0][result.refinements % k], true);
         ++k;
       } else {
         // A larger feature is contracted (it averages, §3.1) rather than the
         // target refined.
-        contract_at(feature, boundary_loops(feature)[0][result.refinements % k]);
+        resize_loop_at(feature, boundary_loops(feature)[0][result.refinements % k], false);
         --k;
       }
       ++result.refinements;
