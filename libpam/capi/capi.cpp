@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <initializer_list>
 #include <memory>
 #include <new>
 #include <optional>
@@ -127,6 +128,17 @@ pam_status copy_array(T* out, size_t capacity, size_t* out_count, const Src& src
   return fill_buffer(out, capacity, out_count, src.size(), fn, [&](T* p) {
     for (std::size_t i = 0; i < src.size(); ++i) p[i] = T(src[i]);
   });
+}
+
+// PAM_OK if every id names a vertex of `mesh`, else PAM_ERR_OUT_OF_RANGE
+// naming the first bad one.
+pam_status check_vertices(const char* fn, const pam_mesh* mesh, std::initializer_list<uint32_t> ids) {
+  const std::size_t nv = mesh->mesh.n_vertices();
+  for (uint32_t v : ids)
+    if (v >= nv)
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(v) +
+                                            " out of range (" + std::to_string(nv) + " vertices)");
+  return PAM_OK;
 }
 
 pam_status make_handle(pam_mesh** out, pam::Mesh mesh) {
@@ -427,11 +439,7 @@ pam_status pam_mesh_find_edge(uint32_t* out, const pam_mesh* mesh, uint32_t a, u
   return guarded(fn, [&]() -> pam_status {
     PAM_REQUIRE(out, fn, "out is NULL");
     PAM_MESH_REQUIRED(fn);
-    const std::size_t nv = mesh->mesh.n_vertices();
-    if (a >= nv || b >= nv)
-      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " +
-                                            std::to_string(a >= nv ? a : b) + " out of range (" +
-                                            std::to_string(nv) + " vertices)");
+    if (const pam_status st = check_vertices(fn, mesh, {a, b}); st != PAM_OK) return st;
     pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
     if (!h.is_valid())
       return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertices " + std::to_string(a) +
@@ -582,10 +590,7 @@ pam_status pam_skeleton_get_branch(uint32_t* out_nodes, size_t node_capacity, ui
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
     PAM_REQUIRE(out_node_count && out_face_count && out_vertex_count, fn, "a count out-pointer is NULL");
-    const std::size_t nv = mesh->mesh.n_vertices();
-    if (a >= nv || b >= nv)
-      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
-                                            " out of range (" + std::to_string(nv) + " vertices)");
+    if (const pam_status st = check_vertices(fn, mesh, {a, b}); st != PAM_OK) return st;
     const pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
     if (!h.is_valid())
       return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertices " + std::to_string(a) + " and " +
@@ -851,10 +856,7 @@ pam_status pam_mesh_cap_boundary(uint32_t* out_pole, pam_mesh* mesh, uint32_t a,
   const char* fn = "pam_mesh_cap_boundary";
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
-    const std::size_t nv = mesh->mesh.n_vertices();
-    if (a >= nv || b >= nv)
-      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
-                                            " out of range (" + std::to_string(nv) + " vertices)");
+    if (const pam_status st = check_vertices(fn, mesh, {a, b}); st != PAM_OK) return st;
     const pam::PolyMesh& m = mesh->mesh.poly();
     const pam::HH h = m.find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
     PAM_REQUIRE(h.is_valid() && m.is_boundary(h), fn,
@@ -880,10 +882,7 @@ pam_status pam_mesh_attach_feature(pam_mesh* mesh, uint32_t a, uint32_t b, const
     PAM_MESH_REQUIRED(fn);
     PAM_REQUIRE(feature, fn, "feature is NULL");
     PAM_REQUIRE(feature != mesh, fn, "a mesh cannot be attached to itself");
-    const std::size_t nv = mesh->mesh.n_vertices();
-    if (a >= nv || b >= nv)
-      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
-                                            " out of range (" + std::to_string(nv) + " vertices)");
+    if (const pam_status st = check_vertices(fn, mesh, {a, b}); st != PAM_OK) return st;
     const pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
     PAM_REQUIRE(h.is_valid() && mesh->mesh.poly().is_boundary(h), fn,
                 "vertices " + std::to_string(a) + " -> " + std::to_string(b) +
@@ -898,11 +897,7 @@ pam_status pam_mesh_stitch_boundaries(pam_mesh* mesh, uint32_t a1, uint32_t b1, 
   const char* fn = "pam_mesh_stitch_boundaries";
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
-    const std::size_t nv = mesh->mesh.n_vertices();
-    for (uint32_t v : {a1, b1, a2, b2})
-      if (v >= nv)
-        return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(v) +
-                                              " out of range (" + std::to_string(nv) + " vertices)");
+    if (const pam_status st = check_vertices(fn, mesh, {a1, b1, a2, b2}); st != PAM_OK) return st;
     const pam::PolyMesh& m = mesh->mesh.poly();
     const pam::HH h1 = m.find_halfedge(pam::VH(int(a1)), pam::VH(int(b1)));
     const pam::HH h2 = m.find_halfedge(pam::VH(int(a2)), pam::VH(int(b2)));
@@ -938,10 +933,7 @@ pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, uint32_t 
   const char* fn = "pam_mesh_remove_feature";
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
-    const std::size_t nv = mesh->mesh.n_vertices();
-    if (a >= nv || b >= nv)
-      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": vertex " + std::to_string(a >= nv ? a : b) +
-                                            " out of range (" + std::to_string(nv) + " vertices)");
+    if (const pam_status st = check_vertices(fn, mesh, {a, b}); st != PAM_OK) return st;
     const pam::HH h = mesh->mesh.poly().find_halfedge(pam::VH(int(a)), pam::VH(int(b)));
     PAM_REQUIRE(h.is_valid(), fn, "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not adjacent");
     try {
