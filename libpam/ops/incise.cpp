@@ -78,7 +78,9 @@ InciseResult incise(Mesh& mesh, Journal* journal, const std::vector<VH>& path) {
     w[0] = path[0];
     w[n] = path[n];
     for (std::size_t i = first_copy; i < n; ++i) {
-      w[i] = m.add_vertex(m.point(path[i]));
+      // Copy first: add_vertex may reallocate the array the point lives in.
+      const OpenMesh::Vec3d p = m.point(path[i]);
+      w[i] = m.add_vertex(p);
       result.new_vertices.push_back(w[i]);
     }
     if (closed) w[n] = w[0];
