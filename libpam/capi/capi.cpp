@@ -101,9 +101,14 @@ pam::LabelOptions to_label_options(const pam_label_options* o) {
   if (o) {
     l.seed_a = o->seed_vertex_a;
     l.seed_b = o->seed_vertex_b;
-    if (o->seed_kind != PAM_EDGE_RIB && o->seed_kind != PAM_EDGE_SPINE)
-      throw std::invalid_argument("seed_kind must be PAM_EDGE_RIB or PAM_EDGE_SPINE");
-    l.seed_kind = o->seed_kind == PAM_EDGE_RIB ? pam::EdgeKind::Rib : pam::EdgeKind::Spine;
+    // A C caller may store any int in the enum field; reading it as the C++
+    // enum type would be undefined for values outside it, so read the bytes.
+    static_assert(sizeof(pam_edge_kind) == sizeof(int));
+    int kind = 0;
+    std::memcpy(&kind, &o->seed_kind, sizeof kind);
+    if (kind != PAM_EDGE_RIB && kind != PAM_EDGE_SPINE)
+      throw std::invalid_argument("seed_kind must be PAM_EDGE_RIB or PAM_EDGE_SPINE, got " + std::to_string(kind));
+    l.seed_kind = kind == PAM_EDGE_RIB ? pam::EdgeKind::Rib : pam::EdgeKind::Spine;
   }
   return l;
 }
