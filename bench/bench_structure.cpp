@@ -62,7 +62,7 @@ Timing measure(const pam::Mesh& fixture, int runs) {
 }  // namespace
 
 int main() {
-  std::printf("label + validate + skeleton (best of 3, one core)\n");
+  std::printf("label + validate + skeleton (best of 15 runs, 7 at 10^6; one core)\n");
   std::printf("%-8s %9s %9s %9s %9s %10s %11s %9s %9s\n", "fixture", "faces", "label s", "valid s",
               "skel s", "total s", "ns/face", "growth", "peak MB");
   bool ok = true;
@@ -74,7 +74,7 @@ int main() {
   double previous = 0;
   for (int i = 0; i < 3; ++i) {
     pam::Mesh fixture = pam::make_capsule(loops[i], spines[i]);
-    Timing t = measure(fixture, 3);
+    Timing t = measure(fixture, i < 2 ? 15 : 7);
     const double faces = double(fixture.n_faces());
     const double growth = previous > 0 ? t.total() / previous : 0;
     std::printf("%-8s %9.0f %9.4f %9.4f %9.4f %10.4f %11.1f %9s %9.0f\n", "capsule", faces, t.label,

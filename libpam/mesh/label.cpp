@@ -73,7 +73,11 @@ class Labeller {
   }
 
  private:
-  unsigned deg(FH f) const { return f.is_valid() ? deg_[f.idx()] : 0; }
+  unsigned deg(FH f) const { return f.is_valid() ? deg_[f.idx()] & kDegree : 0; }
+  // deg_ holds the degree in its low bits and, once a quad's four edges have
+  // been settled from one of them, kSettled: its other edges then have
+  // nothing left to check there.
+  static constexpr std::uint8_t kDegree = 0x7F, kSettled = 0x80;
   VH opposite_vertex(HH h) const { return m_.to_vertex_handle(m_.next_halfedge_handle(h)); }
   static int eid(HH h) { return h.idx() >> 1; }
 
@@ -136,6 +140,8 @@ class Labeller {
         FH f = m_.face_handle(h);
         const unsigned n = deg(f);
         if (n == 4) {
+          if (deg_[f.idx()] & kSettled) continue;
+          deg_[f.idx()] |= kSettled;
           HH h1 = m_.next_halfedge_handle(h), h2 = m_.next_halfedge_handle(h1),
              h3 = m_.next_halfedge_handle(h2);
           auto why = [&](int) {

@@ -21,6 +21,10 @@ Structure compute_structure(const Mesh& mesh) {
   // jumps across the whole face array).
   UnionFind regions(nf), coregions(nf), loops(nv);
   std::vector<std::uint8_t> rib_degree(nv, 0);
+  // Each rib edge remembers one end vertex here until the loops are
+  // numbered; then the entry becomes the loop id (saves a second pass over
+  // the half-edge records, which dominates at 10^6 faces).
+  st.edge_rib_loop.assign(m.n_edges(), -1);
   for (std::size_t e = 0; e < m.n_edges(); ++e) {
     HH h(int(2 * e));
     const int f0 = m.face_handle(h).idx(), f1 = m.opposite_face_handle(h).idx();
@@ -32,6 +36,7 @@ Structure compute_structure(const Mesh& mesh) {
     if (inner) coregions.unite(std::uint32_t(f0), std::uint32_t(f1));
     const std::uint32_t a = m.from_vertex_handle(h).idx(), b = m.to_vertex_handle(h).idx();
     loops.unite(a, b);
+    st.edge_rib_loop[e] = std::int32_t(b);
     rib_degree[a] = std::uint8_t(std::min(255, rib_degree[a] + 1));
     rib_degree[b] = std::uint8_t(std::min(255, rib_degree[b] + 1));
   }
@@ -63,10 +68,8 @@ Structure compute_structure(const Mesh& mesh) {
     if (l == none) l = st.rib_loop_count++;
     sk.vertex_node[v] = l;
   }
-  st.edge_rib_loop.assign(m.n_edges(), -1);
-  for (std::size_t e = 0; e < m.n_edges(); ++e)
-    if (kinds[e] == EdgeKind::Rib)
-      st.edge_rib_loop[e] = std::int32_t(sk.vertex_node[m.to_vertex_handle(HH(int(2 * e))).idx()]);
+  for (std::int32_t& l : st.edge_rib_loop)
+    if (l >= 0) l = std::int32_t(sk.vertex_node[std::uint32_t(l)]);
 
   // Skeleton nodes: rib loops first, then poles by vertex id.
   sk.node_kind.assign(st.rib_loop_count, NodeKind::Loop);
