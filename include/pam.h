@@ -576,6 +576,31 @@ PAM_API pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, u
                                            uint32_t vertex_b);
 
 /* ------------------------------------------------------------------ */
+/* Scalar fields for conversion (§4)                                  */
+/* ------------------------------------------------------------------ */
+
+/* The harmonic field Δf = 0 with mean-value weights (Floater 2003) on a
+ * closed triangle mesh (positions double[3*vertex_count], triangles
+ * uint32_t[3*triangle_count]), with f fixed to constraint_values[i] at
+ * constraint_vertices[i]; a loop constraint is the same value given for
+ * every vertex of the loop. Solved by a sparse LU factorisation. Writes
+ * vertex_count values (query with NULL). Errors: PAM_ERR_INVALID_ARGUMENT
+ * naming the problem (bad index, a zero-length edge, no constraints, one
+ * value only, a vertex given two values, a connected part without a
+ * constraint), PAM_ERR_NON_FINITE (positions or values). */
+PAM_API pam_status pam_field_harmonic(double* out_values, size_t capacity, size_t* out_count,
+                                      const double* positions, size_t vertex_count,
+                                      const uint32_t* triangles, size_t triangle_count,
+                                      const uint32_t* constraint_vertices,
+                                      const double* constraint_values, size_t constraint_count);
+
+/* The coordinate field f(v) = <x_v, axis / |axis|> (axis double[3], finite,
+ * non-zero). Writes vertex_count values (query with NULL). */
+PAM_API pam_status pam_field_coordinate(double* out_values, size_t capacity, size_t* out_count,
+                                        const double* positions, size_t vertex_count,
+                                        const double axis[3]);
+
+/* ------------------------------------------------------------------ */
 /* Files                                                              */
 /* ------------------------------------------------------------------ */
 

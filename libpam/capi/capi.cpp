@@ -3,6 +3,7 @@
 // catches everything, so no C++ exception crosses the C boundary.
 #include "pam.h"
 
+#include "convert/scalar_field.h"
 #include "io/gltf_export.h"
 #include "io/mesh_files.h"
 #include "journal/journal.h"
@@ -965,6 +966,94 @@ pam_status pam_mesh_refine_coregion(uint32_t* out_first, size_t* out_count, pam_
                      [](pam::Mesh& m, pam::Journal* j, pam::FH f, double tt) {
                        return pam::refine_coregion(m, j, f, tt).new_vertices.size();
                      });
+}
+
+// --- scalar fields ---------------------------------------------------------------
+
+}  // extern "C"
+
+namespace {
+
+// Positions as an n x 3 matrix; false (with the status set) if any is not finite.
+pam_status field_positions(Eigen::MatrixX3d& out, const char* fn, const double* positions,
+                           size_t vertex_count) {
+  out.resize(Eigen::Index(vertex_count), 3);
+  for (size_t v = 0; v < vertex_count; ++v)
+    for (int c = 0; c < 3; ++c) {
+      const double x = positions[3 * v + c];
+      if (!std::isfinite(x))
+        return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": positions[" + std::to_string(3 * v + c) +
+                                            "] (vertex " + std::to_string(v) + ") is not finite");
+      out(Eigen::Index(v), c) = x;
+    }
+  return PAM_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+pam_status pam_field_harmonic(double* out, size_t capacity, size_t* out_count, const double* positions,
+                              size_t vertex_count, const uint32_t* triangles, size_t triangle_count,
+                              const uint32_t* constraint_vertices, const double* constraint_values,
+                              size_t constraint_count) {
+  const char* fn = "pam_field_harmonic";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_count, fn, "out_count is NULL");
+    PAM_REQUIRE(positions || vertex_count == 0, fn, "positions is NULL");
+    PAM_REQUIRE(triangles || triangle_count == 0, fn, "triangles is NULL");
+    PAM_REQUIRE((constraint_vertices && constraint_values) || constraint_count == 0, fn,
+                "constraint arrays are NULL");
+    *out_count = vertex_count;
+    if (!out) return PAM_OK;
+    if (capacity < vertex_count)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
+                                                " values, " + std::to_string(vertex_count) + " needed");
+    pam::TriangleMesh t;
+    if (const pam_status st = field_positions(t.positions, fn, positions, vertex_count); st != PAM_OK) return st;
+    t.triangles.resize(Eigen::Index(triangle_count), 3);
+    for (size_t i = 0; i < triangle_count; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const uint32_t v = triangles[3 * i + c];
+        if (v >= vertex_count)
+          return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": triangle " + std::to_string(i) +
+                                                    " uses vertex " + std::to_string(v) + " of " +
+                                                    std::to_string(vertex_count));
+        t.triangles(Eigen::Index(i), c) = int(v);
+      }
+    pam::FieldConstraints c;
+    for (size_t i = 0; i < constraint_count; ++i) {
+      if (!std::isfinite(constraint_values[i]))
+        return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": constraint_values[" + std::to_string(i) + "] is not finite");
+      c.vertices.emplace_back(constraint_vertices[i], constraint_values[i]);
+    }
+    const Eigen::VectorXd f = pam::harmonic_field(t, c);
+    std::copy(f.data(), f.data() + f.size(), out);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_field_coordinate(double* out, size_t capacity, size_t* out_count, const double* positions,
+                                size_t vertex_count, const double axis[3]) {
+  const char* fn = "pam_field_coordinate";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_count, fn, "out_count is NULL");
+    PAM_REQUIRE(positions || vertex_count == 0, fn, "positions is NULL");
+    PAM_REQUIRE(axis, fn, "axis is NULL");
+    *out_count = vertex_count;
+    if (!out) return PAM_OK;
+    if (capacity < vertex_count)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
+                                                " values, " + std::to_string(vertex_count) + " needed");
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(axis[k]))
+        return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": axis[" + std::to_string(k) + "] is not finite");
+    pam::TriangleMesh t;
+    if (const pam_status st = field_positions(t.positions, fn, positions, vertex_count); st != PAM_OK) return st;
+    const Eigen::VectorXd f = pam::coordinate_field(t, Eigen::Vector3d(axis[0], axis[1], axis[2]));
+    std::copy(f.data(), f.data() + f.size(), out);
+    return PAM_OK;
+  });
 }
 
 // --- files --------------------------------------------------------------------

@@ -213,5 +213,8 @@ void test_stitch_restores_cut(void);
 void test_stitch_errors_change_nothing(void);
 void test_split_component_after_cut(void);
 void test_split_component_errors_change_nothing(void);
+void test_field_harmonic_octahedron(void);
+void test_field_harmonic_errors(void);
+void test_field_coordinate(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

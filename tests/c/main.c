@@ -200,6 +200,9 @@ static const test_case k_tests[] = {
     TEST(test_stitch_errors_change_nothing),
     TEST(test_split_component_after_cut),
     TEST(test_split_component_errors_change_nothing),
+    TEST(test_field_harmonic_octahedron),
+    TEST(test_field_harmonic_errors),
+    TEST(test_field_coordinate),
 };
 
 int main(int argc, char** argv) {
