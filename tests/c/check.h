@@ -58,6 +58,28 @@ uint32_t rng_u32(void);
 uint32_t rng_below(uint32_t n); /* uniform in [0, n), n > 0 */
 double rng_range(double lo, double hi);
 
+/* ---- shared helpers ----------------------------------------------------- */
+
+/* calloc that never returns NULL (exits with status 2 when memory runs out). */
+void* test_calloc(size_t n, size_t size);
+/* The journal's counters (checked to succeed). */
+pam_journal_info journal_info(const pam_mesh* m);
+/* Same undo/redo counts, bytes and group depth. */
+int journal_same(const pam_journal_info* a, const pam_journal_info* b);
+/* The call must fail with `status` and leave state and journal as they were. */
+#define CHECK_REJECTED_UNCHANGED(call, status, state, mesh)                                  \
+    do {                                                                                     \
+        const pam_journal_info before_ = journal_info(mesh);                                 \
+        CHECK_STATUS(call, status);                                                          \
+        CHECK(state_matches(state, mesh), "a rejected call changed the mesh");               \
+        const pam_journal_info after_ = journal_info(mesh);                                  \
+        CHECK(journal_same(&before_, &after_),                                               \
+              "a rejected call changed the journal (%zu/%zu/%zu -> %zu/%zu/%zu)",            \
+              before_.undo_steps, before_.redo_steps, before_.bytes, after_.undo_steps,      \
+              after_.redo_steps, after_.bytes);                                              \
+    } while (0)
+
+
 /* ---- sentinel buffers: "writes nothing" is checked byte by byte -------- */
 
 #define SENTINEL_BYTE 0xA5

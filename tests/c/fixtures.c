@@ -15,7 +15,7 @@
 
 static const double kPi = 3.14159265358979323846;
 
-static void* xcalloc(size_t n, size_t size) {
+void* test_calloc(size_t n, size_t size) {
     void* p = calloc(n ? n : 1, size ? size : 1);
     if (!p) {
         fprintf(stderr, "out of memory\n");
@@ -29,9 +29,9 @@ static poly poly_alloc(size_t vertices, size_t faces, size_t indices) {
     p.vertex_count = vertices;
     p.face_count = faces;
     p.index_count = indices;
-    p.positions = (double*)xcalloc(3 * vertices, sizeof(double));
-    p.sizes = (uint32_t*)xcalloc(faces, sizeof(uint32_t));
-    p.indices = (uint32_t*)xcalloc(indices, sizeof(uint32_t));
+    p.positions = (double*)test_calloc(3 * vertices, sizeof(double));
+    p.sizes = (uint32_t*)test_calloc(faces, sizeof(uint32_t));
+    p.indices = (uint32_t*)test_calloc(indices, sizeof(uint32_t));
     return p;
 }
 
@@ -242,7 +242,7 @@ char* read_whole_file(const char* path, size_t* size) {
     FILE* f = fopen(path, "rb");
     if (!f) return NULL;
     size_t cap = 4096, n = 0;
-    char* data = (char*)xcalloc(cap, 1);
+    char* data = (char*)test_calloc(cap, 1);
     for (;;) {
         if (n + 1 >= cap) {
             char* bigger = (char*)realloc(data, cap * 2);
@@ -271,18 +271,18 @@ int state_capture(mesh_state* s, const pam_mesh* mesh) {
     size_t n = 0, nf = 0, ni = 0, ne = 0;
     if (!CHECK_OK(pam_mesh_get_positions(NULL, 0, &n, mesh))) return 0;
     s->vertex_count = n;
-    s->positions = (double*)xcalloc(3 * n, sizeof(double));
+    s->positions = (double*)test_calloc(3 * n, sizeof(double));
     if (!CHECK_OK(pam_mesh_get_positions(s->positions, n, &n, mesh))) return 0;
     if (!CHECK_OK(pam_mesh_get_faces(NULL, 0, NULL, 0, &nf, &ni, mesh))) return 0;
     s->face_count = nf;
     s->index_count = ni;
-    s->sizes = (uint32_t*)xcalloc(nf, sizeof(uint32_t));
-    s->indices = (uint32_t*)xcalloc(ni, sizeof(uint32_t));
+    s->sizes = (uint32_t*)test_calloc(nf, sizeof(uint32_t));
+    s->indices = (uint32_t*)test_calloc(ni, sizeof(uint32_t));
     if (!CHECK_OK(pam_mesh_get_faces(s->sizes, nf, s->indices, ni, &nf, &ni, mesh))) return 0;
     if (!CHECK_OK(pam_mesh_get_edges(NULL, NULL, 0, &ne, mesh))) return 0;
     s->edge_count = ne;
-    s->edge_vertices = (uint32_t*)xcalloc(2 * ne, sizeof(uint32_t));
-    s->edge_kinds = (uint8_t*)xcalloc(ne, 1);
+    s->edge_vertices = (uint32_t*)test_calloc(2 * ne, sizeof(uint32_t));
+    s->edge_kinds = (uint8_t*)test_calloc(ne, 1);
     if (!CHECK_OK(pam_mesh_get_edges(s->edge_vertices, s->edge_kinds, ne, &ne, mesh))) return 0;
     return 1;
 }
@@ -343,8 +343,8 @@ uint32_t* skeleton_degrees(const pam_mesh* mesh, size_t* node_count) {
     size_t nodes = 0, arcs = 0;
     CHECK_OK(pam_skeleton_get_nodes(NULL, NULL, 0, &nodes, mesh));
     CHECK_OK(pam_skeleton_get_arcs(NULL, 0, &arcs, mesh));
-    uint32_t* arc_nodes = (uint32_t*)xcalloc(2 * arcs, sizeof(uint32_t));
-    uint32_t* degree = (uint32_t*)xcalloc(nodes, sizeof(uint32_t));
+    uint32_t* arc_nodes = (uint32_t*)test_calloc(2 * arcs, sizeof(uint32_t));
+    uint32_t* degree = (uint32_t*)test_calloc(nodes, sizeof(uint32_t));
     CHECK_OK(pam_skeleton_get_arcs(arc_nodes, arcs, &arcs, mesh));
     for (size_t i = 0; i < 2 * arcs; ++i)
         if (arc_nodes[i] < nodes) ++degree[arc_nodes[i]];
@@ -394,16 +394,16 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     size_t np = 0;
     CHECK_OK(pam_mesh_get_poles(NULL, 0, &np, mesh));
     CHECK_EQ(np, c.poles);
-    uint32_t* poles = (uint32_t*)xcalloc(np, sizeof(uint32_t));
+    uint32_t* poles = (uint32_t*)test_calloc(np, sizeof(uint32_t));
     CHECK_OK(pam_mesh_get_poles(poles, np, &np, mesh));
-    int8_t* is_pole = (int8_t*)xcalloc(V, 1);
+    int8_t* is_pole = (int8_t*)test_calloc(V, 1);
     for (size_t i = 0; i < np; ++i) {
         CHECK(poles[i] < V, "%s: pole id %u out of range", what, poles[i]);
         if (i > 0) CHECK(poles[i - 1] < poles[i], "%s: poles not ascending", what);
         if (poles[i] < V) is_pole[poles[i]] = 1;
     }
-    int32_t* rib_at = (int32_t*)xcalloc(V, sizeof(int32_t));
-    int32_t* spine_at = (int32_t*)xcalloc(V, sizeof(int32_t));
+    int32_t* rib_at = (int32_t*)test_calloc(V, sizeof(int32_t));
+    int32_t* spine_at = (int32_t*)test_calloc(V, sizeof(int32_t));
     for (size_t e = 0; e < E; ++e) {
         for (int k = 0; k < 2; ++k) {
             const uint32_t v = s.edge_vertices[2 * e + k];
@@ -422,7 +422,7 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     /* Per face: a quad's opposite edges alike and adjacent ones different; a
      * triangle has one pole, one rib opposite it and two spines. Also builds
      * the two faces of every edge through find_edge. */
-    int64_t* edge_faces = (int64_t*)xcalloc(2 * E, sizeof(int64_t));
+    int64_t* edge_faces = (int64_t*)test_calloc(2 * E, sizeof(int64_t));
     for (size_t i = 0; i < 2 * E; ++i) edge_faces[i] = -1;
     size_t face_failures = 0, find_failures = 0, c0 = 0;
     for (size_t f = 0; f < F; ++f) {
@@ -457,10 +457,10 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     CHECK(unpaired == 0, "%s: %zu edges without two faces", what, unpaired);
 
     /* Regions: faces joined by spines share one; triangles polar, quads annular. */
-    uint32_t* face_region = (uint32_t*)xcalloc(F, sizeof(uint32_t));
-    uint32_t* face_coregion = (uint32_t*)xcalloc(F, sizeof(uint32_t));
-    uint8_t* region_kind = (uint8_t*)xcalloc(c.regions, 1);
-    int32_t* edge_loop = (int32_t*)xcalloc(E, sizeof(int32_t));
+    uint32_t* face_region = (uint32_t*)test_calloc(F, sizeof(uint32_t));
+    uint32_t* face_coregion = (uint32_t*)test_calloc(F, sizeof(uint32_t));
+    uint8_t* region_kind = (uint8_t*)test_calloc(c.regions, 1);
+    int32_t* edge_loop = (int32_t*)test_calloc(E, sizeof(int32_t));
     size_t n = 0;
     CHECK_OK(pam_mesh_get_face_regions(face_region, F, &n, mesh));
     CHECK_EQ(n, F);
@@ -477,8 +477,8 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     }
     CHECK(polar == c.polar_regions && annular == c.annular_regions, "%s: region kinds %zu/%zu vs counts %zu/%zu",
           what, polar, annular, c.polar_regions, c.annular_regions);
-    uint8_t* region_used = (uint8_t*)xcalloc(c.regions, 1);
-    uint8_t* coregion_used = (uint8_t*)xcalloc(c.coregions, 1);
+    uint8_t* region_used = (uint8_t*)test_calloc(c.regions, 1);
+    uint8_t* coregion_used = (uint8_t*)test_calloc(c.coregions, 1);
     size_t region_failures = 0;
     for (size_t f = 0; f < F; ++f) {
         const uint32_t r = face_region[f], q = face_coregion[f];
@@ -500,8 +500,8 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     CHECK_EQ(region_failures, 0);
 
     /* Rib loops: -1 on spines; all ribs at a vertex in one loop; ids dense. */
-    uint8_t* loop_used = (uint8_t*)xcalloc(c.rib_loops, 1);
-    int32_t* vertex_loop = (int32_t*)xcalloc(V, sizeof(int32_t));
+    uint8_t* loop_used = (uint8_t*)test_calloc(c.rib_loops, 1);
+    int32_t* vertex_loop = (int32_t*)test_calloc(V, sizeof(int32_t));
     for (size_t v = 0; v < V; ++v) vertex_loop[v] = -1;
     size_t loop_failures = 0;
     for (size_t e = 0; e < E; ++e) {
@@ -533,10 +533,10 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     CHECK_OK(pam_skeleton_get_arcs(NULL, 0, &arcs, mesh));
     CHECK_EQ(arcs, c.skeleton_arcs);
     CHECK_EQ(arcs, c.regions);
-    double* node_pos = (double*)xcalloc(3 * nodes, sizeof(double));
-    uint8_t* node_kind = (uint8_t*)xcalloc(nodes, 1);
-    uint32_t* arc_nodes = (uint32_t*)xcalloc(2 * arcs, sizeof(uint32_t));
-    uint32_t* vertex_node = (uint32_t*)xcalloc(V, sizeof(uint32_t));
+    double* node_pos = (double*)test_calloc(3 * nodes, sizeof(double));
+    uint8_t* node_kind = (uint8_t*)test_calloc(nodes, 1);
+    uint32_t* arc_nodes = (uint32_t*)test_calloc(2 * arcs, sizeof(uint32_t));
+    uint32_t* vertex_node = (uint32_t*)test_calloc(V, sizeof(uint32_t));
     CHECK_OK(pam_skeleton_get_nodes(node_pos, node_kind, nodes, &n, mesh));
     CHECK_OK(pam_skeleton_get_arcs(arc_nodes, arcs, &n, mesh));
     CHECK_OK(pam_skeleton_get_vertex_nodes(vertex_node, V, &n, mesh));
@@ -548,8 +548,8 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     }
     CHECK(node_failures == 0, "%s: %zu node kinds out of order", what, node_failures);
     size_t vertex_node_failures = 0;
-    double* sum = (double*)xcalloc(3 * nodes, sizeof(double));
-    uint32_t* members = (uint32_t*)xcalloc(nodes, sizeof(uint32_t));
+    double* sum = (double*)test_calloc(3 * nodes, sizeof(double));
+    uint32_t* members = (uint32_t*)test_calloc(nodes, sizeof(uint32_t));
     for (size_t v = 0; v < V; ++v) {
         uint32_t want = UINT32_MAX;
         if (is_pole[v]) {
@@ -616,4 +616,17 @@ void check_pam_structure(const pam_mesh* mesh, const char* what, long long euler
     free(is_pole);
     free(poles);
     state_free(&s);
+}
+
+pam_journal_info journal_info(const pam_mesh* m) {
+    pam_journal_info info;
+    memset(&info, 0, sizeof info);
+    info.struct_size = sizeof info;
+    CHECK_OK(pam_journal_get_info(&info, m));
+    return info;
+}
+
+int journal_same(const pam_journal_info* a, const pam_journal_info* b) {
+    return a->undo_steps == b->undo_steps && a->redo_steps == b->redo_steps && a->bytes == b->bytes &&
+           a->group_depth == b->group_depth;
 }

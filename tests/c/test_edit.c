@@ -8,28 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static pam_journal_info journal_info(const pam_mesh* m) {
-    pam_journal_info info;
-    memset(&info, 0, sizeof info);
-    info.struct_size = sizeof info;
-    CHECK_OK(pam_journal_get_info(&info, m));
-    return info;
-}
-
-/* The call must fail with `status` and leave state and journal as they were. */
-#define CHECK_REJECTED_UNCHANGED(call, status, state, mesh)                                  \
-    do {                                                                                     \
-        const pam_journal_info before_ = journal_info(mesh);                                 \
-        CHECK_STATUS(call, status);                                                          \
-        CHECK(state_matches(state, mesh), "a rejected call changed the mesh");               \
-        const pam_journal_info after_ = journal_info(mesh);                                  \
-        CHECK(before_.undo_steps == after_.undo_steps && before_.redo_steps == after_.redo_steps && \
-                  before_.bytes == after_.bytes,                                             \
-              "a rejected call changed the journal (%zu/%zu/%zu -> %zu/%zu/%zu)",            \
-              before_.undo_steps, before_.redo_steps, before_.bytes, after_.undo_steps,      \
-              after_.redo_steps, after_.bytes);                                              \
-    } while (0)
-
 void test_set_positions(void) {
     pam_capsule_options o;
     pam_capsule_options_init(&o);

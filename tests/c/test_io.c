@@ -14,14 +14,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-static pam_journal_info info_of(const pam_mesh* m) {
-    pam_journal_info info;
-    memset(&info, 0, sizeof info);
-    info.struct_size = sizeof info;
-    CHECK_OK(pam_journal_get_info(&info, m));
-    return info;
-}
-
 static int file_exists(const char* path) {
     struct stat st;
     return stat(path, &st) == 0;
@@ -79,7 +71,7 @@ static void round_trip(const pam_mesh* m, const char* stem, const pam_label_opti
         }
         check_same_mesh(m, back, path);
         check_pam_structure(back, path, euler);
-        pam_journal_info info = info_of(back);
+        pam_journal_info info = journal_info(back);
         CHECK_EQ(info.undo_steps, 0);
         pam_mesh_destroy(back);
     }
@@ -203,7 +195,7 @@ void test_file_errors(void) {
         output_path(path, sizeof path, "no_such_folder/capsule.gltf");
         CHECK_STATUS(pam_mesh_export_gltf(m, path, NULL), PAM_ERR_IO);
         CHECK(state_matches(&before, m), "failed saves changed the mesh");
-        CHECK_EQ(info_of(m).undo_steps, 0);
+        CHECK_EQ(journal_info(m).undo_steps, 0);
         state_free(&before);
     }
     pam_mesh_destroy(m);
@@ -213,12 +205,12 @@ void test_file_errors(void) {
 /* pam_mesh_load fails with `status` and changes neither mesh nor journal. */
 static void expect_load_fails(pam_mesh* m, const char* path, const pam_label_options* options,
                               pam_status status, const mesh_state* state, const char* undo_name) {
-    const pam_journal_info before = info_of(m);
+    const pam_journal_info before = journal_info(m);
     pam_violation v;
     pam_violation_init(&v);
     CHECK_STATUS(pam_mesh_load(m, &v, path, options), status);
     CHECK(state_matches(state, m), "a failed load of %s changed the mesh", path);
-    const pam_journal_info after = info_of(m);
+    const pam_journal_info after = journal_info(m);
     CHECK(before.undo_steps == after.undo_steps && before.redo_steps == after.redo_steps &&
               before.bytes == after.bytes,
           "a failed load of %s changed the journal", path);
@@ -245,7 +237,7 @@ void test_load(void) {
     CHECK_OK(pam_journal_undo(m));
     mesh_state before;
     state_capture(&before, m);
-    CHECK_EQ(info_of(m).redo_steps, 1);
+    CHECK_EQ(journal_info(m).redo_steps, 1);
 
     char path[4096];
     output_path(path, sizeof path, "load_missing.obj");
@@ -277,7 +269,7 @@ void test_load(void) {
         expect_load_fails(m, path, &bad, PAM_ERR_INVALID_ARGUMENT, &before, "first edit");
     }
     /* The redo step survived every failure. */
-    CHECK_EQ(info_of(m).redo_steps, 1);
+    CHECK_EQ(journal_info(m).redo_steps, 1);
 
     /* A successful load is one step that undo reverts exactly. */
     if (torus_written) {
@@ -286,7 +278,7 @@ void test_load(void) {
         seed.seed_vertex_a = 0;
         seed.seed_vertex_b = 1;
         seed.seed_kind = PAM_EDGE_RIB;
-        const size_t steps = info_of(m).undo_steps;
+        const size_t steps = journal_info(m).undo_steps;
         if (CHECK_OK(pam_mesh_load(m, NULL, path, &seed))) {
             const pam_counts c = get_counts(m);
             CHECK_EQ(c.vertices, 15);
@@ -297,7 +289,7 @@ void test_load(void) {
             state_capture(&loaded, m);
             CHECK(memcmp(loaded.positions, torus.positions, 3 * torus.vertex_count * sizeof(double)) == 0,
                   "loaded positions differ from the file's");
-            const pam_journal_info info = info_of(m);
+            const pam_journal_info info = journal_info(m);
             CHECK_EQ(info.undo_steps, steps + 1);
             CHECK_EQ(info.redo_steps, 0);
             CHECK_OK(pam_journal_undo(m));
@@ -401,7 +393,7 @@ void test_gltf_export(void) {
     CHECK(!file_exists(path), "a rejected export wrote %s", path);
 
     CHECK(state_matches(&before, m), "exporting changed the mesh");
-    CHECK_EQ(info_of(m).undo_steps, 0);
+    CHECK_EQ(journal_info(m).undo_steps, 0);
     state_free(&before);
     pam_mesh_destroy(m);
 }

@@ -8,14 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static pam_journal_info info_of(const pam_mesh* m) {
-    pam_journal_info info;
-    memset(&info, 0, sizeof info);
-    info.struct_size = sizeof info;
-    CHECK_OK(pam_journal_get_info(&info, m));
-    return info;
-}
-
 static pam_mesh* capsule(uint32_t rings, uint32_t spines) {
     pam_capsule_options o;
     pam_capsule_options_init(&o);
@@ -96,12 +88,12 @@ void test_journal_errors(void) {
     state_capture(&s2, m);
     CHECK_STATUS(pam_journal_undo(m), PAM_ERR_GROUP_STATE);
     CHECK(state_matches(&s2, m), "a refused undo changed the mesh");
-    CHECK_EQ(info_of(m).group_depth, 1);
+    CHECK_EQ(journal_info(m).group_depth, 1);
     CHECK_STATUS(pam_journal_clear(m), PAM_ERR_GROUP_STATE);
-    CHECK_EQ(info_of(m).group_depth, 1);
+    CHECK_EQ(journal_info(m).group_depth, 1);
     CHECK_OK(pam_journal_end_group(m));
     CHECK_STATUS(pam_journal_end_group(m), PAM_ERR_GROUP_STATE);
-    CHECK_EQ(info_of(m).undo_steps, 2);
+    CHECK_EQ(journal_info(m).undo_steps, 2);
     CHECK_OK(pam_journal_undo(m));
     CHECK(state_matches(&s1, m), "undo of the group");
     CHECK_OK(pam_journal_undo(m));
@@ -116,9 +108,9 @@ void test_journal_errors(void) {
 
     /* A new edit clears the redo list. */
     CHECK_OK(pam_journal_undo(m));
-    CHECK_EQ(info_of(m).redo_steps, 1);
+    CHECK_EQ(journal_info(m).redo_steps, 1);
     CHECK_OK(move_random(m, 1));
-    CHECK_EQ(info_of(m).redo_steps, 0);
+    CHECK_EQ(journal_info(m).redo_steps, 0);
     CHECK_STATUS(pam_journal_redo(m), PAM_ERR_NOTHING_TO_REDO);
 
     /* clear drops everything but keeps the mesh. */
@@ -130,7 +122,7 @@ void test_journal_errors(void) {
     CHECK(state_matches(&s3, m), "redo of the newest edit");
     CHECK_OK(pam_journal_undo(m));
     CHECK_OK(pam_journal_clear(m));
-    const pam_journal_info cleared = info_of(m);
+    const pam_journal_info cleared = journal_info(m);
     CHECK_EQ(cleared.undo_steps, 0);
     CHECK_EQ(cleared.redo_steps, 0);
     CHECK_STATUS(pam_journal_undo(m), PAM_ERR_NOTHING_TO_UNDO);
@@ -146,7 +138,7 @@ void test_journal_errors(void) {
 void test_journal_groups_and_info(void) {
     pam_mesh* m = capsule(3, 6);
     if (!m) return;
-    pam_journal_info prev = info_of(m);
+    pam_journal_info prev = journal_info(m);
     CHECK_EQ(prev.undo_steps, 0);
     CHECK_EQ(prev.redo_steps, 0);
     CHECK_EQ(prev.group_depth, 0);
@@ -154,14 +146,14 @@ void test_journal_groups_and_info(void) {
     /* Each step adds one undo step and bytes. */
     for (int i = 0; i < 5; ++i) {
         CHECK_OK(i % 2 ? move_random(m, 3) : transform_random(m));
-        const pam_journal_info now = info_of(m);
+        const pam_journal_info now = journal_info(m);
         CHECK_EQ(now.undo_steps, prev.undo_steps + 1);
         CHECK(now.bytes > prev.bytes, "journal bytes did not grow: %zu -> %zu", prev.bytes, now.bytes);
         prev = now;
     }
     /* Undo moves steps to redo. */
     CHECK_OK(pam_journal_undo(m));
-    pam_journal_info now = info_of(m);
+    pam_journal_info now = journal_info(m);
     CHECK_EQ(now.undo_steps, 4);
     CHECK_EQ(now.redo_steps, 1);
     CHECK_OK(pam_journal_redo(m));
@@ -170,17 +162,17 @@ void test_journal_groups_and_info(void) {
     mesh_state before;
     state_capture(&before, m);
     CHECK_OK(pam_journal_begin_group(m, "outer"));
-    CHECK_EQ(info_of(m).group_depth, 1);
+    CHECK_EQ(journal_info(m).group_depth, 1);
     CHECK_OK(move_random(m, 2));
     CHECK_OK(pam_journal_begin_group(m, "inner"));
-    CHECK_EQ(info_of(m).group_depth, 2);
+    CHECK_EQ(journal_info(m).group_depth, 2);
     CHECK_OK(transform_random(m));
     CHECK_OK(move_random(m, 0));
     CHECK_OK(pam_journal_end_group(m));
-    CHECK_EQ(info_of(m).group_depth, 1);
+    CHECK_EQ(journal_info(m).group_depth, 1);
     CHECK_OK(move_random(m, 4));
     CHECK_OK(pam_journal_end_group(m));
-    now = info_of(m);
+    now = journal_info(m);
     CHECK_EQ(now.group_depth, 0);
     CHECK_EQ(now.undo_steps, 6);
     mesh_state after;
@@ -193,18 +185,18 @@ void test_journal_groups_and_info(void) {
     /* An empty group leaves no step; a NULL name is allowed. */
     CHECK_OK(pam_journal_begin_group(m, NULL));
     CHECK_OK(pam_journal_end_group(m));
-    CHECK_EQ(info_of(m).undo_steps, 6);
+    CHECK_EQ(journal_info(m).undo_steps, 6);
     CHECK_OK(pam_journal_begin_group(m, NULL));
     CHECK_OK(move_random(m, 1));
     CHECK_OK(pam_journal_end_group(m));
-    CHECK_EQ(info_of(m).undo_steps, 7);
+    CHECK_EQ(journal_info(m).undo_steps, 7);
     /* A failed call inside a group adds nothing to it. */
     CHECK_OK(pam_journal_begin_group(m, "with a failure"));
     const double nan3[3] = {NAN, 0, 0};
     const uint32_t id0 = 0;
     CHECK_STATUS(pam_mesh_set_positions(m, &id0, 1, nan3), PAM_ERR_NON_FINITE);
     CHECK_OK(pam_journal_end_group(m));
-    CHECK_EQ(info_of(m).undo_steps, 7);
+    CHECK_EQ(journal_info(m).undo_steps, 7);
 
     state_free(&before);
     state_free(&after);
@@ -218,17 +210,17 @@ void test_journal_budget(void) {
     mesh_state states[11];
     size_t bytes[11];
     state_capture(&states[0], m);
-    bytes[0] = info_of(m).bytes;
+    bytes[0] = journal_info(m).bytes;
     for (int i = 1; i <= steps; ++i) {
         CHECK_OK(move_random(m, 0)); /* all vertices: steps of equal size */
         state_capture(&states[i], m);
-        bytes[i] = info_of(m).bytes;
+        bytes[i] = journal_info(m).bytes;
     }
-    CHECK_EQ(info_of(m).undo_steps, steps);
+    CHECK_EQ(journal_info(m).undo_steps, steps);
     /* A budget of about five steps keeps the newest ones. */
     const size_t budget = bytes[10] - bytes[5];
     CHECK_OK(pam_journal_set_budget(m, budget));
-    pam_journal_info info = info_of(m);
+    pam_journal_info info = journal_info(m);
     CHECK_EQ(info.budget_bytes, budget);
     CHECK(info.bytes <= budget, "journal holds %zu bytes over a budget of %zu", info.bytes, budget);
     CHECK(info.undo_steps >= 1 && info.undo_steps <= 5, "%zu steps kept under a five-step budget",
@@ -245,23 +237,23 @@ void test_journal_budget(void) {
 
     /* A tiny budget drops every step, and keeps dropping new ones. */
     CHECK_OK(pam_journal_set_budget(m, 1));
-    info = info_of(m);
+    info = journal_info(m);
     CHECK_EQ(info.undo_steps, 0);
     CHECK_EQ(info.redo_steps, 0);
     CHECK(info.bytes <= 1, "journal holds %zu bytes over a budget of 1", info.bytes);
     CHECK_OK(move_random(m, 2));
-    CHECK_EQ(info_of(m).undo_steps, 0);
+    CHECK_EQ(journal_info(m).undo_steps, 0);
     CHECK_STATUS(pam_journal_undo(m), PAM_ERR_NOTHING_TO_UNDO);
     /* 0 disables undo. */
     CHECK_OK(pam_journal_set_budget(m, 0));
     CHECK_OK(move_random(m, 2));
-    CHECK_EQ(info_of(m).undo_steps, 0);
+    CHECK_EQ(journal_info(m).undo_steps, 0);
     /* Back to the default: undo works again. */
     CHECK_OK(pam_journal_set_budget(m, (size_t)256 << 20));
     mesh_state before;
     state_capture(&before, m);
     CHECK_OK(move_random(m, 2));
-    CHECK_EQ(info_of(m).undo_steps, 1);
+    CHECK_EQ(journal_info(m).undo_steps, 1);
     CHECK_OK(pam_journal_undo(m));
     CHECK(state_matches(&before, m), "undo after restoring the budget");
     state_free(&before);
@@ -381,7 +373,7 @@ void test_journal_round_trip_100_edits(void) {
             const double p[3] = {0, 0, 0};
             if (pam_mesh_set_positions(m, &id, 1, p) != PAM_ERR_OUT_OF_RANGE) ++failures_in_script;
             if (!state_matches(&states[n_states - 1], m)) ++failures_in_script;
-            if (info_of(m).undo_steps != n_states - 1) ++failures_in_script;
+            if (journal_info(m).undo_steps != n_states - 1) ++failures_in_script;
             continue;
         }
         if (s != PAM_OK) {
@@ -390,12 +382,12 @@ void test_journal_round_trip_100_edits(void) {
             break;
         }
         state_capture(&states[n_states++], m);
-        if (info_of(m).undo_steps != n_states - 1) ++failures_in_script;
+        if (journal_info(m).undo_steps != n_states - 1) ++failures_in_script;
     }
     CHECK_EQ(failures_in_script, 0);
     const size_t steps = n_states - 1;
     CHECK(steps > 60, "only %zu journal steps in the script", steps);
-    CHECK_EQ(info_of(m).undo_steps, steps);
+    CHECK_EQ(journal_info(m).undo_steps, steps);
     check_pam_structure(m, "mesh after the edit script", 2);
 
     /* Undo everything, checking each state on the way; then redo it all. */
@@ -409,7 +401,7 @@ void test_journal_round_trip_100_edits(void) {
     }
     CHECK_EQ(undo_mismatch, 0);
     CHECK_STATUS(pam_journal_undo(m), PAM_ERR_NOTHING_TO_UNDO);
-    CHECK_EQ(info_of(m).redo_steps, steps);
+    CHECK_EQ(journal_info(m).redo_steps, steps);
     check_pam_structure(m, "mesh after undoing the script", 2);
     for (size_t k = 1; k <= steps; ++k) {
         if (!CHECK_OK(pam_journal_redo(m))) break;
@@ -420,7 +412,7 @@ void test_journal_round_trip_100_edits(void) {
     }
     CHECK_EQ(redo_mismatch, 0);
     CHECK_STATUS(pam_journal_redo(m), PAM_ERR_NOTHING_TO_REDO);
-    CHECK_EQ(info_of(m).undo_steps, steps);
+    CHECK_EQ(journal_info(m).undo_steps, steps);
     for (size_t k = 0; k < n_states; ++k) state_free(&states[k]);
     pam_mesh_destroy(m);
 }

@@ -22,41 +22,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void* xcalloc(size_t n, size_t size) {
-    void* p = calloc(n ? n : 1, size ? size : 1);
-    if (!p) {
-        fprintf(stderr, "out of memory\n");
-        exit(2);
-    }
-    return p;
-}
-
-static pam_journal_info journal_info(const pam_mesh* m) {
-    pam_journal_info info;
-    memset(&info, 0, sizeof info);
-    info.struct_size = sizeof info;
-    CHECK_OK(pam_journal_get_info(&info, m));
-    return info;
-}
-
-static int journal_same(const pam_journal_info* a, const pam_journal_info* b) {
-    return a->undo_steps == b->undo_steps && a->redo_steps == b->redo_steps && a->bytes == b->bytes &&
-           a->group_depth == b->group_depth;
-}
-
-/* The call must fail with `status` and leave state and journal as they were. */
-#define CHECK_REJECTED_UNCHANGED(call, status, state, mesh)                                  \
-    do {                                                                                     \
-        const pam_journal_info before_ = journal_info(mesh);                                 \
-        CHECK_STATUS(call, status);                                                          \
-        CHECK(state_matches(state, mesh), "a rejected call changed the mesh");               \
-        const pam_journal_info after_ = journal_info(mesh);                                  \
-        CHECK(journal_same(&before_, &after_),                                               \
-              "a rejected call changed the journal (%zu/%zu/%zu -> %zu/%zu/%zu)",            \
-              before_.undo_steps, before_.redo_steps, before_.bytes, after_.undo_steps,      \
-              after_.redo_steps, after_.bytes);                                              \
-    } while (0)
-
 static pam_mesh* capsule(uint32_t rib_loops, uint32_t spines) {
     pam_capsule_options o;
     pam_capsule_options_init(&o);
@@ -105,9 +70,9 @@ static loops get_loops(const pam_mesh* m) {
     loops L;
     memset(&L, 0, sizeof L);
     if (!CHECK_OK(pam_mesh_get_boundary_loops(NULL, 0, NULL, 0, &L.count, &L.total, m))) return L;
-    L.sizes = (uint32_t*)xcalloc(L.count, sizeof(uint32_t));
-    L.vertices = (uint32_t*)xcalloc(L.total, sizeof(uint32_t));
-    L.start = (size_t*)xcalloc(L.count, sizeof(size_t));
+    L.sizes = (uint32_t*)test_calloc(L.count, sizeof(uint32_t));
+    L.vertices = (uint32_t*)test_calloc(L.total, sizeof(uint32_t));
+    L.start = (size_t*)test_calloc(L.count, sizeof(size_t));
     size_t nl = 0, nv = 0;
     CHECK_OK(pam_mesh_get_boundary_loops(L.sizes, L.count, L.vertices, L.total, &nl, &nv, m));
     CHECK_EQ(nl, L.count);
@@ -134,7 +99,7 @@ static uint32_t loop_at(const loops* L, size_t i, size_t k) { return L->vertices
 static size_t count_node_kind(const pam_mesh* m, pam_node_kind kind) {
     size_t n = 0;
     if (!CHECK_OK(pam_skeleton_get_nodes(NULL, NULL, 0, &n, m))) return 0;
-    uint8_t* kinds = (uint8_t*)xcalloc(n, 1);
+    uint8_t* kinds = (uint8_t*)test_calloc(n, 1);
     size_t got = 0, count = 0;
     CHECK_OK(pam_skeleton_get_nodes(NULL, kinds, n, &got, m));
     for (size_t i = 0; i < got; ++i) count += kinds[i] == (uint8_t)kind;
@@ -193,7 +158,7 @@ void test_branch_fixture(void) {
         loops L = get_loops(b);
         if (CHECK_EQ(L.count, 1) && CHECK_EQ(L.total, S)) {
             /* The base loop is vertices 0..S-1, in the plane z = 0. */
-            uint8_t* seen = (uint8_t*)xcalloc(S, 1);
+            uint8_t* seen = (uint8_t*)test_calloc(S, 1);
             for (size_t i = 0; i < S; ++i)
                 if (CHECK(L.vertices[i] < S, "%s: boundary vertex %u is not on the base", what, L.vertices[i]))
                     seen[L.vertices[i]] = 1;
@@ -302,7 +267,7 @@ void test_incise_path_and_cap(void) {
         loops L = get_loops(m);
         if (CHECK_EQ(L.count, 1) && CHECK_EQ(L.total, 2 * n)) {
             /* The loop holds the path and the n-1 copies, each once. */
-            uint8_t* seen = (uint8_t*)xcalloc(c1.vertices, 1);
+            uint8_t* seen = (uint8_t*)test_calloc(c1.vertices, 1);
             for (size_t i = 0; i < L.total; ++i)
                 if (CHECK(L.vertices[i] < c1.vertices, "%s: bad loop vertex", what)) ++seen[L.vertices[i]];
             for (uint32_t k = 0; k <= n; ++k) CHECK_EQ(seen[path[k]], 1);
@@ -641,7 +606,7 @@ void test_incise_and_attach_branch(void) {
                 CHECK_EQ(journal_info(m).undo_steps, 2);
                 size_t nodes = 0;
                 uint32_t* deg = skeleton_degrees(m, &nodes);
-                uint8_t* kinds = (uint8_t*)xcalloc(nodes, 1);
+                uint8_t* kinds = (uint8_t*)test_calloc(nodes, 1);
                 size_t got = 0, junctions = 0;
                 CHECK_OK(pam_skeleton_get_nodes(NULL, kinds, nodes, &got, m));
                 for (size_t i = 0; i < got; ++i)
@@ -896,8 +861,8 @@ void test_remove_feature_junction_branch(void) {
     mesh_state s0;
     state_capture(&s0, m);
     const pam_counts c0 = get_counts(m);
-    uint32_t* vnode = (uint32_t*)xcalloc(s0.vertex_count, sizeof(uint32_t));
-    uint8_t* kinds = (uint8_t*)xcalloc(c0.skeleton_nodes, 1);
+    uint32_t* vnode = (uint32_t*)test_calloc(s0.vertex_count, sizeof(uint32_t));
+    uint8_t* kinds = (uint8_t*)test_calloc(c0.skeleton_nodes, 1);
     size_t n = 0;
     CHECK_OK(pam_skeleton_get_vertex_nodes(vnode, s0.vertex_count, &n, m));
     CHECK_OK(pam_skeleton_get_nodes(NULL, kinds, c0.skeleton_nodes, &n, m));
@@ -1012,7 +977,7 @@ void test_open_close_random_sequence_undo_redo(void) {
     pam_mesh* m = capsule(6, 8);
     if (!m) return;
     enum { STEPS = 80, MAX_STATES = 4 * STEPS + 1 };
-    mesh_state* states = (mesh_state*)xcalloc(MAX_STATES, sizeof(mesh_state));
+    mesh_state* states = (mesh_state*)test_calloc(MAX_STATES, sizeof(mesh_state));
     size_t n = 0;
     state_capture(&states[0], m);
     size_t by_kind[3] = {0, 0, 0}, refused = 0;

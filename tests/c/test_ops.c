@@ -23,41 +23,6 @@
 
 typedef pam_status (*refine_fn)(uint32_t*, size_t*, pam_mesh*, uint32_t, double);
 
-static pam_journal_info journal_info(const pam_mesh* m) {
-    pam_journal_info info;
-    memset(&info, 0, sizeof info);
-    info.struct_size = sizeof info;
-    CHECK_OK(pam_journal_get_info(&info, m));
-    return info;
-}
-
-static int journal_same(const pam_journal_info* a, const pam_journal_info* b) {
-    return a->undo_steps == b->undo_steps && a->redo_steps == b->redo_steps && a->bytes == b->bytes &&
-           a->group_depth == b->group_depth;
-}
-
-/* The call must fail with `status` and leave state and journal as they were. */
-#define CHECK_REJECTED_UNCHANGED(call, status, state, mesh)                                  \
-    do {                                                                                     \
-        const pam_journal_info before_ = journal_info(mesh);                                 \
-        CHECK_STATUS(call, status);                                                          \
-        CHECK(state_matches(state, mesh), "a rejected call changed the mesh");               \
-        const pam_journal_info after_ = journal_info(mesh);                                  \
-        CHECK(journal_same(&before_, &after_),                                               \
-              "a rejected call changed the journal (%zu/%zu/%zu -> %zu/%zu/%zu)",            \
-              before_.undo_steps, before_.redo_steps, before_.bytes, after_.undo_steps,      \
-              after_.redo_steps, after_.bytes);                                              \
-    } while (0)
-
-static void* xcalloc(size_t n, size_t size) {
-    void* p = calloc(n ? n : 1, size ? size : 1);
-    if (!p) {
-        fprintf(stderr, "out of memory\n");
-        exit(2);
-    }
-    return p;
-}
-
 /* ---- the fixtures --------------------------------------------------------- */
 
 typedef struct fixture {
@@ -182,17 +147,17 @@ static int layout_capture(layout* L, const pam_mesh* m) {
     L->c = get_counts(m);
     const size_t V = L->s.vertex_count, F = L->s.face_count, E = L->s.edge_count;
     size_t n = 0;
-    L->face_offset = (size_t*)xcalloc(F, sizeof(size_t));
+    L->face_offset = (size_t*)test_calloc(F, sizeof(size_t));
     for (size_t f = 1; f < F; ++f) L->face_offset[f] = L->face_offset[f - 1] + L->s.sizes[f - 1];
-    L->face_region = (uint32_t*)xcalloc(F, sizeof(uint32_t));
-    L->face_coregion = (uint32_t*)xcalloc(F, sizeof(uint32_t));
-    L->region_kind = (uint8_t*)xcalloc(L->c.regions, 1);
-    L->is_pole = (uint8_t*)xcalloc(V, 1);
-    L->poles = (uint32_t*)xcalloc(L->c.poles, sizeof(uint32_t));
-    L->valence = (uint32_t*)xcalloc(V, sizeof(uint32_t));
-    L->vertex_node = (uint32_t*)xcalloc(V, sizeof(uint32_t));
-    L->node_kind = (uint8_t*)xcalloc(L->c.skeleton_nodes, 1);
-    L->arcs = (uint32_t*)xcalloc(2 * L->c.skeleton_arcs, sizeof(uint32_t));
+    L->face_region = (uint32_t*)test_calloc(F, sizeof(uint32_t));
+    L->face_coregion = (uint32_t*)test_calloc(F, sizeof(uint32_t));
+    L->region_kind = (uint8_t*)test_calloc(L->c.regions, 1);
+    L->is_pole = (uint8_t*)test_calloc(V, 1);
+    L->poles = (uint32_t*)test_calloc(L->c.poles, sizeof(uint32_t));
+    L->valence = (uint32_t*)test_calloc(V, sizeof(uint32_t));
+    L->vertex_node = (uint32_t*)test_calloc(V, sizeof(uint32_t));
+    L->node_kind = (uint8_t*)test_calloc(L->c.skeleton_nodes, 1);
+    L->arcs = (uint32_t*)test_calloc(2 * L->c.skeleton_arcs, sizeof(uint32_t));
     int ok = CHECK_OK(pam_mesh_get_face_regions(L->face_region, F, &n, m)) &&
              CHECK_OK(pam_mesh_get_face_coregions(L->face_coregion, F, &n, m)) &&
              CHECK_OK(pam_mesh_get_region_kinds(L->region_kind, L->c.regions, &n, m)) &&
@@ -426,8 +391,8 @@ static int check_refine_coregion(pam_mesh* m, uint32_t face, double t, const cha
     const uint32_t coregion = b.face_coregion[face];
     /* Faces, triangles, ribs, and the triangles at each pole of the co-region. */
     size_t faces = 0, tris = 0, ribs = 0;
-    uint8_t* rib_in = (uint8_t*)xcalloc(E0, 1);
-    uint32_t* pole_tris = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
+    uint8_t* rib_in = (uint8_t*)test_calloc(E0, 1);
+    uint32_t* pole_tris = (uint32_t*)test_calloc(V0, sizeof(uint32_t));
     uint32_t smallest = UINT32_MAX; /* the co-region's smallest vertex id */
     for (size_t f = 0; f < F0; ++f) {
         if (b.face_coregion[f] != coregion) continue;
@@ -503,7 +468,7 @@ static int check_refine_coregion(pam_mesh* m, uint32_t face, double t, const cha
      * from one side (the one holding the smallest vertex id); its two spines
      * lead to other new vertices or to a pole. */
     size_t placement_failures = 0, link_failures = 0;
-    uint8_t* side = (uint8_t*)xcalloc(V0, 1); /* 1: a `from` end, 2: a `to` end */
+    uint8_t* side = (uint8_t*)test_calloc(V0, 1); /* 1: a `from` end, 2: a `to` end */
     for (size_t i = 0; i < count && first == V0; ++i) {
         const uint32_t v = (uint32_t)(V0 + i);
         uint32_t sp[8], rb[8];
@@ -553,8 +518,8 @@ static int check_refine_coregion(pam_mesh* m, uint32_t face, double t, const cha
 static uint32_t* first_faces(const pam_mesh* m, int regions, size_t* out_count) {
     const pam_counts c = get_counts(m);
     const size_t groups = regions ? c.regions : c.coregions;
-    uint32_t* ids = (uint32_t*)xcalloc(c.faces, sizeof(uint32_t));
-    uint32_t* first = (uint32_t*)xcalloc(groups, sizeof(uint32_t));
+    uint32_t* ids = (uint32_t*)test_calloc(c.faces, sizeof(uint32_t));
+    uint32_t* first = (uint32_t*)test_calloc(groups, sizeof(uint32_t));
     size_t n = 0;
     if (regions) CHECK_OK(pam_mesh_get_face_regions(ids, c.faces, &n, m));
     else CHECK_OK(pam_mesh_get_face_coregions(ids, c.faces, &n, m));
@@ -869,7 +834,7 @@ static int class_edge_cmp(const void* x, const void* y) {
 
 /* The edges of a state mapped to classes, sorted, without self-loops. */
 static class_edge* class_edges(const mesh_state* s, const uint32_t* cls, size_t* out_n) {
-    class_edge* out = (class_edge*)xcalloc(s->edge_count, sizeof(class_edge));
+    class_edge* out = (class_edge*)test_calloc(s->edge_count, sizeof(class_edge));
     size_t n = 0;
     for (size_t e = 0; e < s->edge_count; ++e) {
         const uint32_t x = cls[s->edge_vertices[2 * e]], y = cls[s->edge_vertices[2 * e + 1]];
@@ -903,9 +868,9 @@ static void check_contracted_shape(const layout* b, const layout* a, const uint8
                                    uint32_t* parent, int polar_pole, const char* what) {
     const size_t V0 = b->s.vertex_count, F0 = b->s.face_count, V1 = a->s.vertex_count,
                  F1 = a->s.face_count;
-    uint32_t* cls_b = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
-    uint32_t* members = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
-    double* centre = (double*)xcalloc(3 * V0, sizeof(double)); /* per root */
+    uint32_t* cls_b = (uint32_t*)test_calloc(V0, sizeof(uint32_t));
+    uint32_t* members = (uint32_t*)test_calloc(V0, sizeof(uint32_t));
+    double* centre = (double*)test_calloc(3 * V0, sizeof(double)); /* per root */
     for (uint32_t v = 0; v < V0; ++v) {
         const uint32_t r = uf_find(parent, v);
         cls_b[v] = r;
@@ -931,8 +896,8 @@ static void check_contracted_shape(const layout* b, const layout* a, const uint8
           V1, classes);
 
     /* Each new vertex to its class. */
-    uint32_t* cls_a = (uint32_t*)xcalloc(V1, sizeof(uint32_t));
-    uint8_t* used = (uint8_t*)xcalloc(V0, 1);
+    uint32_t* cls_a = (uint32_t*)test_calloc(V1, sizeof(uint32_t));
+    uint8_t* used = (uint8_t*)test_calloc(V0, 1);
     size_t kept_failures = 0, match_failures = 0, repeat_failures = 0;
     for (uint32_t w = 0; w < V1; ++w) {
         const double* p = a->s.positions + 3 * (size_t)w;
@@ -980,7 +945,7 @@ static void check_contracted_shape(const layout* b, const layout* a, const uint8
     CHECK(repeat_failures == 0, "%s: %zu classes appear twice", what, repeat_failures);
 
     /* Faces: old face slot[i] now has id i. */
-    size_t* slot = (size_t*)xcalloc(F0, sizeof(size_t));
+    size_t* slot = (size_t*)test_calloc(F0, sizeof(size_t));
     size_t live = F0;
     for (size_t f = 0; f < F0; ++f) slot[f] = f;
     for (size_t f = F0; f-- > 0;) {
@@ -1045,9 +1010,9 @@ static contract_outcome check_contract(pam_mesh* m, uint32_t face, int coregion,
     const size_t V0 = b.s.vertex_count, F0 = b.s.face_count;
     const uint32_t label = coregion ? b.face_coregion[face] : b.face_region[face];
     const int polar = !coregion && b.region_kind[label] == PAM_REGION_POLAR;
-    uint8_t* dead_face = (uint8_t*)xcalloc(F0, 1);
-    uint32_t* parent = (uint32_t*)xcalloc(V0, sizeof(uint32_t));
-    uint8_t* rib_seen = (uint8_t*)xcalloc(b.s.edge_count, 1);
+    uint8_t* dead_face = (uint8_t*)test_calloc(F0, 1);
+    uint32_t* parent = (uint32_t*)test_calloc(V0, sizeof(uint32_t));
+    uint8_t* rib_seen = (uint8_t*)test_calloc(b.s.edge_count, 1);
     for (uint32_t v = 0; v < V0; ++v) parent[v] = v;
     size_t nf = 0, tris = 0, ribs = 0;
     int pole = -1;
@@ -1162,10 +1127,10 @@ static void contract_every_group(int coregion) {
         size_t groups = 0;
         uint32_t* faces = first_faces(probe, !coregion, &groups);
         const pam_counts c = get_counts(probe);
-        uint8_t* kinds = (uint8_t*)xcalloc(c.regions, 1);
+        uint8_t* kinds = (uint8_t*)test_calloc(c.regions, 1);
         size_t n = 0;
         CHECK_OK(pam_mesh_get_region_kinds(kinds, c.regions, &n, probe));
-        uint32_t* face_region = (uint32_t*)xcalloc(c.faces, sizeof(uint32_t));
+        uint32_t* face_region = (uint32_t*)test_calloc(c.faces, sizeof(uint32_t));
         CHECK_OK(pam_mesh_get_face_regions(face_region, c.faces, &n, probe));
         pam_mesh_destroy(probe);
         size_t refused = 0, contracted = 0, refused_annular = 0;
@@ -1243,8 +1208,8 @@ void test_contract_until_refused(void) {
             uint32_t face = 0;
             if (C->annular_first) {
                 const pam_counts k = get_counts(m);
-                uint8_t* kinds = (uint8_t*)xcalloc(k.regions, 1);
-                uint32_t* regions = (uint32_t*)xcalloc(k.faces, sizeof(uint32_t));
+                uint8_t* kinds = (uint8_t*)test_calloc(k.regions, 1);
+                uint32_t* regions = (uint32_t*)test_calloc(k.faces, sizeof(uint32_t));
                 size_t n = 0;
                 CHECK_OK(pam_mesh_get_region_kinds(kinds, k.regions, &n, m));
                 CHECK_OK(pam_mesh_get_face_regions(regions, k.faces, &n, m));
@@ -1371,7 +1336,7 @@ void test_contract_random_sequence_undo_redo(void) {
     pam_mesh* m = NULL;
     if (!CHECK_OK(pam_mesh_create_junction(&m, NULL))) return;
     enum { CALLS = 100 };
-    mesh_state* states = (mesh_state*)xcalloc(CALLS + 1, sizeof(mesh_state));
+    mesh_state* states = (mesh_state*)test_calloc(CALLS + 1, sizeof(mesh_state));
     state_capture(&states[0], m);
     size_t done = 0, refused = 0, ok_by_op[4] = {0, 0, 0, 0};
     static const char* op_names[4] = {"refine region", "refine co-region", "contract region",
@@ -1452,7 +1417,7 @@ void test_contract_region_junction_side_twice(void) {
     layout L;
     if (layout_capture(&L, m)) {
         const uint32_t region = L.face_region[27];
-        uint32_t* spine_ends = (uint32_t*)xcalloc(L.s.vertex_count, sizeof(uint32_t));
+        uint32_t* spine_ends = (uint32_t*)test_calloc(L.s.vertex_count, sizeof(uint32_t));
         size_t spines = 0, shared = 0;
         for (size_t e = 0; e < L.s.edge_count; ++e) {
             if (L.s.edge_kinds[e] != PAM_EDGE_SPINE) continue;

@@ -26,41 +26,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void* xcalloc(size_t n, size_t size) {
-    void* p = calloc(n ? n : 1, size ? size : 1);
-    if (!p) {
-        fprintf(stderr, "out of memory\n");
-        exit(2);
-    }
-    return p;
-}
-
-static pam_journal_info journal_info(const pam_mesh* m) {
-    pam_journal_info info;
-    memset(&info, 0, sizeof info);
-    info.struct_size = sizeof info;
-    CHECK_OK(pam_journal_get_info(&info, m));
-    return info;
-}
-
-static int journal_same(const pam_journal_info* a, const pam_journal_info* b) {
-    return a->undo_steps == b->undo_steps && a->redo_steps == b->redo_steps && a->bytes == b->bytes &&
-           a->group_depth == b->group_depth;
-}
-
-/* The call must fail with `status` and leave state and journal as they were. */
-#define CHECK_REJECTED_UNCHANGED(call, status, state, mesh)                                  \
-    do {                                                                                     \
-        const pam_journal_info before_ = journal_info(mesh);                                 \
-        CHECK_STATUS(call, status);                                                          \
-        CHECK(state_matches(state, mesh), "a rejected call changed the mesh");               \
-        const pam_journal_info after_ = journal_info(mesh);                                  \
-        CHECK(journal_same(&before_, &after_),                                               \
-              "a rejected call changed the journal (%zu/%zu/%zu -> %zu/%zu/%zu)",            \
-              before_.undo_steps, before_.redo_steps, before_.bytes, after_.undo_steps,      \
-              after_.redo_steps, after_.bytes);                                              \
-    } while (0)
-
 static pam_mesh* capsule(uint32_t rib_loops, uint32_t spines) {
     pam_capsule_options o;
     pam_capsule_options_init(&o);
@@ -109,9 +74,9 @@ static loops get_loops(const pam_mesh* m) {
     loops L;
     memset(&L, 0, sizeof L);
     if (!CHECK_OK(pam_mesh_get_boundary_loops(NULL, 0, NULL, 0, &L.count, &L.total, m))) return L;
-    L.sizes = (uint32_t*)xcalloc(L.count, sizeof(uint32_t));
-    L.vertices = (uint32_t*)xcalloc(L.total, sizeof(uint32_t));
-    L.start = (size_t*)xcalloc(L.count, sizeof(size_t));
+    L.sizes = (uint32_t*)test_calloc(L.count, sizeof(uint32_t));
+    L.vertices = (uint32_t*)test_calloc(L.total, sizeof(uint32_t));
+    L.start = (size_t*)test_calloc(L.count, sizeof(size_t));
     size_t nl = 0, nv = 0;
     CHECK_OK(pam_mesh_get_boundary_loops(L.sizes, L.count, L.vertices, L.total, &nl, &nv, m));
     size_t sum = 0;
@@ -135,8 +100,8 @@ static uint32_t loop_at(const loops* L, size_t i, size_t k) { return L->vertices
 typedef pam_status (*u32_getter)(uint32_t*, size_t, size_t*, const pam_mesh*);
 static uint32_t* get_u32(u32_getter f, const pam_mesh* m, size_t* n) {
     *n = 0;
-    if (!CHECK_OK(f(NULL, 0, n, m))) return (uint32_t*)xcalloc(1, sizeof(uint32_t));
-    uint32_t* out = (uint32_t*)xcalloc(*n, sizeof(uint32_t));
+    if (!CHECK_OK(f(NULL, 0, n, m))) return (uint32_t*)test_calloc(1, sizeof(uint32_t));
+    uint32_t* out = (uint32_t*)test_calloc(*n, sizeof(uint32_t));
     CHECK_OK(f(out, *n, n, m));
     return out;
 }
@@ -144,7 +109,7 @@ static uint32_t* get_u32(u32_getter f, const pam_mesh* m, size_t* n) {
 static uint8_t* node_kinds(const pam_mesh* m, size_t* n) {
     *n = 0;
     CHECK_OK(pam_skeleton_get_nodes(NULL, NULL, 0, n, m));
-    uint8_t* kinds = (uint8_t*)xcalloc(*n, 1);
+    uint8_t* kinds = (uint8_t*)test_calloc(*n, 1);
     CHECK_OK(pam_skeleton_get_nodes(NULL, kinds, *n, n, m));
     return kinds;
 }
@@ -152,7 +117,7 @@ static uint8_t* node_kinds(const pam_mesh* m, size_t* n) {
 static double* node_positions(const pam_mesh* m, size_t* n) {
     *n = 0;
     CHECK_OK(pam_skeleton_get_nodes(NULL, NULL, 0, n, m));
-    double* p = (double*)xcalloc(3 * *n, sizeof(double));
+    double* p = (double*)test_calloc(3 * *n, sizeof(double));
     CHECK_OK(pam_skeleton_get_nodes(p, NULL, *n, n, m));
     return p;
 }
@@ -189,9 +154,9 @@ static branch_side get_branch(const pam_mesh* m, uint32_t a, uint32_t b) {
     s.status = pam_skeleton_get_branch(NULL, 0, NULL, 0, NULL, 0, &s.node_count, &s.face_count, &s.vertex_count,
                                        m, a, b);
     if (s.status != PAM_OK) return s;
-    s.nodes = (uint32_t*)xcalloc(s.node_count, sizeof(uint32_t));
-    s.faces = (uint32_t*)xcalloc(s.face_count, sizeof(uint32_t));
-    s.vertices = (uint32_t*)xcalloc(s.vertex_count, sizeof(uint32_t));
+    s.nodes = (uint32_t*)test_calloc(s.node_count, sizeof(uint32_t));
+    s.faces = (uint32_t*)test_calloc(s.face_count, sizeof(uint32_t));
+    s.vertices = (uint32_t*)test_calloc(s.vertex_count, sizeof(uint32_t));
     size_t nn = 0, nf = 0, nv = 0;
     s.status = pam_skeleton_get_branch(s.nodes, s.node_count, s.faces, s.face_count, s.vertices, s.vertex_count,
                                        &nn, &nf, &nv, m, a, b);
@@ -216,9 +181,9 @@ static void check_adjacent_against_arcs(const pam_mesh* m, const char* what) {
     uint8_t* kinds = node_kinds(m, &nodes);
     uint32_t* arc_nodes = NULL;
     CHECK_OK(pam_skeleton_get_arcs(NULL, 0, &arcs, m));
-    arc_nodes = (uint32_t*)xcalloc(2 * arcs, sizeof(uint32_t));
+    arc_nodes = (uint32_t*)test_calloc(2 * arcs, sizeof(uint32_t));
     CHECK_OK(pam_skeleton_get_arcs(arc_nodes, arcs, &arcs, m));
-    uint8_t* expect = (uint8_t*)xcalloc(c.rib_loops, 1);
+    uint8_t* expect = (uint8_t*)test_calloc(c.rib_loops, 1);
     for (uint32_t l = 0; l < c.rib_loops; ++l) {
         memset(expect, 0, c.rib_loops);
         size_t expected = 0;
@@ -232,7 +197,7 @@ static void check_adjacent_against_arcs(const pam_mesh* m, const char* what) {
         size_t n = 0;
         if (!CHECK_OK(pam_skeleton_get_adjacent_loops(NULL, 0, &n, m, l))) continue;
         CHECK(n == expected, "%s: loop %u has %zu adjacent loops, the arcs say %zu", what, l, n, expected);
-        uint32_t* got = (uint32_t*)xcalloc(n + 1, sizeof(uint32_t));
+        uint32_t* got = (uint32_t*)test_calloc(n + 1, sizeof(uint32_t));
         fill_sentinel(got, (n + 1) * sizeof(uint32_t));
         size_t n2 = 0;
         CHECK_OK(pam_skeleton_get_adjacent_loops(got, n + 1, &n2, m, l));
@@ -364,7 +329,7 @@ void test_branch_capsule_sides(void) {
             CHECK_EQ(north.vertex_count, 1 + (R - 1 - i) * S);
             /* Each side's vertices are exactly those of its nodes; with the
              * loop's vertices the two sides cover the mesh once. */
-            uint8_t* seen = (uint8_t*)xcalloc(c.vertices, 1);
+            uint8_t* seen = (uint8_t*)test_calloc(c.vertices, 1);
             const branch_side* sides[2] = {&south, &north};
             for (int k = 0; k < 2; ++k) {
                 CHECK(strictly_ascending(sides[k]->nodes, sides[k]->node_count), "nodes not ascending");
@@ -546,7 +511,7 @@ static void check_chain(const pam_mesh* m, uint32_t from, uint32_t loop, const u
     CHECK(n == expected_len, "%s: chain from %u to loop %u has %zu vertices, expected %zu", what, from, loop, n,
           expected_len);
     if (n == 0) return;
-    uint32_t* chain = (uint32_t*)xcalloc(n, sizeof(uint32_t));
+    uint32_t* chain = (uint32_t*)test_calloc(n, sizeof(uint32_t));
     size_t n2 = 0;
     if (CHECK_OK(pam_skeleton_get_spine_chain(chain, n, &n2, m, from, loop)) && CHECK_EQ(n2, n)) {
         CHECK_EQ(chain[0], from);
