@@ -80,6 +80,28 @@ int journal_same(const pam_journal_info* a, const pam_journal_info* b);
     } while (0)
 
 
+/* ---- open PAMs and their boundary loops -------------------------------- */
+
+/* A capsule fixture with the given loops and spines (checked to succeed). */
+pam_mesh* capsule_mesh(uint32_t rib_loops, uint32_t spines);
+/* Capsule vertex j of rib loop i (pam_mesh_create_capsule's ids). */
+uint32_t cap_vertex(uint32_t spines, uint32_t loop, uint32_t j);
+/* Validation status with allow_rib_boundaries set or not. */
+pam_status validate_with(const pam_mesh* m, int allow_rib_boundaries, pam_violation* v);
+/* An open PAM: default validation reports an open boundary, the open mode accepts it. */
+void check_open_pam(const pam_mesh* m, const char* what);
+/* The boundary loops of a mesh, read (and checked) through the C ABI. */
+typedef struct loops {
+    size_t count, total;
+    uint32_t* sizes;
+    uint32_t* vertices;
+    size_t* start; /* first vertex of loop i in vertices */
+} loops;
+loops get_loops(const pam_mesh* m);
+void loops_free(loops* L);
+/* Vertex k of loop i (cyclic). */
+uint32_t loop_at(const loops* L, size_t i, size_t k);
+
 /* ---- sentinel buffers: "writes nothing" is checked byte by byte -------- */
 
 #define SENTINEL_BYTE 0xA5

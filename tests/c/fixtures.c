@@ -630,3 +630,69 @@ int journal_same(const pam_journal_info* a, const pam_journal_info* b) {
     return a->undo_steps == b->undo_steps && a->redo_steps == b->redo_steps && a->bytes == b->bytes &&
            a->group_depth == b->group_depth;
 }
+
+/* ---- open PAMs and their boundary loops (declared in check.h) ---------- */
+
+pam_mesh* capsule_mesh(uint32_t rib_loops, uint32_t spines) {
+    pam_capsule_options o;
+    pam_capsule_options_init(&o);
+    o.rib_loops = rib_loops;
+    o.spines = spines;
+    pam_mesh* m = NULL;
+    return CHECK_OK(pam_mesh_create_capsule(&m, &o)) ? m : NULL;
+}
+
+
+uint32_t cap_vertex(uint32_t spines, uint32_t loop, uint32_t j) { return 1 + loop * spines + j % spines; }
+
+/* Validation status with allow_rib_boundaries set or not. */
+pam_status validate_with(const pam_mesh* m, int allow_rib_boundaries, pam_violation* v) {
+    pam_validate_options o;
+    pam_validate_options_init(&o);
+    o.allow_rib_boundaries = allow_rib_boundaries;
+    pam_violation_init(v);
+    return pam_mesh_validate(v, m, &o);
+}
+
+/* An open PAM: default validation reports an open boundary, the open mode accepts it. */
+void check_open_pam(const pam_mesh* m, const char* what) {
+    pam_violation v;
+    pam_violation_init(&v);
+    CHECK_STATUS(pam_mesh_validate(&v, m, NULL), PAM_ERR_NOT_PAM);
+    CHECK(v.rule == PAM_RULE_OPEN_BOUNDARY, "%s: default validate says %s (%s)", what,
+          pam_rule_name(v.rule), v.message);
+    const pam_status s = validate_with(m, 1, &v);
+    CHECK(s == PAM_OK, "%s: open validation fails: %s (%s)", what, pam_rule_name(v.rule), v.message);
+}
+
+
+
+loops get_loops(const pam_mesh* m) {
+    loops L;
+    memset(&L, 0, sizeof L);
+    if (!CHECK_OK(pam_mesh_get_boundary_loops(NULL, 0, NULL, 0, &L.count, &L.total, m))) return L;
+    L.sizes = (uint32_t*)test_calloc(L.count, sizeof(uint32_t));
+    L.vertices = (uint32_t*)test_calloc(L.total, sizeof(uint32_t));
+    L.start = (size_t*)test_calloc(L.count, sizeof(size_t));
+    size_t nl = 0, nv = 0;
+    CHECK_OK(pam_mesh_get_boundary_loops(L.sizes, L.count, L.vertices, L.total, &nl, &nv, m));
+    CHECK_EQ(nl, L.count);
+    CHECK_EQ(nv, L.total);
+    size_t sum = 0;
+    for (size_t i = 0; i < L.count; ++i) {
+        L.start[i] = sum;
+        sum += L.sizes[i];
+    }
+    CHECK_EQ(sum, L.total);
+    return L;
+}
+
+void loops_free(loops* L) {
+    free(L->sizes);
+    free(L->vertices);
+    free(L->start);
+    memset(L, 0, sizeof *L);
+}
+
+/* Vertex k of loop i (cyclic). */
+uint32_t loop_at(const loops* L, size_t i, size_t k) { return L->vertices[L->start[i] + k % L->sizes[i]]; }

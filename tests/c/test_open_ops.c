@@ -22,79 +22,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static pam_mesh* capsule(uint32_t rib_loops, uint32_t spines) {
-    pam_capsule_options o;
-    pam_capsule_options_init(&o);
-    o.rib_loops = rib_loops;
-    o.spines = spines;
-    pam_mesh* m = NULL;
-    return CHECK_OK(pam_mesh_create_capsule(&m, &o)) ? m : NULL;
-}
-
 static pam_mesh* branch(uint32_t rib_loops, uint32_t spines) {
     pam_mesh* m = NULL;
     return CHECK_OK(pam_mesh_create_branch(&m, rib_loops, spines, 0.5, 2.0)) ? m : NULL;
 }
-
-/* Capsule vertex j of rib loop i. */
-static uint32_t cap_vertex(uint32_t spines, uint32_t loop, uint32_t j) { return 1 + loop * spines + j % spines; }
-
-/* Validation status with allow_rib_boundaries set or not. */
-static pam_status validate_with(const pam_mesh* m, int allow_rib_boundaries, pam_violation* v) {
-    pam_validate_options o;
-    pam_validate_options_init(&o);
-    o.allow_rib_boundaries = allow_rib_boundaries;
-    pam_violation_init(v);
-    return pam_mesh_validate(v, m, &o);
-}
-
-/* An open PAM: default validation reports an open boundary, the open mode accepts it. */
-static void check_open_pam(const pam_mesh* m, const char* what) {
-    pam_violation v;
-    pam_violation_init(&v);
-    CHECK_STATUS(pam_mesh_validate(&v, m, NULL), PAM_ERR_NOT_PAM);
-    CHECK(v.rule == PAM_RULE_OPEN_BOUNDARY, "%s: default validate says %s (%s)", what,
-          pam_rule_name(v.rule), v.message);
-    const pam_status s = validate_with(m, 1, &v);
-    CHECK(s == PAM_OK, "%s: open validation fails: %s (%s)", what, pam_rule_name(v.rule), v.message);
-}
-
-typedef struct loops {
-    size_t count, total;
-    uint32_t* sizes;
-    uint32_t* vertices;
-    size_t* start; /* first vertex of loop i in vertices */
-} loops;
-
-static loops get_loops(const pam_mesh* m) {
-    loops L;
-    memset(&L, 0, sizeof L);
-    if (!CHECK_OK(pam_mesh_get_boundary_loops(NULL, 0, NULL, 0, &L.count, &L.total, m))) return L;
-    L.sizes = (uint32_t*)test_calloc(L.count, sizeof(uint32_t));
-    L.vertices = (uint32_t*)test_calloc(L.total, sizeof(uint32_t));
-    L.start = (size_t*)test_calloc(L.count, sizeof(size_t));
-    size_t nl = 0, nv = 0;
-    CHECK_OK(pam_mesh_get_boundary_loops(L.sizes, L.count, L.vertices, L.total, &nl, &nv, m));
-    CHECK_EQ(nl, L.count);
-    CHECK_EQ(nv, L.total);
-    size_t sum = 0;
-    for (size_t i = 0; i < L.count; ++i) {
-        L.start[i] = sum;
-        sum += L.sizes[i];
-    }
-    CHECK_EQ(sum, L.total);
-    return L;
-}
-
-static void loops_free(loops* L) {
-    free(L->sizes);
-    free(L->vertices);
-    free(L->start);
-    memset(L, 0, sizeof *L);
-}
-
-/* Vertex k of loop i (cyclic). */
-static uint32_t loop_at(const loops* L, size_t i, size_t k) { return L->vertices[L->start[i] + k % L->sizes[i]]; }
 
 static size_t count_node_kind(const pam_mesh* m, pam_node_kind kind) {
     size_t n = 0;
@@ -199,7 +130,7 @@ void test_validate_open_options(void) {
     CHECK_EQ(o.allow_rib_boundaries, 0);
 
     pam_mesh* open = branch(3, 6);
-    pam_mesh* closed = capsule(3, 6);
+    pam_mesh* closed = capsule_mesh(3, 6);
     if (!open || !closed) {
         pam_mesh_destroy(open);
         pam_mesh_destroy(closed);
@@ -242,7 +173,7 @@ void test_validate_open_options(void) {
  * pole (of valence 2n) and the cut loop as a junction. */
 void test_incise_path_and_cap(void) {
     for (uint32_t n = 2; n <= 4; ++n) {
-        pam_mesh* m = capsule(3, 8);
+        pam_mesh* m = capsule_mesh(3, 8);
         if (!m) continue;
         char what[64];
         snprintf(what, sizeof what, "capsule 3x8, incision of %u edges", n);
@@ -324,7 +255,7 @@ void test_incise_path_and_cap(void) {
 
 /* A given pole position is used bit for bit; NULL out_pole is allowed. */
 void test_cap_position_and_null_out(void) {
-    pam_mesh* m = capsule(3, 6);
+    pam_mesh* m = capsule_mesh(3, 6);
     if (!m) return;
     const uint32_t path[3] = {cap_vertex(6, 1, 0), cap_vertex(6, 1, 1), cap_vertex(6, 1, 2)};
     if (CHECK_OK(pam_mesh_incise(NULL, m, path, 3))) {
@@ -353,7 +284,7 @@ void test_cap_position_and_null_out(void) {
 /* A closed path cuts a whole rib loop of a 4x6 capsule into two loops of 6;
  * capping both sides gives two capsules. */
 void test_incise_whole_loop_two_capsules(void) {
-    pam_mesh* m = capsule(4, 6);
+    pam_mesh* m = capsule_mesh(4, 6);
     if (!m) return;
     mesh_state states[4];
     state_capture(&states[0], m);
@@ -408,7 +339,7 @@ void test_incise_whole_loop_two_capsules(void) {
 
 void test_boundary_loops_buffers(void) {
     size_t nl = 77, nv = 77;
-    pam_mesh* closed = capsule(2, 5);
+    pam_mesh* closed = capsule_mesh(2, 5);
     if (closed) {
         CHECK_OK(pam_mesh_get_boundary_loops(NULL, 0, NULL, 0, &nl, &nv, closed));
         CHECK_EQ(nl, 0);
@@ -420,7 +351,7 @@ void test_boundary_loops_buffers(void) {
         CHECK(is_sentinel(sizes, sizeof sizes) && is_sentinel(vs, sizeof vs), "a closed mesh wrote loops");
         pam_mesh_destroy(closed);
     }
-    pam_mesh* m = capsule(4, 6);
+    pam_mesh* m = capsule_mesh(4, 6);
     if (!m) return;
     uint32_t path[7];
     for (uint32_t j = 0; j < 6; ++j) path[j] = cap_vertex(6, 2, j);
@@ -479,7 +410,7 @@ void test_boundary_loops_buffers(void) {
 /* ---- incise and cap errors --------------------------------------------------------- */
 
 void test_incise_and_cap_errors_change_nothing(void) {
-    pam_mesh* m = capsule(3, 8);
+    pam_mesh* m = capsule_mesh(3, 8);
     if (!m) return;
     mesh_state s0;
     state_capture(&s0, m);
@@ -580,7 +511,7 @@ void test_incise_and_cap_errors_change_nothing(void) {
 void test_incise_and_attach_branch(void) {
     static const uint32_t spines[] = {4, 5, 3, 7, 8};
     for (size_t k = 0; k < sizeof spines / sizeof spines[0]; ++k) {
-        pam_mesh* m = capsule(4, 8);
+        pam_mesh* m = capsule_mesh(4, 8);
         pam_mesh* f = branch(3, spines[k]);
         char what[64];
         snprintf(what, sizeof what, "capsule 4x8 + branch of %u spines", spines[k]);
@@ -658,7 +589,7 @@ void test_incise_and_attach_branch(void) {
 /* Cut the last rib loop of a 4x6 capsule; attach a branch of 4 loops to one
  * side and one of 2 loops to the other: closed and valid again. */
 void test_cut_and_attach_both_sides(void) {
-    pam_mesh* m = capsule(4, 6);
+    pam_mesh* m = capsule_mesh(4, 6);
     pam_mesh* f4 = branch(4, 6);
     pam_mesh* f2 = branch(2, 6);
     if (m && f4 && f2) {
@@ -742,10 +673,10 @@ static void attach_errors(pam_mesh* m, pam_mesh* f, pam_mesh* closed, pam_mesh* 
 }
 
 void test_attach_errors_change_nothing(void) {
-    pam_mesh* m = capsule(4, 8);
+    pam_mesh* m = capsule_mesh(4, 8);
     pam_mesh* f = branch(2, 4);
-    pam_mesh* closed = capsule(2, 4);
-    pam_mesh* tube = capsule(3, 4);
+    pam_mesh* closed = capsule_mesh(2, 4);
+    pam_mesh* tube = capsule_mesh(3, 4);
     if (m && f && closed && tube) attach_errors(m, f, closed, tube);
     pam_mesh_destroy(m);
     pam_mesh_destroy(f);
@@ -760,7 +691,7 @@ void test_attach_rotations(void) {
     pam_mesh* f = branch(2, 5);
     if (!f) return;
     for (int32_t r = -5; r <= 9; ++r) {
-        pam_mesh* m = capsule(3, 5);
+        pam_mesh* m = capsule_mesh(3, 5);
         if (!m) continue;
         uint32_t path[6];
         for (uint32_t j = 0; j < 5; ++j) path[j] = cap_vertex(5, 2, j);
@@ -806,7 +737,7 @@ void test_attach_rotations(void) {
  * north pole; the south side of loop 3 keeps loops 3, 4 and the north pole. */
 void test_remove_feature_capsule(void) {
     for (int north = 1; north >= 0; --north) {
-        pam_mesh* m = capsule(5, 6);
+        pam_mesh* m = capsule_mesh(5, 6);
         if (!m) continue;
         mesh_state s0, s1;
         state_capture(&s0, m);
@@ -931,7 +862,7 @@ void test_remove_feature_errors_change_nothing(void) {
         state_free(&s);
         pam_mesh_destroy(t);
     }
-    pam_mesh* m = capsule(4, 6);
+    pam_mesh* m = capsule_mesh(4, 6);
     if (!m) return;
     mesh_state s;
     state_capture(&s, m);
@@ -974,7 +905,7 @@ void test_remove_feature_errors_change_nothing(void) {
  * journal is replayed both ways. */
 void test_open_close_random_sequence_undo_redo(void) {
     rng_seed(0x0BE7C105E);
-    pam_mesh* m = capsule(6, 8);
+    pam_mesh* m = capsule_mesh(6, 8);
     if (!m) return;
     enum { STEPS = 80, MAX_STATES = 4 * STEPS + 1 };
     mesh_state* states = (mesh_state*)test_calloc(MAX_STATES, sizeof(mesh_state));

@@ -26,75 +26,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static pam_mesh* capsule(uint32_t rib_loops, uint32_t spines) {
-    pam_capsule_options o;
-    pam_capsule_options_init(&o);
-    o.rib_loops = rib_loops;
-    o.spines = spines;
-    pam_mesh* m = NULL;
-    return CHECK_OK(pam_mesh_create_capsule(&m, &o)) ? m : NULL;
-}
-
 static pam_mesh* junction(void) {
     pam_mesh* m = NULL;
     return CHECK_OK(pam_mesh_create_junction(&m, NULL)) ? m : NULL;
 }
-
-static uint32_t cap_vertex(uint32_t spines, uint32_t loop, uint32_t j) { return 1 + loop * spines + j % spines; }
-
-static pam_status validate_with(const pam_mesh* m, int allow_rib_boundaries, pam_violation* v) {
-    pam_validate_options o;
-    pam_validate_options_init(&o);
-    o.allow_rib_boundaries = allow_rib_boundaries;
-    pam_violation_init(v);
-    return pam_mesh_validate(v, m, &o);
-}
-
-/* An open PAM: default validation reports an open boundary, the open mode accepts it. */
-static void check_open_pam(const pam_mesh* m, const char* what) {
-    pam_violation v;
-    pam_violation_init(&v);
-    CHECK_STATUS(pam_mesh_validate(&v, m, NULL), PAM_ERR_NOT_PAM);
-    CHECK(v.rule == PAM_RULE_OPEN_BOUNDARY, "%s: default validate says %s (%s)", what,
-          pam_rule_name(v.rule), v.message);
-    const pam_status s = validate_with(m, 1, &v);
-    CHECK(s == PAM_OK, "%s: open validation fails: %s (%s)", what, pam_rule_name(v.rule), v.message);
-}
-
-/* ---- small readers ----------------------------------------------------------- */
-
-typedef struct loops {
-    size_t count, total;
-    uint32_t* sizes;
-    uint32_t* vertices;
-    size_t* start;
-} loops;
-
-static loops get_loops(const pam_mesh* m) {
-    loops L;
-    memset(&L, 0, sizeof L);
-    if (!CHECK_OK(pam_mesh_get_boundary_loops(NULL, 0, NULL, 0, &L.count, &L.total, m))) return L;
-    L.sizes = (uint32_t*)test_calloc(L.count, sizeof(uint32_t));
-    L.vertices = (uint32_t*)test_calloc(L.total, sizeof(uint32_t));
-    L.start = (size_t*)test_calloc(L.count, sizeof(size_t));
-    size_t nl = 0, nv = 0;
-    CHECK_OK(pam_mesh_get_boundary_loops(L.sizes, L.count, L.vertices, L.total, &nl, &nv, m));
-    size_t sum = 0;
-    for (size_t i = 0; i < L.count; ++i) {
-        L.start[i] = sum;
-        sum += L.sizes[i];
-    }
-    return L;
-}
-
-static void loops_free(loops* L) {
-    free(L->sizes);
-    free(L->vertices);
-    free(L->start);
-    memset(L, 0, sizeof *L);
-}
-
-static uint32_t loop_at(const loops* L, size_t i, size_t k) { return L->vertices[L->start[i] + k % L->sizes[i]]; }
 
 /* A whole uint32 array from a query-then-fill getter of the (buf, cap, count, mesh) shape. */
 typedef pam_status (*u32_getter)(uint32_t*, size_t, size_t*, const pam_mesh*);
@@ -215,7 +150,7 @@ static void check_adjacent_against_arcs(const pam_mesh* m, const char* what) {
 }
 
 void test_adjacent_loops(void) {
-    pam_mesh* m = capsule(4, 6);
+    pam_mesh* m = capsule_mesh(4, 6);
     if (!m) return;
     /* The capsule's loops form a path with two ends: loop i touches i - 1 and i + 1. */
     size_t ends = 0;
@@ -234,7 +169,7 @@ void test_adjacent_loops(void) {
     check_adjacent_against_arcs(m, "capsule 4x6");
 
     /* A one-loop capsule: its loop touches only poles. */
-    pam_mesh* single = capsule(1, 5);
+    pam_mesh* single = capsule_mesh(1, 5);
     if (single) {
         size_t n = 9;
         CHECK_OK(pam_skeleton_get_adjacent_loops(NULL, 0, &n, single, 0));
@@ -305,7 +240,7 @@ void test_adjacent_loops(void) {
 /* Both sides of a rib of a capsule loop, known in closed form. */
 void test_branch_capsule_sides(void) {
     const uint32_t R = 4, S = 6;
-    pam_mesh* m = capsule(R, S);
+    pam_mesh* m = capsule_mesh(R, S);
     if (!m) return;
     const pam_counts c = get_counts(m);
     size_t nv = 0;
@@ -424,7 +359,7 @@ void test_branch_junction_fans(void) {
 
 void test_branch_errors_change_nothing(void) {
     const uint32_t S = 6;
-    pam_mesh* m = capsule(4, S);
+    pam_mesh* m = capsule_mesh(4, S);
     if (!m) return;
     mesh_state s0;
     state_capture(&s0, m);
@@ -528,7 +463,7 @@ static void check_chain(const pam_mesh* m, uint32_t from, uint32_t loop, const u
 
 void test_spine_chain_capsule(void) {
     const uint32_t R = 5, S = 8;
-    pam_mesh* m = capsule(R, S);
+    pam_mesh* m = capsule_mesh(R, S);
     if (!m) return;
     size_t nv = 0;
     uint32_t* vnode = get_u32(pam_skeleton_get_vertex_nodes, m, &nv);
@@ -663,7 +598,7 @@ static int32_t matching_rotation(const mesh_state* s, const loops* L, size_t fir
 
 void test_stitch_restores_cut(void) {
     const uint32_t R = 4, S = 6;
-    pam_mesh* m = capsule(R, S);
+    pam_mesh* m = capsule_mesh(R, S);
     if (!m) return;
     mesh_state states[3];
     state_capture(&states[0], m);
@@ -736,7 +671,7 @@ void test_stitch_restores_cut(void) {
 
 void test_stitch_errors_change_nothing(void) {
     const uint32_t R = 4, S = 6;
-    pam_mesh* m = capsule(R, S);
+    pam_mesh* m = capsule_mesh(R, S);
     if (!m) return;
     mesh_state s0;
     state_capture(&s0, m);
@@ -832,7 +767,7 @@ static void check_piece_caps(pam_mesh* piece, size_t n, const char* what) {
 void test_split_component_after_cut(void) {
     const uint32_t R = 5, S = 6;
     for (int side = 0; side < 2; ++side) {
-        pam_mesh* m = capsule(R, S);
+        pam_mesh* m = capsule_mesh(R, S);
         if (!m) continue;
         const char* what = side ? "north piece" : "south piece";
         if (!cut_whole_loop(m, S, 1)) {
@@ -875,7 +810,7 @@ void test_split_component_after_cut(void) {
 }
 
 void test_split_component_errors_change_nothing(void) {
-    pam_mesh* m = capsule(3, 6);
+    pam_mesh* m = capsule_mesh(3, 6);
     if (!m) return;
     mesh_state s0;
     state_capture(&s0, m);
@@ -899,7 +834,7 @@ void test_split_component_errors_change_nothing(void) {
         state_free(&s1);
     }
     /* A split piece stays usable after its source is destroyed. */
-    pam_mesh* two = capsule(4, 6);
+    pam_mesh* two = capsule_mesh(4, 6);
     if (two && cut_whole_loop(two, 6, 2)) {
         pam_mesh* p = NULL;
         if (CHECK_OK(pam_mesh_split_component(&p, two, 0))) {
