@@ -75,32 +75,8 @@ TEST(OpsContractCoregion, RefusesToShrinkThreeVertexLoopsAndFans) {
 }
 
 TEST(OpsContractCoregion, RandomRefineContractSequencesUndoExactly) {
-  const std::uint64_t seed = 5;
-  std::mt19937_64 rng(seed);
-  Mesh m = make_junction(2, 2);
-  Journal j;
-  std::vector<Kernel> states{kernel_of(m)};
-  int contractions = 0;
-  for (int i = 0; i < 200; ++i) {
-    const FH f(int(rng() % m.n_faces()));
-    const Kernel before = kernel_of(m);
-    if (rng() % 2) {
-      refine_coregion(m, &j, f, 0.5);
-    } else {
-      try {
-        contract_coregion(m, &j, f);
-        ++contractions;
-      } catch (const std::domain_error&) {
-        ASSERT_TRUE(kernel_of(m) == before) << "seed " << seed << " step " << i;
-        continue;
-      }
-    }
-    ASSERT_FALSE(validate(m)) << "seed " << seed << " step " << i << ": " << validate(m).message;
-    states.push_back(kernel_of(m));
-  }
+  const int contractions = pam::test::random_refine_contract(
+      make_junction(2, 2), 5, [](Mesh& m, Journal* j, FH f) { refine_coregion(m, j, f, 0.5); },
+      [](Mesh& m, Journal* j, FH f) { contract_coregion(m, j, f); }, false);
   EXPECT_GT(contractions, 20);
-  for (std::size_t i = states.size() - 1; i > 0; --i) {
-    ASSERT_TRUE(j.undo(m));
-    ASSERT_TRUE(kernel_of(m) == states[i - 1]) << "seed " << seed << " undo to " << i - 1;
-  }
 }

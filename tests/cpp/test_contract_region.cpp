@@ -79,36 +79,8 @@ TEST(OpsContractRegion, ContractionUndoesRefinementGeometry) {
 }
 
 TEST(OpsContractRegion, RandomRefineContractSequencesUndoExactly) {
-  const std::uint64_t seed = 99;
-  std::mt19937_64 rng(seed);
-  Mesh m = make_junction(2, 3);
-  Journal j;
-  std::vector<Kernel> states{kernel_of(m)};
-  int contractions = 0;
-  for (int i = 0; i < 200; ++i) {
-    const FH f(int(rng() % m.n_faces()));
-    const Kernel before = kernel_of(m);
-    if (rng() % 2) {
-      refine_region(m, &j, f, 0.5);
-    } else {
-      try {
-        contract_region(m, &j, f);
-        ++contractions;
-      } catch (const std::domain_error&) {
-        ASSERT_TRUE(kernel_of(m) == before) << "seed " << seed << " step " << i;
-        continue;
-      }
-    }
-    ASSERT_FALSE(validate(m)) << "seed " << seed << " step " << i << ": " << validate(m).message;
-    states.push_back(kernel_of(m));
-  }
+  const int contractions = pam::test::random_refine_contract(
+      make_junction(2, 3), 99, [](Mesh& m, Journal* j, FH f) { refine_region(m, j, f, 0.5); },
+      [](Mesh& m, Journal* j, FH f) { contract_region(m, j, f); }, true);
   EXPECT_GT(contractions, 20);
-  for (std::size_t i = states.size() - 1; i > 0; --i) {
-    ASSERT_TRUE(j.undo(m));
-    ASSERT_TRUE(kernel_of(m) == states[i - 1]) << "seed " << seed << " undo to " << i - 1;
-  }
-  for (std::size_t i = 1; i < states.size(); ++i) {
-    ASSERT_TRUE(j.redo(m));
-    ASSERT_TRUE(kernel_of(m) == states[i]) << "seed " << seed << " redo to " << i;
-  }
 }

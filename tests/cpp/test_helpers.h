@@ -3,7 +3,14 @@
 
 #include "mesh/build_mesh.h"
 #include "mesh/fixtures.h"
+#include "journal/journal.h"
 #include "mesh/mesh.h"
+#include "mesh/validate.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
 
 #include <cstring>
 #include <vector>
@@ -108,6 +115,54 @@ inline std::vector<Mesh> op_fixtures() {
   out.push_back(make_octahedron());
   out.push_back(make_junction(2, 2));
   return out;
+}
+
+}  // namespace pam::test
+
+namespace pam::test {
+
+// 200 seeded random steps on `m`, each a refinement or an attempted
+// contraction of a random face's region or co-region: every success must
+// validate, every refusal (std::domain_error) must leave the mesh exactly as
+// it was; then everything is undone (and, with `redo`, redone) comparing
+// each state bit for bit. Returns the number of contractions that happened.
+template <class Refine, class Contract>
+int random_refine_contract(Mesh m, std::uint64_t seed, Refine refine, Contract contract, bool redo) {
+  std::mt19937_64 rng(seed);
+  Journal j;
+  std::vector<Kernel> states{kernel_of(m)};
+  int contractions = 0;
+  for (int i = 0; i < 200; ++i) {
+    const FH f(int(rng() % m.n_faces()));
+    const Kernel before = kernel_of(m);
+    if (rng() % 2) {
+      refine(m, &j, f);
+    } else {
+      try {
+        contract(m, &j, f);
+        ++contractions;
+      } catch (const std::domain_error&) {
+        EXPECT_TRUE(kernel_of(m) == before) << "seed " << seed << " step " << i;
+        if (!(kernel_of(m) == before)) return contractions;
+        continue;
+      }
+    }
+    const Violation v = validate(m);
+    EXPECT_FALSE(v) << "seed " << seed << " step " << i << ": " << v.message;
+    if (v) return contractions;
+    states.push_back(kernel_of(m));
+  }
+  for (std::size_t i = states.size() - 1; i > 0; --i) {
+    const bool ok = j.undo(m) && kernel_of(m) == states[i - 1];
+    EXPECT_TRUE(ok) << "seed " << seed << " undo to " << i - 1;
+    if (!ok) return contractions;
+  }
+  for (std::size_t i = 1; redo && i < states.size(); ++i) {
+    const bool ok = j.redo(m) && kernel_of(m) == states[i];
+    EXPECT_TRUE(ok) << "seed " << seed << " redo to " << i;
+    if (!ok) return contractions;
+  }
+  return contractions;
 }
 
 }  // namespace pam::test
