@@ -1,0 +1,244 @@
+// libpam/convert — the conversion pipeline (§4).
+#include "convert/convert_mesh.h"
+
+#include "convert/dual_mesh.h"
+#include "convert/front_propagation.h"
+#include "convert/level_set_embedding.h"
+#include "convert/surface_distance.h"
+#include "convert/triangle_topology.h"
+#include "mesh/build_mesh.h"
+#include "mesh/union_find.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <string>
+
+namespace pam {
+namespace {
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+struct Progress {
+  const ConvertOptions& options;
+  void operator()(ConvertStage stage, double fraction) const {
+    if (options.progress && !options.progress(stage, std::clamp(fraction, 0.0, 1.0)))
+      throw ConvertError(ConvertErrorKind::Cancelled, "the conversion was cancelled");
+  }
+};
+
+// Why a band cannot become one rib structure, or "" if it can.
+std::string band_problem(const LevelSets& ls, std::uint32_t index) {
+  const LevelBand& b = ls.bands[index];
+  if (b.is_disc()) {
+    if (b.extrema != 1) return "a disc holding " + std::to_string(b.extrema) + " extrema";
+    const std::uint32_t c = b.curves[0];
+    const LevelBand& other = ls.bands[ls.curve_above[c] == index ? ls.curve_below[c] : ls.curve_above[c]];
+    if (other.is_disc()) return "a single level curve between two extrema";
+    return "";
+  }
+  if ((b.is_cylinder() || b.is_pants()) && b.extrema == 0) return "";
+  return "a band with " + std::to_string(b.curves.size()) + " boundary curves, genus " + std::to_string(b.genus()) +
+         " and " + std::to_string(b.extrema) + " extrema";
+}
+
+struct Part {
+  PolygonArrays polygons;
+  std::uint32_t levels = 0, inserted = 0;
+};
+
+Part convert_part(const TriangleMesh& mesh, const Eigen::VectorXd& f, const ConvertOptions& options,
+                  const Progress& progress, std::uint32_t part) {
+  Part out;
+  const TriangleTopology topo = analyse_triangles(mesh);
+  double spacing = 0;
+  std::vector<double> levels = place_levels(mesh, f, options.slices, options.spacing, &spacing);
+  if (levels.empty())
+    throw ConvertError(ConvertErrorKind::InvalidArgument,
+                       "the field is constant on connected part " + std::to_string(part) +
+                           ": give it constraints with two different values");
+  const std::size_t initial = levels.size();
+  const double lo = f.minCoeff(), hi = f.maxCoeff();
+  LevelSets ls;
+  for (std::uint32_t round = 0;; ++round) {
+    progress(ConvertStage::Embed, double(round) / (options.max_refinements + 1));
+    ls = embed_level_sets(mesh, topo, f, levels);
+    // Insert a level in the middle of every band that is not a disc with
+    // one extremum, a cylinder or a pair of pants: it separates the
+    // critical points between two slices (a handle is a split followed by
+    // a merge, so it is found here and kept, §8).
+    std::set<double> insert;
+    std::string problem;
+    double where_lo = 0, where_hi = 0;
+    for (std::uint32_t bi = 0; bi < ls.bands.size(); ++bi) {
+      const LevelBand& b = ls.bands[bi];
+      std::string p = band_problem(ls, bi);
+      if (p.empty()) continue;
+      const double a = b.index == 0 ? lo : ls.levels[b.index - 1];
+      const double c = b.index >= ls.levels.size() ? hi : ls.levels[b.index];
+      if (problem.empty()) problem = p, where_lo = a, where_hi = c;
+      const double mid = 0.5 * (a + c);
+      if (mid > a && mid < c) insert.insert(mid);
+    }
+    if (problem.empty()) break;
+    if (round >= options.max_refinements || insert.empty() || (where_hi - where_lo) < 1e-12 * (hi - lo))
+      throw ConvertError(ConvertErrorKind::Failed,
+                         "connected part " + std::to_string(part) + ": " + problem + " between f = " + num(where_lo) +
+                             " and f = " + num(where_hi) +
+                             " could not be separated by more levels (a degenerate critical point); "
+                             "perturb the field or choose other constraints");
+    levels.insert(levels.end(), insert.begin(), insert.end());
+    std::sort(levels.begin(), levels.end());
+    levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  }
+  out.levels = std::uint32_t(ls.levels.size());
+  out.inserted = std::uint32_t(ls.levels.size() - initial);
+  progress(ConvertStage::Front, 0);
+  FrontOptions fo;
+  fo.adaptive = options.adaptive_sampling;
+  fo.target_edge = options.target_edge > 0 ? options.target_edge : spacing;
+  if (options.target_edge <= 0 && options.zero_level_samples > 0) {
+    // The paper's control: the count on the middle level (the zero level of
+    // a field that straddles 0) sets the resolution.
+    const double middle = (lo < 0 && hi > 0) ? 0.0 : 0.5 * (lo + hi);
+    const std::uint32_t level =
+        std::uint32_t(std::min_element(ls.levels.begin(), ls.levels.end(),
+                                       [&](double x, double y) { return std::abs(x - middle) < std::abs(y - middle); }) -
+                      ls.levels.begin());
+    std::uint32_t longest = 0;
+    for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c)
+      if (ls.curve_level[c] == level) longest = std::max(longest, ls.curve_size[c]);
+    double length = 0;
+    for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c) {
+      if (ls.curve_level[c] != level) continue;
+      double l = 0;
+      std::uint32_t x = ls.curve_first[c];
+      for (std::uint32_t k = 0; k < ls.curve_size[c]; ++k, x = ls.cut_next[x])
+        l += (ls.cut_point[ls.cut_next[x]] - ls.cut_point[x]).norm();
+      length = std::max(length, l);
+    }
+    if (length > 0) fo.target_edge = length / options.zero_level_samples;
+  }
+  if (!(fo.target_edge > 0)) fo.target_edge = 1;
+  const Front front = propagate_front(ls, fo);
+  progress(ConvertStage::Dual, 0);
+  out.polygons = dual_mesh(mesh, topo, front);
+  return out;
+}
+
+// Euler characteristic and part count of polygon arrays.
+std::pair<long, std::uint32_t> euler_and_parts(std::size_t nv, const std::vector<std::uint32_t>& sizes,
+                                               const std::vector<std::uint32_t>& indices) {
+  UnionFind uf(nv);
+  std::size_t at = 0;
+  for (std::uint32_t s : sizes) {
+    for (std::uint32_t k = 1; k < s; ++k) uf.unite(indices[at], indices[at + k]);
+    at += s;
+  }
+  std::uint32_t parts = 0;
+  uf.take_dense_labels(parts);
+  return {long(nv) - long(indices.size() / 2) + long(sizes.size()), parts};
+}
+
+TriangleMesh triangulate(const Mesh& pam) {
+  std::vector<std::uint32_t> sizes, indices;
+  face_arrays(pam, sizes, indices);
+  std::size_t tris = 0;
+  for (std::uint32_t s : sizes) tris += s - 2;
+  TriangleMesh t;
+  t.positions.resize(Eigen::Index(pam.n_vertices()), 3);
+  for (std::size_t v = 0; v < pam.n_vertices(); ++v) {
+    const auto& p = pam.point(VH(int(v)));
+    t.positions.row(Eigen::Index(v)) << p[0], p[1], p[2];
+  }
+  t.triangles.resize(Eigen::Index(tris), 3);
+  std::size_t at = 0, row = 0;
+  for (std::uint32_t s : sizes) {
+    for (std::uint32_t k = 1; k + 1 < s; ++k, ++row)
+      t.triangles.row(Eigen::Index(row)) << int(indices[at]), int(indices[at + k]), int(indices[at + k + 1]);
+    at += s;
+  }
+  return t;
+}
+
+}  // namespace
+
+ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& field, const ConvertOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Progress progress{options};
+  if (options.slices < 2 || options.slices > 100000)
+    throw ConvertError(ConvertErrorKind::InvalidArgument, "slices must be between 2 and 100000");
+  if (!(options.target_edge >= 0) || !std::isfinite(options.target_edge))
+    throw ConvertError(ConvertErrorKind::InvalidArgument, "the target edge length must be finite and >= 0");
+  const TriangleTopology topo = analyse_triangles(mesh);
+  if (field.size() != mesh.positions.rows())
+    throw ConvertError(ConvertErrorKind::InvalidArgument, "the field has " + std::to_string(field.size()) +
+                                                              " values for " + std::to_string(mesh.positions.rows()) +
+                                                              " vertices");
+  for (Eigen::Index v = 0; v < field.size(); ++v)
+    if (!std::isfinite(field[v]))
+      throw ConvertError(ConvertErrorKind::NonFinite, "the field value at vertex " + std::to_string(v) + " is not finite");
+
+  ConvertResult result;
+  ConvertReport& rep = result.report;
+  rep.triangles_in = std::uint32_t(mesh.triangles.rows());
+  rep.components = topo.component_count;
+  const long chi_in = long(mesh.positions.rows()) - long(topo.n_edges()) + long(mesh.triangles.rows());
+  rep.genus = std::uint32_t(std::max(0L, (2L * topo.component_count - chi_in) / 2));
+  rep.diagonal = (mesh.positions.colwise().maxCoeff() - mesh.positions.colwise().minCoeff()).norm();
+
+  PolygonArrays all;
+  for (std::uint32_t part = 0; part < topo.component_count; ++part) {
+    Part p;
+    if (topo.component_count == 1) {
+      p = convert_part(mesh, field, options, progress, part);
+    } else {
+      std::vector<std::uint32_t> map;
+      const TriangleMesh sub = extract_component(mesh, topo, part, map);
+      Eigen::VectorXd f(Eigen::Index(map.size()));
+      for (std::size_t i = 0; i < map.size(); ++i) f[Eigen::Index(i)] = field[map[i]];
+      p = convert_part(sub, f, options, progress, part);
+    }
+    const std::uint32_t offset = std::uint32_t(all.positions.size() / 3);
+    all.positions.insert(all.positions.end(), p.polygons.positions.begin(), p.polygons.positions.end());
+    all.sizes.insert(all.sizes.end(), p.polygons.sizes.begin(), p.polygons.sizes.end());
+    for (std::uint32_t i : p.polygons.indices) all.indices.push_back(i + offset);
+    rep.levels += p.levels;
+    rep.inserted_levels += p.inserted;
+  }
+
+  progress(ConvertStage::Validate, 0);
+  const auto [chi_out, parts_out] = euler_and_parts(all.positions.size() / 3, all.sizes, all.indices);
+  if (chi_out != chi_in || parts_out != topo.component_count)
+    throw ConvertError(ConvertErrorKind::Failed,
+                       "internal: the converted mesh has Euler characteristic " + std::to_string(chi_out) + " in " +
+                           std::to_string(parts_out) + " parts, the input " + std::to_string(chi_in) + " in " +
+                           std::to_string(topo.component_count));
+  try {
+    result.pam = build_pam(all.positions, all.sizes, all.indices);
+  } catch (const std::exception& e) {
+    throw ConvertError(ConvertErrorKind::Failed, std::string("internal: the converted mesh is not a PAM: ") + e.what());
+  }
+  const Structure& st = result.pam.structure();
+  rep.faces = std::uint32_t(result.pam.n_faces());
+  for (std::uint32_t s : all.sizes) (s == 4 ? rep.quads : rep.triangles) += 1;
+  rep.poles = std::uint32_t(st.poles.size());
+  rep.regions = std::uint32_t(st.region_kind.size());
+  rep.skeleton_nodes = std::uint32_t(st.skeleton.node_count());
+  if (options.report_distance) {
+    progress(ConvertStage::Report, 0);
+    const SurfaceDistance d = two_sided_distance(mesh, triangulate(result.pam));
+    rep.max_distance = rep.diagonal > 0 ? d.max / rep.diagonal : 0;
+    rep.rms_distance = rep.diagonal > 0 ? d.rms / rep.diagonal : 0;
+  }
+  progress(ConvertStage::Report, 1);
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace pam

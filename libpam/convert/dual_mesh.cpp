@@ -1,0 +1,74 @@
+// libpam/convert — the dual of the pre-dual mesh (§4).
+#include "convert/dual_mesh.h"
+
+#include "convert/surface_distance.h"
+
+#include <limits>
+
+namespace pam {
+
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topo, const Front& fr) {
+  PolygonArrays out;
+  const std::size_t nr = fr.rib_pole.size();
+  out.positions.resize(3 * nr);
+  std::vector<std::uint32_t> near;
+  for (std::size_t r = 0; r < nr; ++r) {
+    Eigen::Vector3d p;
+    if (fr.rib_pole[r] >= 0) {
+      p = mesh.positions.row(fr.rib_pole[r]).transpose();
+    } else {
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      near.clear();
+      int count = 0;
+      for (std::uint32_t i = fr.rib_begin[r]; i < fr.rib_begin[r + 1]; ++i) {
+        const CurveGap g = fr.rib_gaps[i];
+        const std::uint32_t n = fr.count[g.curve], base = fr.sample_base[g.curve];
+        for (std::uint32_t k : {(g.gap + n - 1) % n, g.gap}) {
+          centroid += fr.sample_point[base + k];
+          near.push_back(fr.sample_triangle[base + k]);
+          ++count;
+        }
+      }
+      centroid /= count;
+      // Candidates: the samples' triangles and their edge neighbours; the
+      // samples of one pre-dual face lie within a band's width of each other.
+      const std::size_t direct = near.size();
+      for (std::size_t i = 0; i < direct; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const std::uint32_t e = topo.corner_edge[3 * near[i] + c];
+          near.push_back(topo.edge_triangle[2 * e] == near[i] ? topo.edge_triangle[2 * e + 1] : topo.edge_triangle[2 * e]);
+        }
+      double best = std::numeric_limits<double>::infinity();
+      p = centroid;
+      for (std::uint32_t t : near) {
+        const Eigen::Vector3d q = closest_point_on_triangle(centroid, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
+                                                            mesh.positions.row(mesh.triangles(t, 1)).transpose(),
+                                                            mesh.positions.row(mesh.triangles(t, 2)).transpose());
+        if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q;
+      }
+    }
+    for (int k = 0; k < 3; ++k) out.positions[3 * r + k] = p[k];
+  }
+  const std::size_t ncurves = fr.count.size();
+  out.sizes.reserve(fr.sample_point.size());
+  out.indices.reserve(4 * fr.sample_point.size());
+  for (std::size_t c = 0; c < ncurves; ++c) {
+    const std::uint32_t n = fr.count[c], base = fr.sample_base[c];
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t k1 = (k + 1) % n;
+      // The curve runs with its high side on the left, so lower gaps then
+      // upper gaps backwards is counter-clockwise seen from outside.
+      const std::uint32_t l0 = fr.gap_vertex[0][base + k], l1 = fr.gap_vertex[0][base + k1],
+                          u1 = fr.gap_vertex[1][base + k1], u0 = fr.gap_vertex[1][base + k];
+      if (l0 == l1 && u0 == u1)
+        throw ConvertError(ConvertErrorKind::Failed, "a level curve lies between two poles (too few slices)");
+      if (l0 == l1) out.indices.insert(out.indices.end(), {l0, u1, u0});
+      else if (u0 == u1) out.indices.insert(out.indices.end(), {l0, l1, u0});
+      else out.indices.insert(out.indices.end(), {l0, l1, u1, u0});
+      out.sizes.push_back(l0 == l1 || u0 == u1 ? 3 : 4);
+    }
+  }
+  return out;
+}
+
+}  // namespace pam

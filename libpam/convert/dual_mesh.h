@@ -1,0 +1,20 @@
+// libpam/convert — the dual (§4 "Obtaining a Polar Annular Mesh"): every
+// curve sample (a pre-dual vertex of valence four, or three at an extremum)
+// becomes a quad (or a fan triangle), every pre-dual face a PAM vertex. Each
+// curve turns into one ring of quads or one fan; each band into one rib loop,
+// a junction's theta loop, or a pole.
+#pragma once
+
+#include "convert/front_propagation.h"
+#include "mesh/build_mesh.h"
+
+namespace pam {
+
+// The PAM polygons of a planned front. A rib vertex sits at the centroid of
+// its pre-dual face's samples, moved to the closest point of the input
+// surface near them (so the PAM lies on the input); a pole sits on the
+// extremum of its disc. O(samples). Throws ConvertError(Failed) if a face
+// would be degenerate.
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topology, const Front& front);
+
+}  // namespace pam

@@ -1,0 +1,44 @@
+// libpam/convert — closest points on a triangle mesh and the two-sided
+// distance between two surfaces: the projection the dual uses (§4) and the
+// quality report of a conversion.
+#pragma once
+
+#include "convert/scalar_field.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace pam {
+
+// Closest point to p on triangle abc (Ericson, Real-Time Collision
+// Detection, 5.1.5). O(1).
+Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                          const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
+// A bounding-volume hierarchy over a triangle mesh (Eigen's KdBVH) for
+// closest-point queries: build O(m log m), query about O(log m).
+class TriangleIndex {
+ public:
+  explicit TriangleIndex(const TriangleMesh& mesh);
+  ~TriangleIndex();
+  TriangleIndex(TriangleIndex&&) noexcept;
+  // Closest point of the mesh to p; its triangle in *triangle if given.
+  Eigen::Vector3d closest(const Eigen::Vector3d& p, int* triangle = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct SurfaceDistance {
+  double max = 0, rms = 0;  // absolute, in model units
+};
+
+// Two-sided distance between two triangle meshes: every vertex and face
+// centroid of each measured to the other surface (closest point), max and
+// RMS over both sides. O((n + m) log(n + m)).
+SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b);
+
+}  // namespace pam

@@ -1,0 +1,42 @@
+// libpam/convert — the conversion's input (§4): a closed triangle mesh,
+// checked (closed, oriented, manifold, finite, no degenerate or duplicate
+// faces) and given the edge adjacency the level-set embedding walks.
+#pragma once
+
+#include "convert/convert_error.h"
+#include "convert/scalar_field.h"
+#include "mesh/build_mesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pam {
+
+struct TriangleTopology {
+  std::vector<std::uint32_t> edge_vertex;    // 2 per edge, smaller id first
+  std::vector<std::uint32_t> edge_triangle;  // 2 per edge (the two faces beside it)
+  std::vector<std::uint32_t> corner_edge;    // 3 per triangle: edge from corner c to c+1
+  std::vector<std::uint32_t> vertex_triangle;  // one triangle holding each vertex
+  std::vector<std::uint32_t> triangle_component;  // connected part of every triangle
+  std::uint32_t component_count = 0;
+  std::size_t n_edges() const { return edge_vertex.size() / 2; }
+};
+
+// Checks the input and builds its adjacency. Cost O(m log m) for m
+// triangles. Throws ConvertError: NonFinite for NaN/inf coordinates,
+// InvalidMesh (with the rule) for an open boundary, a non-manifold edge or
+// vertex, inconsistent orientation, an unused vertex, a repeated corner, a
+// zero-area or duplicate face.
+TriangleTopology analyse_triangles(const TriangleMesh& mesh);
+
+// The triangles of one connected part as a mesh of their own, with the map
+// from its vertex ids to the input's. O(m).
+TriangleMesh extract_component(const TriangleMesh& mesh, const TriangleTopology& topology,
+                               std::uint32_t component, std::vector<std::uint32_t>& vertex_map);
+
+// A triangle mesh from polygon arrays (as read from OBJ/PLY/OFF). Throws
+// ConvertError(InvalidArgument) naming the first face that is not a
+// triangle, or for inconsistent array sizes. O(m).
+TriangleMesh triangles_from_polygons(const PolygonArrays& polygons);
+
+}  // namespace pam
