@@ -50,7 +50,9 @@ Run convert_auto(const pam::TriangleMesh& mesh, std::uint32_t slices) {
   pam::ConvertOptions o;
   o.slices = slices;
   o.report_distance = true;
-  run.report = pam::convert_to_pam(mesh, run.field, o).report;
+  const pam::ConvertResult res = pam::convert_to_pam(mesh, run.field, o);
+  run.report = res.report;
+  if (const char* save = std::getenv("PAMESH_BENCH_SAVE")) pam::save_mesh(res.pam, save);
   return run;
 }
 

@@ -47,13 +47,31 @@ std::string band_problem(const LevelSets& ls, std::uint32_t index) {
          " and " + std::to_string(b.extrema) + " extrema";
 }
 
+TriangleMesh triangulate(const PolygonArrays& poly) {
+  std::size_t tris = 0;
+  for (std::uint32_t s : poly.sizes) tris += s - 2;
+  TriangleMesh t;
+  const Eigen::Index nv = Eigen::Index(poly.positions.size() / 3);
+  t.positions.resize(nv, 3);
+  for (Eigen::Index v = 0; v < nv; ++v)
+    for (int k = 0; k < 3; ++k) t.positions(v, k) = poly.positions[std::size_t(3 * v + k)];
+  t.triangles.resize(Eigen::Index(tris), 3);
+  std::size_t at = 0, row = 0;
+  for (std::uint32_t s : poly.sizes) {
+    for (std::uint32_t k = 1; k + 1 < s; ++k, ++row)
+      t.triangles.row(Eigen::Index(row)) << int(poly.indices[at]), int(poly.indices[at + k]), int(poly.indices[at + k + 1]);
+    at += s;
+  }
+  return t;
+}
+
 struct Part {
   PolygonArrays polygons;
   std::uint32_t levels = 0, inserted = 0;
 };
 
 Part convert_part(const TriangleMesh& mesh, const Eigen::VectorXd& f, const ConvertOptions& options,
-                  const Progress& progress, std::uint32_t part) {
+                  const Progress& progress, std::uint32_t part, double diagonal) {
   Part out;
   const TriangleTopology topo = analyse_triangles(mesh);
   double spacing = 0;
@@ -65,69 +83,110 @@ Part convert_part(const TriangleMesh& mesh, const Eigen::VectorXd& f, const Conv
   const std::size_t initial = levels.size();
   const double lo = f.minCoeff(), hi = f.maxCoeff();
   LevelSets ls;
-  for (std::uint32_t round = 0;; ++round) {
-    progress(ConvertStage::Embed, double(round) / (options.max_refinements + 1));
-    ls = embed_level_sets(mesh, topo, f, levels);
-    // Insert a level in the middle of every band that is not a disc with
-    // one extremum, a cylinder or a pair of pants: it separates the
-    // critical points between two slices (a handle is a split followed by
-    // a merge, so it is found here and kept, §8).
-    std::set<double> insert;
-    std::string problem;
-    double where_lo = 0, where_hi = 0;
-    for (std::uint32_t bi = 0; bi < ls.bands.size(); ++bi) {
-      const LevelBand& b = ls.bands[bi];
-      std::string p = band_problem(ls, bi);
-      if (p.empty()) continue;
-      const double a = b.index == 0 ? lo : ls.levels[b.index - 1];
-      const double c = b.index >= ls.levels.size() ? hi : ls.levels[b.index];
-      if (problem.empty()) problem = p, where_lo = a, where_hi = c;
-      const double mid = 0.5 * (a + c);
-      if (mid > a && mid < c) insert.insert(mid);
+  FrontOptions fo;
+  fo.adaptive = options.adaptive_sampling;
+  for (std::uint32_t fit = 0;; ++fit) {
+    for (std::uint32_t round = 0;; ++round) {
+      progress(ConvertStage::Embed, double(round) / (options.max_refinements + 1));
+      ls = embed_level_sets(mesh, topo, f, levels);
+      // Insert a level in the middle of every band that is not a disc with
+      // one extremum, a cylinder or a pair of pants: it separates the
+      // critical points between two slices (a handle is a split followed by
+      // a merge, so it is found here and kept, §8).
+      std::set<double> insert;
+      std::string problem;
+      double where_lo = 0, where_hi = 0;
+      for (std::uint32_t bi = 0; bi < ls.bands.size(); ++bi) {
+        const LevelBand& b = ls.bands[bi];
+        std::string p = band_problem(ls, bi);
+        if (p.empty()) continue;
+        const double a = b.index == 0 ? lo : ls.levels[b.index - 1];
+        const double c = b.index >= ls.levels.size() ? hi : ls.levels[b.index];
+        if (problem.empty()) problem = p, where_lo = a, where_hi = c;
+        const double mid = 0.5 * (a + c);
+        if (mid > a && mid < c) insert.insert(mid);
+      }
+      if (problem.empty()) break;
+      if (round >= options.max_refinements || insert.empty() || (where_hi - where_lo) < 1e-12 * (hi - lo))
+        throw ConvertError(ConvertErrorKind::Failed,
+                           "connected part " + std::to_string(part) + ": " + problem + " between f = " + num(where_lo) +
+                               " and f = " + num(where_hi) +
+                               " could not be separated by more levels (a degenerate critical point); "
+                               "perturb the field or choose other constraints");
+      levels.insert(levels.end(), insert.begin(), insert.end());
+      std::sort(levels.begin(), levels.end());
+      levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
     }
-    if (problem.empty()) break;
-    if (round >= options.max_refinements || insert.empty() || (where_hi - where_lo) < 1e-12 * (hi - lo))
-      throw ConvertError(ConvertErrorKind::Failed,
-                         "connected part " + std::to_string(part) + ": " + problem + " between f = " + num(where_lo) +
-                             " and f = " + num(where_hi) +
-                             " could not be separated by more levels (a degenerate critical point); "
-                             "perturb the field or choose other constraints");
+
+    progress(ConvertStage::Front, double(fit) / (options.fit_rounds + 1));
+    if (fit == 0) {
+      fo.adaptive = options.adaptive_sampling;
+      fo.target_edge = options.target_edge > 0 ? options.target_edge : spacing;
+      if (options.target_edge <= 0 && options.zero_level_samples > 0) {
+        // The paper's control: the count on the middle level (the zero level of
+        // a field that straddles 0) sets the resolution.
+        const double middle = (lo < 0 && hi > 0) ? 0.0 : 0.5 * (lo + hi);
+        const std::uint32_t level =
+            std::uint32_t(std::min_element(ls.levels.begin(), ls.levels.end(),
+                                           [&](double x, double y) { return std::abs(x - middle) < std::abs(y - middle); }) -
+                          ls.levels.begin());
+        std::uint32_t longest = 0;
+        for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c)
+          if (ls.curve_level[c] == level) longest = std::max(longest, ls.curve_size[c]);
+        double length = 0;
+        for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c) {
+          if (ls.curve_level[c] != level) continue;
+          double l = 0;
+          std::uint32_t x = ls.curve_first[c];
+          for (std::uint32_t k = 0; k < ls.curve_size[c]; ++k, x = ls.cut_next[x])
+            l += (ls.cut_point[ls.cut_next[x]] - ls.cut_point[x]).norm();
+          length = std::max(length, l);
+        }
+        if (length > 0) fo.target_edge = length / options.zero_level_samples;
+      }
+      if (!(fo.target_edge > 0)) fo.target_edge = 1;
+    }
+    const Front front = propagate_front(ls, fo);
+    progress(ConvertStage::Dual, double(fit) / (options.fit_rounds + 1));
+    out.polygons = dual_mesh(mesh, front);
+    if (!(options.fit_tolerance > 0) || fit >= options.fit_rounds) break;
+    // Where the PAM strays from the input by more than the tolerance (a
+    // feature between two slices, a fold cut by a band), slice finer: one
+    // more level in each interval holding a stray input vertex, and on both
+    // sides of the curve of a stray PAM face.
+    const double tol = options.fit_tolerance * diagonal;
+    const TriangleMesh pam_tris = triangulate(out.polygons);
+    const TriangleIndex pam_index(pam_tris), input_index(mesh);
+    std::set<double> insert;
+    auto split_interval = [&](std::size_t j) {  // interval below level j (j == size: above the last)
+      const double a = j == 0 ? lo : ls.levels[j - 1], c = j >= ls.levels.size() ? hi : ls.levels[j];
+      if (const double mid = 0.5 * (a + c); mid > a && mid < c) insert.insert(mid);
+    };
+    for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+      const Eigen::Vector3d p = mesh.positions.row(v).transpose();
+      if ((pam_index.closest(p) - p).norm() > tol)
+        split_interval(std::size_t(std::upper_bound(ls.levels.begin(), ls.levels.end(), f[v]) - ls.levels.begin()));
+    }
+    std::size_t face = 0, at = 0;
+    for (std::size_t c = 0; c < front.count.size(); ++c)
+      for (std::uint32_t k = 0; k < front.count[c]; ++k, ++face) {
+        const std::uint32_t sz = out.polygons.sizes[face];
+        Eigen::Vector3d cen = Eigen::Vector3d::Zero();
+        for (std::uint32_t i = 0; i < sz; ++i)
+          for (int x = 0; x < 3; ++x) cen[x] += out.polygons.positions[3 * out.polygons.indices[at + i] + std::size_t(x)] / sz;
+        at += sz;
+        if ((input_index.closest(cen) - cen).norm() > tol) {
+          split_interval(ls.curve_level[c]);
+          split_interval(ls.curve_level[c] + 1);
+        }
+      }
+    if (insert.empty()) break;
     levels.insert(levels.end(), insert.begin(), insert.end());
     std::sort(levels.begin(), levels.end());
     levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   }
   out.levels = std::uint32_t(ls.levels.size());
   out.inserted = std::uint32_t(ls.levels.size() - initial);
-  progress(ConvertStage::Front, 0);
-  FrontOptions fo;
-  fo.adaptive = options.adaptive_sampling;
-  fo.target_edge = options.target_edge > 0 ? options.target_edge : spacing;
-  if (options.target_edge <= 0 && options.zero_level_samples > 0) {
-    // The paper's control: the count on the middle level (the zero level of
-    // a field that straddles 0) sets the resolution.
-    const double middle = (lo < 0 && hi > 0) ? 0.0 : 0.5 * (lo + hi);
-    const std::uint32_t level =
-        std::uint32_t(std::min_element(ls.levels.begin(), ls.levels.end(),
-                                       [&](double x, double y) { return std::abs(x - middle) < std::abs(y - middle); }) -
-                      ls.levels.begin());
-    std::uint32_t longest = 0;
-    for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c)
-      if (ls.curve_level[c] == level) longest = std::max(longest, ls.curve_size[c]);
-    double length = 0;
-    for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c) {
-      if (ls.curve_level[c] != level) continue;
-      double l = 0;
-      std::uint32_t x = ls.curve_first[c];
-      for (std::uint32_t k = 0; k < ls.curve_size[c]; ++k, x = ls.cut_next[x])
-        l += (ls.cut_point[ls.cut_next[x]] - ls.cut_point[x]).norm();
-      length = std::max(length, l);
-    }
-    if (length > 0) fo.target_edge = length / options.zero_level_samples;
-  }
-  if (!(fo.target_edge > 0)) fo.target_edge = 1;
-  const Front front = propagate_front(ls, fo);
-  progress(ConvertStage::Dual, 0);
-  out.polygons = dual_mesh(mesh, topo, front);
   return out;
 }
 
@@ -143,27 +202,6 @@ std::pair<long, std::uint32_t> euler_and_parts(std::size_t nv, const std::vector
   std::uint32_t parts = 0;
   uf.take_dense_labels(parts);
   return {long(nv) - long(indices.size() / 2) + long(sizes.size()), parts};
-}
-
-TriangleMesh triangulate(const Mesh& pam) {
-  std::vector<std::uint32_t> sizes, indices;
-  face_arrays(pam, sizes, indices);
-  std::size_t tris = 0;
-  for (std::uint32_t s : sizes) tris += s - 2;
-  TriangleMesh t;
-  t.positions.resize(Eigen::Index(pam.n_vertices()), 3);
-  for (std::size_t v = 0; v < pam.n_vertices(); ++v) {
-    const auto& p = pam.point(VH(int(v)));
-    t.positions.row(Eigen::Index(v)) << p[0], p[1], p[2];
-  }
-  t.triangles.resize(Eigen::Index(tris), 3);
-  std::size_t at = 0, row = 0;
-  for (std::uint32_t s : sizes) {
-    for (std::uint32_t k = 1; k + 1 < s; ++k, ++row)
-      t.triangles.row(Eigen::Index(row)) << int(indices[at]), int(indices[at + k]), int(indices[at + k + 1]);
-    at += s;
-  }
-  return t;
 }
 
 }  // namespace
@@ -196,13 +234,13 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& fi
   for (std::uint32_t part = 0; part < topo.component_count; ++part) {
     Part p;
     if (topo.component_count == 1) {
-      p = convert_part(mesh, field, options, progress, part);
+      p = convert_part(mesh, field, options, progress, part, rep.diagonal);
     } else {
       std::vector<std::uint32_t> map;
       const TriangleMesh sub = extract_component(mesh, topo, part, map);
       Eigen::VectorXd f(Eigen::Index(map.size()));
       for (std::size_t i = 0; i < map.size(); ++i) f[Eigen::Index(i)] = field[map[i]];
-      p = convert_part(sub, f, options, progress, part);
+      p = convert_part(sub, f, options, progress, part, rep.diagonal);
     }
     const std::uint32_t offset = std::uint32_t(all.positions.size() / 3);
     all.positions.insert(all.positions.end(), p.polygons.positions.begin(), p.polygons.positions.end());
@@ -232,7 +270,7 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& fi
   rep.skeleton_nodes = std::uint32_t(st.skeleton.node_count());
   if (options.report_distance) {
     progress(ConvertStage::Report, 0);
-    const SurfaceDistance d = two_sided_distance(mesh, triangulate(result.pam));
+    const SurfaceDistance d = two_sided_distance(mesh, triangulate(all));
     rep.max_distance = rep.diagonal > 0 ? d.max / rep.diagonal : 0;
     rep.rms_distance = rep.diagonal > 0 ? d.rms / rep.diagonal : 0;
   }

@@ -3,15 +3,18 @@
 
 #include "convert/surface_distance.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace pam {
 
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topo, const Front& fr) {
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const Front& fr) {
   PolygonArrays out;
   const std::size_t nr = fr.rib_pole.size();
   out.positions.resize(3 * nr);
   std::vector<std::uint32_t> near;
+  const TriangleIndex index(mesh);
   for (std::size_t r = 0; r < nr; ++r) {
     Eigen::Vector3d p;
     if (fr.rib_pole[r] >= 0) {
@@ -30,26 +33,15 @@ PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topo, 
         }
       }
       centroid /= count;
-      // Candidates: the samples' triangles and their edge neighbours; the
-      // samples of one pre-dual face lie within a band's width of each other.
-      const std::size_t direct = near.size();
-      for (std::size_t i = 0; i < direct; ++i)
-        for (int c = 0; c < 3; ++c) {
-          const std::uint32_t e = topo.corner_edge[3 * near[i] + c];
-          near.push_back(topo.edge_triangle[2 * e] == near[i] ? topo.edge_triangle[2 * e + 1] : topo.edge_triangle[2 * e]);
-        }
-      double best = std::numeric_limits<double>::infinity();
-      p = centroid;
-      for (std::uint32_t t : near) {
-        const Eigen::Vector3d q = closest_point_on_triangle(centroid, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
-                                                            mesh.positions.row(mesh.triangles(t, 1)).transpose(),
-                                                            mesh.positions.row(mesh.triangles(t, 2)).transpose());
-        if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q;
-      }
+      // The closest point of the whole surface: where curves pass a saddle
+      // or wrap a sharp fold, the samples' own triangles can lie across a gap.
+      p = index.closest(centroid);
     }
     for (int k = 0; k < 3; ++k) out.positions[3 * r + k] = p[k];
   }
   const std::size_t ncurves = fr.count.size();
+  double dbg[4] = {0, 0, 0, 0};
+  Eigen::Vector3d dbgp[4];
   out.sizes.reserve(fr.sample_point.size());
   out.indices.reserve(4 * fr.sample_point.size());
   for (std::size_t c = 0; c < ncurves; ++c) {
@@ -66,8 +58,20 @@ PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topo, 
       else if (u0 == u1) out.indices.insert(out.indices.end(), {l0, l1, u0});
       else out.indices.insert(out.indices.end(), {l0, l1, u1, u0});
       out.sizes.push_back(l0 == l1 || u0 == u1 ? 3 : 4);
+      if (std::getenv("PAMESH_DEBUG_FACES")) {
+        Eigen::Vector3d cen = Eigen::Vector3d::Zero();
+        int kind = 0;
+        for (std::uint32_t v : {l0, l1, u1, u0}) {
+          cen += Eigen::Vector3d(out.positions[3 * v], out.positions[3 * v + 1], out.positions[3 * v + 2]) / 4;
+          kind = std::max<int>(kind, fr.rib_kind[v]);
+        }
+        const double d = (index.closest(cen) - cen).norm();
+        if (d > dbg[kind]) dbg[kind] = d, dbgp[kind] = cen;
+      }
     }
   }
+  if (std::getenv("PAMESH_DEBUG_FACES"))
+    for (int k = 0; k < 4; ++k) std::fprintf(stderr, "kind %d max face error %.5f at %.3f %.3f %.3f\n", k, dbg[k], dbgp[k][0], dbgp[k][1], dbgp[k][2]);
   return out;
 }
 

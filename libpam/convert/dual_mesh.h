@@ -15,6 +15,6 @@ namespace pam {
 // surface near them (so the PAM lies on the input); a pole sits on the
 // extremum of its disc. O(samples). Throws ConvertError(Failed) if a face
 // would be degenerate.
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topology, const Front& front);
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const Front& front);
 
 }  // namespace pam

@@ -4,6 +4,8 @@
 #include "mesh/union_find.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -126,6 +128,23 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
       n[a[0]] = std::max(n[a[0]], need + (need & 1u));
       changed = true;
     }
+    // Saddle geometry: the two curves the saddle joins touch only near it,
+    // so the path they share should be short: p_YZ <= max(1, min(n_Y, n_Z)/8),
+    // i.e. the lone curve X carries nearly all of Y's and Z's samples.
+    for (std::uint32_t b : pants) {
+      const auto& cv = ls.bands[b].curves;
+      std::uint32_t x = cv[0], y = cv[1], z = cv[2];
+      if (ls.curve_level[cv[0]] == ls.curve_level[cv[1]]) x = cv[2], y = cv[0], z = cv[1];
+      else if (ls.curve_level[cv[0]] == ls.curve_level[cv[2]]) x = cv[1], y = cv[0], z = cv[2];
+      const std::uint32_t ax = arc[x], ay = arc[y], az = arc[z];
+      if (ax == ay || ax == az) continue;
+      const std::uint32_t cap = std::max<std::uint32_t>(1, std::min(n[ay], n[az]) / 8);
+      if (n[ay] + n[az] > n[ax] + 2 * cap) {
+        const std::uint32_t want = n[ay] + n[az] - 2 * cap;
+        n[ax] = want + (want & 1u);
+        changed = true;
+      }
+    }
     if (!changed) break;
   }
 
@@ -138,36 +157,54 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
   }
   auto spacing = [&](std::uint32_t c) { return curve[c].length() / fr.count[c]; };
 
-  // --- Placement: the phase of every curve (arc length of sample 0). ---
-  std::vector<double> phase(ncurves, 0);
-  std::vector<std::uint8_t> fixed(ncurves, 0);
+  // --- Placement: the arc length of every gap of every curve. ---
+  // Gap g of a curve (between samples g-1 and g) sits at gap_u[c][g];
+  // samples sit halfway between their gaps.
+  std::vector<std::vector<double>> gap_u(ncurves);
+  auto place_uniform = [&](std::uint32_t c, double gap0) {
+    gap_u[c].resize(fr.count[c]);
+    for (std::uint32_t g = 0; g < fr.count[c]; ++g) gap_u[c][g] = curve[c].wrap(gap0 + g * spacing(c));
+  };
+  auto gap_near = [&](std::uint32_t c, double u) {
+    std::uint32_t best = 0;
+    double bd = std::numeric_limits<double>::infinity();
+    const double L = curve[c].length();
+    for (std::uint32_t g = 0; g < fr.count[c]; ++g) {
+      const double d = std::abs(curve[c].wrap(gap_u[c][g] - u + 0.5 * L) - 0.5 * L);
+      if (d < bd) bd = d, best = g;
+    }
+    return best;
+  };
   struct PantsLayout {
-    std::uint32_t x, y, z;
-    std::uint32_t pxy, pxz, pyz;
-    std::uint32_t j1[3];  // gap at the first junction on x, y, z
     std::uint32_t band;
+    std::uint32_t c[3];   // x, y, z
+    std::uint32_t p[3];   // p[k]: edges shared by curve k and curve k+1 (mod 3): pxy, pyz, pzx
+    std::uint32_t j1[3];  // gap at the first junction on each curve
   };
   std::vector<PantsLayout> layouts;
-  auto gap_near = [&](std::uint32_t c, double u) {
-    const double g = std::round((curve[c].wrap(u - phase[c])) / spacing(c) + 0.5);
-    return std::uint32_t(std::int64_t(g) % fr.count[c]);
-  };
   for (std::uint32_t b : pants) {
     const LevelBand& B = ls.bands[b];
     PantsLayout P{};
-    // Y and Z: the two curves on one level (the saddle joins them); X the third.
-    const auto& c = B.curves;
-    if (ls.curve_level[c[0]] == ls.curve_level[c[1]]) P = {c[2], c[0], c[1], 0, 0, 0, {}, b};
-    else if (ls.curve_level[c[0]] == ls.curve_level[c[2]]) P = {c[1], c[0], c[2], 0, 0, 0, {}, b};
-    else P = {c[0], c[1], c[2], 0, 0, 0, {}, b};
-    const std::uint32_t nx = fr.count[P.x], ny = fr.count[P.y], nz = fr.count[P.z];
-    P.pxy = (nx + ny - nz) / 2;
-    P.pxz = (nx + nz - ny) / 2;
-    P.pyz = (ny + nz - nx) / 2;
-    if (P.pxy < 1 || P.pxz < 1 || P.pyz < 1) fail("inconsistent counts at a saddle");
-    // The Y-Z path of the theta loop crosses the saddle where Y and Z come
-    // closest; the junctions sit at its two ends.
-    const Polyline &Y = curve[P.y], &Z = curve[P.z], &X = curve[P.x];
+    P.band = b;
+    // X: the curve alone on its side (its level differs); Y, Z: the two the
+    // saddle joins.
+    const auto& cv = B.curves;
+    if (ls.curve_level[cv[0]] == ls.curve_level[cv[1]]) P.c[0] = cv[2], P.c[1] = cv[0], P.c[2] = cv[1];
+    else if (ls.curve_level[cv[0]] == ls.curve_level[cv[2]]) P.c[0] = cv[1], P.c[1] = cv[0], P.c[2] = cv[2];
+    else P.c[0] = cv[0], P.c[1] = cv[1], P.c[2] = cv[2];
+    const std::uint32_t n0 = fr.count[P.c[0]], n1 = fr.count[P.c[1]], n2 = fr.count[P.c[2]];
+    P.p[0] = (n0 + n1 - n2) / 2;
+    P.p[1] = (n1 + n2 - n0) / 2;
+    P.p[2] = (n2 + n0 - n1) / 2;
+    if (P.p[0] < 1 || P.p[1] < 1 || P.p[2] < 1) fail("inconsistent counts at a saddle");
+    // Geometry of a saddle (gradient flow): every point of X flows up to Y
+    // or Z, so X's arc facing Y carries nearly all of Y and its other arc
+    // nearly all of Z; Y and Z touch only near the saddle, where they come
+    // closest. So path Y-Z (p[1] edges) goes on short arcs of Y and Z
+    // centred at their closest points, and X splits at the points nearest
+    // the two ends of that path.
+    const std::uint32_t X = P.c[0], Yc = P.c[1], Zc = P.c[2];
+    const Polyline &Y = curve[Yc], &Z = curve[Zc], &Xp = curve[X];
     const std::size_t sy = std::max<std::size_t>(1, Y.size() / 1500), sz = std::max<std::size_t>(1, Z.size() / 1500);
     double best = std::numeric_limits<double>::infinity();
     std::size_t by = 0, bz = 0;
@@ -182,41 +219,51 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
           if (const double d = (Y.p[i] - Z.p[j]).squaredNorm(); d < best) best = d, by = i, bz = j;
         }
     }
-    const int dx = dir(P.x, b), dy = dir(P.y, b), dz = dir(P.z, b);
-    const double j1y = Y.s[by] - dy * 0.5 * P.pyz * Y.length() / ny;
-    const double j1z = Z.s[bz] + dz * 0.5 * P.pyz * Z.length() / nz;
-    const double j2y = j1y + dy * P.pyz * Y.length() / ny, j2z = j1z - dz * P.pyz * Z.length() / nz;
-    const Eigen::Vector3d J1 = 0.5 * (Y.at(j1y) + Z.at(j1z)), J2 = 0.5 * (Y.at(j2y) + Z.at(j2z));
-    // X: the phase that puts its two junction gaps nearest J1 and J2.
-    double j1x = 0, bestx = std::numeric_limits<double>::infinity();
-    const double step_xy = dx * double(P.pxy) * X.length() / nx;
-    for (std::size_t k = 0; k < X.size(); ++k) {
-      const double cost = (X.p[k] - J1).squaredNorm() + (X.at(X.s[k] + step_xy) - J2).squaredNorm();
-      if (cost < bestx) bestx = cost, j1x = X.s[k];
-    }
-    const double want[3] = {j1x, j1y, j1z};
-    const std::uint32_t who[3] = {P.x, P.y, P.z};
-    for (int i = 0; i < 3; ++i) {
-      const std::uint32_t cv = who[i];
-      if (!fixed[cv]) {
-        phase[cv] = curve[cv].wrap(want[i] + 0.5 * spacing(cv));
-        fixed[cv] = 1;
+    const int dy = dir(Yc, b), dz = dir(Zc, b);
+    const double ly = std::min(double(P.p[1]) * spacing(Yc), 0.3 * Y.length());
+    const double lz = std::min(double(P.p[1]) * spacing(Zc), 0.3 * Z.length());
+    double J1[3], J2[3];
+    J1[1] = Y.s[by] - dy * 0.5 * ly, J2[1] = Y.s[by] + dy * 0.5 * ly;  // Y: arc 1 (J1 -> J2) faces Z
+    J2[2] = Z.s[bz] - dz * 0.5 * lz, J1[2] = Z.s[bz] + dz * 0.5 * lz;  // Z: arc 2 (J2 -> J1) faces Y
+    J1[0] = Xp.closest(0.5 * (Y.at(J1[1]) + Z.at(J1[2])));
+    J2[0] = Xp.closest(0.5 * (Y.at(J2[1]) + Z.at(J2[2])));
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t c = P.c[k];
+      const Polyline& C = curve[c];
+      const int d = dir(c, b);
+      const std::uint32_t p1 = P.p[k], p2 = fr.count[c] - p1;
+      if (gap_u[c].empty()) {
+        // Walking with the band on the left (native direction times d): p1
+        // gaps from J1 to J2, then p2 back to J1; gap q of the walk is native
+        // gap (d q) mod n, so gap 0 is J1.
+        const double L = C.length();
+        double len1 = C.wrap(d * (J2[k] - J1[k]));
+        if (len1 <= 0 || len1 >= L) len1 = L * p1 / fr.count[c];
+        const double len2 = L - len1;
+        const std::uint32_t n = fr.count[c];
+        gap_u[c].resize(n);
+        for (std::uint32_t q = 0; q < n; ++q) {
+          const double u = q <= p1 ? J1[k] + d * (len1 * q / p1) : J1[k] + d * (len1 + len2 * (q - p1) / p2);
+          gap_u[c][std::size_t((std::int64_t(n) + d * std::int64_t(q)) % std::int64_t(n))] = C.wrap(u);
+        }
+        P.j1[k] = 0;
+      } else {
+        P.j1[k] = gap_near(c, J1[k]);
       }
-      P.j1[i] = gap_near(cv, want[i]);
     }
     layouts.push_back(P);
   }
-  // Cylinders carry phases outward from fixed curves (the front), so
-  // consecutive rib loops line up without twist; chains with no saddle start
-  // anywhere.
+  // Cylinders carry the placement outward from placed curves (the front),
+  // so consecutive rib loops line up without twist; chains with no saddle
+  // start anywhere.
   std::vector<std::vector<std::uint32_t>> curve_bands(ncurves);
   for (std::uint32_t b = 0; b < nbands; ++b)
     if (ls.bands[b].is_cylinder())
       for (std::uint32_t c : ls.bands[b].curves) curve_bands[c].push_back(b);
-  std::vector<std::int8_t> aligned(nbands, 0);  // phase of the second curve derived from the first
+  std::vector<std::int8_t> aligned(nbands, 0);  // the second curve was placed from the first
   std::deque<std::uint32_t> queue;
   for (std::uint32_t c = 0; c < ncurves; ++c)
-    if (fixed[c]) queue.push_back(c);
+    if (!gap_u[c].empty()) queue.push_back(c);
   for (std::uint32_t start = 0;; ++start) {
     while (!queue.empty()) {
       const std::uint32_t x = queue.front();
@@ -224,28 +271,39 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
       for (std::uint32_t b : curve_bands[x]) {
         const auto& cs = ls.bands[b].curves;
         const std::uint32_t y = cs[0] == x ? cs[1] : cs[0];
-        if (fixed[y]) continue;
-        // Gap 0 of y opposite gap 0 of x.
-        const Eigen::Vector3d g0 = curve[x].at(phase[x] - 0.5 * spacing(x));
-        phase[y] = curve[y].wrap(curve[y].closest(g0) + 0.5 * spacing(y));
-        fixed[y] = 1;
+        if (!gap_u[y].empty()) continue;
+        // Gap 0 of y opposite gap 0 of x; the others at x's arc-length
+        // fractions relaxed a quarter of the way to even spacing, so uneven
+        // spacing forced at a saddle fades out along the branch (the
+        // paper's smoothing of each new curve in the parameter domain).
+        const std::uint32_t m = fr.count[x];
+        const int sigma = -dir(x, b) * dir(y, b);
+        const double u0 = curve[y].closest(curve[x].at(gap_u[x][0])), Lx = curve[x].length(), Ly = curve[y].length();
+        gap_u[y].resize(m);
+        for (std::uint32_t g = 0; g < m; ++g) {
+          const double t = g == 0 ? 0 : curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
+          const double relaxed = 0.75 * t + 0.25 * double(g) / m;
+          gap_u[y][std::size_t((std::int64_t(m) + sigma * std::int64_t(g)) % std::int64_t(m))] =
+              curve[y].wrap(u0 + sigma * relaxed * Ly);
+        }
         aligned[b] = 1;
         queue.push_back(y);
       }
     }
-    while (start < ncurves && fixed[start]) ++start;
+    while (start < ncurves && !gap_u[start].empty()) ++start;
     if (start >= ncurves) break;
-    fixed[start] = 1;
+    place_uniform(start, 0);
     queue.push_back(start);
   }
 
-  // --- Samples. ---
+  // --- Samples, halfway between their gaps. ---
   fr.sample_point.resize(fr.sample_base[ncurves]);
   fr.sample_triangle.resize(fr.sample_base[ncurves]);
   for (std::uint32_t c = 0; c < ncurves; ++c)
-    for (std::uint32_t k = 0; k < fr.count[c]; ++k)
-      fr.sample_point[fr.sample_base[c] + k] =
-          curve[c].at(phase[c] + k * spacing(c), &fr.sample_triangle[fr.sample_base[c] + k]);
+    for (std::uint32_t k = 0; k < fr.count[c]; ++k) {
+      const double a = gap_u[c][k], b = gap_u[c][(k + 1) % fr.count[c]];
+      fr.sample_point[fr.sample_base[c] + k] = curve[c].at(a + 0.5 * curve[c].wrap(b - a), &fr.sample_triangle[fr.sample_base[c] + k]);
+    }
 
   // --- Rib vertices (faces of the pre-dual mesh). ---
   for (int s = 0; s < 2; ++s) fr.gap_vertex[s].assign(fr.sample_base[ncurves], ~0u);
@@ -253,6 +311,7 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
   auto add_rib = [&](std::int64_t pole, std::initializer_list<CurveGap> gaps, std::uint32_t band) {
     const std::uint32_t r = std::uint32_t(fr.rib_pole.size());
     fr.rib_pole.push_back(pole);
+    fr.rib_kind.push_back(pole >= 0 ? 0 : gaps.size() == 3 ? 3 : ls.bands[band].is_pants() ? 2 : 1);
     for (const CurveGap& g : gaps) {
       fr.rib_gaps.push_back(g);
       fr.gap_vertex[side(g.curve, band)][fr.sample_base[g.curve] + g.gap] = r;
@@ -260,7 +319,7 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     fr.rib_begin.push_back(std::uint32_t(fr.rib_gaps.size()));
     return r;
   };
-  auto gap_point = [&](std::uint32_t c, std::uint32_t g) { return curve[c].at(phase[c] + (double(g) - 0.5) * spacing(c)); };
+  auto gap_point = [&](std::uint32_t c, std::uint32_t g) { return curve[c].at(gap_u[c][g]); };
   for (std::uint32_t b = 0; b < nbands; ++b) {
     const LevelBand& B = ls.bands[b];
     if (B.is_disc()) {
@@ -290,18 +349,21 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     }
   }
   for (const PantsLayout& P : layouts) {
-    const std::uint32_t band = P.band;
-    // Walk each curve with the band on its left from the first junction.
-    auto gk = [&](int i, std::uint32_t c, std::int64_t k) {
+    // Theta loop (Figure 4d): junctions J1, J2 and three paths; path k is
+    // shared by curve k (walked J1 -> J2) and curve k+1 (walked J2 -> J1 on
+    // its second arc).
+    auto gk = [&](int k, std::int64_t q) {
+      const std::uint32_t c = P.c[k];
       const std::int64_t m = fr.count[c];
-      return CurveGap{c, std::uint32_t(((std::int64_t(P.j1[i]) + dir(c, band) * k) % m + m) % m)};
+      return CurveGap{c, std::uint32_t(((std::int64_t(P.j1[k]) + dir(c, P.band) * q) % m + m) % m)};
     };
-    const std::uint32_t nx = fr.count[P.x], ny = fr.count[P.y], nz = fr.count[P.z];
-    add_rib(-1, {gk(0, P.x, 0), gk(1, P.y, 0), gk(2, P.z, 0)}, band);
-    add_rib(-1, {gk(0, P.x, P.pxy), gk(1, P.y, P.pyz), gk(2, P.z, P.pxz)}, band);
-    for (std::uint32_t k = 1; k < P.pxy; ++k) add_rib(-1, {gk(0, P.x, k), gk(1, P.y, ny - k)}, band);
-    for (std::uint32_t k = 1; k < P.pyz; ++k) add_rib(-1, {gk(1, P.y, k), gk(2, P.z, nz - k)}, band);
-    for (std::uint32_t k = 1; k < P.pxz; ++k) add_rib(-1, {gk(2, P.z, k), gk(0, P.x, nx - k)}, band);
+    add_rib(-1, {gk(0, 0), gk(1, 0), gk(2, 0)}, P.band);
+    add_rib(-1, {gk(0, P.p[0]), gk(1, P.p[1]), gk(2, P.p[2])}, P.band);
+    for (int k = 0; k < 3; ++k) {
+      const int next = (k + 1) % 3;
+      const std::int64_t n_next = fr.count[P.c[next]];
+      for (std::uint32_t q = 1; q < P.p[k]; ++q) add_rib(-1, {gk(k, q), gk(next, n_next - q)}, P.band);
+    }
   }
   for (int s = 0; s < 2; ++s)
     for (std::uint32_t v : fr.gap_vertex[s])

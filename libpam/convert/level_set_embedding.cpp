@@ -154,6 +154,10 @@ LevelSets embed_level_sets(const TriangleMesh& mesh, const TriangleTopology& top
       B.extremum = std::int64_t(v);
     }
   }
+  ls.piece_base = std::move(piece_base);
+  ls.triangle_low = std::move(tri_lo);
+  ls.piece_band = comp;
+  ls.edge_cut_base = std::move(edge_base);
   return ls;
 }
 

@@ -45,6 +45,11 @@ struct LevelSets {
   std::vector<std::uint32_t> curve_first, curve_level, curve_size;
   std::vector<std::uint32_t> curve_below, curve_above;  // band components on each side
   std::vector<LevelBand> bands;                         // band components
+  // The pieces (triangle, band) behind the band components: triangle t holds
+  // bands triangle_low[t] .. triangle_low[t] + (piece_base[t+1] - piece_base[t]) - 1.
+  std::vector<std::uint32_t> piece_base, triangle_low, piece_band;
+  // Cut points of edge e at levels low..high-1 are edge_cut_base[e] + (level - low).
+  std::vector<std::uint32_t> edge_cut_base;
 };
 
 // Embed the levels (ascending, strictly increasing) of f in the mesh.
