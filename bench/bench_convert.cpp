@@ -49,7 +49,8 @@ Run convert_auto(const pam::TriangleMesh& mesh, std::uint32_t slices) {
   for (auto [v, x] : c.vertices) run.constrained[v] = true;
   pam::ConvertOptions o;
   o.slices = slices;
-  o.report_distance = true;
+  o.report_distance = !std::getenv("PAMESH_BENCH_NOREPORT");
+  if (std::getenv("PAMESH_BENCH_NOFIT")) o.fit_tolerance = 0;
   const pam::ConvertResult res = pam::convert_to_pam(mesh, run.field, o);
   run.report = res.report;
   if (const char* save = std::getenv("PAMESH_BENCH_SAVE")) pam::save_mesh(res.pam, save);

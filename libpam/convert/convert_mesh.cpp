@@ -70,10 +70,10 @@ struct Part {
   std::uint32_t levels = 0, inserted = 0;
 };
 
-Part convert_part(const TriangleMesh& mesh, const Eigen::VectorXd& f, const ConvertOptions& options,
-                  const Progress& progress, std::uint32_t part, double diagonal) {
+Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const Eigen::VectorXd& f,
+                  const ConvertOptions& options, const Progress& progress, std::uint32_t part, double diagonal) {
   Part out;
-  const TriangleTopology topo = analyse_triangles(mesh);
+  const TriangleIndex input_index(mesh);
   double spacing = 0;
   std::vector<double> levels = place_levels(mesh, f, options.slices, options.spacing, &spacing);
   if (levels.empty())
@@ -85,6 +85,7 @@ Part convert_part(const TriangleMesh& mesh, const Eigen::VectorXd& f, const Conv
   LevelSets ls;
   FrontOptions fo;
   fo.adaptive = options.adaptive_sampling;
+  std::vector<std::pair<double, double>> changed;  // f ranges the last round's new levels touched
   for (std::uint32_t fit = 0;; ++fit) {
     for (std::uint32_t round = 0;; ++round) {
       progress(ConvertStage::Embed, double(round) / (options.max_refinements + 1));
@@ -148,7 +149,7 @@ Part convert_part(const TriangleMesh& mesh, const Eigen::VectorXd& f, const Conv
     }
     const Front front = propagate_front(ls, fo);
     progress(ConvertStage::Dual, double(fit) / (options.fit_rounds + 1));
-    out.polygons = dual_mesh(mesh, front);
+    out.polygons = dual_mesh(mesh, input_index, front);
     if (!(options.fit_tolerance > 0) || fit >= options.fit_rounds) break;
     // Where the PAM strays from the input by more than the tolerance (a
     // feature between two slices, a fold cut by a band), slice finer: one
@@ -156,31 +157,54 @@ Part convert_part(const TriangleMesh& mesh, const Eigen::VectorXd& f, const Conv
     // sides of the curve of a stray PAM face.
     const double tol = options.fit_tolerance * diagonal;
     const TriangleMesh pam_tris = triangulate(out.polygons);
-    const TriangleIndex pam_index(pam_tris), input_index(mesh);
+    const TriangleIndex pam_index(pam_tris);
     std::set<double> insert;
+    std::vector<std::pair<double, double>> split;
     auto split_interval = [&](std::size_t j) {  // interval below level j (j == size: above the last)
       const double a = j == 0 ? lo : ls.levels[j - 1], c = j >= ls.levels.size() ? hi : ls.levels[j];
-      if (const double mid = 0.5 * (a + c); mid > a && mid < c) insert.insert(mid);
+      // Thirds: two levels per interval halve the rounds a stray part needs.
+      for (const double x : {a + (c - a) / 3, a + 2 * (c - a) / 3})
+        if (x > a && x < c) insert.insert(x);
+      split.emplace_back(j < 2 ? lo : ls.levels[j - 2], j + 1 >= ls.levels.size() ? hi : ls.levels[j + 1]);
+    };
+    // After the first round only the neighbourhood of the new levels changed.
+    auto recheck = [&](double x) {
+      if (fit == 0) return true;
+      for (const auto& [a, c] : changed)
+        if (x >= a && x <= c) return true;
+      return false;
     };
     for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+      if (!recheck(f[v])) continue;
       const Eigen::Vector3d p = mesh.positions.row(v).transpose();
       if ((pam_index.closest(p) - p).norm() > tol)
         split_interval(std::size_t(std::upper_bound(ls.levels.begin(), ls.levels.end(), f[v]) - ls.levels.begin()));
     }
     std::size_t face = 0, at = 0;
-    for (std::size_t c = 0; c < front.count.size(); ++c)
+    for (std::size_t c = 0; c < front.count.size(); ++c) {
+      const bool check = recheck(ls.levels[ls.curve_level[c]]);
       for (std::uint32_t k = 0; k < front.count[c]; ++k, ++face) {
         const std::uint32_t sz = out.polygons.sizes[face];
         Eigen::Vector3d cen = Eigen::Vector3d::Zero();
         for (std::uint32_t i = 0; i < sz; ++i)
           for (int x = 0; x < 3; ++x) cen[x] += out.polygons.positions[3 * out.polygons.indices[at + i] + std::size_t(x)] / sz;
         at += sz;
-        if ((input_index.closest(cen) - cen).norm() > tol) {
+        if (!check) continue;
+        // The face's own sample triangle bounds the distance from above;
+        // only faces it does not clear need the whole surface.
+        const std::uint32_t t = front.sample_triangle[front.sample_base[c] + k];
+        const Eigen::Vector3d q = closest_point_on_triangle(cen, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
+                                                            mesh.positions.row(mesh.triangles(t, 1)).transpose(),
+                                                            mesh.positions.row(mesh.triangles(t, 2)).transpose());
+        if ((q - cen).norm() > tol && (input_index.closest(cen) - cen).norm() > tol) {
           split_interval(ls.curve_level[c]);
           split_interval(ls.curve_level[c] + 1);
         }
       }
+    }
     if (insert.empty()) break;
+    std::sort(split.begin(), split.end());
+    changed = std::move(split);
     levels.insert(levels.end(), insert.begin(), insert.end());
     std::sort(levels.begin(), levels.end());
     levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
@@ -234,13 +258,13 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& fi
   for (std::uint32_t part = 0; part < topo.component_count; ++part) {
     Part p;
     if (topo.component_count == 1) {
-      p = convert_part(mesh, field, options, progress, part, rep.diagonal);
+      p = convert_part(mesh, topo, field, options, progress, part, rep.diagonal);
     } else {
       std::vector<std::uint32_t> map;
       const TriangleMesh sub = extract_component(mesh, topo, part, map);
       Eigen::VectorXd f(Eigen::Index(map.size()));
       for (std::size_t i = 0; i < map.size(); ++i) f[Eigen::Index(i)] = field[map[i]];
-      p = convert_part(sub, f, options, progress, part, rep.diagonal);
+      p = convert_part(sub, analyse_triangles(sub), f, options, progress, part, rep.diagonal);
     }
     const std::uint32_t offset = std::uint32_t(all.positions.size() / 3);
     all.positions.insert(all.positions.end(), p.polygons.positions.begin(), p.polygons.positions.end());

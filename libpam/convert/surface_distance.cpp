@@ -2,11 +2,8 @@
 #include "convert/surface_distance.h"
 
 #include <Eigen/Geometry>
-#include <unsupported/Eigen/BVH>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 
@@ -46,66 +43,97 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-namespace {
-using Box = Eigen::AlignedBox3d;
-}  // namespace
-
-}  // namespace pam
-
-namespace Eigen {
-// KdBVH needs the bounding box of an object (here a triangle id).
-inline pam::Box bounding_box(const std::pair<int, pam::Box>& t) { return t.second; }
-}  // namespace Eigen
-
-namespace pam {
-
+// A binary bounding-volume hierarchy over triangle boxes, split at the
+// median of the longest axis, leaves of up to four triangles. Eigen's KdBVH
+// was tried first: its minimiser keeps expanding queued volumes after the
+// bound has dropped below them and allocates a queue per query, which made
+// closest-point queries most of a conversion's time.
 struct TriangleIndex::Impl {
-  using Object = std::pair<int, Box>;
+  struct Node {
+    Eigen::AlignedBox3d box;
+    std::uint32_t first, count;  // leaf: triangles order[first, first+count); inner: count == 0, children first, first+1
+  };
   const TriangleMesh* mesh;
-  std::vector<Object> objects;
-  Eigen::KdBVH<double, 3, Object> tree;
+  std::vector<Node> nodes;
+  std::vector<std::uint32_t> order;
+  std::vector<Eigen::Vector3d> corner;  // 3 per triangle, in order
+
+  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, std::vector<Eigen::Vector3d>& centre) {
+    Eigen::AlignedBox3d box;
+    for (std::uint32_t i = first; i < first + count; ++i)
+      for (int c = 0; c < 3; ++c) box.extend(mesh->positions.row(mesh->triangles(order[i], c)).transpose());
+    nodes[node].box = box;
+    if (count <= 4) {
+      nodes[node].first = first;
+      nodes[node].count = count;
+      return;
+    }
+    int axis = 0;
+    box.sizes().maxCoeff(&axis);
+    const std::uint32_t half = count / 2;
+    std::nth_element(order.begin() + first, order.begin() + first + half, order.begin() + first + count,
+                     [&](std::uint32_t a, std::uint32_t b) { return centre[a][axis] < centre[b][axis]; });
+    const std::uint32_t left = std::uint32_t(nodes.size());
+    nodes.emplace_back();
+    nodes.emplace_back();
+    nodes[node].first = left;
+    nodes[node].count = 0;
+    build(left, first, half, centre);
+    build(left + 1, first + half, count - half, centre);
+  }
 };
 
 TriangleIndex::TriangleIndex(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
-  impl_->mesh = &mesh;
-  impl_->objects.reserve(std::size_t(mesh.triangles.rows()));
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    Box box;
-    for (int c = 0; c < 3; ++c) box.extend(mesh.positions.row(mesh.triangles(t, c)).transpose());
-    impl_->objects.emplace_back(int(t), box);
+  Impl& I = *impl_;
+  I.mesh = &mesh;
+  const std::uint32_t m = std::uint32_t(mesh.triangles.rows());
+  I.order.resize(m);
+  std::vector<Eigen::Vector3d> centre(m);
+  for (std::uint32_t t = 0; t < m; ++t) {
+    I.order[t] = t;
+    centre[t] = (mesh.positions.row(mesh.triangles(t, 0)) + mesh.positions.row(mesh.triangles(t, 1)) +
+                 mesh.positions.row(mesh.triangles(t, 2))).transpose() / 3;
   }
-  impl_->tree.init(impl_->objects.begin(), impl_->objects.end());
+  I.nodes.reserve(2 * std::size_t(m) / 2 + 2);
+  I.nodes.emplace_back();
+  if (m > 0) I.build(0, 0, m, centre);
+  I.corner.resize(3 * std::size_t(m));
+  for (std::uint32_t i = 0; i < m; ++i)
+    for (int c = 0; c < 3; ++c) I.corner[3 * i + std::size_t(c)] = mesh.positions.row(mesh.triangles(I.order[i], c)).transpose();
 }
 TriangleIndex::~TriangleIndex() = default;
 TriangleIndex::TriangleIndex(TriangleIndex&&) noexcept = default;
 
-namespace {
-struct ClosestMinimizer {
-  using Scalar = double;
-  const TriangleMesh& mesh;
-  Eigen::Vector3d p;
-  Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
-  int best_triangle = -1;
-  double minimumOnVolume(const Box& box) const { return box.squaredExteriorDistance(p); }
-  double minimumOnObject(const std::pair<int, Box>& o) {
-    const Eigen::Vector3d q = closest_point_on_triangle(p, mesh.positions.row(mesh.triangles(o.first, 0)).transpose(),
-                                                        mesh.positions.row(mesh.triangles(o.first, 1)).transpose(),
-                                                        mesh.positions.row(mesh.triangles(o.first, 2)).transpose());
-    const double d = (q - p).squaredNorm();
-    if (best_triangle < 0 || d < (best_point - p).squaredNorm()) {
-      best_point = q;
-      best_triangle = o.first;
-    }
-    return d;
-  }
-};
-}  // namespace
-
 Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle) const {
-  ClosestMinimizer m{*impl_->mesh, p};
-  Eigen::BVMinimize(impl_->tree, m);
-  if (triangle) *triangle = m.best_triangle;
-  return m.best_point;
+  const Impl& I = *impl_;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d best_point = p;
+  int best_triangle = -1;
+  if (I.order.empty()) {
+    if (triangle) *triangle = -1;
+    return p;
+  }
+  // Depth-first, nearer child first, pruned by the best distance so far.
+  std::uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Impl::Node& n = I.nodes[stack[--top]];
+    if (n.box.squaredExteriorDistance(p) >= best) continue;
+    if (n.count > 0) {
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        const Eigen::Vector3d q = closest_point_on_triangle(p, I.corner[3 * i], I.corner[3 * i + 1], I.corner[3 * i + 2]);
+        if (const double d = (q - p).squaredNorm(); d < best) best = d, best_point = q, best_triangle = int(I.order[i]);
+      }
+      continue;
+    }
+    const double da = I.nodes[n.first].box.squaredExteriorDistance(p), db = I.nodes[n.first + 1].box.squaredExteriorDistance(p);
+    if (top + 2 > 128) continue;  // depth is about log2(m): never reached
+    if (da < db) stack[top++] = n.first + 1, stack[top++] = n.first;
+    else stack[top++] = n.first, stack[top++] = n.first + 1;
+  }
+  if (triangle) *triangle = best_triangle;
+  return best_point;
 }
 
 SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b) {
@@ -115,7 +143,6 @@ SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b)
     const TriangleIndex index(to);
     auto measure = [&](const Eigen::Vector3d& p) {
       const double d = (index.closest(p) - p).norm();
-      if (d > max && std::getenv("PAMESH_DEBUG_DIST")) std::fprintf(stderr, "max %g at %g %g %g (%s)\n", d, p[0], p[1], p[2], &from == &a ? "input" : "pam");
       max = std::max(max, d);
       sum += d * d;
       ++count;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -17,8 +18,9 @@ namespace pam {
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                           const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-// A bounding-volume hierarchy over a triangle mesh (Eigen's KdBVH) for
-// closest-point queries: build O(m log m), query about O(log m).
+// A bounding-volume hierarchy over a triangle mesh for closest-point
+// queries: build O(m log m), query about O(log m). Keeps a reference to the
+// mesh, which must outlive it.
 class TriangleIndex {
  public:
   explicit TriangleIndex(const TriangleMesh& mesh);
