@@ -53,6 +53,7 @@ file(GLOB PAMESH_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/libpam/mesh/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/libpam/ops/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/libpam/convert/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libpam/examples/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/libpam/process/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/libpam/rig/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/libpam/sculpt/*.cpp

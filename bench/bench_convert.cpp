@@ -14,6 +14,7 @@
 #include "convert/convert_mesh.h"
 #include "convert/scalar_field.h"
 #include "convert/triangle_topology.h"
+#include "examples/implicit_creature.h"
 #include "io/mesh_files.h"
 
 #include <chrono>
@@ -68,7 +69,15 @@ void print_report(const char* name, const pam::ConvertReport& r, double field_s)
 
 int main(int argc, char** argv) {
   if (argc >= 2) {
-    const pam::TriangleMesh mesh = pam::triangles_from_polygons(pam::read_polygons(argv[1]));
+    pam::TriangleMesh mesh;
+    if (std::string(argv[1]).rfind("creature", 0) == 0) {
+      pam::CreatureOptions co;
+      co.legs = std::uint32_t(std::atoi(argv[1] + 8));
+      co.resolution = argc >= 4 ? std::uint32_t(std::atoi(argv[3])) : 64;
+      mesh = pam::make_creature(co);
+    } else {
+      mesh = pam::triangles_from_polygons(pam::read_polygons(argv[1]));
+    }
     const std::uint32_t slices = argc >= 3 ? std::uint32_t(std::atoi(argv[2])) : 100;
     try {
       const Run r = convert_auto(mesh, slices);

@@ -93,6 +93,7 @@ typedef enum pam_status {
     PAM_ERR_GROUP_STATE = -11,        /* end_group without begin_group; undo inside a group */
     PAM_ERR_CANCELLED = -12,          /* a progress callback asked to stop; nothing changed */
     PAM_ERR_OUT_OF_MEMORY = -13,
+    PAM_ERR_CONVERSION_FAILED = -14,  /* the field cannot be sliced into a PAM (see message) */
     PAM_ERR_INTERNAL = -99            /* a bug in pamesh: please report it */
 } pam_status;
 
@@ -599,6 +600,116 @@ PAM_API pam_status pam_field_harmonic(double* out_values, size_t capacity, size_
 PAM_API pam_status pam_field_coordinate(double* out_values, size_t capacity, size_t* out_count,
                                         const double* positions, size_t vertex_count,
                                         const double axis[3]);
+
+/* ------------------------------------------------------------------ */
+/* Triangle mesh -> PAM conversion (§4)                               */
+/* ------------------------------------------------------------------ */
+
+/* Stages reported to a progress callback, in order. */
+typedef enum pam_convert_stage {
+    PAM_CONVERT_FIELD = 0,    /* constraints and the scalar field */
+    PAM_CONVERT_EMBED = 1,    /* level-set embedding, levels inserted at critical points */
+    PAM_CONVERT_FRONT = 2,    /* counts and samples of every level curve (the marching front) */
+    PAM_CONVERT_DUAL = 3,     /* the dual: PAM vertices and faces */
+    PAM_CONVERT_VALIDATE = 4, /* labelling and Definition 1 */
+    PAM_CONVERT_REPORT = 5    /* distance to the input */
+} pam_convert_stage;
+
+/* Called with a stage and a fraction in [0, 1]; return nonzero to cancel
+ * (the call then returns PAM_ERR_CANCELLED and creates nothing). */
+typedef int (*pam_progress_fn)(pam_convert_stage stage, double fraction, void* user);
+
+/* Which scalar field drives the conversion. */
+typedef enum pam_field_kind {
+    PAM_FIELD_AUTOMATIC = 0,  /* harmonic, constraints found by pamesh (protrusion tips = 1, one root = 0) */
+    PAM_FIELD_HARMONIC = 1,   /* harmonic from constraint_vertices / constraint_values */
+    PAM_FIELD_COORDINATE = 2, /* <x, axis> */
+    PAM_FIELD_GIVEN = 3       /* field_values, one per vertex */
+} pam_field_kind;
+
+typedef struct pam_convert_options {
+    size_t struct_size;
+    uint32_t slices;             /* levels over each part's range of f; default 100 */
+    double target_edge;          /* > 0: edge length along the level curves; 0 (default): square quads */
+    uint32_t zero_level_samples; /* > 0: samples on the longest middle-level curve (the paper's control) */
+    int adaptive_sampling;       /* 1 (default): counts per branch from its perimeter; 0: one count */
+    int surface_spacing;         /* 1 (default): levels evenly spaced on the surface; 0: equal steps in f */
+    double fit_tolerance;        /* insert levels where the PAM strays further (fraction of the
+                                    bounding-box diagonal); default 0.012; 0 disables */
+    uint32_t fit_rounds;         /* at most this many refits by slicing; default 4 */
+    int report_distance;         /* 1 (default): measure the two-sided distance for the report */
+    pam_field_kind field;        /* default PAM_FIELD_AUTOMATIC */
+    const uint32_t* constraint_vertices; /* PAM_FIELD_HARMONIC: constraint_count vertices ... */
+    const double* constraint_values;     /* ... and their values (a loop: one value on many vertices) */
+    size_t constraint_count;
+    double axis[3];              /* PAM_FIELD_COORDINATE; default (0, 1, 0) */
+    const double* field_values;  /* PAM_FIELD_GIVEN: vertex_count finite values */
+    double persistence;          /* PAM_FIELD_AUTOMATIC: how far a tip must protrude, as a fraction of
+                                    the longest geodesic distance; default 0.06 */
+    pam_progress_fn progress;    /* may be NULL */
+    void* progress_user;
+} pam_convert_options;
+PAM_API void pam_convert_options_init(pam_convert_options* options);
+
+typedef struct pam_convert_report {
+    size_t struct_size;
+    uint32_t triangles_in, components, genus;
+    uint32_t levels, inserted_levels;      /* levels used; of them, added at critical points or strays */
+    uint32_t faces, quads, triangles, poles, regions, skeleton_nodes;
+    double diagonal;                       /* bounding-box diagonal of the input */
+    double max_distance, rms_distance;     /* two-sided, as fractions of the diagonal (0 if not measured) */
+    double field_seconds, convert_seconds; /* wall-clock time of the field and of the rest */
+} pam_convert_report;
+
+/* Convert a closed triangle mesh (positions double[3*vertex_count],
+ * triangles uint32_t[3*triangle_count], counter-clockwise from outside)
+ * into a new, labelled and validated PAM with the input's genus and parts
+ * (*out; its journal starts empty). options may be NULL (defaults);
+ * report may be NULL (set report->struct_size first).
+ * Errors: PAM_ERR_INVALID_MESH (open boundary, non-manifold edge or vertex,
+ * inconsistent orientation, degenerate or duplicate face, unused vertex),
+ * PAM_ERR_NON_FINITE (coordinates, field or constraint values),
+ * PAM_ERR_INVALID_ARGUMENT (array sizes, bad index, conflicting or missing
+ * constraints, a field constant on a part, options), PAM_ERR_CANCELLED,
+ * PAM_ERR_CONVERSION_FAILED (a degenerate critical point no level can
+ * separate). On error *out is untouched. Cost O(m log m + output). */
+PAM_API pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, const double* positions,
+                                   size_t vertex_count, const uint32_t* triangles,
+                                   size_t triangle_count, const pam_convert_options* options);
+
+/* As pam_convert_run, reading the triangle mesh from an OBJ, PLY or OFF
+ * file (PAM_ERR_IO if unreadable; faces must be triangles). */
+PAM_API pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const char* path,
+                                    const pam_convert_options* options);
+
+/* The per-vertex field pam_convert_run would use with these options
+ * (vertex_count values; query with NULL), so callers can inspect it or edit
+ * it and pass it back as PAM_FIELD_GIVEN. Errors as pam_convert_run. */
+PAM_API pam_status pam_convert_field(double* out_values, size_t capacity, size_t* out_count,
+                                     const double* positions, size_t vertex_count,
+                                     const uint32_t* triangles, size_t triangle_count,
+                                     const pam_convert_options* options);
+
+/* The automatic constraints: vertex ids (and their values, 0 for each
+ * part's root, 1 for protrusion tips) written to out_vertices/out_values
+ * (either may be NULL; query with both NULL). persistence <= 0 means the
+ * default. Errors as pam_convert_run. O(n log n). */
+PAM_API pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* out_values, size_t capacity,
+                                                size_t* out_count, const double* positions,
+                                                size_t vertex_count, const uint32_t* triangles,
+                                                size_t triangle_count, double persistence);
+
+/* The built-in example: a branching creature (body, head, tail and `legs`
+ * legs, 0..8) polygonised from an implicit surface at `resolution` grid
+ * cells along its length (8..2000; triangles grow like 40 r^2). Fills
+ * positions (3 per vertex) and triangles (3 per triangle); query the counts
+ * with NULL buffers. Its tips (head, tail, feet; 3 doubles each, legs + 2)
+ * go to out_tips if not NULL. PAM_ERR_INVALID_ARGUMENT for options out of
+ * range. Cost O(resolution^3). */
+PAM_API pam_status pam_example_creature(double* out_positions, size_t position_capacity,
+                                        size_t* out_vertex_count, uint32_t* out_triangles,
+                                        size_t triangle_capacity, size_t* out_triangle_count,
+                                        double* out_tips, uint32_t legs, uint32_t resolution);
 
 /* ------------------------------------------------------------------ */
 /* Files                                                              */

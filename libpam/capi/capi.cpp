@@ -3,7 +3,11 @@
 // catches everything, so no C++ exception crosses the C boundary.
 #include "pam.h"
 
+#include "convert/auto_constraints.h"
+#include "convert/convert_mesh.h"
 #include "convert/scalar_field.h"
+#include "convert/triangle_topology.h"
+#include "examples/implicit_creature.h"
 #include "io/gltf_export.h"
 #include "io/mesh_files.h"
 #include "journal/journal.h"
@@ -22,6 +26,7 @@
 #include "ops/split_component.h"
 #include "ops/stitch.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -51,6 +56,10 @@ template <class F>
 pam_status guarded(const char* fn, F&& body) noexcept {
   try {
     return body();
+  } catch (const pam::ConvertError& e) {
+    static const pam_status status[] = {PAM_ERR_INVALID_MESH, PAM_ERR_NON_FINITE, PAM_ERR_INVALID_ARGUMENT,
+                                        PAM_ERR_CANCELLED, PAM_ERR_CONVERSION_FAILED};
+    return fail(status[int(e.kind)], std::string(fn) + ": " + e.what());
   } catch (const pam::NotPamError& e) {
     return fail(e.mesh_level ? PAM_ERR_INVALID_MESH : PAM_ERR_NOT_PAM,
                 std::string(fn) + ": " + e.what());
@@ -176,6 +185,7 @@ const char* pam_status_name(pam_status status) {
     case PAM_ERR_GROUP_STATE: return "PAM_ERR_GROUP_STATE";
     case PAM_ERR_CANCELLED: return "PAM_ERR_CANCELLED";
     case PAM_ERR_OUT_OF_MEMORY: return "PAM_ERR_OUT_OF_MEMORY";
+    case PAM_ERR_CONVERSION_FAILED: return "PAM_ERR_CONVERSION_FAILED";
     case PAM_ERR_INTERNAL: return "PAM_ERR_INTERNAL";
   }
   return "PAM_STATUS_UNKNOWN";
@@ -1179,6 +1189,246 @@ pam_status pam_journal_get_undo_name(char* out, size_t capacity, size_t* out_len
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
                                                 " bytes, " + std::to_string(name->size() + 1) + " needed");
     std::memcpy(out, name->c_str(), name->size() + 1);
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"
+
+// --- Triangle mesh -> PAM conversion (§4) -----------------------------------
+
+namespace {
+
+// Triangle arrays into a TriangleMesh; indices are checked here so the
+// message names the C argument.
+pam_status triangle_input(pam::TriangleMesh& t, const char* fn, const double* positions, size_t vertex_count,
+                          const uint32_t* triangles, size_t triangle_count) {
+  PAM_REQUIRE(positions || vertex_count == 0, fn, "positions is NULL");
+  PAM_REQUIRE(triangles || triangle_count == 0, fn, "triangles is NULL");
+  PAM_REQUIRE(vertex_count < (size_t(1) << 31) && triangle_count < (size_t(1) << 31), fn, "mesh too large");
+  if (const pam_status st = field_positions(t.positions, fn, positions, vertex_count); st != PAM_OK) return st;
+  t.triangles.resize(Eigen::Index(triangle_count), 3);
+  for (size_t i = 0; i < triangle_count; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t v = triangles[3 * i + c];
+      if (v >= vertex_count)
+        return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": triangle " + std::to_string(i) + " uses vertex " +
+                                                  std::to_string(v) + " of " + std::to_string(vertex_count));
+      t.triangles(Eigen::Index(i), c) = int(v);
+    }
+  return PAM_OK;
+}
+
+// The field the options ask for (checks the mesh first, so bad input is
+// named as such rather than as a field problem).
+Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam_convert_options& o, const char* fn) {
+  const pam::TriangleTopology topo = pam::analyse_triangles(t);
+  switch (o.field) {
+    case PAM_FIELD_AUTOMATIC: {
+      pam::AutoConstraintOptions ao;
+      if (o.persistence > 0) ao.persistence = o.persistence;
+      return pam::harmonic_field(t, pam::automatic_constraints(pam::find_protrusions(t, topo, ao)));
+    }
+    case PAM_FIELD_HARMONIC: {
+      if (o.constraint_count > 0 && (!o.constraint_vertices || !o.constraint_values))
+        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
+                                std::string(fn) + ": constraint arrays are NULL");
+      pam::FieldConstraints c;
+      for (size_t i = 0; i < o.constraint_count; ++i) {
+        if (!std::isfinite(o.constraint_values[i]))
+          throw pam::ConvertError(pam::ConvertErrorKind::NonFinite,
+                                  "constraint_values[" + std::to_string(i) + "] is not finite");
+        c.vertices.emplace_back(o.constraint_vertices[i], o.constraint_values[i]);
+      }
+      return pam::harmonic_field(t, c);
+    }
+    case PAM_FIELD_COORDINATE:
+      return pam::coordinate_field(t, Eigen::Vector3d(o.axis[0], o.axis[1], o.axis[2]));
+    case PAM_FIELD_GIVEN: {
+      if (!o.field_values)
+        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument, "field_values is NULL for PAM_FIELD_GIVEN");
+      Eigen::VectorXd f(t.positions.rows());
+      for (Eigen::Index v = 0; v < f.size(); ++v) f[v] = o.field_values[v];
+      return f;
+    }
+  }
+  throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
+                          "options->field is " + std::to_string(int(o.field)) + ", not a pam_field_kind");
+}
+
+pam_status run_conversion(pam_mesh** out, pam_convert_report* report, const pam::TriangleMesh& t,
+                          const pam_convert_options* options, const char* fn) {
+  pam_convert_options o;
+  pam_convert_options_init(&o);
+  if (options) {
+    if (!options_ok(options, sizeof(pam_convert_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    o = *options;
+  }
+  if (report) PAM_REQUIRE(report->struct_size >= sizeof(pam_convert_report), fn,
+                          "report->struct_size is smaller than pam_convert_report");
+  PAM_REQUIRE(o.slices >= 2 && o.slices <= 100000, fn, "slices must be between 2 and 100000");
+  PAM_REQUIRE(std::isfinite(o.target_edge) && o.target_edge >= 0, fn, "target_edge must be finite and >= 0");
+  PAM_REQUIRE(std::isfinite(o.fit_tolerance) && o.fit_tolerance >= 0, fn, "fit_tolerance must be finite and >= 0");
+  PAM_REQUIRE(o.fit_rounds <= 64, fn, "fit_rounds must be at most 64");
+  auto cancel = [&](pam::ConvertStage stage, double fraction) {
+    return !o.progress || o.progress(pam_convert_stage(int(stage)), fraction, o.progress_user) == 0;
+  };
+  if (!cancel(pam::ConvertStage::Field, 0)) return fail(PAM_ERR_CANCELLED, std::string(fn) + ": cancelled");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Eigen::VectorXd f = convert_field(t, o, fn);
+  const double field_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!cancel(pam::ConvertStage::Field, 1)) return fail(PAM_ERR_CANCELLED, std::string(fn) + ": cancelled");
+  pam::ConvertOptions co;
+  co.slices = o.slices;
+  co.target_edge = o.target_edge;
+  co.zero_level_samples = o.zero_level_samples;
+  co.adaptive_sampling = o.adaptive_sampling != 0;
+  co.spacing = o.surface_spacing ? pam::LevelSpacing::Surface : pam::LevelSpacing::Field;
+  co.fit_tolerance = o.fit_tolerance;
+  co.fit_rounds = o.fit_rounds;
+  co.report_distance = o.report_distance != 0;
+  if (o.progress) co.progress = cancel;
+  pam::ConvertResult r = pam::convert_to_pam(t, f, co);
+  if (report) {
+    const pam::ConvertReport& x = r.report;
+    const size_t size = report->struct_size;
+    *report = pam_convert_report{size,  x.triangles_in,   x.components,   x.genus,     x.levels,
+                                 x.inserted_levels, x.faces, x.quads, x.triangles, x.poles,
+                                 x.regions, x.skeleton_nodes, x.diagonal, x.max_distance, x.rms_distance,
+                                 field_seconds, x.seconds};
+  }
+  return make_handle(out, std::move(r.pam));
+}
+
+}  // namespace
+
+extern "C" {
+
+void pam_convert_options_init(pam_convert_options* o) {
+  if (!o) return;
+  *o = pam_convert_options{};
+  o->struct_size = sizeof(*o);
+  const pam::ConvertOptions d;
+  o->slices = d.slices;
+  o->adaptive_sampling = 1;
+  o->surface_spacing = 1;
+  o->fit_tolerance = d.fit_tolerance;
+  o->fit_rounds = d.fit_rounds;
+  o->report_distance = 1;
+  o->field = PAM_FIELD_AUTOMATIC;
+  o->axis[1] = 1;
+  o->persistence = pam::AutoConstraintOptions{}.persistence;
+}
+
+pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, const double* positions, size_t vertex_count,
+                           const uint32_t* triangles, size_t triangle_count, const pam_convert_options* options) {
+  const char* fn = "pam_convert_run";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    pam::TriangleMesh t;
+    if (const pam_status st = triangle_input(t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
+      return st;
+    return run_conversion(out, report, t, options, fn);
+  });
+}
+
+pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const char* path,
+                            const pam_convert_options* options) {
+  const char* fn = "pam_convert_file";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_REQUIRE(path, fn, "path is NULL");
+    const pam::TriangleMesh t = pam::triangles_from_polygons(pam::read_polygons(path));
+    return run_conversion(out, report, t, options, fn);
+  });
+}
+
+pam_status pam_convert_field(double* out, size_t capacity, size_t* out_count, const double* positions,
+                             size_t vertex_count, const uint32_t* triangles, size_t triangle_count,
+                             const pam_convert_options* options) {
+  const char* fn = "pam_convert_field";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_count, fn, "out_count is NULL");
+    pam_convert_options o;
+    pam_convert_options_init(&o);
+    if (options) {
+      if (!options_ok(options, sizeof(pam_convert_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+      o = *options;
+    }
+    pam::TriangleMesh t;
+    if (const pam_status st = triangle_input(t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
+      return st;
+    if (out && capacity < vertex_count) {
+      *out_count = vertex_count;
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
+                                                " values, " + std::to_string(vertex_count) + " needed");
+    }
+    const Eigen::VectorXd f = convert_field(t, o, fn);
+    for (Eigen::Index v = 0; v < f.size(); ++v)
+      if (!std::isfinite(f[v]))
+        return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": field value " + std::to_string(v) + " is not finite");
+    *out_count = vertex_count;
+    if (out) std::copy(f.data(), f.data() + f.size(), out);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* out_values, size_t capacity,
+                                        size_t* out_count, const double* positions, size_t vertex_count,
+                                        const uint32_t* triangles, size_t triangle_count, double persistence) {
+  const char* fn = "pam_convert_auto_constraints";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_count, fn, "out_count is NULL");
+    PAM_REQUIRE(std::isfinite(persistence), fn, "persistence is not finite");
+    pam::TriangleMesh t;
+    if (const pam_status st = triangle_input(t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
+      return st;
+    pam::AutoConstraintOptions ao;
+    if (persistence > 0) ao.persistence = persistence;
+    const pam::FieldConstraints c =
+        pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t), ao));
+    *out_count = c.vertices.size();
+    if (!out_vertices && !out_values) return PAM_OK;
+    if (capacity < c.vertices.size())
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffers hold " + std::to_string(capacity) +
+                                                " entries, " + std::to_string(c.vertices.size()) + " needed");
+    for (size_t i = 0; i < c.vertices.size(); ++i) {
+      if (out_vertices) out_vertices[i] = c.vertices[i].first;
+      if (out_values) out_values[i] = c.vertices[i].second;
+    }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_example_creature(double* out_positions, size_t position_capacity, size_t* out_vertex_count,
+                                uint32_t* out_triangles, size_t triangle_capacity, size_t* out_triangle_count,
+                                double* out_tips, uint32_t legs, uint32_t resolution) {
+  const char* fn = "pam_example_creature";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_vertex_count && out_triangle_count, fn, "out_vertex_count or out_triangle_count is NULL");
+    PAM_REQUIRE(legs <= 8, fn, "legs must be at most 8");
+    PAM_REQUIRE(resolution >= 8 && resolution <= 2000, fn, "resolution must be between 8 and 2000");
+    pam::CreatureOptions co;
+    co.legs = legs;
+    co.resolution = resolution;
+    const pam::TriangleMesh t = pam::make_creature(co);
+    const size_t nv = size_t(t.positions.rows()), nt = size_t(t.triangles.rows());
+    *out_vertex_count = nv;
+    *out_triangle_count = nt;
+    if ((out_positions && position_capacity < 3 * nv) || (out_triangles && triangle_capacity < 3 * nt))
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": needs " + std::to_string(3 * nv) +
+                                                " position and " + std::to_string(3 * nt) + " index slots");
+    if (out_positions)
+      for (size_t v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) out_positions[3 * v + c] = t.positions(Eigen::Index(v), c);
+    if (out_triangles)
+      for (size_t i = 0; i < nt; ++i)
+        for (int c = 0; c < 3; ++c) out_triangles[3 * i + c] = uint32_t(t.triangles(Eigen::Index(i), c));
+    if (out_tips) {
+      const std::vector<Eigen::Vector3d> tips = pam::creature_tips(co);
+      for (size_t i = 0; i < tips.size(); ++i)
+        for (int c = 0; c < 3; ++c) out_tips[3 * i + c] = tips[i][c];
+    }
     return PAM_OK;
   });
 }
