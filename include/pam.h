@@ -636,7 +636,7 @@ typedef struct pam_convert_options {
     int surface_spacing;         /* 1 (default): levels evenly spaced on the surface; 0: equal steps in f */
     double fit_tolerance;        /* insert levels where the PAM strays further (fraction of the
                                     bounding-box diagonal); default 0.012; 0 disables */
-    uint32_t fit_rounds;         /* at most this many refits by slicing; default 4 */
+    uint32_t fit_rounds;         /* at most this many refits by slicing; default 6 */
     int report_distance;         /* 1 (default): measure the two-sided distance for the report */
     pam_field_kind field;        /* default PAM_FIELD_AUTOMATIC */
     const uint32_t* constraint_vertices; /* PAM_FIELD_HARMONIC: constraint_count vertices ... */
@@ -701,11 +701,11 @@ PAM_API pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* 
 
 /* The built-in example: a branching creature (body, head, tail and `legs`
  * legs, 0..8) polygonised from an implicit surface at `resolution` grid
- * cells along its length (8..2000; triangles grow like 40 r^2). Fills
- * positions (3 per vertex) and triangles (3 per triangle); query the counts
- * with NULL buffers. Its tips (head, tail, feet; 3 doubles each, legs + 2)
- * go to out_tips if not NULL. PAM_ERR_INVALID_ARGUMENT for options out of
- * range. Cost O(resolution^3). */
+ * cells along its length (24..2000: coarser grids break the legs apart;
+ * triangles grow like 40 r^2). Fills positions (3 per vertex) and triangles
+ * (3 per triangle); query the counts with NULL buffers. Its tips (head,
+ * tail, feet; 3 doubles each, legs + 2) go to out_tips if not NULL.
+ * PAM_ERR_INVALID_ARGUMENT for options out of range. Cost O(resolution^3). */
 PAM_API pam_status pam_example_creature(double* out_positions, size_t position_capacity,
                                         size_t* out_vertex_count, uint32_t* out_triangles,
                                         size_t triangle_capacity, size_t* out_triangle_count,

@@ -1407,7 +1407,7 @@ pam_status pam_example_creature(double* out_positions, size_t position_capacity,
   return guarded(fn, [&]() -> pam_status {
     PAM_REQUIRE(out_vertex_count && out_triangle_count, fn, "out_vertex_count or out_triangle_count is NULL");
     PAM_REQUIRE(legs <= 8, fn, "legs must be at most 8");
-    PAM_REQUIRE(resolution >= 8 && resolution <= 2000, fn, "resolution must be between 8 and 2000");
+    PAM_REQUIRE(resolution >= 24 && resolution <= 2000, fn, "resolution must be between 24 and 2000");
     pam::CreatureOptions co;
     co.legs = legs;
     co.resolution = resolution;

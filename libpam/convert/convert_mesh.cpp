@@ -24,10 +24,18 @@ std::string num(double x) {
   return buf;
 }
 
+// Reports to the caller's callback, never going back: the pipeline repeats
+// stages (refitting, one pass per part), the caller sees stages in order
+// and fractions that only grow.
 struct Progress {
   const ConvertOptions& options;
-  void operator()(ConvertStage stage, double fraction) const {
-    if (options.progress && !options.progress(stage, std::clamp(fraction, 0.0, 1.0)))
+  mutable int stage = -1;
+  mutable double fraction = 0;
+  void operator()(ConvertStage s, double f) const {
+    f = std::clamp(f, 0.0, 1.0);
+    if (int(s) > stage) stage = int(s), fraction = f;
+    else fraction = std::max(fraction, int(s) == stage ? f : fraction);
+    if (options.progress && !options.progress(ConvertStage(stage), fraction))
       throw ConvertError(ConvertErrorKind::Cancelled, "the conversion was cancelled");
   }
 };
@@ -42,7 +50,17 @@ std::string band_problem(const LevelSets& ls, std::uint32_t index) {
     if (other.is_disc()) return "a single level curve between two extrema";
     return "";
   }
-  if ((b.is_cylinder() || b.is_pants()) && b.extrema == 0) return "";
+  if (b.is_pants() && b.extrema == 0) {
+    // Two saddles one level apart would share a curve; its samples must
+    // then serve two junction layouts at once. A level between them gives
+    // each saddle its own curves.
+    for (std::uint32_t c : b.curves) {
+      const std::uint32_t other = ls.curve_above[c] == index ? ls.curve_below[c] : ls.curve_above[c];
+      if (ls.bands[other].is_pants()) return "two saddles sharing a level curve";
+    }
+    return "";
+  }
+  if (b.is_cylinder() && b.extrema == 0) return "";
   return "a band with " + std::to_string(b.curves.size()) + " boundary curves, genus " + std::to_string(b.genus()) +
          " and " + std::to_string(b.extrema) + " extrema";
 }

@@ -36,7 +36,7 @@ struct ConvertOptions {
   // fit_tolerance (a fraction of the bounding-box diagonal), insert levels
   // there and convert again, at most fit_rounds times. 0 disables.
   double fit_tolerance = 0.012;
-  std::uint32_t fit_rounds = 4;
+  std::uint32_t fit_rounds = 6;
   bool report_distance = true;       // measure the two-sided distance (O(n log n))
   // Called per stage with a fraction in [0, 1]; return false to cancel (the
   // call then throws ConvertError(Cancelled) and produces nothing).

@@ -27,14 +27,14 @@ struct Creature {
 Creature build(const CreatureOptions& o) {
   Creature c;
   // Tail: a tapering capsule curling up at the back.
-  c.parts.push_back({{-0.8, 0.05, 0}, {-1.75, 0.45, 0}, 0.16, 0.06});
+  c.parts.push_back({{-0.8, 0.05, 0}, {-1.75, 0.45, 0}, 0.17, 0.1});
   // Legs: pairs along the body, splayed outwards, down to the ground.
   const std::uint32_t pairs = o.legs / 2;
   for (std::uint32_t i = 0; i < pairs; ++i) {
     const double x = pairs == 1 ? 0.0 : 0.6 - 1.2 * double(i) / double(pairs - 1);
-    for (int side : {-1, 1}) c.parts.push_back({{x, -0.15, side * 0.22}, {x + 0.1, -0.95, side * 0.55}, 0.16, 0.09});
+    for (int side : {-1, 1}) c.parts.push_back({{x, -0.15, side * 0.22}, {x + 0.1, -0.95, side * 0.55}, 0.17, 0.12});
   }
-  if (o.legs % 2 == 1) c.parts.push_back({{0.0, -0.2, 0.0}, {0.05, -0.95, 0.0}, 0.15, 0.09});
+  if (o.legs % 2 == 1) c.parts.push_back({{0.0, -0.2, 0.0}, {0.05, -0.95, 0.0}, 0.16, 0.12});
   return c;
 }
 
@@ -70,7 +70,7 @@ std::vector<Eigen::Vector3d> creature_tips(const CreatureOptions& o) {
 
 TriangleMesh make_creature(const CreatureOptions& o) {
   if (o.legs > 8) throw std::invalid_argument("a creature has at most 8 legs");
-  if (o.resolution < 8 || o.resolution > 2000) throw std::invalid_argument("resolution must be between 8 and 2000");
+  if (o.resolution < 24 || o.resolution > 2000) throw std::invalid_argument("resolution must be between 24 and 2000");
   const Creature c = build(o);
   const Eigen::Vector3d lo(-2.0, -1.15, -0.85), hi(1.75, 0.75, 0.85);
   const double h = (hi.x() - lo.x()) / o.resolution;

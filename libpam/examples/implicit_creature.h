@@ -16,7 +16,7 @@ namespace pam {
 
 struct CreatureOptions {
   std::uint32_t legs = 4;         // 0..8, in pairs along the body (an odd count adds one under the belly)
-  std::uint32_t resolution = 64;  // grid cells along the body's length (>= 8)
+  std::uint32_t resolution = 64;  // grid cells along the body's length (24..2000; coarser grids break legs off)
 };
 
 // The creature's tips: head, tail and one per leg (the protrusions a
