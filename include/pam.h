@@ -648,6 +648,8 @@ typedef struct pam_convert_options {
                                     the longest geodesic distance; default 0.06 */
     pam_progress_fn progress;    /* may be NULL */
     void* progress_user;
+    size_t field_value_count;    /* PAM_FIELD_GIVEN: the length of field_values; 0 trusts it to hold
+                                    vertex_count values (pam_convert_file requires it) */
 } pam_convert_options;
 PAM_API void pam_convert_options_init(pam_convert_options* options);
 
@@ -702,8 +704,9 @@ PAM_API pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* 
 /* The built-in example: a branching creature (body, head, tail and `legs`
  * legs, 0..8) polygonised from an implicit surface at `resolution` grid
  * cells along its length (24..2000: coarser grids break the legs apart;
- * triangles grow like 40 r^2). Fills positions (3 per vertex) and triangles
- * (3 per triangle); query the counts with NULL buffers. Its tips (head,
+ * about 6 r^2 triangles). Fills positions (3 doubles per vertex; capacity
+ * in vertices) and triangles (3 indices per triangle; capacity in
+ * triangles); query the counts with NULL buffers. Its tips (head,
  * tail, feet; 3 doubles each, legs + 2) go to out_tips if not NULL.
  * PAM_ERR_INVALID_ARGUMENT for options out of range. Cost O(resolution^3). */
 PAM_API pam_status pam_example_creature(double* out_positions, size_t position_capacity,

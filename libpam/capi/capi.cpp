@@ -1221,7 +1221,7 @@ pam_status triangle_input(pam::TriangleMesh& t, const char* fn, const double* po
 
 // The field the options ask for (checks the mesh first, so bad input is
 // named as such rather than as a field problem).
-Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam_convert_options& o, const char* fn) {
+Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam_convert_options& o) {
   const pam::TriangleTopology topo = pam::analyse_triangles(t);
   switch (o.field) {
     case PAM_FIELD_AUTOMATIC: {
@@ -1231,8 +1231,7 @@ Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam_convert_opti
     }
     case PAM_FIELD_HARMONIC: {
       if (o.constraint_count > 0 && (!o.constraint_vertices || !o.constraint_values))
-        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
-                                std::string(fn) + ": constraint arrays are NULL");
+        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument, "constraint arrays are NULL");
       pam::FieldConstraints c;
       for (size_t i = 0; i < o.constraint_count; ++i) {
         if (!std::isfinite(o.constraint_values[i]))
@@ -1247,6 +1246,10 @@ Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam_convert_opti
     case PAM_FIELD_GIVEN: {
       if (!o.field_values)
         throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument, "field_values is NULL for PAM_FIELD_GIVEN");
+      if (o.field_value_count != 0 && o.field_value_count != std::size_t(t.positions.rows()))
+        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
+                                "field_value_count is " + std::to_string(o.field_value_count) + " for " +
+                                    std::to_string(t.positions.rows()) + " vertices");
       Eigen::VectorXd f(t.positions.rows());
       for (Eigen::Index v = 0; v < f.size(); ++v) f[v] = o.field_values[v];
       return f;
@@ -1275,7 +1278,7 @@ pam_status run_conversion(pam_mesh** out, pam_convert_report* report, const pam:
   };
   if (!cancel(pam::ConvertStage::Field, 0)) return fail(PAM_ERR_CANCELLED, std::string(fn) + ": cancelled");
   const auto t0 = std::chrono::steady_clock::now();
-  const Eigen::VectorXd f = convert_field(t, o, fn);
+  const Eigen::VectorXd f = convert_field(t, o);
   const double field_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!cancel(pam::ConvertStage::Field, 1)) return fail(PAM_ERR_CANCELLED, std::string(fn) + ": cancelled");
   pam::ConvertOptions co;
@@ -1338,6 +1341,9 @@ pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const ch
   return guarded(fn, [&]() -> pam_status {
     PAM_REQUIRE(out, fn, "out is NULL");
     PAM_REQUIRE(path, fn, "path is NULL");
+    PAM_REQUIRE(!options || options->struct_size < sizeof(pam_convert_options) || options->field != PAM_FIELD_GIVEN ||
+                    options->field_value_count != 0,
+                fn, "a given field needs field_value_count: the file's vertex count is not known in advance");
     const pam::TriangleMesh t = pam::triangles_from_polygons(pam::read_polygons(path));
     return run_conversion(out, report, t, options, fn);
   });
@@ -1358,17 +1364,22 @@ pam_status pam_convert_field(double* out, size_t capacity, size_t* out_count, co
     pam::TriangleMesh t;
     if (const pam_status st = triangle_input(t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
       return st;
-    if (out && capacity < vertex_count) {
+    if (!out) {  // a query: the input is checked, the field not solved
+      pam::analyse_triangles(t);
+      *out_count = vertex_count;
+      return PAM_OK;
+    }
+    if (capacity < vertex_count) {
       *out_count = vertex_count;
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
                                                 " values, " + std::to_string(vertex_count) + " needed");
     }
-    const Eigen::VectorXd f = convert_field(t, o, fn);
+    const Eigen::VectorXd f = convert_field(t, o);
     for (Eigen::Index v = 0; v < f.size(); ++v)
       if (!std::isfinite(f[v]))
         return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": field value " + std::to_string(v) + " is not finite");
     *out_count = vertex_count;
-    if (out) std::copy(f.data(), f.data() + f.size(), out);
+    std::copy(f.data(), f.data() + f.size(), out);
     return PAM_OK;
   });
 }
@@ -1415,9 +1426,10 @@ pam_status pam_example_creature(double* out_positions, size_t position_capacity,
     const size_t nv = size_t(t.positions.rows()), nt = size_t(t.triangles.rows());
     *out_vertex_count = nv;
     *out_triangle_count = nt;
-    if ((out_positions && position_capacity < 3 * nv) || (out_triangles && triangle_capacity < 3 * nt))
-      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": needs " + std::to_string(3 * nv) +
-                                                " position and " + std::to_string(3 * nt) + " index slots");
+    // Capacities count elements (vertices, triangles), as everywhere in pam.h.
+    if ((out_positions && position_capacity < nv) || (out_triangles && triangle_capacity < nt))
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": needs room for " + std::to_string(nv) +
+                                                " vertices and " + std::to_string(nt) + " triangles");
     if (out_positions)
       for (size_t v = 0; v < nv; ++v)
         for (int c = 0; c < 3; ++c) out_positions[3 * v + c] = t.positions(Eigen::Index(v), c);

@@ -4,8 +4,6 @@
 #include "mesh/union_find.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <limits>

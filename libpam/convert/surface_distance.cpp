@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -43,63 +44,91 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-// A binary bounding-volume hierarchy over triangle boxes, split at the
-// median of the longest axis, leaves of up to four triangles. Eigen's KdBVH
-// was tried first: its minimiser keeps expanding queued volumes after the
-// bound has dropped below them and allocates a queue per query, which made
-// closest-point queries most of a conversion's time.
+// A binary bounding-volume hierarchy over triangles in Morton (Z-curve)
+// order of their centroids, halved at the middle of each range, boxes
+// merged bottom-up, leaves of up to four triangles: O(m log m) for the sort
+// and O(m) for the tree. Eigen's KdBVH was tried first: its minimiser keeps
+// expanding queued volumes after the bound has dropped below them and
+// allocates a queue per query, which made closest-point queries most of a
+// conversion's time.
 struct TriangleIndex::Impl {
   struct Node {
     Eigen::AlignedBox3d box;
-    std::uint32_t first, count;  // leaf: triangles order[first, first+count); inner: count == 0, children first, first+1
+    std::uint32_t first, count;  // leaf: triangles [first, first+count) of `order`; inner: count 0, children first, first+1
   };
-  const TriangleMesh* mesh;
   std::vector<Node> nodes;
   std::vector<std::uint32_t> order;
-  std::vector<Eigen::Vector3d> corner;  // 3 per triangle, in order
+  std::vector<Eigen::Vector3d> corner;  // 3 per triangle, in `order`
+  std::vector<std::uint64_t> code;      // Morton code of each triangle, in `order` (while building)
 
-  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, std::vector<Eigen::Vector3d>& centre) {
-    Eigen::AlignedBox3d box;
-    for (std::uint32_t i = first; i < first + count; ++i)
-      for (int c = 0; c < 3; ++c) box.extend(mesh->positions.row(mesh->triangles(order[i], c)).transpose());
-    nodes[node].box = box;
+  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count) {
     if (count <= 4) {
-      nodes[node].first = first;
-      nodes[node].count = count;
+      Eigen::AlignedBox3d box;
+      for (std::uint32_t i = 3 * first; i < 3 * (first + count); ++i) box.extend(corner[i]);
+      nodes[node] = {box, first, count};
       return;
     }
-    int axis = 0;
-    box.sizes().maxCoeff(&axis);
-    const std::uint32_t half = count / 2;
-    std::nth_element(order.begin() + first, order.begin() + first + half, order.begin() + first + count,
-                     [&](std::uint32_t a, std::uint32_t b) { return centre[a][axis] < centre[b][axis]; });
+    // Split where the highest differing bit of the Morton codes flips (the
+    // LBVH rule), so each child covers one compact cell of the Z-curve; equal
+    // codes split at the middle.
+    std::uint32_t half = count / 2;
+    const std::uint64_t a = code[first], b = code[first + count - 1];
+    if (a != b) {
+      const int bit = 63 - std::countl_zero(a ^ b);
+      const std::uint64_t mask = ~((std::uint64_t(1) << bit) - 1);
+      const std::uint64_t split = (b & mask);  // first code with that bit set
+      half = std::uint32_t(std::lower_bound(code.begin() + first, code.begin() + first + count, split) - (code.begin() + first));
+      if (half == 0 || half == count) half = count / 2;
+    }
     const std::uint32_t left = std::uint32_t(nodes.size());
     nodes.emplace_back();
     nodes.emplace_back();
-    nodes[node].first = left;
-    nodes[node].count = 0;
-    build(left, first, half, centre);
-    build(left + 1, first + half, count - half, centre);
+    build(left, first, half);
+    build(left + 1, first + half, count - half);
+    nodes[node] = {nodes[left].box.merged(nodes[left + 1].box), left, 0};
   }
 };
 
+namespace {
+// Spread the low 10 bits of x to every third bit.
+std::uint64_t spread_bits(std::uint64_t x) {
+  x &= 0x3ff;
+  x = (x | (x << 16)) & 0x30000ff;
+  x = (x | (x << 8)) & 0x300f00f;
+  x = (x | (x << 4)) & 0x30c30c3;
+  x = (x | (x << 2)) & 0x9249249;
+  return x;
+}
+}  // namespace
+
 TriangleIndex::TriangleIndex(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
-  I.mesh = &mesh;
   const std::uint32_t m = std::uint32_t(mesh.triangles.rows());
-  I.order.resize(m);
-  std::vector<Eigen::Vector3d> centre(m);
+  if (m == 0) return;
+  const Eigen::Vector3d lo = mesh.positions.colwise().minCoeff().transpose(), hi = mesh.positions.colwise().maxCoeff().transpose();
+  const Eigen::Vector3d scale = (1023.0 / (hi - lo).cwiseMax(1e-300).array()).matrix();
+  std::vector<std::uint64_t> key(m);
   for (std::uint32_t t = 0; t < m; ++t) {
-    I.order[t] = t;
-    centre[t] = (mesh.positions.row(mesh.triangles(t, 0)) + mesh.positions.row(mesh.triangles(t, 1)) +
-                 mesh.positions.row(mesh.triangles(t, 2))).transpose() / 3;
+    const Eigen::Vector3d c = (mesh.positions.row(mesh.triangles(t, 0)) + mesh.positions.row(mesh.triangles(t, 1)) +
+                               mesh.positions.row(mesh.triangles(t, 2))).transpose() / 3;
+    const Eigen::Vector3d q = (c - lo).cwiseProduct(scale);
+    const std::uint64_t code = spread_bits(std::uint64_t(q.x())) | (spread_bits(std::uint64_t(q.y())) << 1) |
+                               (spread_bits(std::uint64_t(q.z())) << 2);
+    key[t] = (code << 32) | t;
   }
-  I.nodes.reserve(2 * std::size_t(m) / 2 + 2);
-  I.nodes.emplace_back();
-  if (m > 0) I.build(0, 0, m, centre);
+  std::sort(key.begin(), key.end());
+  I.order.resize(m);
+  I.code.resize(m);
   I.corner.resize(3 * std::size_t(m));
-  for (std::uint32_t i = 0; i < m; ++i)
+  for (std::uint32_t i = 0; i < m; ++i) {
+    I.order[i] = std::uint32_t(key[i] & 0xffffffffu);
+    I.code[i] = key[i] >> 32;
     for (int c = 0; c < 3; ++c) I.corner[3 * i + std::size_t(c)] = mesh.positions.row(mesh.triangles(I.order[i], c)).transpose();
+  }
+  I.nodes.reserve(std::size_t(m) / 2 + 2);
+  I.nodes.emplace_back();
+  I.build(0, 0, m);
+  I.code = {};
 }
 TriangleIndex::~TriangleIndex() = default;
 TriangleIndex::TriangleIndex(TriangleIndex&&) noexcept = default;

@@ -29,10 +29,13 @@ Creature build(const CreatureOptions& o) {
   // Tail: a tapering capsule curling up at the back.
   c.parts.push_back({{-0.8, 0.05, 0}, {-1.75, 0.45, 0}, 0.17, 0.1});
   // Legs: pairs along the body, splayed outwards, down to the ground.
+  // Many legs are spread further and made slimmer so neighbours never
+  // touch (which would add handles).
   const std::uint32_t pairs = o.legs / 2;
+  const double span = pairs >= 4 ? 1.5 : 1.2, thigh = pairs >= 4 ? 0.14 : 0.17;
   for (std::uint32_t i = 0; i < pairs; ++i) {
-    const double x = pairs == 1 ? 0.0 : 0.6 - 1.2 * double(i) / double(pairs - 1);
-    for (int side : {-1, 1}) c.parts.push_back({{x, -0.15, side * 0.22}, {x + 0.1, -0.95, side * 0.55}, 0.17, 0.12});
+    const double x = pairs == 1 ? 0.0 : 0.5 * span - span * double(i) / double(pairs - 1);
+    for (int side : {-1, 1}) c.parts.push_back({{x, -0.15, side * 0.22}, {x + 0.1, -0.95, side * 0.55}, thigh, 0.12});
   }
   if (o.legs % 2 == 1) c.parts.push_back({{0.0, -0.2, 0.0}, {0.05, -0.95, 0.0}, 0.16, 0.12});
   return c;

@@ -24,7 +24,7 @@ struct CreatureOptions {
 std::vector<Eigen::Vector3d> creature_tips(const CreatureOptions& options);
 
 // Closed, oriented (outward), manifold triangle mesh of one component and
-// genus 0. Triangles grow like resolution^2 (about 40 r^2). Throws
+// genus 0. Triangles grow like resolution^2 (about 6 r^2 with four legs). Throws
 // std::invalid_argument for options out of range. Cost O(resolution^3).
 TriangleMesh make_creature(const CreatureOptions& options);
 
