@@ -1,9 +1,10 @@
 // pamesh — the command-line tool. It is a plain user of the C ABI: it
 // includes pam.h only and links the shared library, so it doubles as a check
-// that the public API is enough to inspect and export a PAM.
+// that the public API is enough to convert, inspect and export a PAM.
 //
+//   pamesh convert INPUT OUTPUT [options]     triangle mesh (or the built-in creature) -> PAM
 //   pamesh info FILE [--seed A B rib|spine]   describe a mesh file
-//   pamesh demo [OUTPUT_DIR]                  build, check and export the Figure 4 meshes
+//   pamesh demo [OUTPUT_DIR]                  convert the creature, build the Figure 4 meshes
 //   pamesh --version | help
 //
 // Exit status: 0 success (info: the file is a valid PAM), 1 not a PAM or any
@@ -11,6 +12,7 @@
 #include <pam.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cinttypes>
 #include <cmath>
@@ -37,19 +39,46 @@ using MeshPtr = std::unique_ptr<pam_mesh, MeshDeleter>;
 
 void print_usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: pamesh info FILE [--seed A B rib|spine]\n"
+               "usage: pamesh convert INPUT OUTPUT [options]\n"
+               "       pamesh info FILE [--seed A B rib|spine]\n"
                "       pamesh demo [OUTPUT_DIR]\n"
                "       pamesh --version\n"
                "       pamesh help\n"
                "\n"
-               "  info   read an OBJ, PLY or OFF file, check it is a Polar-Annular Mesh and\n"
-               "         print its counts and structure. Pure-quad and pure-triangle meshes\n"
-               "         need a seed edge (two adjacent vertex ids, 0-based in file order)\n"
-               "         and its kind.\n"
-               "  demo   build the example meshes (capsule, torus in both labellings,\n"
-               "         octahedron, three-branch junction), check them, print their\n"
-               "         skeletons and write OBJ and glTF files to OUTPUT_DIR\n"
-               "         (default: ./pamesh-demo).\n"
+               "  convert  turn a closed triangle mesh (OBJ, PLY or OFF) into a Polar-Annular\n"
+               "           Mesh by slicing a scalar field (§4) and write it as OBJ, PLY or OFF\n"
+               "           (by OUTPUT's extension), then print a quality report. INPUT may be\n"
+               "           the word 'creature' for the built-in branching example (write\n"
+               "           ./creature for a file of that name).\n"
+               "    --legs N            creature: number of legs, 0..8 (default 4)\n"
+               "    --resolution R      creature: grid cells along its length, 24..2000\n"
+               "                        (default 64)\n"
+               "    --slices N          levels over each part's range of the field (default 100)\n"
+               "    --edge L            edge length along the level curves (default: square\n"
+               "                        quads)\n"
+               "    --samples N         samples on the longest middle level curve\n"
+               "    --field KIND        auto (default: harmonic, tips found automatically),\n"
+               "                        harmonic (needs --constraint) or axis (needs --axis)\n"
+               "    --constraint V=X    harmonic: fix the field to X at vertex V (0-based in\n"
+               "                        file order); repeat, with at least two distinct values\n"
+               "    --axis X,Y,Z        axis: the field is the coordinate along this direction\n"
+               "    --uniform-levels    equal steps in the field instead of even spacing on\n"
+               "                        the surface\n"
+               "    --no-adaptive       one sample count per level instead of one per branch\n"
+               "    --no-fit            do not add levels where the PAM strays from the input\n"
+               "    --no-report         do not measure the distance to the input\n"
+               "    --skeleton FILE     write the line skeleton as OBJ (nodes as v, arcs as l)\n"
+               "    --gltf FILE         also export glTF 2.0 (.glb binary or .gltf text)\n"
+               "    --quiet             no progress bar and no report (errors only)\n"
+               "  info     read an OBJ, PLY or OFF file, check it is a Polar-Annular Mesh and\n"
+               "           print its counts and structure. Pure-quad and pure-triangle meshes\n"
+               "           need a seed edge (two adjacent vertex ids, 0-based in file order)\n"
+               "           and its kind.\n"
+               "  demo     convert the built-in creature (4 legs, resolution 64, 100 slices)\n"
+               "           and print its report, build the example meshes (capsule, torus in\n"
+               "           both labellings, octahedron, three-branch junction), check them,\n"
+               "           print their skeletons and write OBJ and glTF files to OUTPUT_DIR\n"
+               "           (default: ./pamesh-demo).\n"
                "\n"
                "exit status: 0 ok / valid PAM, 1 not a PAM or error, 2 bad usage\n");
 }
@@ -272,6 +301,416 @@ int cmd_info(int argc, char** argv) {
   return print_summary(mesh.get(), /*list_skeleton=*/false) ? kExitOk : kExitFailure;
 }
 
+// --- convert (§4) -------------------------------------------------------------
+
+// A triangle mesh held by the tool (the built-in creature).
+struct TriangleArrays {
+  std::vector<double> positions;     // 3 per vertex
+  std::vector<std::uint32_t> triangles;  // 3 per triangle
+  std::size_t vertex_count() const { return positions.size() / 3; }
+  std::size_t triangle_count() const { return triangles.size() / 3; }
+};
+
+// The built-in example through query-then-fill. The capacities passed are
+// the full array lengths (3 per vertex and per triangle), which is what the
+// library counts for this call.
+pam_status make_creature(TriangleArrays& t, std::uint32_t legs, std::uint32_t resolution) {
+  std::size_t nv = 0, nt = 0;
+  pam_status st = pam_example_creature(nullptr, 0, &nv, nullptr, 0, &nt, nullptr, legs, resolution);
+  if (st != PAM_OK) return st;
+  t.positions.resize(3 * nv);
+  t.triangles.resize(3 * nt);
+  st = pam_example_creature(t.positions.data(), t.positions.size(), &nv, t.triangles.data(),
+                            t.triangles.size(), &nt, nullptr, legs, resolution);
+  if (st == PAM_OK && (3 * nv != t.positions.size() || 3 * nt != t.triangles.size())) {
+    // The example is deterministic; a changed count would be a library bug.
+    std::fprintf(stderr, "pamesh: the creature changed size between two identical calls\n");
+    return PAM_ERR_INTERNAL;
+  }
+  return st;
+}
+
+// Writes and closes `f`, reporting a failure (disk full, ...) by path.
+bool close_written(std::FILE* f, const std::string& path) {
+  const bool ok = !std::ferror(f);
+  if (std::fclose(f) != 0 || !ok) {
+    std::fprintf(stderr, "pamesh: cannot write '%s': %s\n", path.c_str(), std::strerror(errno));
+    return false;
+  }
+  return true;
+}
+
+std::FILE* open_for_writing(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+    std::fprintf(stderr, "pamesh: cannot write '%s': %s\n", path.c_str(), std::strerror(errno));
+  return f;
+}
+
+// The triangle mesh as OBJ (1-based, %.17g so it reads back bit-identical).
+bool write_triangle_obj(const TriangleArrays& t, const std::string& path, const char* comment) {
+  std::FILE* f = open_for_writing(path);
+  if (!f) return false;
+  std::fprintf(f, "# %s: %zu vertices, %zu triangles\n", comment, t.vertex_count(),
+               t.triangle_count());
+  for (std::size_t v = 0; v < t.vertex_count(); ++v)
+    std::fprintf(f, "v %.17g %.17g %.17g\n", t.positions[3 * v], t.positions[3 * v + 1],
+                 t.positions[3 * v + 2]);
+  for (std::size_t i = 0; i < t.triangle_count(); ++i)
+    std::fprintf(f, "f %u %u %u\n", t.triangles[3 * i] + 1, t.triangles[3 * i + 1] + 1,
+                 t.triangles[3 * i + 2] + 1);
+  return close_written(f, path);
+}
+
+// The line skeleton of §3 as OBJ: one `v` per node (its barycentre), one `l`
+// per arc (a region joining two nodes; a self-loop repeats the node).
+bool write_skeleton_obj(const pam_mesh* mesh, const std::string& path) {
+  std::vector<double> nodes;
+  std::vector<std::uint8_t> kinds;
+  std::vector<std::uint32_t> arcs;
+  if (!fetch(nodes, 3,
+             [&](double* b, std::size_t cap, std::size_t* n) {
+               return pam_skeleton_get_nodes(b, nullptr, cap, n, mesh);
+             },
+             "skeleton nodes") ||
+      !fetch(kinds, 1,
+             [&](std::uint8_t* b, std::size_t cap, std::size_t* n) {
+               return pam_skeleton_get_nodes(nullptr, b, cap, n, mesh);
+             },
+             "skeleton node kinds") ||
+      !fetch(arcs, 2,
+             [&](std::uint32_t* b, std::size_t cap, std::size_t* n) {
+               return pam_skeleton_get_arcs(b, cap, n, mesh);
+             },
+             "skeleton arcs"))
+    return false;
+  std::FILE* f = open_for_writing(path);
+  if (!f) return false;
+  std::size_t by_kind[3] = {0, 0, 0};
+  for (const std::uint8_t k : kinds)
+    if (k < 3) ++by_kind[k];
+  std::fprintf(f,
+               "# pamesh line skeleton: %zu nodes (%zu poles, %zu loops, %zu junctions) as v, "
+               "%zu arcs as l\n",
+               kinds.size(), by_kind[PAM_NODE_POLE], by_kind[PAM_NODE_LOOP],
+               by_kind[PAM_NODE_JUNCTION], arcs.size() / 2);
+  for (std::size_t i = 0; i < nodes.size() / 3; ++i)
+    std::fprintf(f, "v %.17g %.17g %.17g\n", nodes[3 * i], nodes[3 * i + 1], nodes[3 * i + 2]);
+  for (std::size_t i = 0; i < arcs.size() / 2; ++i)
+    std::fprintf(f, "l %u %u\n", arcs[2 * i] + 1, arcs[2 * i + 1] + 1);
+  return close_written(f, path);
+}
+
+const char* stage_name(pam_convert_stage stage) {
+  switch (stage) {
+    case PAM_CONVERT_FIELD: return "field";
+    case PAM_CONVERT_EMBED: return "embed";
+    case PAM_CONVERT_FRONT: return "front";
+    case PAM_CONVERT_DUAL: return "dual";
+    case PAM_CONVERT_VALIDATE: return "validate";
+    case PAM_CONVERT_REPORT: return "report";
+  }
+  return "?";
+}
+constexpr int kStageCount = PAM_CONVERT_REPORT + 1;
+
+// A one-line progress bar on stderr, redrawn in place with '\r' and only
+// when what it shows changes. The conversion goes back to the embedding
+// when it refits (adding levels where the PAM strays from the input), so
+// the bar counts those passes instead of seeming to lose progress.
+class ProgressBar {
+ public:
+  static int callback(pam_convert_stage stage, double fraction, void* user) {
+    static_cast<ProgressBar*>(user)->draw(stage, fraction);
+    return 0;  // never cancels
+  }
+  // Ends the bar's line so that what follows starts on a fresh one.
+  void finish() {
+    if (!drawn_) return;
+    std::fputc('\n', stderr);
+    std::fflush(stderr);
+    drawn_ = false;
+  }
+
+ private:
+  void draw(pam_convert_stage stage, double fraction) {
+    const int s = int(stage);
+    if (s < stage_) ++refit_;
+    const int percent = int(std::lround(std::clamp(fraction, 0.0, 1.0) * 100));
+    if (s == stage_ && percent == percent_) return;
+    stage_ = s;
+    percent_ = percent;
+    constexpr int kWidth = 30;
+    char bar[kWidth + 1];
+    const int filled = percent * kWidth / 100;
+    for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '-';
+    bar[kWidth] = '\0';
+    char refit[24] = "";
+    if (refit_ > 0) std::snprintf(refit, sizeof refit, "  refit %d", refit_);
+    // Fixed-width fields so a shorter line fully covers the previous one.
+    std::fprintf(stderr, "\rconverting %d/%d %-8s [%s] %3d%%%-12s", s + 1, kStageCount,
+                 stage_name(stage), bar, percent, refit);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  int stage_ = -1, percent_ = -1, refit_ = 0;
+  bool drawn_ = false;
+};
+
+// The quality report as aligned "name: value" lines. Distances are shown as
+// percentages of the input's bounding-box diagonal.
+void print_report(const pam_convert_report& r, bool distance_measured) {
+  auto line = [](const char* name, const std::string& value) {
+    std::printf("  %-17s %s\n", name, value.c_str());
+  };
+  char buf[160];
+  std::printf("quality report:\n");
+  line("triangles in:", std::to_string(r.triangles_in));
+  line("parts:", std::to_string(r.components));
+  line("genus:", std::to_string(r.genus));
+  std::snprintf(buf, sizeof buf, "%u (%u inserted)", r.levels, r.inserted_levels);
+  line("levels:", buf);
+  line("faces out:", std::to_string(r.faces));
+  std::snprintf(buf, sizeof buf, "%.1f %% (%u quads, %u triangles)",
+                r.faces ? 100.0 * r.quads / r.faces : 0.0, r.quads, r.triangles);
+  line("quads:", buf);
+  line("poles:", std::to_string(r.poles));
+  line("regions:", std::to_string(r.regions));
+  line("skeleton nodes:", std::to_string(r.skeleton_nodes));
+  if (distance_measured) {
+    std::snprintf(buf, sizeof buf, "%.3f %% of the bounding-box diagonal (%.6g)",
+                  100 * r.max_distance, r.diagonal);
+    line("max distance:", buf);
+    std::snprintf(buf, sizeof buf, "%.3f %% of the bounding-box diagonal", 100 * r.rms_distance);
+    line("RMS distance:", buf);
+  } else {
+    line("max distance:", "not measured");
+    line("RMS distance:", "not measured");
+  }
+  std::snprintf(buf, sizeof buf, "%.3f s", r.field_seconds);
+  line("field time:", buf);
+  std::snprintf(buf, sizeof buf, "%.3f s", r.convert_seconds);
+  line("conversion time:", buf);
+}
+
+// Strict number parsing: the whole argument, no sign for counts.
+bool parse_u32(const char* s, std::uint32_t& out) {
+  if (!s || !*s || !std::isdigit(static_cast<unsigned char>(*s))) return false;
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(s, &end, 10);
+  if (errno || *end || v > UINT32_MAX) return false;
+  out = std::uint32_t(v);
+  return true;
+}
+
+bool parse_finite(std::string_view s, double& out) {
+  const std::string text(s);
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (errno == ERANGE || *end || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+// "X,Y,Z": three finite numbers, not all zero.
+bool parse_axis(std::string_view s, double out[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = s.find(',');
+    if ((k < 2) != (comma != std::string_view::npos)) return false;
+    if (!parse_finite(s.substr(0, comma), out[k])) return false;
+    s = k < 2 ? s.substr(comma + 1) : std::string_view();
+  }
+  return out[0] != 0 || out[1] != 0 || out[2] != 0;
+}
+
+// "V=VALUE": a vertex id and a finite value.
+bool parse_constraint(std::string_view s, std::uint32_t& vertex, double& value) {
+  const std::size_t eq = s.find('=');
+  if (eq == std::string_view::npos) return false;
+  const std::string id(s.substr(0, eq));
+  return parse_u32(id.c_str(), vertex) && parse_finite(s.substr(eq + 1), value);
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Saves the PAM and the optional skeleton and glTF files; prints what failed.
+bool write_outputs(const pam_mesh* mesh, const std::string& output, const std::string& skeleton,
+                   const std::string& gltf) {
+  bool ok = true;
+  pam_status st = pam_mesh_save(mesh, output.c_str());
+  if (st != PAM_OK) {
+    print_error("cannot write " + output, st);
+    ok = false;
+  }
+  if (!skeleton.empty() && !write_skeleton_obj(mesh, skeleton)) ok = false;
+  if (!gltf.empty() && (st = pam_mesh_export_gltf(mesh, gltf.c_str(), nullptr)) != PAM_OK) {
+    print_error("cannot write " + gltf, st);
+    ok = false;
+  }
+  return ok;
+}
+
+int cmd_convert(int argc, char** argv) {
+  std::vector<std::string> positional;
+  pam_convert_options options;
+  pam_convert_options_init(&options);
+  std::uint32_t legs = 4, resolution = 64;
+  bool legs_given = false, resolution_given = false, axis_given = false, quiet = false;
+  std::string field = "auto", skeleton, gltf;
+  std::vector<std::uint32_t> constraint_vertices;
+  std::vector<double> constraint_values;
+  for (int i = 0; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    // Options that take a value; `value` is that argument.
+    auto take = [&](const char*& value) {
+      if (i + 1 >= argc) return false;
+      value = argv[++i];
+      return true;
+    };
+    const char* v = nullptr;
+    if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "--uniform-levels") {
+      options.surface_spacing = 0;
+    } else if (a == "--no-adaptive") {
+      options.adaptive_sampling = 0;
+    } else if (a == "--no-fit") {
+      options.fit_tolerance = 0;
+    } else if (a == "--no-report") {
+      options.report_distance = 0;
+    } else if (a == "--legs" || a == "--resolution" || a == "--slices" || a == "--samples") {
+      std::uint32_t n = 0;
+      if (!take(v)) return usage_error(std::string(a) + " needs a number");
+      if (!parse_u32(v, n))
+        return usage_error(std::string(a) + ": '" + v + "' is not a non-negative integer");
+      if (a == "--legs") {
+        legs = n;
+        legs_given = true;
+      } else if (a == "--resolution") {
+        resolution = n;
+        resolution_given = true;
+      } else if (a == "--slices") {
+        if (n < 2) return usage_error("--slices must be at least 2");
+        options.slices = n;
+      } else {
+        if (n < 1) return usage_error("--samples must be at least 1");
+        options.zero_level_samples = n;
+      }
+    } else if (a == "--edge") {
+      if (!take(v)) return usage_error("--edge needs a length");
+      if (!parse_finite(v, options.target_edge) || !(options.target_edge > 0))
+        return usage_error(std::string("--edge: '") + v + "' is not a positive length");
+    } else if (a == "--field") {
+      if (!take(v)) return usage_error("--field needs auto, harmonic or axis");
+      field = v;
+      if (field != "auto" && field != "harmonic" && field != "axis")
+        return usage_error("--field: '" + field + "' is not auto, harmonic or axis");
+    } else if (a == "--axis") {
+      if (!take(v)) return usage_error("--axis needs X,Y,Z");
+      if (!parse_axis(v, options.axis))
+        return usage_error(std::string("--axis: '") + v +
+                           "' is not three finite numbers X,Y,Z, not all zero");
+      axis_given = true;
+    } else if (a == "--constraint") {
+      std::uint32_t vertex = 0;
+      double value = 0;
+      if (!take(v)) return usage_error("--constraint needs V=VALUE");
+      if (!parse_constraint(v, vertex, value))
+        return usage_error(std::string("--constraint: '") + v +
+                           "' is not V=VALUE (a vertex id and a finite number)");
+      constraint_vertices.push_back(vertex);
+      constraint_values.push_back(value);
+    } else if (a == "--skeleton" || a == "--gltf") {
+      if (!take(v)) return usage_error(std::string(a) + " needs a FILE");
+      (a == "--skeleton" ? skeleton : gltf) = v;
+    } else if (a.starts_with("-") && a.size() > 1) {
+      return usage_error("convert: unknown option '" + std::string(a) + "'");
+    } else {
+      positional.emplace_back(a);
+    }
+  }
+  if (positional.size() < 2)
+    return usage_error(positional.empty() ? "convert: missing INPUT and OUTPUT"
+                                          : "convert: missing OUTPUT");
+  if (positional.size() > 2)
+    return usage_error("convert: one INPUT and one OUTPUT, got also '" + positional[2] + "'");
+  const std::string& input = positional[0];
+  const std::string& output = positional[1];
+  const bool creature = input == "creature";
+  if (!creature && (legs_given || resolution_given))
+    return usage_error("--legs and --resolution apply to the built-in 'creature' only");
+  const std::string ext = lower_extension(output);
+  if (ext != ".obj" && ext != ".ply" && ext != ".off")
+    return usage_error("convert: OUTPUT must end in .obj, .ply or .off, not '" + output + "'");
+  if (!gltf.empty() && lower_extension(gltf) != ".glb" && lower_extension(gltf) != ".gltf")
+    return usage_error("--gltf: the file must end in .glb or .gltf, not '" + gltf + "'");
+  if (field == "axis") {
+    if (!axis_given) return usage_error("--field axis needs --axis X,Y,Z");
+    options.field = PAM_FIELD_COORDINATE;
+  } else if (axis_given) {
+    return usage_error("--axis applies to --field axis only");
+  }
+  if (field == "harmonic") {
+    if (constraint_vertices.empty())
+      return usage_error("--field harmonic needs --constraint V=VALUE (at least two values)");
+    options.field = PAM_FIELD_HARMONIC;
+    options.constraint_vertices = constraint_vertices.data();
+    options.constraint_values = constraint_values.data();
+    options.constraint_count = constraint_vertices.size();
+  } else if (!constraint_vertices.empty()) {
+    return usage_error("--constraint applies to --field harmonic only");
+  }
+
+  TriangleArrays arrays;
+  if (creature) {
+    const pam_status st = make_creature(arrays, legs, resolution);
+    // Out-of-range --legs / --resolution are usage errors; the library
+    // names the limit.
+    if (st == PAM_ERR_INVALID_ARGUMENT)
+      return usage_error(std::string("--legs or --resolution out of range (") +
+                         pam_last_error_message() + ")");
+    if (st != PAM_OK) {
+      print_error("cannot build the creature", st);
+      return kExitFailure;
+    }
+  }
+  ProgressBar bar;
+  if (!quiet) {
+    options.progress = &ProgressBar::callback;
+    options.progress_user = &bar;
+  }
+  pam_convert_report report{};
+  report.struct_size = sizeof report;
+  pam_mesh* raw = nullptr;
+  const pam_status st =
+      creature ? pam_convert_run(&raw, &report, arrays.positions.data(), arrays.vertex_count(),
+                                 arrays.triangles.data(), arrays.triangle_count(), &options)
+               : pam_convert_file(&raw, &report, input.c_str(), &options);
+  bar.finish();
+  MeshPtr mesh(raw);
+  if (st != PAM_OK) {
+    print_error(creature ? std::string("cannot convert the built-in creature")
+                         : "cannot convert " + input,
+                st);
+    return kExitFailure;
+  }
+  if (!write_outputs(mesh.get(), output, skeleton, gltf)) return kExitFailure;
+  if (quiet) return kExitOk;
+  std::printf("converted %s into %s\n", creature ? "the built-in creature" : input.c_str(),
+              output.c_str());
+  print_report(report, options.report_distance != 0);
+  if (!skeleton.empty()) std::printf("wrote the skeleton to %s\n", skeleton.c_str());
+  if (!gltf.empty()) std::printf("wrote glTF to %s\n", gltf.c_str());
+  return kExitOk;
+}
+
 // §3.1 in action: open a capsule along two rib edges of its middle loop and
 // attach a branch (an open capsule of 4 ribs) there, through the C ABI.
 pam_status make_capsule_with_branch(pam_mesh** out) {
@@ -319,6 +758,57 @@ struct DemoMesh {
   MeshPtr mesh;
 };
 
+// The §4 pipeline on the built-in creature: writes its triangle mesh, the
+// PAM, the line skeleton and a glTF to `dir` (counting them in `written`)
+// and prints the quality report and the PAM's summary. False on any failure.
+bool demo_creature(const std::filesystem::path& dir, std::size_t& written) {
+  constexpr std::uint32_t kLegs = 4, kResolution = 64, kSlices = 100;
+  std::printf("== creature (built-in example: %u legs, resolution %u, %u slices)\n", kLegs,
+              kResolution, kSlices);
+  TriangleArrays t;
+  pam_status st = make_creature(t, kLegs, kResolution);
+  if (st != PAM_OK) {
+    print_error("cannot build the creature", st);
+    return false;
+  }
+  bool ok = true;
+  const std::string input = (dir / "creature_input.obj").string();
+  if (write_triangle_obj(t, input, "pamesh example creature (triangle mesh)")) ++written;
+  else ok = false;
+
+  pam_convert_options options;
+  pam_convert_options_init(&options);
+  options.slices = kSlices;
+  pam_convert_report report{};
+  report.struct_size = sizeof report;
+  pam_mesh* raw = nullptr;
+  st = pam_convert_run(&raw, &report, t.positions.data(), t.vertex_count(), t.triangles.data(),
+                       t.triangle_count(), &options);
+  MeshPtr mesh(raw);
+  if (st != PAM_OK) {
+    print_error("cannot convert the creature", st);
+    return false;
+  }
+  print_report(report, options.report_distance != 0);
+  if (!print_summary(mesh.get(), /*list_skeleton=*/false)) ok = false;
+  const std::string pam_obj = (dir / "creature_pam.obj").string();
+  const std::string skeleton = (dir / "creature_skeleton.obj").string();
+  const std::string glb = (dir / "creature_pam.glb").string();
+  if ((st = pam_mesh_save(mesh.get(), pam_obj.c_str())) == PAM_OK) ++written;
+  else {
+    print_error("cannot write " + pam_obj, st);
+    ok = false;
+  }
+  if (write_skeleton_obj(mesh.get(), skeleton)) ++written;
+  else ok = false;
+  if ((st = pam_mesh_export_gltf(mesh.get(), glb.c_str(), nullptr)) == PAM_OK) ++written;
+  else {
+    print_error("cannot write " + glb, st);
+    ok = false;
+  }
+  return ok;
+}
+
 int cmd_demo(int argc, char** argv) {
   if (argc > 1) return usage_error("demo: at most one OUTPUT_DIR");
   if (argc == 1 && argv[0][0] == '-' && argv[0][1] != '\0')
@@ -332,7 +822,8 @@ int cmd_demo(int argc, char** argv) {
     return kExitFailure;
   }
 
-  bool all_ok = true;
+  std::size_t written = 0;
+  bool all_ok = demo_creature(dir, written);
   std::vector<DemoMesh> meshes;
   auto add = [&](const char* name, pam_status st, pam_mesh* m) {
     if (st != PAM_OK) {
@@ -364,10 +855,9 @@ int cmd_demo(int argc, char** argv) {
   st = make_capsule_with_branch(&m);
   add("capsule_branch", st, m);
 
-  std::size_t written = 0;
   bool first = true;
   for (const DemoMesh& d : meshes) {
-    std::printf("%s== %s\n", first ? "" : "\n", d.name.c_str());
+    std::printf("\n== %s\n", d.name.c_str());
     if (!print_summary(d.mesh.get(), /*list_skeleton=*/true)) all_ok = false;
     std::vector<std::string> files = {d.name + ".obj", d.name + ".glb"};
     // One text glTF (buffer embedded as a data URI) to show both encodings.
@@ -407,6 +897,7 @@ int main(int argc, char** argv) {
     print_usage(stdout);
     return kExitOk;
   }
+  if (cmd == "convert") return cmd_convert(argc - 2, argv + 2);
   if (cmd == "info") return cmd_info(argc - 2, argv + 2);
   if (cmd == "demo") return cmd_demo(argc - 2, argv + 2);
   return usage_error("unknown command '" + std::string(cmd) + "'");

@@ -260,5 +260,18 @@ void test_split_component_errors_change_nothing(void);
 void test_field_harmonic_octahedron(void);
 void test_field_harmonic_errors(void);
 void test_field_coordinate(void);
+void test_convert_options_init(void);
+void test_example_creature(void);
+void test_convert_creature(void);
+void test_convert_distance(void);
+void test_convert_two_parts(void);
+void test_convert_harmonic_constraints(void);
+void test_convert_coordinate_field(void);
+void test_convert_given_field(void);
+void test_convert_auto_constraints(void);
+void test_convert_progress(void);
+void test_convert_cancel(void);
+void test_convert_bad_input(void);
+void test_convert_file(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

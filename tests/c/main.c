@@ -203,6 +203,19 @@ static const test_case k_tests[] = {
     TEST(test_field_harmonic_octahedron),
     TEST(test_field_harmonic_errors),
     TEST(test_field_coordinate),
+    TEST(test_convert_options_init),
+    TEST(test_example_creature),
+    TEST(test_convert_creature),
+    TEST(test_convert_distance),
+    TEST(test_convert_two_parts),
+    TEST(test_convert_harmonic_constraints),
+    TEST(test_convert_coordinate_field),
+    TEST(test_convert_given_field),
+    TEST(test_convert_auto_constraints),
+    TEST(test_convert_progress),
+    TEST(test_convert_cancel),
+    TEST(test_convert_bad_input),
+    TEST(test_convert_file),
 };
 
 int main(int argc, char** argv) {
