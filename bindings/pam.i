@@ -28,11 +28,41 @@
  *  - Handles are plain pointers, not owned by Python: as in C, a destroyed
  *    handle must not be used again. pamesh.Mesh is the safe owner.
  *
- * The module is built without -threads: the GIL is held during every call,
- * so calls on one handle from several Python threads are serialised, which
- * is what the one-handle-one-thread rule of pam.h requires.
+ *  - Conversion (pam_convert_run, pam_convert_file, pam_convert_field):
+ *    pam_convert_options is a proxy whose scalar members are set as usual
+ *    (axis as a sequence of 3 numbers). Its pointer members are Python
+ *    attributes the proxy keeps a reference to: constraint_vertices (uint32)
+ *    and constraint_values (float64), equally long (constraint_count is
+ *    their length), field_values (float64, one per vertex) and progress, a
+ *    callable progress(stage: int, fraction: float) whose true result
+ *    cancels (PAM_ERR_CANCELLED). An exception raised by progress cancels
+ *    the call too, and the wrapper raises it instead of returning a status.
+ *    Ctrl-C during a conversion cancels it and raises KeyboardInterrupt.
+ *    pam_convert_file refuses field_values (the call cannot bound them by
+ *    the file's vertex count). A pam_convert_report whose struct_size is 0
+ *    gets the size this module was built with.
+ *  - pam_example_creature(out_positions, out_triangles, out_tips, legs,
+ *    resolution): positions float64 and triangles uint32 in rows of 3 (or
+ *    None); out_tips (None or float64) must hold legs + 2 rows of 3.
+ *
+ * Threads: the GIL is held during every call, so calls on one handle from
+ * several Python threads are serialised, which is what the
+ * one-handle-one-thread rule of pam.h requires. The exceptions are the calls
+ * that touch no existing handle and may run long — the conversion calls,
+ * pam_field_harmonic and pam_example_creature: they release the GIL, so
+ * other Python threads run meanwhile, and the progress trampoline takes it
+ * back (PyGILState_Ensure) to call into Python.
  */
-%module(package="pamesh") capi
+%module(package="pamesh", threads="1") capi
+
+/* GIL released only where listed (see above). */
+%nothread;
+%thread pam_convert_run;
+%thread pam_convert_file;
+%thread pam_convert_field;
+%thread pam_convert_auto_constraints;
+%thread pam_field_harmonic;
+%thread pam_example_creature;
 
 %{
 #include <stdint.h>
@@ -140,10 +170,11 @@ static void pamesh_release_buffer(Py_buffer* view) {
     if (view->obj != NULL) PyBuffer_Release(view);
 }
 
-/* Scalars per row of each output buffer that is passed with its own
- * capacity, by function and parameter. The capacity C receives counts rows
- * (vertices, edges, nodes, ...), so a missing entry here must be a compile
- * error rather than a silent guess: the typemaps paste these names. */
+/* Scalars per row of each output buffer with a capacity (its own, or one
+ * shared with a second buffer), by function and parameter. The capacity C
+ * receives counts rows (vertices, edges, nodes, ...), so a missing entry
+ * here must be a compile error rather than a silent guess: the typemaps
+ * paste these names. */
 #define PAMESH_ROWS(function, parameter) PAMESH_ROWS_##function##__##parameter
 #define PAMESH_ROWS_pam_mesh_get_positions__out_positions 3
 #define PAMESH_ROWS_pam_mesh_get_faces__out_sizes 1
@@ -165,6 +196,189 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_skeleton_get_branch__out_faces 1
 #define PAMESH_ROWS_pam_skeleton_get_branch__out_vertices 1
 #define PAMESH_ROWS_pam_skeleton_get_spine_chain__out_vertices 1
+#define PAMESH_ROWS_pam_mesh_get_edges__out_vertices 2
+#define PAMESH_ROWS_pam_skeleton_get_nodes__out_positions 3
+#define PAMESH_ROWS_pam_field_harmonic__out_values 1
+#define PAMESH_ROWS_pam_field_coordinate__out_values 1
+#define PAMESH_ROWS_pam_convert_field__out_values 1
+#define PAMESH_ROWS_pam_convert_auto_constraints__out_vertices 1
+#define PAMESH_ROWS_pam_convert_auto_constraints__out_values 1
+#define PAMESH_ROWS_pam_example_creature__out_positions 3
+#define PAMESH_ROWS_pam_example_creature__out_triangles 3
+
+/* --- conversion: options with Python-held arrays and a progress callback --- */
+
+/* Everything one conversion call holds: the options copy C reads (first
+ * member, so a pointer to it is a pointer to the whole record), the views of
+ * the arrays it points into, the Python callback, and an exception the
+ * callback raised, kept until the call has returned. */
+typedef struct pamesh_convert_call {
+    pam_convert_options options;
+    Py_buffer constraint_vertices, constraint_values, field_values;
+    size_t field_rows;
+    PyObject* progress;
+    PyObject* error_type;
+    PyObject* error_value;
+    PyObject* error_traceback;
+} pamesh_convert_call;
+
+static void pamesh_convert_call_clear(pamesh_convert_call* call) {
+    memset(call, 0, sizeof(*call));
+}
+
+/* Stash the exception in flight, to be raised once C has returned. */
+static void pamesh_convert_call_fetch(pamesh_convert_call* call) {
+    if (call->error_type != NULL) {
+        PyErr_Clear();
+        return;
+    }
+#if PY_VERSION_HEX >= 0x030C0000
+    call->error_value = PyErr_GetRaisedException();
+    call->error_type = call->error_value != NULL ? (PyObject*)Py_TYPE(call->error_value) : NULL;
+    Py_XINCREF(call->error_type);
+#else
+    PyErr_Fetch(&call->error_type, &call->error_value, &call->error_traceback);
+    PyErr_NormalizeException(&call->error_type, &call->error_value, &call->error_traceback);
+#endif
+}
+
+/* pam_progress_fn for every wrapped conversion. The wrapper may have
+ * released the GIL around the C call, so take it for the Python work. An
+ * exception (from the callback, from the truth test of its result, or a
+ * pending signal such as Ctrl-C) cancels; later calls cancel at once. */
+static int pamesh_progress_trampoline(pam_convert_stage stage, double fraction, void* user) {
+    pamesh_convert_call* call = (pamesh_convert_call*)user;
+    PyGILState_STATE gil;
+    int cancel = 0;
+    gil = PyGILState_Ensure();
+    if (call->error_type != NULL) {
+        cancel = 1;
+    } else if (PyErr_CheckSignals() < 0) {
+        pamesh_convert_call_fetch(call);
+        cancel = 1;
+    } else if (call->progress != NULL) {
+        PyObject* result = PyObject_CallFunction(call->progress, "id", (int)stage, fraction);
+        if (result == NULL) {
+            pamesh_convert_call_fetch(call);
+            cancel = 1;
+        } else {
+            const int truth = PyObject_IsTrue(result);
+            Py_DECREF(result);
+            if (truth < 0) {
+                pamesh_convert_call_fetch(call);
+                cancel = 1;
+            } else {
+                cancel = truth;
+            }
+        }
+    }
+    PyGILState_Release(gil);
+    return cancel;
+}
+
+/* An attribute of the options proxy, None when absent; a new reference,
+ * NULL with an exception set on failure. */
+static PyObject* pamesh_held(PyObject* options, const char* name) {
+    PyObject* value = PyObject_GetAttrString(options, name);
+    if (value == NULL && PyErr_ExceptionMatches(PyExc_AttributeError)) {
+        PyErr_Clear();
+        Py_INCREF(Py_None);
+        return Py_None;
+    }
+    return value;
+}
+
+/* Fill `call` from the Python argument: None (the defaults) or a
+ * pam_convert_options proxy with its held arrays and callback. Returns 0,
+ * or -1 with an exception set; pamesh_convert_call_end releases whatever
+ * was acquired either way. */
+static int pamesh_convert_call_begin(pamesh_convert_call* call, PyObject* input, swig_type_info* type) {
+    PyObject* value;
+    size_t vertex_rows = 0, value_rows = 0;
+    int failed;
+    if (input == Py_None) {
+        pam_convert_options_init(&call->options);
+    } else {
+        void* pointer = NULL;
+        if (!SWIG_IsOK(SWIG_ConvertPtr(input, &pointer, type, 0)) || pointer == NULL) {
+            PyErr_Format(PyExc_TypeError, "argument 'options' must be None or a pam_convert_options, not %.100s",
+                         Py_TYPE(input)->tp_name);
+            return -1;
+        }
+        call->options = *(const pam_convert_options*)pointer;
+        call->options.constraint_vertices = NULL;
+        call->options.constraint_values = NULL;
+        call->options.constraint_count = 0;
+        call->options.field_values = NULL;
+
+        if ((value = pamesh_held(input, "constraint_vertices")) == NULL) return -1;
+        failed = pamesh_get_buffer(value, &call->constraint_vertices, PAMESH_UNSIGNED, sizeof(uint32_t), 0, 1,
+                                   "constraint_vertices", &vertex_rows);
+        Py_DECREF(value);
+        if (failed < 0) return -1;
+        if ((value = pamesh_held(input, "constraint_values")) == NULL) return -1;
+        failed = pamesh_get_buffer(value, &call->constraint_values, PAMESH_FLOAT, sizeof(double), 0, 1,
+                                   "constraint_values", &value_rows);
+        Py_DECREF(value);
+        if (failed < 0) return -1;
+        if (vertex_rows != value_rows) {
+            PyErr_Format(PyExc_ValueError, "%zu constraint_vertices but %zu constraint_values", vertex_rows,
+                         value_rows);
+            return -1;
+        }
+        call->options.constraint_vertices = (const uint32_t*)call->constraint_vertices.buf;
+        call->options.constraint_values = (const double*)call->constraint_values.buf;
+        call->options.constraint_count = vertex_rows;
+
+        if ((value = pamesh_held(input, "field_values")) == NULL) return -1;
+        failed = pamesh_get_buffer(value, &call->field_values, PAMESH_FLOAT, sizeof(double), 0, 1, "field_values",
+                                   &call->field_rows);
+        Py_DECREF(value);
+        if (failed < 0) return -1;
+        call->options.field_values = (const double*)call->field_values.buf;
+
+        if ((value = pamesh_held(input, "progress")) == NULL) return -1;
+        if (value == Py_None) {
+            Py_DECREF(value);
+        } else if (!PyCallable_Check(value)) {
+            PyErr_Format(PyExc_TypeError, "options.progress must be None or callable, not %.100s",
+                         Py_TYPE(value)->tp_name);
+            Py_DECREF(value);
+            return -1;
+        } else {
+            call->progress = value; /* the reference is the call's */
+        }
+    }
+    /* Always through the trampoline, so Ctrl-C cancels a long conversion. */
+    call->options.progress = pamesh_progress_trampoline;
+    call->options.progress_user = call;
+    return 0;
+}
+
+/* After the C call: raise the callback's exception, if any (1), else 0. */
+static int pamesh_convert_call_raise(pamesh_convert_call* call) {
+    if (call->error_type == NULL) return 0;
+#if PY_VERSION_HEX >= 0x030C0000
+    Py_CLEAR(call->error_type);
+    PyErr_SetRaisedException(call->error_value);
+#else
+    PyErr_Restore(call->error_type, call->error_value, call->error_traceback);
+    call->error_type = NULL;
+#endif
+    call->error_value = NULL;
+    call->error_traceback = NULL;
+    return 1;
+}
+
+static void pamesh_convert_call_end(pamesh_convert_call* call) {
+    pamesh_release_buffer(&call->constraint_vertices);
+    pamesh_release_buffer(&call->constraint_values);
+    pamesh_release_buffer(&call->field_values);
+    Py_CLEAR(call->progress);
+    Py_CLEAR(call->error_type);
+    Py_CLEAR(call->error_value);
+    Py_CLEAR(call->error_traceback);
+}
 %}
 
 %include "stdint.i"
@@ -193,7 +407,8 @@ static void pamesh_release_buffer(Py_buffer* view) {
 %apply size_t* PAMESH_OUT_SIZE { size_t* out_count, size_t* out_face_count,
                                  size_t* out_index_count, size_t* out_length,
                                  size_t* out_new_vertex_count, size_t* out_loop_count,
-                                 size_t* out_vertex_count, size_t* out_node_count };
+                                 size_t* out_vertex_count, size_t* out_node_count,
+                                 size_t* out_triangle_count };
 
 %typemap(in, numinputs=0) uint32_t* PAMESH_OUT_ID (uint32_t value = 0) {
     $1 = &value;
@@ -268,9 +483,9 @@ PAMESH_OUT_BUFFER(char, PAMESH_UNSIGNED)
  * buffer brings the capacity, and a check typemap, which runs after every
  * argument is converted, lowers the capacity to the smaller of the two
  * buffers given. */
-%define PAMESH_OUT_ROWS(CTYPE, KIND, ROW, NAME)
+%define PAMESH_OUT_ROWS(CTYPE, KIND, NAME)
 %typemap(in) CTYPE* NAME (Py_buffer view, size_t rows = 0) {
-    if (pamesh_get_buffer($input, &view, KIND, sizeof(CTYPE), 1, ROW, "NAME", &rows) < 0)
+    if (pamesh_get_buffer($input, &view, KIND, sizeof(CTYPE), 1, PAMESH_ROWS($symname, NAME), "NAME", &rows) < 0)
         SWIG_fail;
     $1 = ($1_ltype)view.buf;
 }
@@ -285,8 +500,14 @@ PAMESH_OUT_BUFFER(char, PAMESH_UNSIGNED)
 }
 %enddef
 
-PAMESH_OUT_ROWS(uint32_t, PAMESH_UNSIGNED, 2, out_vertices)
-PAMESH_OUT_ROWS(double, PAMESH_FLOAT, 3, out_positions)
+PAMESH_OUT_ROWS(uint32_t, PAMESH_UNSIGNED, out_vertices)
+PAMESH_OUT_ROWS(double, PAMESH_FLOAT, out_positions)
+
+/* pam_convert_auto_constraints: vertices and values share one capacity. */
+%apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_values, size_t capacity) };
+%typemap(check) (uint32_t* out_vertices, double* out_values, size_t capacity) {
+    if ($1 != NULL && ($2 == NULL || rows$argnum < $3)) $3 = rows$argnum;
+}
 
 /* ------------------------------------------------------------------ */
 /* Input buffers                                                      */
@@ -419,8 +640,174 @@ PAMESH_IN_BUFFER_REVERSED(double, PAMESH_FLOAT, 3, positions, count)
 }
 
 /* ------------------------------------------------------------------ */
+/* Scalar fields and conversion (§4)                                  */
+/* ------------------------------------------------------------------ */
+
+/* Triangle meshes: triangles as uint32 rows of 3, their count from the buffer. */
+PAMESH_IN_BUFFER(uint32_t, PAMESH_UNSIGNED, 3, triangles, triangle_count)
+
+/* pam_field_harmonic(..., constraint_vertices, constraint_values, count):
+ * Python passes the two arrays (uint32 and float64, equally long); the
+ * count is their length. */
+%typemap(in) const uint32_t* constraint_vertices (Py_buffer view, size_t rows = 0) {
+    if (pamesh_get_buffer($input, &view, PAMESH_UNSIGNED, sizeof(uint32_t), 0, 1, "constraint_vertices",
+                          &rows) < 0)
+        SWIG_fail;
+    $1 = ($1_ltype)view.buf;
+}
+%typemap(arginit) const uint32_t* constraint_vertices {
+    view$argnum.obj = NULL;
+}
+%typemap(freearg) const uint32_t* constraint_vertices {
+    pamesh_release_buffer(&view$argnum);
+}
+PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 1, constraint_values, constraint_count)
+%typemap(check) (const uint32_t* constraint_vertices, const double* constraint_values, size_t constraint_count) {
+    if (rows$argnum != $3) {
+        PyErr_Format(PyExc_ValueError, "%zu constraint_vertices but %zu constraint_values", rows$argnum, $3);
+        SWIG_fail;
+    }
+}
+
+/* The axis of pam_field_coordinate: exactly 3 float64 (or None). */
+%typemap(in) const double axis[3] (Py_buffer view, size_t rows = 0) {
+    if (pamesh_get_buffer($input, &view, PAMESH_FLOAT, sizeof(double), 0, 3, "axis", &rows) < 0)
+        SWIG_fail;
+    if (view.obj != NULL && rows != 1) {
+        PyErr_SetString(PyExc_ValueError, "argument 'axis' must be None or hold exactly 3 float64");
+        SWIG_fail;
+    }
+    $1 = ($1_ltype)view.buf;
+}
+%typemap(arginit) const double axis[3] {
+    view$argnum.obj = NULL;
+}
+%typemap(freearg) const double axis[3] {
+    pamesh_release_buffer(&view$argnum);
+}
+
+/* pam_example_creature's buffers: rows of 3, capacities in vertices and
+ * triangles. */
+%apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_positions, size_t position_capacity) };
+%apply (uint32_t* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) {
+    (uint32_t* out_triangles, size_t triangle_capacity)
+};
+
+/* The creature's tips: None, or float64 rows of 3, at least legs + 2 of them
+ * (the call writes that many and takes no capacity). */
+%typemap(in) double* out_tips (Py_buffer view, size_t rows = 0) {
+    if (pamesh_get_buffer($input, &view, PAMESH_FLOAT, sizeof(double), 1, 3, "out_tips", &rows) < 0) SWIG_fail;
+    $1 = ($1_ltype)view.buf;
+}
+%typemap(arginit) double* out_tips {
+    view$argnum.obj = NULL;
+}
+%typemap(freearg) double* out_tips {
+    pamesh_release_buffer(&view$argnum);
+}
+%typemap(check) (double* out_tips, uint32_t legs) {
+    if ($1 != NULL && rows$argnum < (size_t)$2 + 2) {
+        PyErr_Format(PyExc_ValueError, "argument 'out_tips' holds %zu rows of 3; legs + 2 = %zu are written",
+                     rows$argnum, (size_t)$2 + 2);
+        SWIG_fail;
+    }
+}
+
+/* The conversion options: see the header comment of this file. */
+%typemap(in) const pam_convert_options* options (pamesh_convert_call call) {
+    if (pamesh_convert_call_begin(&call, $input, $descriptor(pam_convert_options*)) < 0) SWIG_fail;
+    $1 = &call.options;
+}
+%typemap(arginit) const pam_convert_options* options {
+    pamesh_convert_call_clear(&call$argnum);
+}
+%typemap(argout) const pam_convert_options* options {
+    if (pamesh_convert_call_raise(&call$argnum)) {
+        Py_XDECREF($result);
+        $result = NULL;
+        SWIG_fail;
+    }
+}
+%typemap(freearg) const pam_convert_options* options {
+    pamesh_convert_call_end(&call$argnum);
+}
+/* A given field must hold one value per vertex: C reads vertex_count of
+ * them. $5 points to the first member of the call record. */
+%typemap(check) (const double* positions, size_t vertex_count, const uint32_t* triangles, size_t triangle_count,
+                 const pam_convert_options* options) {
+    if ($5->field == PAM_FIELD_GIVEN && $5->field_values != NULL &&
+        ((const pamesh_convert_call*)$5)->field_rows != $2) {
+        PyErr_Format(PyExc_ValueError, "options.field_values holds %zu values for %zu vertices",
+                     ((const pamesh_convert_call*)$5)->field_rows, $2);
+        SWIG_fail;
+    }
+}
+%typemap(check) (const char* path, const pam_convert_options* options) {
+    if ($2->field == PAM_FIELD_GIVEN && $2->field_values != NULL) {
+        PyErr_SetString(PyExc_ValueError,
+                        "pam_convert_file cannot check field_values against the file's vertex count; "
+                        "read the mesh and call pam_convert_run");
+        SWIG_fail;
+    }
+}
+
+/* Reports: a struct_size of 0 means the size this module was built with. */
+%typemap(check) pam_convert_report* report {
+    if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_convert_report);
+}
+
+/* ------------------------------------------------------------------ */
 /* Structs                                                            */
 /* ------------------------------------------------------------------ */
+
+/* pam_convert_options: the pointer members are Python attributes (see the
+ * header comment); the proxy keeps the objects, the call reads them. */
+%ignore pam_convert_options::constraint_vertices;
+%ignore pam_convert_options::constraint_values;
+%ignore pam_convert_options::constraint_count;
+%ignore pam_convert_options::field_values;
+%ignore pam_convert_options::progress;
+%ignore pam_convert_options::progress_user;
+%extend pam_convert_options {
+%pythoncode %{
+    def _held(name, doc):
+        key = "_held_" + name
+        return property(lambda self: self.__dict__.get(key),
+                        lambda self, value: self.__dict__.__setitem__(key, value),
+                        doc=doc)
+
+    constraint_vertices = _held("constraint_vertices", "PAM_FIELD_HARMONIC: uint32 vertex ids, or None")
+    constraint_values = _held("constraint_values", "PAM_FIELD_HARMONIC: float64 values, as many as the ids")
+    field_values = _held("field_values", "PAM_FIELD_GIVEN: float64, one per vertex, or None")
+    progress = _held("progress", "None or progress(stage: int, fraction: float); a true result cancels")
+    del _held
+%}
+}
+
+/* The coordinate axis: read as a tuple, set from any 3 numbers. */
+%typemap(out) double axis[ANY] {
+    $result = Py_BuildValue("(ddd)", $1[0], $1[1], $1[2]);
+    if ($result == NULL) SWIG_fail;
+}
+%typemap(in) double axis[3] (double temp[3]) {
+    PyObject* sequence = PySequence_Fast($input, "axis must be a sequence of 3 numbers");
+    Py_ssize_t i;
+    if (sequence == NULL) SWIG_fail;
+    if (PySequence_Fast_GET_SIZE(sequence) != 3) {
+        Py_DECREF(sequence);
+        PyErr_SetString(PyExc_ValueError, "axis must be a sequence of 3 numbers");
+        SWIG_fail;
+    }
+    for (i = 0; i < 3; ++i) {
+        temp[i] = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(sequence, i));
+        if (temp[i] == -1.0 && PyErr_Occurred()) {
+            Py_DECREF(sequence);
+            SWIG_fail;
+        }
+    }
+    Py_DECREF(sequence);
+    $1 = temp;
+}
 
 /* Violations are filled by the library; Python only reads them. */
 %immutable pam_violation::rule;

@@ -21,6 +21,7 @@ ERROR_CLASSES = {
     Status.GROUP_STATE: pamesh.GroupStateError,
     Status.CANCELLED: pamesh.CancelledError,
     Status.OUT_OF_MEMORY: pamesh.OutOfMemoryError,
+    Status.CONVERSION_FAILED: pamesh.ConversionFailedError,
     Status.INTERNAL: pamesh.InternalError,
 }
 
@@ -33,7 +34,7 @@ def test_every_status_has_its_class():
         assert cls.status == status
         assert cls("why").status_name == pamesh.capi.pam_status_name(status)
     # The numbers are part of the ABI.
-    assert [int(s) for s in Status] == [0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10, -11, -12, -13, -99]
+    assert [int(s) for s in Status] == [0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10, -11, -12, -13, -14, -99]
     assert pamesh.error_class(-1234) is pamesh.Error
     # Built-in bases where they mean the same.
     assert issubclass(pamesh.PamIOError, OSError)

@@ -9,6 +9,13 @@ rib loops embed a line skeleton in the connectivity.
     ...     mesh.counts.poles
     2
 
+Triangle meshes become PAMs by slicing a scalar field (§4):
+
+    >>> positions, triangles, tips = pamesh.example_creature(legs=4, resolution=32)
+    >>> mesh, report = pamesh.convert(positions, triangles, slices=40)
+    >>> report["poles"]
+    6
+
 Arrays go in and out as numpy arrays (positions (n, 3) float64, ids
 uint32). Failures raise subclasses of pamesh.Error carrying the library's
 status code and message. The one-to-one mirror of the C API is
@@ -20,6 +27,7 @@ from ._errors import (
     AmbiguousLabellingError,
     BufferTooSmallError,
     CancelledError,
+    ConversionFailedError,
     Error,
     GroupStateError,
     InternalError,
@@ -45,11 +53,23 @@ from ._mesh import (
     octahedron,
     torus,
 )
+from ._convert import (
+    REPORT_FIELDS,
+    auto_constraints,
+    convert,
+    convert_field,
+    convert_file,
+    example_creature,
+    field_coordinate,
+    field_harmonic,
+)
 from ._types import (
     Branch,
+    ConvertStage,
     Counts,
     EdgeKind,
     Element,
+    FieldKind,
     JournalInfo,
     NodeKind,
     RegionKind,
@@ -77,10 +97,13 @@ __all__ = [
     "Branch",
     "BufferTooSmallError",
     "CancelledError",
+    "ConversionFailedError",
+    "ConvertStage",
     "Counts",
     "EdgeKind",
     "Element",
     "Error",
+    "FieldKind",
     "GroupStateError",
     "InternalError",
     "InvalidArgumentError",
@@ -96,14 +119,22 @@ __all__ = [
     "OutOfMemoryError",
     "OutOfRangeError",
     "PamIOError",
+    "REPORT_FIELDS",
     "RegionKind",
     "Rule",
     "Status",
     "Violation",
+    "auto_constraints",
     "branch",
     "capi",
     "capsule",
+    "convert",
+    "convert_field",
+    "convert_file",
     "error_class",
+    "example_creature",
+    "field_coordinate",
+    "field_harmonic",
     "from_arrays",
     "from_polygons",
     "junction",

@@ -112,6 +112,14 @@ class OutOfMemoryError(Error, MemoryError):
     status = _c.PAM_ERR_OUT_OF_MEMORY
 
 
+class ConversionFailedError(Error):
+    """The scalar field cannot be sliced into a PAM (a degenerate critical
+    point no level separates); the message says where. Perturb the field or
+    choose other constraints."""
+
+    status = _c.PAM_ERR_CONVERSION_FAILED
+
+
 class InternalError(Error):
     """A bug in pamesh: please report it."""
 
@@ -134,6 +142,7 @@ _BY_STATUS: Dict[int, Type[Error]] = {
         GroupStateError,
         CancelledError,
         OutOfMemoryError,
+        ConversionFailedError,
         InternalError,
     )
 }

@@ -32,6 +32,7 @@ class Status(enum.IntEnum):
     GROUP_STATE = _c.PAM_ERR_GROUP_STATE
     CANCELLED = _c.PAM_ERR_CANCELLED
     OUT_OF_MEMORY = _c.PAM_ERR_OUT_OF_MEMORY
+    CONVERSION_FAILED = _c.PAM_ERR_CONVERSION_FAILED
     INTERNAL = _c.PAM_ERR_INTERNAL
 
 
@@ -83,6 +84,31 @@ class Element(enum.IntEnum):
     VERTEX = _c.PAM_ELEMENT_VERTEX
     EDGE = _c.PAM_ELEMENT_EDGE
     FACE = _c.PAM_ELEMENT_FACE
+
+
+class FieldKind(enum.IntEnum):
+    """pam_field_kind: the scalar field that drives a conversion (§4). The
+    Python functions also take the strings "auto", "harmonic", "axis" and
+    "given" for these."""
+
+    AUTOMATIC = _c.PAM_FIELD_AUTOMATIC
+    HARMONIC = _c.PAM_FIELD_HARMONIC
+    COORDINATE = _c.PAM_FIELD_COORDINATE
+    GIVEN = _c.PAM_FIELD_GIVEN
+
+
+class ConvertStage(enum.IntEnum):
+    """pam_convert_stage: the stages a conversion reports progress for, in
+    order. A progress callback receives the lower-case name ("field",
+    "embed", "front", "dual", "validate", "report"); embed, front and dual
+    repeat for each part and each refit round."""
+
+    FIELD = _c.PAM_CONVERT_FIELD
+    EMBED = _c.PAM_CONVERT_EMBED
+    FRONT = _c.PAM_CONVERT_FRONT
+    DUAL = _c.PAM_CONVERT_DUAL
+    VALIDATE = _c.PAM_CONVERT_VALIDATE
+    REPORT = _c.PAM_CONVERT_REPORT
 
 
 def _enum_or_int(enum_type, value: int):

@@ -19,6 +19,9 @@ public enum PAMStatus: Int32, Sendable, CaseIterable, CustomStringConvertible {
     case groupState = -11
     case cancelled = -12
     case outOfMemory = -13
+    /// The scalar field cannot be sliced into a PAM (a degenerate critical
+    /// point no level separates); the message says where.
+    case conversionFailed = -14
     case internalError = -99
     /// A code newer than this package.
     case unknown = -2147483648

@@ -15,7 +15,8 @@ public final class Mesh {
     /// The `pam_mesh*`; never nil, owned by this object.
     let handle: OpaquePointer
 
-    private init(handle: OpaquePointer) {
+    /// Adopts a handle the library just created (also used by the conversion calls).
+    init(handle: OpaquePointer) {
         self.handle = handle
     }
 
@@ -818,7 +819,7 @@ public final class Mesh {
 
 /// Runs a query-then-fill getter: once without a buffer to learn the element
 /// count n, then with a buffer of n·width values and capacity n.
-private func fetch<T>(width: Int, _ zero: T,
+func fetch<T>(width: Int, _ zero: T,
                       _ call: (UnsafeMutablePointer<T>?, Int, UnsafeMutablePointer<Int>) -> pam_status) throws -> [T] {
     var count = 0
     try check(call(nil, 0, &count))
@@ -835,21 +836,21 @@ private func fetch<T>(width: Int, _ zero: T,
 }
 
 /// SIMD3<Double> is padded to four lanes, so positions cross as packed triples.
-private func flatten(_ points: [SIMD3<Double>]) -> [Double] {
+func flatten(_ points: [SIMD3<Double>]) -> [Double] {
     var flat = [Double]()
     flat.reserveCapacity(points.count * 3)
     for p in points { flat.append(p.x); flat.append(p.y); flat.append(p.z) }
     return flat
 }
 
-private func unflatten(_ flat: [Double]) -> [SIMD3<Double>] {
+func unflatten(_ flat: [Double]) -> [SIMD3<Double>] {
     stride(from: 0, to: flat.count - 2, by: 3).map { SIMD3(flat[$0], flat[$0 + 1], flat[$0 + 2]) }
 }
 
 /// Passes an array's storage, never NULL: for the C API a NULL pointer can
 /// mean something else ("all vertices"), and an empty array's base address
 /// may be NULL.
-private func withNonNull<T, R>(_ array: [T], _ body: (UnsafePointer<T>) throws -> R) throws -> R {
+func withNonNull<T, R>(_ array: [T], _ body: (UnsafePointer<T>) throws -> R) throws -> R {
     try array.withUnsafeBufferPointer { b in
         if let base = b.baseAddress { return try body(base) }
         let dummy = UnsafeMutablePointer<T>.allocate(capacity: 1)
