@@ -17,7 +17,10 @@
 #include "examples/implicit_creature.h"
 #include "io/mesh_files.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +55,7 @@ Run convert_auto(const pam::TriangleMesh& mesh, std::uint32_t slices) {
   o.slices = slices;
   o.report_distance = !std::getenv("PAMESH_BENCH_NOREPORT");
   if (std::getenv("PAMESH_BENCH_NOFIT")) o.fit_tolerance = 0;
+  if (const char* r = std::getenv("PAMESH_BENCH_FIT_ROUNDS")) o.fit_rounds = std::uint32_t(std::atoi(r));
   const pam::ConvertResult res = pam::convert_to_pam(mesh, run.field, o);
   run.report = res.report;
   if (const char* save = std::getenv("PAMESH_BENCH_SAVE")) pam::save_mesh(res.pam, save);
@@ -63,6 +67,131 @@ void print_report(const char* name, const pam::ConvertReport& r, double field_s)
               "dist max %.4f rms %.5f  field %.3f s  convert %.3f s\n",
               name, r.triangles_in, r.levels, r.inserted_levels, r.faces, 100.0 * r.quads / std::max(1u, r.faces), r.poles,
               r.regions, r.skeleton_nodes, r.max_distance, r.rms_distance, field_s, r.seconds);
+}
+
+
+std::filesystem::path data_folder() {
+  const char* env = std::getenv("PAMESH_DATA");
+  return env ? std::filesystem::path(env) : std::filesystem::path(PAMESH_SOURCE_DIR) / ".." / "shared" / "data";
+}
+
+// The rows of Table 1 we have data for. Field: automatic constraints and the
+// harmonic solve; conversion: everything after the field, without the
+// quality report (measured afterwards and printed, not timed).
+bool table1() {
+  struct Row {
+    const char* name;
+    const char* file;
+    std::uint32_t slices;
+    std::uint32_t paper_tri, paper_faces;
+    double paper_field_s, paper_pam_s;
+  } rows[] = {{"Bunny", "bunny_6966_libigl.off", 100, 6966, 11874, 4.23, 2.18},
+              {"Armadillo", "armadillo_29170_odedstein.obj", 150, 25944, 21283, 13.7, 13.84},
+              {"Man", "human_man_smpl.obj", 300, 20096, 31507, 8.66, 14.97},
+              {"Head", "maxplanck_head_10540_libigl.obj", 150, 20016, 37868, 7.17, 9.45}};
+  std::printf("Table 1 (paper figures in brackets); automatic constraints; Jacobi = the paper's method, same field and residual\n");
+  std::printf("%-10s %14s %7s %16s %9s %9s %10s %9s %9s %8s %8s\n", "model", "tri in", "slices", "faces out", "field s",
+              "conv s", "Jacobi s", "vs Jacobi", "vs paper", "max d", "rms d");
+  bool ok = true, any = false;
+  const std::filesystem::path data = data_folder();
+  for (const Row& r : rows) {
+    const std::filesystem::path path = data / r.file;
+    if (!std::filesystem::exists(path)) {
+      std::printf("%-10s skipped: %s not found\n", r.name, path.string().c_str());
+      continue;
+    }
+    any = true;
+    const pam::TriangleMesh t = pam::triangles_from_polygons(pam::read_polygons(path.string()));
+    // Best of three runs for the timed parts (the first also warms caches).
+    double field_s = 1e30, conv_s = 1e30;
+    Eigen::VectorXd f;
+    pam::FieldConstraints c;
+    pam::ConvertReport rep;
+    for (int run = 0; run < 3; ++run) {
+      auto t0 = clock_type::now();
+      c = pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t)));
+      f = pam::harmonic_field(t, c);
+      field_s = std::min(field_s, seconds_since(t0));
+      pam::ConvertOptions o;
+      o.slices = r.slices;
+      o.report_distance = false;
+      t0 = clock_type::now();
+      rep = pam::convert_to_pam(t, f, o).report;
+      conv_s = std::min(conv_s, seconds_since(t0));
+    }
+    pam::ConvertOptions o;
+    o.slices = r.slices;
+    const pam::ConvertReport quality = pam::convert_to_pam(t, f, o).report;
+    // Jacobi from the mean of the constraint values to the direct solve's residual; stop after 20 s.
+    const auto L = pam::mean_value_laplacian(t);
+    std::vector<bool> fixed(std::size_t(t.positions.rows()), false);
+    Eigen::VectorXd g = Eigen::VectorXd::Constant(t.positions.rows(), 0.5);
+    for (auto [v, x] : c.vertices) fixed[v] = true, g[v] = x;
+    const double target = std::max(pam::harmonic_residual(L, f, fixed), 1e-10);
+    auto t0 = clock_type::now();
+    bool converged = false;
+    while (seconds_since(t0) < 20)
+      if (pam::jacobi_harmonic(L, fixed, g, target, 2000) < 2000) {
+        converged = true;
+        break;
+      }
+    const double jacobi_s = seconds_since(t0);
+    const double vs_jacobi = jacobi_s / field_s, vs_paper = (r.paper_field_s + r.paper_pam_s) / (field_s + conv_s);
+    std::printf("%-10s %6u [%5u] %7u %7u [%5u] %9.3f %9.3f %9.2f%s %8.0fx %8.0fx %7.2f%% %7.3f%%\n", r.name, rep.triangles_in,
+                r.paper_tri, r.slices, rep.faces, r.paper_faces, field_s, conv_s, jacobi_s, converged ? " " : "+",
+                vs_jacobi, vs_paper, 100 * quality.max_distance, 100 * quality.rms_distance);
+    std::printf("%-10s %46s [%5.2f s] [%5.2f s]\n", "", "paper:", r.paper_field_s, r.paper_pam_s);
+    if (vs_jacobi < 50 || vs_paper < 100) ok = false;
+  }
+  if (!any) {
+    std::printf("no meshes found in %s; nothing measured\n", data.string().c_str());
+    return true;
+  }
+  std::printf("(+: Jacobi stopped after 20 s before reaching the residual; the ratio is a lower bound)\n");
+  std::printf("goal %s: field + conversion >= 100x faster than the paper, direct solve >= 50x faster than Jacobi\n\n",
+              ok ? "met" : "NOT met");
+  return ok;
+}
+
+// Growth with input size: the built-in creature at three resolutions.
+bool scaling() {
+  std::printf("scaling: creature with 4 legs, 100 slices, automatic constraints\n");
+  std::printf("%10s %10s %10s %10s %10s %12s\n", "tri in", "field s", "conv s", "total s", "faces out", "peak RSS MB");
+  double lx[3], lt[3], lc[3];
+  int k = 0;
+  bool ok = true;
+  for (std::uint32_t res : {42u, 134u, 423u}) {
+    pam::CreatureOptions co;
+    co.resolution = res;
+    const pam::TriangleMesh t = pam::make_creature(co);
+    auto t0 = clock_type::now();
+    const Eigen::VectorXd f = pam::harmonic_field(t, pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t))));
+    const double field_s = seconds_since(t0);
+    pam::ConvertOptions o;
+    o.report_distance = false;
+    t0 = clock_type::now();
+    const pam::ConvertReport rep = pam::convert_to_pam(t, f, o).report;
+    const double conv_s = seconds_since(t0);
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    const double mb = double(ru.ru_maxrss) / 1024;
+    std::printf("%10u %10.3f %10.3f %10.3f %10u %12.0f\n", rep.triangles_in, field_s, conv_s, field_s + conv_s, rep.faces, mb);
+    lx[k] = std::log(double(rep.triangles_in));
+    lt[k] = std::log(field_s + conv_s);
+    lc[k] = std::log(conv_s);
+    ++k;
+    if (res == 423u && (field_s + conv_s > 15 || mb > 4096)) ok = false;
+  }
+  auto slope = [&](const double* y) {
+    double mx = 0, my = 0;
+    for (int i = 0; i < 3; ++i) mx += lx[i] / 3, my += y[i] / 3;
+    double sxy = 0, sxx = 0;
+    for (int i = 0; i < 3; ++i) sxy += (lx[i] - mx) * (y[i] - my), sxx += (lx[i] - mx) * (lx[i] - mx);
+    return sxy / sxx;
+  };
+  std::printf("fitted growth exponent: total %.2f, conversion alone %.2f (time ~ triangles^k)\n", slope(lt), slope(lc));
+  std::printf("goal %s: 10^6 triangles in < 15 s and < 4 GB\n", ok ? "met" : "NOT met");
+  return ok;
 }
 
 }  // namespace
@@ -88,5 +217,5 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  return 0;
+  return table1() && scaling() ? 0 : 1;
 }
