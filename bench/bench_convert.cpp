@@ -90,6 +90,8 @@ bool table1() {
               {"Man", "human_man_smpl.obj", 300, 20096, 31507, 8.66, 14.97},
               {"Head", "maxplanck_head_10540_libigl.obj", 150, 20016, 37868, 7.17, 9.45}};
   std::printf("Table 1 (paper figures in brackets); automatic constraints; Jacobi = the paper's method, same field and residual\n");
+  std::printf("first line: the paper's pipeline (no refit, as Table 1 timed it); 'refit' line: pamesh's default with\n"
+              "error-driven refitting (its levels, conversion time, speed-up and distance). Best of 3 runs.\n");
   std::printf("%-10s %14s %7s %16s %9s %9s %10s %9s %9s %8s %8s\n", "model", "tri in", "slices", "faces out", "field s",
               "conv s", "Jacobi s", "vs Jacobi", "vs paper", "max d", "rms d");
   bool ok = true, any = false;
@@ -103,25 +105,38 @@ bool table1() {
     any = true;
     const pam::TriangleMesh t = pam::triangles_from_polygons(pam::read_polygons(path.string()));
     // Best of three runs for the timed parts (the first also warms caches).
-    double field_s = 1e30, conv_s = 1e30;
+    // paper: the paper's pipeline (slice, front, dual; no refit) — what
+    // Table 1 timed; refit: pamesh's default, which adds levels where the
+    // PAM strays more than 1.2% of the diagonal from the input.
+    double field_s = 1e30, paper_s = 1e30, refit_s = 1e30;
     Eigen::VectorXd f;
     pam::FieldConstraints c;
-    pam::ConvertReport rep;
+    pam::ConvertReport rep, rep_refit;
     for (int run = 0; run < 3; ++run) {
       auto t0 = clock_type::now();
-      c = pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t)));
+      const pam::TriangleTopology topo = pam::analyse_triangles(t);
+      c = pam::automatic_constraints(pam::find_protrusions(t, topo));
       f = pam::harmonic_field(t, c);
       field_s = std::min(field_s, seconds_since(t0));
       pam::ConvertOptions o;
       o.slices = r.slices;
       o.report_distance = false;
+      o.fit_tolerance = 0;
       t0 = clock_type::now();
-      rep = pam::convert_to_pam(t, f, o).report;
-      conv_s = std::min(conv_s, seconds_since(t0));
+      rep = pam::convert_to_pam(t, topo, f, o).report;
+      paper_s = std::min(paper_s, seconds_since(t0));
+      o.fit_tolerance = pam::ConvertOptions{}.fit_tolerance;
+      t0 = clock_type::now();
+      rep_refit = pam::convert_to_pam(t, topo, f, o).report;
+      refit_s = std::min(refit_s, seconds_since(t0));
     }
     pam::ConvertOptions o;
     o.slices = r.slices;
+    o.fit_tolerance = 0;
     const pam::ConvertReport quality = pam::convert_to_pam(t, f, o).report;
+    o.fit_tolerance = pam::ConvertOptions{}.fit_tolerance;
+    const pam::ConvertReport quality_refit = pam::convert_to_pam(t, f, o).report;
+    const double conv_s = paper_s;
     // Jacobi from the mean of the constraint values to the direct solve's residual; stop after 20 s.
     const auto L = pam::mean_value_laplacian(t);
     std::vector<bool> fixed(std::size_t(t.positions.rows()), false);
@@ -141,6 +156,9 @@ bool table1() {
                 r.paper_tri, r.slices, rep.faces, r.paper_faces, field_s, conv_s, jacobi_s, converged ? " " : "+",
                 vs_jacobi, vs_paper, 100 * quality.max_distance, 100 * quality.rms_distance);
     std::printf("%-10s %46s [%5.2f s] [%5.2f s]\n", "", "paper:", r.paper_field_s, r.paper_pam_s);
+    std::printf("%-10s %24s %7u %15s %9.3f %20s %8.0fx %7.2f%% %7.3f%%\n", "  refit", "", rep_refit.levels, "",
+                refit_s, "", (r.paper_field_s + r.paper_pam_s) / (field_s + refit_s), 100 * quality_refit.max_distance,
+                100 * quality_refit.rms_distance);
     if (vs_jacobi < 50 || vs_paper < 100) ok = false;
   }
   if (!any) {
@@ -217,5 +235,7 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  return table1() && scaling() ? 0 : 1;
+  const bool table_ok = table1();
+  const bool scaling_ok = scaling();
+  return table_ok && scaling_ok ? 0 : 1;
 }

@@ -1221,8 +1221,7 @@ pam_status triangle_input(pam::TriangleMesh& t, const char* fn, const double* po
 
 // The field the options ask for (checks the mesh first, so bad input is
 // named as such rather than as a field problem).
-Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam_convert_options& o) {
-  const pam::TriangleTopology topo = pam::analyse_triangles(t);
+Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam::TriangleTopology& topo, const pam_convert_options& o) {
   switch (o.field) {
     case PAM_FIELD_AUTOMATIC: {
       pam::AutoConstraintOptions ao;
@@ -1278,7 +1277,8 @@ pam_status run_conversion(pam_mesh** out, pam_convert_report* report, const pam:
   };
   if (!cancel(pam::ConvertStage::Field, 0)) return fail(PAM_ERR_CANCELLED, std::string(fn) + ": cancelled");
   const auto t0 = std::chrono::steady_clock::now();
-  const Eigen::VectorXd f = convert_field(t, o);
+  const pam::TriangleTopology topo = pam::analyse_triangles(t);
+  const Eigen::VectorXd f = convert_field(t, topo, o);
   const double field_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!cancel(pam::ConvertStage::Field, 1)) return fail(PAM_ERR_CANCELLED, std::string(fn) + ": cancelled");
   pam::ConvertOptions co;
@@ -1291,7 +1291,7 @@ pam_status run_conversion(pam_mesh** out, pam_convert_report* report, const pam:
   co.fit_rounds = o.fit_rounds;
   co.report_distance = o.report_distance != 0;
   if (o.progress) co.progress = cancel;
-  pam::ConvertResult r = pam::convert_to_pam(t, f, co);
+  pam::ConvertResult r = pam::convert_to_pam(t, topo, f, co);
   if (report) {
     const pam::ConvertReport& x = r.report;
     const size_t size = report->struct_size;
@@ -1374,7 +1374,7 @@ pam_status pam_convert_field(double* out, size_t capacity, size_t* out_count, co
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
                                                 " values, " + std::to_string(vertex_count) + " needed");
     }
-    const Eigen::VectorXd f = convert_field(t, o);
+    const Eigen::VectorXd f = convert_field(t, pam::analyse_triangles(t), o);
     for (Eigen::Index v = 0; v < f.size(); ++v)
       if (!std::isfinite(f[v]))
         return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": field value " + std::to_string(v) + " is not finite");

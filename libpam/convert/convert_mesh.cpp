@@ -175,7 +175,28 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     // more level in each interval holding a stray input vertex, and on both
     // sides of the curve of a stray PAM face.
     const double tol = options.fit_tolerance * diagonal;
-    const TriangleMesh pam_tris = triangulate(out.polygons);
+    // After the first round only the neighbourhood of the new levels changed.
+    auto recheck = [&](double x) {
+      if (fit == 0) return true;
+      for (const auto& [a, c] : changed)
+        if (x >= a && x <= c) return true;
+      return false;
+    };
+    // The PAM faces near the changed levels (all of them in the first round).
+    TriangleMesh pam_tris = triangulate(out.polygons);
+    if (fit > 0) {
+      std::vector<Eigen::Index> keep;
+      Eigen::Index row = 0;
+      for (std::size_t c = 0, face = 0; c < front.count.size(); ++c) {
+        const bool near = recheck(ls.levels[ls.curve_level[c]]);
+        for (std::uint32_t k = 0; k < front.count[c]; ++k, ++face)
+          for (std::uint32_t i = 2; i < out.polygons.sizes[face]; ++i, ++row)
+            if (near) keep.push_back(row);
+      }
+      Eigen::MatrixX3i kept(Eigen::Index(keep.size()), 3);
+      for (std::size_t i = 0; i < keep.size(); ++i) kept.row(Eigen::Index(i)) = pam_tris.triangles.row(keep[i]);
+      pam_tris.triangles = std::move(kept);
+    }
     const TriangleIndex pam_index(pam_tris);
     std::set<double> insert;
     std::vector<std::pair<double, double>> split;
@@ -184,14 +205,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       // Thirds: two levels per interval halve the rounds a stray part needs.
       for (const double x : {a + (c - a) / 3, a + 2 * (c - a) / 3})
         if (x > a && x < c) insert.insert(x);
-      split.emplace_back(j < 2 ? lo : ls.levels[j - 2], j + 1 >= ls.levels.size() ? hi : ls.levels[j + 1]);
-    };
-    // After the first round only the neighbourhood of the new levels changed.
-    auto recheck = [&](double x) {
-      if (fit == 0) return true;
-      for (const auto& [a, c] : changed)
-        if (x >= a && x <= c) return true;
-      return false;
+      split.emplace_back(j < 3 ? lo : ls.levels[j - 3], j + 2 >= ls.levels.size() ? hi : ls.levels[j + 2]);
     };
     for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
       if (!recheck(f[v])) continue;
@@ -250,13 +264,17 @@ std::pair<long, std::uint32_t> euler_and_parts(std::size_t nv, const std::vector
 }  // namespace
 
 ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& field, const ConvertOptions& options) {
+  return convert_to_pam(mesh, analyse_triangles(mesh), field, options);
+}
+
+ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& topo, const Eigen::VectorXd& field,
+                             const ConvertOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const Progress progress{options};
   if (options.slices < 2 || options.slices > 100000)
     throw ConvertError(ConvertErrorKind::InvalidArgument, "slices must be between 2 and 100000");
   if (!(options.target_edge >= 0) || !std::isfinite(options.target_edge))
     throw ConvertError(ConvertErrorKind::InvalidArgument, "the target edge length must be finite and >= 0");
-  const TriangleTopology topo = analyse_triangles(mesh);
   if (field.size() != mesh.positions.rows())
     throw ConvertError(ConvertErrorKind::InvalidArgument, "the field has " + std::to_string(field.size()) +
                                                               " values for " + std::to_string(mesh.positions.rows()) +

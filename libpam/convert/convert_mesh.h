@@ -13,6 +13,7 @@
 #include "convert/convert_error.h"
 #include "convert/level_placement.h"
 #include "convert/scalar_field.h"
+#include "convert/triangle_topology.h"
 #include "mesh/mesh.h"
 
 #include <Eigen/Core>
@@ -65,5 +66,10 @@ struct ConvertResult {
 // field; Cancelled; Failed when the field cannot be sliced (a degenerate
 // critical point no level can separate). Cost O(m log m + output).
 ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& field, const ConvertOptions& options = {});
+
+// The same with the input's checked adjacency, when the caller has it
+// already (analyse_triangles of this very mesh): saves one O(m log m) check.
+ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& topology, const Eigen::VectorXd& field,
+                             const ConvertOptions& options = {});
 
 }  // namespace pam
