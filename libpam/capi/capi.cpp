@@ -999,6 +999,26 @@ pam_status field_positions(Eigen::MatrixX3d& out, const char* fn, const double* 
   return PAM_OK;
 }
 
+// Triangle arrays into a TriangleMesh; indices are checked here so the
+// message names the C argument.
+pam_status triangle_input(pam::TriangleMesh& t, const char* fn, const double* positions, size_t vertex_count,
+                          const uint32_t* triangles, size_t triangle_count) {
+  PAM_REQUIRE(positions || vertex_count == 0, fn, "positions is NULL");
+  PAM_REQUIRE(triangles || triangle_count == 0, fn, "triangles is NULL");
+  PAM_REQUIRE(vertex_count < (size_t(1) << 31) && triangle_count < (size_t(1) << 31), fn, "mesh too large");
+  if (const pam_status st = field_positions(t.positions, fn, positions, vertex_count); st != PAM_OK) return st;
+  t.triangles.resize(Eigen::Index(triangle_count), 3);
+  for (size_t i = 0; i < triangle_count; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t v = triangles[3 * i + c];
+      if (v >= vertex_count)
+        return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": triangle " + std::to_string(i) + " uses vertex " +
+                                                  std::to_string(v) + " of " + std::to_string(vertex_count));
+      t.triangles(Eigen::Index(i), c) = int(v);
+    }
+  return PAM_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -1020,17 +1040,8 @@ pam_status pam_field_harmonic(double* out, size_t capacity, size_t* out_count, c
       return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
                                                 " values, " + std::to_string(vertex_count) + " needed");
     pam::TriangleMesh t;
-    if (const pam_status st = field_positions(t.positions, fn, positions, vertex_count); st != PAM_OK) return st;
-    t.triangles.resize(Eigen::Index(triangle_count), 3);
-    for (size_t i = 0; i < triangle_count; ++i)
-      for (int c = 0; c < 3; ++c) {
-        const uint32_t v = triangles[3 * i + c];
-        if (v >= vertex_count)
-          return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": triangle " + std::to_string(i) +
-                                                    " uses vertex " + std::to_string(v) + " of " +
-                                                    std::to_string(vertex_count));
-        t.triangles(Eigen::Index(i), c) = int(v);
-      }
+    if (const pam_status st = triangle_input(t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
+      return st;
     pam::FieldConstraints c;
     for (size_t i = 0; i < constraint_count; ++i) {
       if (!std::isfinite(constraint_values[i]))
@@ -1199,25 +1210,6 @@ pam_status pam_journal_get_undo_name(char* out, size_t capacity, size_t* out_len
 
 namespace {
 
-// Triangle arrays into a TriangleMesh; indices are checked here so the
-// message names the C argument.
-pam_status triangle_input(pam::TriangleMesh& t, const char* fn, const double* positions, size_t vertex_count,
-                          const uint32_t* triangles, size_t triangle_count) {
-  PAM_REQUIRE(positions || vertex_count == 0, fn, "positions is NULL");
-  PAM_REQUIRE(triangles || triangle_count == 0, fn, "triangles is NULL");
-  PAM_REQUIRE(vertex_count < (size_t(1) << 31) && triangle_count < (size_t(1) << 31), fn, "mesh too large");
-  if (const pam_status st = field_positions(t.positions, fn, positions, vertex_count); st != PAM_OK) return st;
-  t.triangles.resize(Eigen::Index(triangle_count), 3);
-  for (size_t i = 0; i < triangle_count; ++i)
-    for (int c = 0; c < 3; ++c) {
-      const uint32_t v = triangles[3 * i + c];
-      if (v >= vertex_count)
-        return fail(PAM_ERR_INVALID_ARGUMENT, std::string(fn) + ": triangle " + std::to_string(i) + " uses vertex " +
-                                                  std::to_string(v) + " of " + std::to_string(vertex_count));
-      t.triangles(Eigen::Index(i), c) = int(v);
-    }
-  return PAM_OK;
-}
 
 // The field the options ask for (checks the mesh first, so bad input is
 // named as such rather than as a field problem).
