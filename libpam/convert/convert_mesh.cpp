@@ -2,6 +2,7 @@
 #include "convert/convert_mesh.h"
 
 #include "convert/dual_mesh.h"
+#include "convert/field_perturbation.h"
 #include "convert/front_propagation.h"
 #include "convert/level_set_embedding.h"
 #include "convert/surface_distance.h"
@@ -89,9 +90,10 @@ struct Part {
   std::uint32_t levels = 0, inserted = 0;
 };
 
-Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const Eigen::VectorXd& f,
+Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const Eigen::VectorXd& field,
                   const ConvertOptions& options, const Progress& progress, std::uint32_t part, double diagonal) {
   Part out;
+  const Eigen::VectorXd f = distinct_values(mesh, field);
   const TriangleIndex input_index(mesh);
   double spacing = 0;
   std::vector<double> levels = place_levels(mesh, f, options.slices, options.spacing, &spacing);
