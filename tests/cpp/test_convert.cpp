@@ -15,8 +15,10 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -188,6 +190,51 @@ TEST(Convert, TinySlicesStillFindTheHandle) {
   const ConvertResult r = convert_to_pam(t, coordinate_field(t, {1, 0, 0}), o);
   EXPECT_EQ(euler(r.pam), 0);
   EXPECT_GT(r.report.inserted_levels, 0u);
+}
+
+// A cube [-1,1]^3 with every face an n x n grid of quads split in two.
+TriangleMesh grid_cube(int n) {
+  std::vector<Eigen::Vector3d> p;
+  std::map<std::array<int, 3>, int> id;
+  std::vector<std::array<int, 3>> tris;
+  auto vertex = [&](std::array<int, 3> g) {
+    auto [it, added] = id.emplace(g, int(p.size()));
+    if (added) p.push_back(Eigen::Vector3d(g[0], g[1], g[2]) * (2.0 / n) - Eigen::Vector3d::Ones());
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side : {0, n}) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          std::array<int, 3> g[4];
+          const int du[4] = {0, 1, 1, 0}, dv[4] = {0, 0, 1, 1};
+          for (int k = 0; k < 4; ++k) g[k][axis] = side, g[k][u] = i + du[k], g[k][v] = j + dv[k];
+          int q[4];
+          for (int k = 0; k < 4; ++k) q[k] = vertex(g[k]);
+          // Outward: counter-clockwise in (u, v) on the far side, clockwise on the near one.
+          if (side == n) tris.push_back({q[0], q[1], q[2]}), tris.push_back({q[0], q[2], q[3]});
+          else tris.push_back({q[0], q[2], q[1]}), tris.push_back({q[0], q[3], q[2]});
+        }
+    }
+  TriangleMesh t;
+  t.positions.resize(Eigen::Index(p.size()), 3);
+  for (std::size_t i = 0; i < p.size(); ++i) t.positions.row(Eigen::Index(i)) = p[i].transpose();
+  t.triangles.resize(Eigen::Index(tris.size()), 3);
+  for (std::size_t i = 0; i < tris.size(); ++i) t.triangles.row(Eigen::Index(i)) << tris[i][0], tris[i][1], tris[i][2];
+  return t;
+}
+
+TEST(Convert, FlatRegionsOfACoordinateFieldGiveOnePoleEach) {
+  // Height along z on a cube: the top and bottom faces are plateaus of
+  // hundreds of equal values. Ties are broken below the smallest gap, so
+  // each plateau holds one extremum and becomes one pole.
+  const TriangleMesh t = grid_cube(12);
+  ASSERT_NO_THROW(analyse_triangles(t));
+  const ConvertResult r = convert_to_pam(t, coordinate_field(t, {0, 0, 1}), quick(30));
+  EXPECT_FALSE(validate(r.pam));
+  EXPECT_EQ(euler(r.pam), 2);
+  EXPECT_EQ(r.report.poles, 2u);
 }
 
 TEST(Convert, SeveralPartsConvertSeparately) {
