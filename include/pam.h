@@ -715,6 +715,20 @@ PAM_API pam_status pam_example_creature(double* out_positions, size_t position_c
                                         double* out_tips, uint32_t legs, uint32_t resolution);
 
 /* ------------------------------------------------------------------ */
+/* Auxiliary methods (§5)                                             */
+/* ------------------------------------------------------------------ */
+
+/* Polar subdivision, `levels` times (1..6): Catmull-Clark on the annular
+ * regions while every pole keeps its fan with its valence doubled; the line
+ * skeleton of the result is the subdivided skeleton (a new rib loop inside
+ * every region, same topology). Original vertices keep their ids; new ones
+ * follow (edge midpoints, then face points). Each level multiplies the face
+ * count by about 4. One journal step (a snapshot). Errors:
+ * PAM_ERR_INVALID_ARGUMENT (levels out of range), PAM_ERR_NOT_PAM (an open
+ * or invalid PAM); mesh unchanged. Cost O(result). */
+PAM_API pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels);
+
+/* ------------------------------------------------------------------ */
 /* Files                                                              */
 /* ------------------------------------------------------------------ */
 

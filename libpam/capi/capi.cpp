@@ -25,6 +25,7 @@
 #include "ops/remove_feature.h"
 #include "ops/split_component.h"
 #include "ops/stitch.h"
+#include "process/polar_subdivision.h"
 
 #include <chrono>
 #include <cmath>
@@ -1433,6 +1434,26 @@ pam_status pam_example_creature(double* out_positions, size_t position_capacity,
       for (size_t i = 0; i < tips.size(); ++i)
         for (int c = 0; c < 3; ++c) out_tips[3 * i + c] = tips[i][c];
     }
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"
+
+// --- Auxiliary methods (§5) ------------------------------------------------------
+
+extern "C" {
+
+pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels) {
+  const char* fn = "pam_mesh_subdivide_polar";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    PAM_REQUIRE(levels >= 1 && levels <= 6, fn, "levels must be between 1 and 6");
+    if (const pam::Violation v = pam::validate(mesh->mesh))
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": polar subdivision needs a closed, valid PAM: " + v.message);
+    pam::Mesh result = pam::polar_subdivide(mesh->mesh);
+    for (uint32_t i = 1; i < levels; ++i) result = pam::polar_subdivide(result);
+    mesh->journal.replace(mesh->mesh, std::move(result), "polar subdivision");
     return PAM_OK;
   });
 }
