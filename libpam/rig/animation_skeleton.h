@@ -1,0 +1,41 @@
+// libpam/rig — the rig of §5 ("Skeleton Abstraction and Skinning"): the
+// joint hierarchy S (every node of the line skeleton, a tree by
+// breadth-first traversal from a chosen root's rib loop) and the animation
+// skeleton A (S with the joints straighter than a threshold collapsed).
+#pragma once
+
+#include "mesh/mesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pam {
+
+struct JointHierarchy {
+  std::vector<std::int32_t> parent;      // per skeleton node; -1 for the root
+  std::vector<std::uint32_t> order;      // nodes in breadth-first order (root first)
+  std::vector<OpenMesh::Vec3d> position; // node barycentres
+  std::vector<double> parent_distance;   // |position - parent's position| (0 for the root)
+  std::uint32_t root = 0;
+};
+
+// S: a breadth-first tree over the line skeleton from the node holding
+// `root_vertex` (its rib loop, or the pole itself). Regions that close a
+// cycle (handles) are left out of the tree. Throws std::out_of_range for a
+// bad vertex id, std::logic_error if the mesh is not a labelled PAM.
+// Cost O(V + nodes).
+JointHierarchy joint_hierarchy(const Mesh& pam, std::uint32_t root_vertex);
+
+struct AnimationSkeleton {
+  std::vector<std::uint32_t> joint_node;  // the S node of each joint of A (root first)
+  std::vector<std::int32_t> parent;       // per joint of A; -1 for the root
+  std::vector<std::int32_t> node_joint;   // per S node: its joint in A, or -1 if collapsed
+};
+
+// A: keeps the root, every leaf, every branching node and every node bent
+// more than the threshold (the angle between the directions to its parent
+// and to its child below 180° - (180° - straight_angle)), collapsing the
+// rest (default 164°, the paper's). O(nodes).
+AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_angle_degrees = 164.0);
+
+}  // namespace pam
