@@ -5,6 +5,7 @@
 #include "examples/implicit_creature.h"
 #include "mesh/fixtures.h"
 #include "rig/animation_skeleton.h"
+#include "rig/pose_skin.h"
 #include "rig/skin_weights.h"
 
 #include <gtest/gtest.h>
@@ -94,6 +95,48 @@ TEST(Rig, SkinWeightsAreSortedBoundedAndSumToOne) {
   // Near joints vertices blend two bones; in the middle of bones one.
   EXPECT_GT(blended, 0u);
   EXPECT_LT(blended, m.n_vertices());
+}
+
+TEST(Rig, BendingOneLegJointMovesOnlyThatLeg) {
+  const Mesh m = converted_creature(4);
+  const JointHierarchy S = joint_hierarchy(m, m.structure().poles.front());
+  const AnimationSkeleton A = animation_skeleton(S);
+  const SkinWeights w = skin_weights(m, S, A);
+  std::vector<Eigen::Quaterniond> rest(A.joint_node.size(), Eigen::Quaterniond::Identity());
+  // The rest pose reproduces the mesh.
+  const std::vector<double> same = pose_vertices(m, w, joint_transforms(S, A, rest));
+  for (std::size_t v = 0; v < m.n_vertices(); ++v)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(same[3 * v + std::size_t(c)], m.point(VH(int(v)))[c], 1e-12);
+  // Pick a leaf chain (a limb): its joint just below a branching joint.
+  std::vector<std::uint32_t> kids(A.parent.size(), 0);
+  for (std::int32_t p : A.parent)
+    if (p >= 0) ++kids[std::size_t(p)];
+  std::size_t leaf = 0;
+  while (kids[leaf] != 0) ++leaf;
+  std::size_t limb = leaf;  // walk up to the child of the first branching joint
+  while (A.parent[limb] >= 0 && kids[std::size_t(A.parent[limb])] == 1) limb = std::size_t(A.parent[limb]);
+  ASSERT_GE(A.parent[limb], 0);
+  // Joints of that limb: limb and its descendants.
+  std::vector<bool> in_limb(A.joint_node.size(), false);
+  for (std::size_t j = 0; j < A.joint_node.size(); ++j)
+    for (std::int32_t k = std::int32_t(j); k >= 0; k = A.parent[std::size_t(k)])
+      if (std::size_t(k) == limb) in_limb[j] = true;
+  std::vector<Eigen::Quaterniond> bent = rest;
+  bent[limb] = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ());
+  const std::vector<double> posed = pose_vertices(m, w, joint_transforms(S, A, bent));
+  std::size_t moved = 0;
+  for (std::size_t v = 0; v < m.n_vertices(); ++v) {
+    bool touches = false;
+    for (int k = 0; k < 4; ++k) touches |= w.weights[v][std::size_t(k)] > 0 && in_limb[w.joints[v][std::size_t(k)]];
+    double d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(posed[3 * v + std::size_t(c)] - m.point(VH(int(v)))[c]));
+    if (!touches) {
+      EXPECT_LT(d, 1e-12) << "vertex " << v << " outside the limb moved";
+    }
+    moved += d > 1e-6;
+  }
+  EXPECT_GT(moved, 10u);
+  EXPECT_THROW(joint_transforms(S, A, {}), std::invalid_argument);
 }
 
 }  // namespace
