@@ -234,6 +234,31 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
   model.materials.push_back(material);
   primitive.material = 0;
 
+  const GltfSkin* skin = options.skin;
+  if (skin) {
+    const std::size_t nj = skin->joint_position.size();
+    if (nj == 0 || nj > 65535 || skin->parent.size() != nj || skin->joints.size() != poly.n_vertices() ||
+        skin->weights.size() != poly.n_vertices())
+      throw std::invalid_argument("glTF skin: joint and per-vertex arrays do not match the mesh");
+    std::vector<std::uint16_t> joints(4 * n);
+    std::vector<float> weights(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t v = out_vertex[i];
+      float sum = 0;
+      for (int k = 0; k < 4; ++k) {
+        if (skin->joints[v][std::size_t(k)] >= nj) throw std::invalid_argument("glTF skin: joint id out of range");
+        joints[4 * i + std::size_t(k)] = std::uint16_t(skin->joints[v][std::size_t(k)]);
+        weights[4 * i + std::size_t(k)] = float(skin->weights[v][std::size_t(k)]);
+        sum += weights[4 * i + std::size_t(k)];
+      }
+      for (int k = 0; k < 4; ++k) weights[4 * i + std::size_t(k)] = sum > 0 ? weights[4 * i + std::size_t(k)] / sum : (k == 0 ? 1.f : 0.f);
+    }
+    primitive.attributes["JOINTS_0"] = add_accessor(model, pack(joints), kArrayBuffer,
+                                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, n);
+    primitive.attributes["WEIGHTS_0"] = add_accessor(model, pack(weights), kArrayBuffer,
+                                                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n);
+  }
+
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = "pam";
   gltf_mesh.primitives.push_back(primitive);
@@ -241,9 +266,38 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
   tinygltf::Node node;
   node.name = "pam";
   node.mesh = 0;
-  model.nodes.push_back(node);
   tinygltf::Scene scene;
   scene.nodes.push_back(0);
+  if (skin) {
+    // Joint i is node 1 + i, placed relative to its parent; the inverse bind
+    // matrix of a joint at rest position b is the translation by -b.
+    const std::size_t nj = skin->joint_position.size();
+    node.skin = 0;
+    model.nodes.push_back(node);
+    std::vector<float> inverse_bind(16 * nj, 0.f);
+    tinygltf::Skin gltf_skin;
+    gltf_skin.name = "pam-rig";
+    for (std::size_t j = 0; j < nj; ++j) {
+      tinygltf::Node joint;
+      joint.name = "joint" + std::to_string(j);
+      const std::int32_t par = skin->parent[j];
+      if (par >= std::int32_t(j)) throw std::invalid_argument("glTF skin: a parent must come before its joint");
+      const OpenMesh::Vec3d t = par >= 0 ? skin->joint_position[j] - skin->joint_position[std::size_t(par)] : skin->joint_position[j];
+      joint.translation = {t[0], t[1], t[2]};
+      model.nodes.push_back(joint);
+      if (par >= 0) model.nodes[1 + std::size_t(par)].children.push_back(int(1 + j));
+      else scene.nodes.push_back(int(1 + j));
+      gltf_skin.joints.push_back(int(1 + j));
+      for (int d = 0; d < 4; ++d) inverse_bind[16 * j + std::size_t(5 * d)] = 1.f;  // column-major identity
+      for (int k = 0; k < 3; ++k) inverse_bind[16 * j + 12 + std::size_t(k)] = float(-skin->joint_position[j][k]);
+    }
+    gltf_skin.inverseBindMatrices = add_accessor(model, pack(inverse_bind), /*target=*/0, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                                 TINYGLTF_TYPE_MAT4, nj);
+    gltf_skin.skeleton = gltf_skin.joints.front();
+    model.skins.push_back(gltf_skin);
+  } else {
+    model.nodes.push_back(node);
+  }
   model.scenes.push_back(scene);
   model.defaultScene = 0;
 

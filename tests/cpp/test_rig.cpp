@@ -5,10 +5,18 @@
 #include "examples/implicit_creature.h"
 #include "mesh/fixtures.h"
 #include "rig/animation_skeleton.h"
+#include "io/gltf_export.h"
 #include "rig/pose_skin.h"
 #include "rig/skin_weights.h"
 
 #include <gtest/gtest.h>
+
+#include <tiny_gltf.h>
+
+#include <array>
+#include <cstring>
+#include <filesystem>
+#include <map>
 
 #include <algorithm>
 #include <cmath>
@@ -137,6 +145,77 @@ TEST(Rig, BendingOneLegJointMovesOnlyThatLeg) {
   }
   EXPECT_GT(moved, 10u);
   EXPECT_THROW(joint_transforms(S, A, {}), std::invalid_argument);
+}
+
+template <class T>
+std::vector<T> read_accessor(const tinygltf::Model& m, int index, std::size_t components) {
+  const tinygltf::Accessor& a = m.accessors.at(std::size_t(index));
+  const tinygltf::BufferView& v = m.bufferViews.at(std::size_t(a.bufferView));
+  std::vector<T> out(a.count * components);
+  std::memcpy(out.data(), m.buffers[0].data.data() + v.byteOffset + a.byteOffset, out.size() * sizeof(T));
+  return out;
+}
+
+TEST(Rig, SkinnedGltfReloadsWithTheSameJointsAndWeights) {
+  const Mesh m = converted_creature(4);
+  const JointHierarchy S = joint_hierarchy(m, m.structure().poles.front());
+  const AnimationSkeleton A = animation_skeleton(S);
+  const SkinWeights w = skin_weights(m, S, A);
+  GltfSkin skin;
+  for (std::uint32_t node : A.joint_node) skin.joint_position.push_back(S.position[node]);
+  skin.parent = A.parent;
+  skin.joints = w.joints;
+  skin.weights = w.weights;
+  GltfOptions o;
+  o.skin = &skin;
+  o.region_colors = false;  // one output vertex per mesh vertex
+  const std::string path = (std::filesystem::temp_directory_path() / "pamesh_test_skin.glb").string();
+  export_gltf(m, path, o);
+  tinygltf::Model g;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&g, &err, &warn, path)) << err;
+  std::filesystem::remove(path);
+  ASSERT_EQ(g.skins.size(), 1u);
+  ASSERT_EQ(g.skins[0].joints.size(), A.joint_node.size());
+  ASSERT_EQ(g.nodes.size(), 1 + A.joint_node.size());
+  EXPECT_EQ(g.nodes[0].skin, 0);
+  const auto& attrs = g.meshes[0].primitives[0].attributes;
+  ASSERT_TRUE(attrs.count("JOINTS_0") && attrs.count("WEIGHTS_0"));
+  const auto joints = read_accessor<std::uint16_t>(g, attrs.at("JOINTS_0"), 4);
+  const auto weights = read_accessor<float>(g, attrs.at("WEIGHTS_0"), 4);
+  ASSERT_EQ(joints.size(), 4 * m.n_vertices());
+  // Output vertices are numbered in order of first use: match them to the
+  // mesh's by their (float) positions.
+  const auto pos = read_accessor<float>(g, attrs.at("POSITION"), 3);
+  std::map<std::array<float, 3>, std::size_t> vertex_at;
+  for (std::size_t v = 0; v < m.n_vertices(); ++v)
+    vertex_at[{float(m.point(VH(int(v)))[0]), float(m.point(VH(int(v)))[1]), float(m.point(VH(int(v)))[2])}] = v;
+  for (std::size_t i = 0; i < m.n_vertices(); ++i) {
+    const auto it = vertex_at.find({pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]});
+    ASSERT_NE(it, vertex_at.end());
+    const std::size_t v = it->second;
+    float sum = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      sum += weights[4 * i + k];
+      if (w.weights[v][k] > 0) {
+        EXPECT_EQ(joints[4 * i + k], w.joints[v][k]);
+        EXPECT_NEAR(weights[4 * i + k], w.weights[v][k], 1e-6);
+      }
+    }
+    EXPECT_NEAR(sum, 1.f, 1e-6f);
+  }
+  // Each joint's world rest position (summed translations down its chain)
+  // and its inverse bind matrix undo each other.
+  const auto ibm = read_accessor<float>(g, g.skins[0].inverseBindMatrices, 16);
+  for (std::size_t j = 0; j < A.joint_node.size(); ++j) {
+    Eigen::Vector3d world = Eigen::Vector3d::Zero();
+    for (std::int32_t k = std::int32_t(j); k >= 0; k = A.parent[std::size_t(k)]) {
+      const auto& t = g.nodes[1 + std::size_t(k)].translation;
+      world += Eigen::Vector3d(t[0], t[1], t[2]);
+    }
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(world[c] + ibm[16 * j + 12 + std::size_t(c)], 0, 1e-5);
+  }
 }
 
 }  // namespace
