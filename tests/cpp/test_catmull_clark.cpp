@@ -1,0 +1,104 @@
+// Tests of Catmull-Clark through OpenSubdiv (§5): quad-only results, face
+// counts, a valid PAM for a quad PAM, and limit positions that match
+// OpenSubdiv's patch evaluation.
+#include "mesh/fixtures.h"
+#include "mesh/validate.h"
+#include "process/catmull_clark.h"
+#include "process/polar_subdivision.h"
+
+#include <gtest/gtest.h>
+
+#include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
+
+namespace pam {
+namespace {
+
+PolygonArrays arrays_of(const Mesh& m) {
+  PolygonArrays a;
+  a.positions = flat_positions(m);
+  face_arrays(m, a.sizes, a.indices);
+  return a;
+}
+
+TEST(CatmullClark, TwoLevelsOfAQuadTorusAreQuadsAndAPam) {
+  const Mesh torus = make_torus(8, 6);
+  const CatmullClarkResult r = catmull_clark(arrays_of(torus), 2);
+  EXPECT_EQ(r.mesh.sizes.size(), 16 * torus.n_faces());
+  for (std::uint32_t s : r.mesh.sizes) EXPECT_EQ(s, 4u);
+  LabelOptions seed;
+  seed.seed_a = r.mesh.indices[0];
+  seed.seed_b = r.mesh.indices[1];
+  const Mesh refined = build_pam(r.mesh.positions, r.mesh.sizes, r.mesh.indices, seed);
+  EXPECT_FALSE(validate(refined));
+}
+
+TEST(CatmullClark, AfterOneLevelNoTrianglesRemain) {
+  // A PAM with fans: one level of Catmull-Clark turns every triangle into quads.
+  const CatmullClarkResult r = catmull_clark(arrays_of(make_capsule(4, 8)), 2);
+  for (std::uint32_t s : r.mesh.sizes) EXPECT_EQ(s, 4u);
+}
+
+TEST(CatmullClark, LimitPositionsMatchOpenSubdivPatches) {
+  namespace osd = OpenSubdiv::OPENSUBDIV_VERSION;
+  const PolygonArrays base = arrays_of(make_torus(8, 6));
+  const CatmullClarkResult r = catmull_clark(base, 1);
+  // Evaluate the limit surface of the refined mesh at each refined face's
+  // corners with a patch table built on it, and compare with `limit`.
+  std::vector<int> sizes(r.mesh.sizes.begin(), r.mesh.sizes.end()), idx(r.mesh.indices.begin(), r.mesh.indices.end());
+  osd::Far::TopologyDescriptor d;
+  d.numVertices = int(r.mesh.positions.size() / 3);
+  d.numFaces = int(sizes.size());
+  d.numVertsPerFace = sizes.data();
+  d.vertIndicesPerFace = idx.data();
+  using Factory = osd::Far::TopologyRefinerFactory<osd::Far::TopologyDescriptor>;
+  std::unique_ptr<osd::Far::TopologyRefiner> refiner(Factory::Create(d, Factory::Options(osd::Sdc::SCHEME_CATMARK)));
+  refiner->RefineAdaptive(osd::Far::TopologyRefiner::AdaptiveOptions(3));
+  osd::Far::PatchTableFactory::Options po;
+  po.SetEndCapType(osd::Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
+  std::unique_ptr<osd::Far::PatchTable> patches(osd::Far::PatchTableFactory::Create(*refiner, po));
+  // Control points: the refined vertices, then the local points the patch table needs.
+  const int nlocal = patches->GetNumLocalPoints();
+  std::vector<double> cv(r.mesh.positions);
+  cv.resize(cv.size() + 3 * std::size_t(nlocal), 0.0);
+  if (nlocal > 0) {
+    const osd::Far::StencilTable* st = patches->GetLocalPointStencilTable();
+    for (int s = 0; s < st->GetNumStencils(); ++s) {
+      const osd::Far::Stencil stencil = st->GetStencil(osd::Far::Index(s));
+      for (int k = 0; k < stencil.GetSize(); ++k)
+        for (int c = 0; c < 3; ++c)
+          cv[r.mesh.positions.size() + 3 * std::size_t(s) + std::size_t(c)] +=
+              stencil.GetWeights()[k] * cv[3 * std::size_t(stencil.GetVertexIndices()[k]) + std::size_t(c)];
+    }
+  }
+  osd::Far::PatchMap map(*patches);
+  std::size_t checked = 0;
+  for (std::size_t f = 0; f < r.mesh.sizes.size(); ++f)
+    for (int corner = 0; corner < 4; ++corner) {
+      const double u = (corner == 1 || corner == 2) ? 1.0 : 0.0, v = corner >= 2 ? 1.0 : 0.0;
+      const osd::Far::PatchTable::PatchHandle* h = map.FindPatch(int(f), u, v);
+      ASSERT_NE(h, nullptr);
+      float w[20], wu[20], wv[20];
+      patches->EvaluateBasis(*h, float(u), float(v), w, wu, wv);
+      const osd::Far::ConstIndexArray cvs = patches->GetPatchVertices(*h);
+      double p[3] = {0, 0, 0};
+      for (int k = 0; k < cvs.size(); ++k)
+        for (int c = 0; c < 3; ++c) p[c] += w[k] * cv[3 * std::size_t(cvs[k]) + std::size_t(c)];
+      const std::uint32_t vid = r.mesh.indices[4 * f + std::size_t(corner)];
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], r.limit[3 * vid + std::size_t(c)], 1e-5);
+      ++checked;
+    }
+  EXPECT_EQ(checked, 4 * r.mesh.sizes.size());
+}
+
+TEST(CatmullClark, BadInput) {
+  PolygonArrays a = arrays_of(make_torus(4, 4));
+  EXPECT_THROW(catmull_clark(a, 0), std::invalid_argument);
+  a.indices[0] = 999;
+  EXPECT_THROW(catmull_clark(a, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pam
