@@ -51,7 +51,9 @@
  * that touch no existing handle and may run long — the conversion calls,
  * pam_field_harmonic and pam_example_creature: they release the GIL, so
  * other Python threads run meanwhile, and the progress trampoline takes it
- * back (PyGILState_Ensure) to call into Python.
+ * back (PyGILState_Ensure) to call into Python. pam_mesh_subdivide_polar
+ * can run long at high levels too, but it edits a handle, so it keeps the
+ * GIL like every other call on a handle.
  */
 %module(package="pamesh", threads="1") capi
 

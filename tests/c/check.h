@@ -273,5 +273,11 @@ void test_convert_progress(void);
 void test_convert_cancel(void);
 void test_convert_bad_input(void);
 void test_convert_file(void);
+void test_subdivide_capsule(void);
+void test_subdivide_other_fixtures(void);
+void test_subdivide_levels_compose(void);
+void test_subdivide_level_range(void);
+void test_subdivide_undo_redo(void);
+void test_subdivide_errors_change_nothing(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

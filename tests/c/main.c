@@ -216,6 +216,12 @@ static const test_case k_tests[] = {
     TEST(test_convert_cancel),
     TEST(test_convert_bad_input),
     TEST(test_convert_file),
+    TEST(test_subdivide_capsule),
+    TEST(test_subdivide_other_fixtures),
+    TEST(test_subdivide_levels_compose),
+    TEST(test_subdivide_level_range),
+    TEST(test_subdivide_undo_redo),
+    TEST(test_subdivide_errors_change_nothing),
 };
 
 int main(int argc, char** argv) {

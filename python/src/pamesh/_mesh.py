@@ -838,6 +838,28 @@ class Mesh:
         status = _c.pam_mesh_load(self._h, violation, _path(path), options)
         _check(status, _violation_of(violation))
 
+    # --- auxiliary methods (§5) ---------------------------------------------------------
+
+    def subdivide_polar(self, levels: int = 1) -> None:
+        """Polar subdivision, `levels` times (1 to 6): Catmull-Clark on the
+        annular regions while every pole keeps its fan, its valence doubled.
+        Each level splits a quad into four quads and a fan triangle into two
+        triangles and two quads (about 4x the faces) and adds a rib loop in
+        the middle of every region, so the skeleton is the subdivided one
+        with the same topology.
+
+        Original vertices keep their ids (and move a little); the new ones
+        follow, per level one per edge (in edge order), then one per face
+        (in face order). Raises InvalidArgumentError for levels outside
+        1..6 and NotPamError for an open or invalid PAM; the mesh and
+        journal are then unchanged. One journal step (a snapshot), so one
+        undo() restores the input bit for bit. Cost O(result)."""
+        levels = operator.index(levels)
+        if not 0 <= levels <= _U32_MAX:
+            # The library's own check names the range; C cannot hold these.
+            raise InvalidArgumentError(f"subdivide_polar: levels must be between 1 and 6, not {levels}")
+        _check(_c.pam_mesh_subdivide_polar(self._h, levels))
+
     # --- files -----------------------------------------------------------------------
 
     def save(self, path: PathLike) -> None:

@@ -1,0 +1,28 @@
+// Auxiliary methods (§5) on a mesh: polar subdivision
+// (pam_mesh_subdivide_polar).
+import CPAMesh
+
+extension Mesh {
+    /// Polar subdivision, `levels` times (1...6): Catmull-Clark on the
+    /// annular regions while every pole keeps its fan, its valence doubled.
+    /// Each level splits a quad into four quads and a fan triangle into two
+    /// triangles and two quads (about 4× the faces) and adds a rib loop in
+    /// the middle of every region, so the skeleton is the subdivided one
+    /// with the same topology.
+    ///
+    /// Original vertices keep their ids (and move a little); the new ones
+    /// follow, per level one per edge (in edge order), then one per face (in
+    /// face order).
+    /// - Throws: `.invalidArgument` for `levels` outside 1...6, `.notPAM` for
+    ///   an open or invalid PAM; the mesh and journal are then unchanged.
+    /// - Complexity: O(result); one journal step (a snapshot), so one
+    ///   `undo()` restores the input bit for bit.
+    public func subdividePolar(levels: Int = 1) throws {
+        // Values a uint32_t cannot hold are refused here in the library's words;
+        // 0 and 7 and up reach the library's own check.
+        guard let n = UInt32(exactly: levels) else {
+            throw invalidArgument("subdividePolar: levels must be between 1 and 6, not \(levels)")
+        }
+        try check(pam_mesh_subdivide_polar(handle, n))
+    }
+}
