@@ -40,7 +40,8 @@ JointHierarchy joint_hierarchy(const Mesh& pam, std::uint32_t root_vertex) {
   return S;
 }
 
-AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_angle_degrees) {
+AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_angle_degrees,
+                                     std::uint32_t branch_collapses) {
   if (!(straight_angle_degrees > 0 && straight_angle_degrees <= 180))
     throw std::invalid_argument("the straight angle must be in (0, 180] degrees");
   const std::size_t n = S.parent.size();
@@ -48,11 +49,25 @@ AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_an
   for (std::size_t v = 0; v < n; ++v)
     if (S.parent[v] >= 0) ++children[std::size_t(S.parent[v])], only_child[std::size_t(S.parent[v])] = std::uint32_t(v);
   const double cos_straight = std::cos(straight_angle_degrees * std::numbers::pi / 180);
+  // Branch joints: collapsed up to branch_collapses times into the chain
+  // above them; the node where the walk stops carries the branch.
+  std::vector<std::uint8_t> branch_here(n, 0), collapsed(n, 0);
+  for (std::uint32_t v : S.order) {
+    if (S.parent[v] < 0 || children[v] < 2) continue;
+    std::uint32_t at = v;
+    for (std::uint32_t k = 0; k < branch_collapses; ++k) {
+      const std::int32_t p = S.parent[at];
+      if (p < 0 || S.parent[std::size_t(p)] < 0 || children[std::size_t(p)] != 1 || branch_here[std::size_t(p)]) break;
+      at = std::uint32_t(p);
+    }
+    if (at != v) collapsed[v] = 1;
+    branch_here[at] = 1;
+  }
   AnimationSkeleton A;
   A.node_joint.assign(n, -1);
   for (std::uint32_t v : S.order) {
-    bool keep = S.parent[v] < 0 || children[v] != 1;  // root, leaf or branch
-    if (!keep) {
+    bool keep = S.parent[v] < 0 || children[v] == 0 || branch_here[v] || (children[v] >= 2 && !collapsed[v]);
+    if (!keep && !collapsed[v]) {
       // The angle at v between the parent and the child: straighter than the
       // threshold (cos below cos_straight) collapses.
       const OpenMesh::Vec3d a = S.position[std::size_t(S.parent[v])] - S.position[v], b = S.position[only_child[v]] - S.position[v];

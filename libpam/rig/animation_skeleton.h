@@ -32,10 +32,14 @@ struct AnimationSkeleton {
   std::vector<std::int32_t> node_joint;   // per S node: its joint in A, or -1 if collapsed
 };
 
-// A: keeps the root, every leaf, every branching node and every node bent
-// more than the threshold (the angle between the directions to its parent
-// and to its child below 180° - (180° - straight_angle)), collapsing the
-// rest (default 164°, the paper's). O(nodes).
-AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_angle_degrees = 164.0);
+// A: keeps the root, every leaf, every branching joint and every node whose
+// angle between the directions to its parent and to its child is below
+// `straight_angle_degrees` (default 164°, the paper's), collapsing the rest.
+// A branching joint is moved up to `branch_collapses` nodes towards the root
+// along a chain (§5: "for joints with more children, we allow a fixed number
+// of collapses", which pulls branch points off the surface). Throws
+// std::invalid_argument for an angle outside (0, 180]. O(nodes).
+AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_angle_degrees = 164.0,
+                                     std::uint32_t branch_collapses = 2);
 
 }  // namespace pam

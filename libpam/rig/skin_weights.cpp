@@ -9,8 +9,11 @@ SkinWeights skin_weights(const Mesh& pam, const JointHierarchy& S, const Animati
   const std::size_t n = S.parent.size();
   // Upward: the bone's start U and the arc length from it (BFS order has
   // parents first); downward: the bone's end L and the arc length to it
-  // (reverse order has children first; collapsed nodes have one child).
+  // (reverse order has children first).
   std::vector<std::int32_t> up(n, -1), down(n, -1), child(n, -1);
+  std::vector<std::uint32_t> children(n, 0);
+  for (std::size_t v = 0; v < n; ++v)
+    if (S.parent[v] >= 0) ++children[std::size_t(S.parent[v])];
   std::vector<double> du(n, 0), dl(n, 0);
   for (std::uint32_t v : S.order) {
     if (S.parent[v] >= 0) child[std::size_t(S.parent[v])] = std::int32_t(v);
@@ -23,7 +26,9 @@ SkinWeights skin_weights(const Mesh& pam, const JointHierarchy& S, const Animati
   }
   for (auto it = S.order.rbegin(); it != S.order.rend(); ++it) {
     const std::uint32_t v = *it;
-    if (A.node_joint[v] >= 0 || child[v] < 0) continue;
+    // A collapsed branch node (several children) blends with no single
+    // bone below it.
+    if (A.node_joint[v] >= 0 || child[v] < 0 || children[v] != 1) continue;
     const std::size_t c = std::size_t(child[v]);
     down[v] = A.node_joint[c] >= 0 ? std::int32_t(c) : down[c];
     dl[v] = S.parent_distance[c] + (A.node_joint[c] >= 0 ? 0 : dl[c]);

@@ -74,6 +74,27 @@ TEST(Rig, AnimationSkeletonHasOneChainPerLimb) {
       }
     // A straight threshold of 180° keeps every bent node: more joints.
     EXPECT_GT(animation_skeleton(S, 179.9).joint_node.size(), A.joint_node.size());
+    // Branch collapses move each branching joint towards the root: its node
+    // is then an ancestor of the branching node of S, never deeper.
+    const AnimationSkeleton A0 = animation_skeleton(S, 164, 0);
+    auto depth = [&](std::uint32_t v) {
+      int d = 0;
+      for (std::int32_t p = S.parent[v]; p >= 0; p = S.parent[std::size_t(p)]) ++d;
+      return d;
+    };
+    auto branch_depths = [&](const AnimationSkeleton& X) {
+      std::vector<std::uint32_t> kids(X.parent.size(), 0);
+      for (std::int32_t p : X.parent)
+        if (p >= 0) ++kids[std::size_t(p)];
+      int sum = 0, count = 0;
+      for (std::size_t j = 0; j < kids.size(); ++j)
+        if (kids[j] >= 2) sum += depth(X.joint_node[j]), ++count;
+      return std::pair<int, int>{sum, count};
+    };
+    const auto [d0, c0] = branch_depths(A0);
+    const auto [d2, c2] = branch_depths(A);
+    EXPECT_EQ(c0, c2);
+    EXPECT_LT(d2, d0);
   }
 }
 
