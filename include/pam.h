@@ -728,6 +728,45 @@ PAM_API pam_status pam_example_creature(double* out_positions, size_t position_c
  * or invalid PAM); mesh unchanged. Cost O(result). */
 PAM_API pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels);
 
+typedef struct pam_simplify_options {
+    size_t struct_size;
+    uint32_t target_faces; /* stop at or below this many faces; 0: no face target (default) */
+    uint32_t max_removals; /* stop after this many contractions; default UINT32_MAX */
+    int regions;           /* contract annular regions; default 1 */
+    int coregions;         /* contract co-regions; default 1 */
+} pam_simplify_options;
+PAM_API void pam_simplify_options_init(pam_simplify_options* options);
+
+/* Simplification (§5, Figure 9 bottom): contract annular regions and
+ * co-regions, the one with the shortest longest spine (region) or rib
+ * (co-region) first, until the face target or the removal count is
+ * reached. Polar regions are never contracted, so no branch of the skeleton
+ * vanishes; a contraction that would break the PAM is skipped. Writes the
+ * number of contractions to *out_removed (may be NULL). Renumbers ids. One
+ * journal step (a snapshot). Errors: PAM_ERR_INVALID_ARGUMENT (options),
+ * PAM_ERR_NOT_PAM (an open or invalid PAM); mesh unchanged.
+ * Cost O(rounds * n log n). */
+PAM_API pam_status pam_mesh_simplify(uint32_t* out_removed, pam_mesh* mesh, const pam_simplify_options* options);
+
+typedef struct pam_refit_options {
+    size_t struct_size;
+    uint32_t iterations; /* default 10 */
+    double step;         /* fraction of the way to the neighbours' mean per iteration, (0, 1]; default 0.5 */
+    int keep_poles;      /* poles are neither moved nor projected; default 1 */
+} pam_refit_options;
+PAM_API void pam_refit_options_init(pam_refit_options* options);
+
+/* Refit (§5, Figure 9): move every free vertex onto the source triangle
+ * mesh (positions double[3*vertex_count], triangles uint32_t[3*triangle_count],
+ * closed) and relax it in its tangent plane, putting it back on the source
+ * by closest-point queries after each iteration. Positions only change. One
+ * journal step. Errors: PAM_ERR_INVALID_ARGUMENT (options, indices),
+ * PAM_ERR_INVALID_MESH / PAM_ERR_NON_FINITE (the source), PAM_ERR_NOT_PAM;
+ * mesh unchanged. Cost O(iterations * V log m). */
+PAM_API pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex_count,
+                                  const uint32_t* triangles, size_t triangle_count,
+                                  const pam_refit_options* options);
+
 /* ------------------------------------------------------------------ */
 /* Files                                                              */
 /* ------------------------------------------------------------------ */

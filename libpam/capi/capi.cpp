@@ -26,6 +26,8 @@
 #include "ops/split_component.h"
 #include "ops/stitch.h"
 #include "process/polar_subdivision.h"
+#include "process/refit.h"
+#include "process/simplify.h"
 
 #include <chrono>
 #include <cmath>
@@ -1454,6 +1456,69 @@ pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels) {
     pam::Mesh result = pam::polar_subdivide(mesh->mesh);
     for (uint32_t i = 1; i < levels; ++i) result = pam::polar_subdivide(result);
     mesh->journal.replace(mesh->mesh, std::move(result), "polar subdivision");
+    return PAM_OK;
+  });
+}
+
+void pam_simplify_options_init(pam_simplify_options* o) {
+  if (!o) return;
+  *o = pam_simplify_options{sizeof(pam_simplify_options), 0, UINT32_MAX, 1, 1};
+}
+
+pam_status pam_mesh_simplify(uint32_t* out_removed, pam_mesh* mesh, const pam_simplify_options* options) {
+  const char* fn = "pam_mesh_simplify";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (!options_ok(options, sizeof(pam_simplify_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam_simplify_options o;
+    pam_simplify_options_init(&o);
+    if (options) o = *options;
+    if (const pam::Violation v = pam::validate(mesh->mesh))
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": simplification needs a closed, valid PAM: " + v.message);
+    // On a copy, so the mesh is untouched unless everything succeeds.
+    pam::Mesh work = mesh->mesh;
+    pam::SimplifyOptions so;
+    so.target_faces = o.target_faces;
+    so.max_removals = o.max_removals;
+    so.regions = o.regions != 0;
+    so.coregions = o.coregions != 0;
+    const pam::SimplifyResult r = pam::simplify(work, nullptr, so);
+    if (out_removed) *out_removed = r.regions_removed + r.coregions_removed;
+    mesh->journal.replace(mesh->mesh, std::move(work), "simplify");
+    return PAM_OK;
+  });
+}
+
+void pam_refit_options_init(pam_refit_options* o) {
+  if (!o) return;
+  const pam::RefitOptions d;
+  *o = pam_refit_options{sizeof(pam_refit_options), d.iterations, d.step, d.keep_poles ? 1 : 0};
+}
+
+pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex_count, const uint32_t* triangles,
+                          size_t triangle_count, const pam_refit_options* options) {
+  const char* fn = "pam_mesh_refit";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (!options_ok(options, sizeof(pam_refit_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam_refit_options o;
+    pam_refit_options_init(&o);
+    if (options) o = *options;
+    PAM_REQUIRE(o.iterations <= 10000, fn, "iterations must be at most 10000");
+    PAM_REQUIRE(o.step > 0 && o.step <= 1, fn, "step must be in (0, 1]");
+    pam::TriangleMesh source;
+    if (const pam_status st = triangle_input(source, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
+      return st;
+    pam::analyse_triangles(source);  // closed, manifold, finite: named errors before any change
+    if (const pam::Violation v = pam::validate(mesh->mesh))
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": refitting needs a valid PAM: " + v.message);
+    pam::Mesh work = mesh->mesh;
+    pam::refit(work, source, {o.iterations, o.step, o.keep_poles != 0});
+    std::vector<std::uint32_t> ids(mesh->mesh.n_vertices());
+    for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    mesh->journal.record_move(mesh->mesh, "refit", std::move(ids));
+    for (std::uint32_t i = 0; i < mesh->mesh.n_vertices(); ++i)
+      mesh->mesh.set_point(pam::VH(int(i)), work.point(pam::VH(int(i))));
     return PAM_OK;
   });
 }

@@ -279,5 +279,8 @@ void test_subdivide_levels_compose(void);
 void test_subdivide_level_range(void);
 void test_subdivide_undo_redo(void);
 void test_subdivide_errors_change_nothing(void);
+void test_simplify_halves_and_undoes(void);
+void test_refit_moves_positions_only(void);
+void test_process_errors_change_nothing(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

@@ -222,6 +222,9 @@ static const test_case k_tests[] = {
     TEST(test_subdivide_level_range),
     TEST(test_subdivide_undo_redo),
     TEST(test_subdivide_errors_change_nothing),
+    TEST(test_simplify_halves_and_undoes),
+    TEST(test_refit_moves_positions_only),
+    TEST(test_process_errors_change_nothing),
 };
 
 int main(int argc, char** argv) {
