@@ -419,7 +419,7 @@ static void pamesh_convert_call_end(pamesh_convert_call* call) {
     %append_output(PyLong_FromUnsignedLong((unsigned long)value$argnum));
 }
 %apply uint32_t* PAMESH_OUT_ID { uint32_t* out_edge, uint32_t* out_first_new_vertex,
-                                uint32_t* out_pole, uint32_t* out_loop };
+                                uint32_t* out_pole, uint32_t* out_loop, uint32_t* out_removed };
 
 %typemap(in, numinputs=0) pam_edge_kind* out (pam_edge_kind value = PAM_EDGE_RIB) {
     $1 = &value;

@@ -860,6 +860,56 @@ class Mesh:
             raise InvalidArgumentError(f"subdivide_polar: levels must be between 1 and 6, not {levels}")
         _check(_c.pam_mesh_subdivide_polar(self._h, levels))
 
+    def simplify(self, target_faces: int = 0, max_removals: Optional[int] = None,
+                 regions: bool = True, coregions: bool = True) -> int:
+        """Simplification (§5): contract annular regions (`regions`) and
+        co-regions (`coregions`), the one with the shortest longest spine
+        (region) or rib (co-region) first, until at most `target_faces`
+        faces remain (0: no face target) or `max_removals` contractions are
+        done (None: no limit). Polar regions are never contracted, so no
+        branch of the skeleton vanishes; a contraction that would break the
+        PAM is skipped. Returns the number of contractions done.
+
+        Ids are renumbered. Raises InvalidArgumentError for bad options and
+        NotPamError for an open or invalid PAM; the mesh and journal are
+        then unchanged. One journal step (a snapshot), so one undo()
+        restores the input bit for bit. Cost O(rounds * n log n)."""
+        options = _c.pam_simplify_options()
+        _c.pam_simplify_options_init(options)
+        options.target_faces = _u32(target_faces, "target_faces")
+        if max_removals is not None:
+            options.max_removals = _u32(max_removals, "max_removals")
+        options.regions = 1 if regions else 0
+        options.coregions = 1 if coregions else 0
+        status, removed = _c.pam_mesh_simplify(self._h, options)
+        _check(status)
+        return removed
+
+    def refit(self, positions, triangles, iterations: int = 10, step: float = 0.5,
+              keep_poles: bool = True) -> None:
+        """Refit (§5): move every free vertex onto the closed source triangle
+        mesh (positions (n, 3) real numbers, triangles (m, 3) integer vertex
+        indices) and relax it in its tangent plane `iterations` times, each
+        time moving it `step` (in (0, 1]) of the way to its neighbours' mean
+        and putting it back on the source by a closest-point query. With
+        `keep_poles` the poles are neither moved nor projected. Only
+        positions change.
+
+        Raises TypeError/ValueError for arrays of the wrong type or shape
+        (before the library is called), InvalidArgumentError (options,
+        indices), InvalidMeshError or NonFiniteError (the source),
+        NotPamError (an open or invalid PAM); the mesh and journal are then
+        unchanged. One journal step. Cost O(iterations * V log m)."""
+        from ._convert import _mesh_arrays  # _convert imports this module
+
+        positions, triangles = _mesh_arrays(positions, triangles)
+        options = _c.pam_refit_options()
+        _c.pam_refit_options_init(options)
+        options.iterations = _u32(iterations, "iterations")
+        options.step = _real(step, "step")
+        options.keep_poles = 1 if keep_poles else 0
+        _check(_c.pam_mesh_refit(self._h, positions, triangles, options))
+
     # --- files -----------------------------------------------------------------------
 
     def save(self, path: PathLike) -> None:
