@@ -8,6 +8,7 @@
 //
 // Goal (conversion issue): the direct solve at least 50x faster than Jacobi.
 #include "convert/scalar_field.h"
+#include "convert/triangle_topology.h"
 #include "io/mesh_files.h"
 
 #include <chrono>
@@ -21,21 +22,6 @@ namespace {
 using clock_type = std::chrono::steady_clock;
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
-}
-
-pam::TriangleMesh to_triangles(const pam::PolygonArrays& a) {
-  pam::TriangleMesh t;
-  const Eigen::Index n = Eigen::Index(a.positions.size() / 3);
-  t.positions.resize(n, 3);
-  for (Eigen::Index v = 0; v < n; ++v)
-    for (int c = 0; c < 3; ++c) t.positions(v, c) = a.positions[std::size_t(3 * v + c)];
-  t.triangles.resize(Eigen::Index(a.sizes.size()), 3);
-  std::size_t at = 0;
-  for (std::size_t f = 0; f < a.sizes.size(); ++f) {
-    for (int c = 0; c < 3; ++c) t.triangles(Eigen::Index(f), c) = int(a.indices[at + std::size_t(c)]);
-    at += a.sizes[f];
-  }
-  return t;
 }
 
 }  // namespace
@@ -64,7 +50,7 @@ int main() {
       continue;
     }
     any = true;
-    const pam::TriangleMesh t = to_triangles(pam::read_polygons(path.string()));
+    const pam::TriangleMesh t = pam::triangles_from_polygons(pam::read_polygons(path.string()));
     // Constraints at the extremes of the longest axis.
     const Eigen::RowVector3d lo = t.positions.colwise().minCoeff(), hi = t.positions.colwise().maxCoeff();
     Eigen::Index axis;

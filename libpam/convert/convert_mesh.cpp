@@ -67,24 +67,6 @@ std::string band_problem(const LevelSets& ls, std::uint32_t index) {
          " and " + std::to_string(b.extrema) + " extrema";
 }
 
-TriangleMesh triangulate(const PolygonArrays& poly) {
-  std::size_t tris = 0;
-  for (std::uint32_t s : poly.sizes) tris += s - 2;
-  TriangleMesh t;
-  const Eigen::Index nv = Eigen::Index(poly.positions.size() / 3);
-  t.positions.resize(nv, 3);
-  for (Eigen::Index v = 0; v < nv; ++v)
-    for (int k = 0; k < 3; ++k) t.positions(v, k) = poly.positions[std::size_t(3 * v + k)];
-  t.triangles.resize(Eigen::Index(tris), 3);
-  std::size_t at = 0, row = 0;
-  for (std::uint32_t s : poly.sizes) {
-    for (std::uint32_t k = 1; k + 1 < s; ++k, ++row)
-      t.triangles.row(Eigen::Index(row)) << int(poly.indices[at]), int(poly.indices[at + k]), int(poly.indices[at + k + 1]);
-    at += s;
-  }
-  return t;
-}
-
 struct Part {
   PolygonArrays polygons;
   std::uint32_t levels = 0, inserted = 0;
@@ -152,9 +134,6 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
             std::uint32_t(std::min_element(ls.levels.begin(), ls.levels.end(),
                                            [&](double x, double y) { return std::abs(x - middle) < std::abs(y - middle); }) -
                           ls.levels.begin());
-        std::uint32_t longest = 0;
-        for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c)
-          if (ls.curve_level[c] == level) longest = std::max(longest, ls.curve_size[c]);
         double length = 0;
         for (std::uint32_t c = 0; c < ls.curve_first.size(); ++c) {
           if (ls.curve_level[c] != level) continue;
@@ -185,7 +164,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       return false;
     };
     // The PAM faces near the changed levels (all of them in the first round).
-    TriangleMesh pam_tris = triangulate(out.polygons);
+    TriangleMesh pam_tris = fan_triangulation(out.polygons);
     if (fit > 0) {
       std::vector<Eigen::Index> keep;
       Eigen::Index row = 0;
@@ -333,7 +312,7 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& t
   rep.skeleton_nodes = std::uint32_t(st.skeleton.node_count());
   if (options.report_distance) {
     progress(ConvertStage::Report, 0);
-    const SurfaceDistance d = two_sided_distance(mesh, triangulate(all));
+    const SurfaceDistance d = two_sided_distance(mesh, fan_triangulation(all));
     rep.max_distance = rep.diagonal > 0 ? d.max / rep.diagonal : 0;
     rep.rms_distance = rep.diagonal > 0 ? d.rms / rep.diagonal : 0;
   }

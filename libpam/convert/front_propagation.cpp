@@ -309,7 +309,6 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
   auto add_rib = [&](std::int64_t pole, std::initializer_list<CurveGap> gaps, std::uint32_t band) {
     const std::uint32_t r = std::uint32_t(fr.rib_pole.size());
     fr.rib_pole.push_back(pole);
-    fr.rib_kind.push_back(pole >= 0 ? 0 : gaps.size() == 3 ? 3 : ls.bands[band].is_pants() ? 2 : 1);
     for (const CurveGap& g : gaps) {
       fr.rib_gaps.push_back(g);
       fr.gap_vertex[side(g.curve, band)][fr.sample_base[g.curve] + g.gap] = r;

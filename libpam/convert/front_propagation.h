@@ -49,7 +49,6 @@ struct Front {
   // Rib vertices of the PAM (faces of the pre-dual mesh): a pole (input
   // vertex) or the curve gaps the vertex closes.
   std::vector<std::int64_t> rib_pole;
-  std::vector<std::uint8_t> rib_kind;    // 0 pole, 1 rib loop, 2 theta-loop path, 3 junction
   std::vector<std::uint32_t> rib_begin;  // offsets into rib_gaps (size ribs+1)
   std::vector<CurveGap> rib_gaps;
   // Rib vertex at gap g of curve c on its lower (0) / upper (1) side:

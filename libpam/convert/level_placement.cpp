@@ -70,8 +70,12 @@ std::vector<double> place_levels(const TriangleMesh& mesh, const Eigen::VectorXd
   std::sort(levels.begin(), levels.end());
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   levels.erase(std::remove_if(levels.begin(), levels.end(), [&](double c) { return !(c > lo && c < hi); }), levels.end());
-  if (mean_spacing) *mean_spacing = total_length > 0 ? total_area / total_length * (hi - lo) / double(count) : 0;
-  if (mean_spacing && spacing == LevelSpacing::Surface) *mean_spacing = total / count;
+  // Surface spacing: D is already a distance. Field spacing: the mean
+  // distance per unit of f (area over the integrated level length) times the step.
+  if (mean_spacing)
+    *mean_spacing = spacing == LevelSpacing::Surface ? total / count
+                    : total_length > 0                ? total_area / total_length * (hi - lo) / double(count)
+                                                      : 0;
   return levels;
 }
 

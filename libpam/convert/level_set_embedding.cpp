@@ -130,7 +130,6 @@ LevelSets embed_level_sets(const TriangleMesh& mesh, const TriangleTopology& top
   for (std::size_t v = 0; v < nv; ++v) {
     LevelBand& B = ls.bands[comp[piece(topo.vertex_triangle[v], band[v])]];
     B.euler += 1;  // vertices
-    B.vertices += 1;
     if (!has_lower[v] || !has_higher[v]) B.extrema += 1;
   }
   ls.curve_below.resize(ls.curve_first.size());

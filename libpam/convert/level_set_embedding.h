@@ -26,7 +26,6 @@ struct LevelBand {
   std::vector<std::uint32_t> curves; // its boundary curves
   std::uint32_t extrema = 0;         // input vertices in it that are local extrema of f
   std::int64_t extremum = -1;        // the vertex farthest from its curves' level (discs)
-  std::uint32_t vertices = 0;        // input vertices inside
   int genus() const { return (2 - euler - int(curves.size())) / 2; }
   bool is_disc() const { return curves.size() == 1 && euler == 1; }
   bool is_cylinder() const { return curves.size() == 2 && euler == 0; }

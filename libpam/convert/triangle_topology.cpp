@@ -131,6 +131,24 @@ TriangleMesh extract_component(const TriangleMesh& mesh, const TriangleTopology&
   return out;
 }
 
+TriangleMesh fan_triangulation(const PolygonArrays& a) {
+  std::size_t tris = 0;
+  for (std::uint32_t k : a.sizes) tris += k - 2;
+  TriangleMesh t;
+  const Eigen::Index nv = Eigen::Index(a.positions.size() / 3);
+  t.positions.resize(nv, 3);
+  for (Eigen::Index v = 0; v < nv; ++v)
+    for (int c = 0; c < 3; ++c) t.positions(v, c) = a.positions[std::size_t(3 * v + c)];
+  t.triangles.resize(Eigen::Index(tris), 3);
+  std::size_t at = 0, row = 0;
+  for (std::uint32_t k : a.sizes) {
+    for (std::uint32_t i = 1; i + 1 < k; ++i, ++row)
+      t.triangles.row(Eigen::Index(row)) << int(a.indices[at]), int(a.indices[at + i]), int(a.indices[at + i + 1]);
+    at += k;
+  }
+  return t;
+}
+
 TriangleMesh triangles_from_polygons(const PolygonArrays& a) {
   if (a.positions.size() % 3 != 0)
     throw ConvertError(ConvertErrorKind::InvalidArgument, "positions must hold 3 values per vertex");
@@ -143,20 +161,12 @@ TriangleMesh triangles_from_polygons(const PolygonArrays& a) {
   }
   if (total != a.indices.size())
     throw ConvertError(ConvertErrorKind::InvalidArgument, "face sizes and indices disagree");
-  TriangleMesh t;
-  const Eigen::Index n = Eigen::Index(a.positions.size() / 3);
-  t.positions.resize(n, 3);
-  for (Eigen::Index v = 0; v < n; ++v)
-    for (int c = 0; c < 3; ++c) t.positions(v, c) = a.positions[std::size_t(3 * v + c)];
-  t.triangles.resize(Eigen::Index(a.sizes.size()), 3);
-  for (std::size_t f = 0; f < a.sizes.size(); ++f)
-    for (int c = 0; c < 3; ++c) {
-      const std::uint32_t i = a.indices[3 * f + std::size_t(c)];
-      if (i >= std::uint32_t(n))
-        throw ConvertError(ConvertErrorKind::InvalidArgument, "face " + s(long(f)) + " uses vertex " + s(i) + ", out of range");
-      t.triangles(Eigen::Index(f), c) = int(i);
-    }
-  return t;
+  const std::uint32_t nv = std::uint32_t(a.positions.size() / 3);
+  for (std::size_t i = 0; i < a.indices.size(); ++i)
+    if (a.indices[i] >= nv)
+      throw ConvertError(ConvertErrorKind::InvalidArgument,
+                         "face " + s(long(i / 3)) + " uses vertex " + s(a.indices[i]) + ", out of range");
+  return fan_triangulation(a);
 }
 
 }  // namespace pam

@@ -34,6 +34,11 @@ TriangleTopology analyse_triangles(const TriangleMesh& mesh);
 TriangleMesh extract_component(const TriangleMesh& mesh, const TriangleTopology& topology,
                                std::uint32_t component, std::vector<std::uint32_t>& vertex_map);
 
+// Polygon arrays split into triangles, each face as a fan from its first
+// corner (a quad along its 0-2 diagonal); positions copied. Preconditions:
+// consistent arrays with indices in range. O(corners).
+TriangleMesh fan_triangulation(const PolygonArrays& polygons);
+
 // A triangle mesh from polygon arrays (as read from OBJ/PLY/OFF). Throws
 // ConvertError(InvalidArgument) naming the first face that is not a
 // triangle, or for inconsistent array sizes. O(m).

@@ -3,6 +3,7 @@
 #include "convert/auto_constraints.h"
 #include "convert/convert_mesh.h"
 #include "convert/surface_distance.h"
+#include "convert/triangle_topology.h"
 #include "examples/implicit_creature.h"
 #include "mesh/validate.h"
 #include "process/refit.h"
@@ -13,21 +14,10 @@ namespace pam {
 namespace {
 
 TriangleMesh triangles_of(const Mesh& m) {
-  std::vector<std::uint32_t> sizes, indices;
-  face_arrays(m, sizes, indices);
-  TriangleMesh t;
-  t.positions.resize(Eigen::Index(m.n_vertices()), 3);
-  for (std::size_t v = 0; v < m.n_vertices(); ++v)
-    for (int c = 0; c < 3; ++c) t.positions(Eigen::Index(v), c) = m.point(VH(int(v)))[c];
-  std::vector<std::array<int, 3>> tris;
-  std::size_t at = 0;
-  for (std::uint32_t s : sizes) {
-    for (std::uint32_t k = 1; k + 1 < s; ++k) tris.push_back({int(indices[at]), int(indices[at + k]), int(indices[at + k + 1])});
-    at += s;
-  }
-  t.triangles.resize(Eigen::Index(tris.size()), 3);
-  for (std::size_t i = 0; i < tris.size(); ++i) t.triangles.row(Eigen::Index(i)) << tris[i][0], tris[i][1], tris[i][2];
-  return t;
+  PolygonArrays a;
+  a.positions = flat_positions(m);
+  face_arrays(m, a.sizes, a.indices);
+  return fan_triangulation(a);
 }
 
 TEST(Refit, CloserToTheSourcePolesFixedConnectivityKept) {
