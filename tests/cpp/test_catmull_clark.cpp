@@ -5,10 +5,14 @@
 #include "mesh/validate.h"
 #include "process/catmull_clark.h"
 #include "process/polar_subdivision.h"
+#include "process/pole_quadrangulation.h"
+
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
 #include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/patchTableFactory.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
@@ -41,10 +45,11 @@ TEST(CatmullClark, AfterOneLevelNoTrianglesRemain) {
   for (std::uint32_t s : r.mesh.sizes) EXPECT_EQ(s, 4u);
 }
 
-TEST(CatmullClark, LimitPositionsMatchOpenSubdivPatches) {
+// Evaluates OpenSubdiv's own limit surface of a refined quad mesh (a patch
+// table built on it) at every face corner and compares with `r.limit`.
+void expect_limit_matches_patches(const CatmullClarkResult& r) {
   namespace osd = OpenSubdiv::OPENSUBDIV_VERSION;
-  const PolygonArrays base = arrays_of(make_torus(8, 6));
-  const CatmullClarkResult r = catmull_clark(base, 1);
+  for (std::uint32_t s : r.mesh.sizes) ASSERT_EQ(s, 4u);
   // Evaluate the limit surface of the refined mesh at each refined face's
   // corners with a patch table built on it, and compare with `limit`.
   std::vector<int> sizes(r.mesh.sizes.begin(), r.mesh.sizes.end()), idx(r.mesh.indices.begin(), r.mesh.indices.end());
@@ -59,17 +64,40 @@ TEST(CatmullClark, LimitPositionsMatchOpenSubdivPatches) {
   osd::Far::PatchTableFactory::Options po;
   po.SetEndCapType(osd::Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
   std::unique_ptr<osd::Far::PatchTable> patches(osd::Far::PatchTableFactory::Create(*refiner, po));
-  // Control points: the refined vertices, then the local points the patch table needs.
+  // Control points: the vertices of every adaptive level (level 0 first;
+  // extraordinary vertices are refined around), then the local points the
+  // patch table needs.
+  struct Point {
+    double* x;
+    void Clear() { x[0] = x[1] = x[2] = 0; }
+    void AddWithWeight(const Point& p, double w) {
+      for (int c = 0; c < 3; ++c) x[c] += w * p.x[c];
+    }
+  };
   const int nlocal = patches->GetNumLocalPoints();
+  const std::size_t nrefined = std::size_t(refiner->GetNumVerticesTotal());
   std::vector<double> cv(r.mesh.positions);
-  cv.resize(cv.size() + 3 * std::size_t(nlocal), 0.0);
+  cv.resize(3 * (nrefined + std::size_t(nlocal)), 0.0);
+  {
+    std::vector<Point> pts(nrefined);
+    for (std::size_t i = 0; i < nrefined; ++i) pts[i].x = &cv[3 * i];
+    osd::Far::PrimvarRefinerReal<double> primvar(*refiner);
+    std::size_t at = std::size_t(refiner->GetLevel(0).GetNumVertices());
+    Point* src = pts.data();
+    for (int level = 1; level <= refiner->GetMaxLevel(); ++level) {
+      Point* dst = pts.data() + at;
+      primvar.Interpolate(level, src, dst);
+      src = dst;
+      at += std::size_t(refiner->GetLevel(level).GetNumVertices());
+    }
+  }
   if (nlocal > 0) {
     const osd::Far::StencilTable* st = patches->GetLocalPointStencilTable();
     for (int s = 0; s < st->GetNumStencils(); ++s) {
       const osd::Far::Stencil stencil = st->GetStencil(osd::Far::Index(s));
       for (int k = 0; k < stencil.GetSize(); ++k)
         for (int c = 0; c < 3; ++c)
-          cv[r.mesh.positions.size() + 3 * std::size_t(s) + std::size_t(c)] +=
+          cv[3 * (nrefined + std::size_t(s)) + std::size_t(c)] +=
               stencil.GetWeights()[k] * cv[3 * std::size_t(stencil.GetVertexIndices()[k]) + std::size_t(c)];
     }
   }
@@ -91,6 +119,23 @@ TEST(CatmullClark, LimitPositionsMatchOpenSubdivPatches) {
       ++checked;
     }
   EXPECT_EQ(checked, 4 * r.mesh.sizes.size());
+}
+
+TEST(CatmullClark, LimitPositionsMatchOpenSubdivPatches) {
+  expect_limit_matches_patches(catmull_clark(arrays_of(make_torus(8, 6)), 1));
+}
+
+TEST(CatmullClark, QuadrangulatedPamTwoLevelsHaveNoTrianglesAndMatchTheLimit) {
+  // §5: pole quadrangulation, then Catmull-Clark. Capsules with poles of
+  // valence 6, 7 and 12 (odd and even clusters) and a branching junction.
+  for (const Mesh& m : {make_capsule(3, 6), make_capsule(2, 7), make_capsule(4, 12)}) {
+    const PolygonArrays q = quadrangulate_poles(m);
+    const CatmullClarkResult r = catmull_clark(q, 2);
+    EXPECT_EQ(r.mesh.sizes.size(), 16 * q.sizes.size() - 4 * std::count(q.sizes.begin(), q.sizes.end(), 3u))
+        << "a quad gives 16 faces after two levels, a triangle 12";
+    for (std::uint32_t s : r.mesh.sizes) EXPECT_EQ(s, 4u);
+    expect_limit_matches_patches(r);
+  }
 }
 
 TEST(CatmullClark, BadInput) {
