@@ -1,6 +1,7 @@
 // bench/bench_process — the auxiliary methods of §5 on the converted
-// armadillo (about 30k faces at 150 slices): refit, polar subdivision,
-// Catmull-Clark (ours vs calling OpenSubdiv directly in the same run),
+// armadillo (about 30k faces at 150 slices): refit, polar subdivision, pole
+// quadrangulation, Catmull-Clark (ours vs calling OpenSubdiv directly in the
+// same run),
 // simplification to half the faces, and rigging (S, A, weights). The paper
 // gives no figures; the bar is interactive: each under 0.5 s on one core,
 // Catmull-Clark within 2x of OpenSubdiv called directly.
@@ -11,6 +12,7 @@
 #include "io/mesh_files.h"
 #include "process/catmull_clark.h"
 #include "process/polar_subdivision.h"
+#include "process/pole_quadrangulation.h"
 #include "process/refit.h"
 #include "process/simplify.h"
 #include "rig/animation_skeleton.h"
@@ -100,11 +102,12 @@ int main() {
     std::printf("%-34s %9.4f s%s\n", name, s, s < 0.5 ? "" : "  (over 0.5 s)");
     ok = ok && s < 0.5;
   };
-  row("refit (10 iterations)", best_of(3, [&] {
+  row("refit (5 relax + 4 normal fit)", best_of(3, [&] {
         pam::Mesh m = pam;
         pam::refit(m, src);
       }));
   row("polar subdivision (1 level)", best_of(3, [&] { pam::polar_subdivide(pam); }));
+  row("pole quadrangulation", best_of(3, [&] { pam::quadrangulate_poles(pam); }));
   pam::PolygonArrays arrays;
   arrays.positions = pam::flat_positions(pam);
   pam::face_arrays(pam, arrays.sizes, arrays.indices);
@@ -120,7 +123,7 @@ int main() {
         pam::simplify(m, nullptr, so);
       }));
   row("rig: S, A and skin weights", best_of(3, [&] {
-        const pam::JointHierarchy S = pam::joint_hierarchy(pam, pam.structure().poles.front());
+        const pam::JointHierarchy S = pam::joint_hierarchy(pam, pam::skeleton_centre_vertex(pam));
         const pam::AnimationSkeleton A = pam::animation_skeleton(S);
         pam::skin_weights(pam, S, A);
       }));

@@ -58,6 +58,7 @@ struct TriangleIndex::Impl {
   };
   std::vector<Node> nodes;
   std::vector<std::uint32_t> order;
+  std::vector<std::uint32_t> slot;      // inverse of `order`: position of each triangle
   std::vector<Eigen::Vector3d> corner;  // 3 per triangle, in `order`
   std::vector<std::uint64_t> code;      // Morton code of each triangle, in `order` (while building)
 
@@ -125,6 +126,8 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh) : impl_(std::make_unique<
     I.code[i] = key[i] >> 32;
     for (int c = 0; c < 3; ++c) I.corner[3 * i + std::size_t(c)] = mesh.positions.row(mesh.triangles(I.order[i], c)).transpose();
   }
+  I.slot.resize(m);
+  for (std::uint32_t i = 0; i < m; ++i) I.slot[I.order[i]] = i;
   I.nodes.reserve(std::size_t(m) / 2 + 2);
   I.nodes.emplace_back();
   I.build(0, 0, m);
@@ -133,7 +136,7 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh) : impl_(std::make_unique<
 TriangleIndex::~TriangleIndex() = default;
 TriangleIndex::TriangleIndex(TriangleIndex&&) noexcept = default;
 
-Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle) const {
+Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle, int hint) const {
   const Impl& I = *impl_;
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d best_point = p;
@@ -141,6 +144,12 @@ Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle) 
   if (I.order.empty()) {
     if (triangle) *triangle = -1;
     return p;
+  }
+  if (hint >= 0 && std::size_t(hint) < I.slot.size()) {
+    const std::uint32_t i = I.slot[std::size_t(hint)];
+    best_point = closest_point_on_triangle(p, I.corner[3 * i], I.corner[3 * i + 1], I.corner[3 * i + 2]);
+    best = (best_point - p).squaredNorm();
+    best_triangle = hint;
   }
   // Depth-first, nearer child first, pruned by the best distance so far.
   std::uint32_t stack[128];

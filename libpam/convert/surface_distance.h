@@ -27,7 +27,10 @@ class TriangleIndex {
   ~TriangleIndex();
   TriangleIndex(TriangleIndex&&) noexcept;
   // Closest point of the mesh to p; its triangle in *triangle if given.
-  Eigen::Vector3d closest(const Eigen::Vector3d& p, int* triangle = nullptr) const;
+  // `hint`, a triangle likely near p (e.g. the answer for a nearby point),
+  // seeds the search bound so most of the tree is pruned at once; the
+  // answer is exact either way. An out-of-range hint is ignored.
+  Eigen::Vector3d closest(const Eigen::Vector3d& p, int* triangle = nullptr, int hint = -1) const;
 
  private:
   struct Impl;

@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <numbers>
+#include <queue>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +40,63 @@ JointHierarchy joint_hierarchy(const Mesh& pam, std::uint32_t root_vertex) {
   for (std::size_t v = 0; v < n; ++v)
     if (S.parent[v] == -2) S.parent[v] = -1;  // another part of the model: a root of its own
   return S;
+}
+
+namespace {
+
+// Distances along the skeleton from `from` to every node (Dijkstra over the
+// arcs, lengths between node barycentres); unreachable nodes stay infinite.
+std::vector<double> skeleton_distances(const std::vector<std::vector<std::pair<std::uint32_t, double>>>& adj,
+                                       std::uint32_t from) {
+  std::vector<double> d(adj.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  d[from] = 0;
+  queue.push({0, from});
+  while (!queue.empty()) {
+    const auto [du, u] = queue.top();
+    queue.pop();
+    if (du > d[u]) continue;
+    for (const auto& [w, len] : adj[u])
+      if (du + len < d[w]) queue.push({d[w] = du + len, w});
+  }
+  return d;
+}
+
+std::uint32_t farthest(const std::vector<double>& d) {
+  std::uint32_t best = 0;
+  for (std::uint32_t v = 0; v < d.size(); ++v)
+    if (std::isfinite(d[v]) && (!std::isfinite(d[best]) || d[v] > d[best])) best = v;
+  return best;
+}
+
+}  // namespace
+
+std::uint32_t skeleton_centre_vertex(const Mesh& pam) {
+  const Skeleton& sk = pam.structure().skeleton;
+  const std::vector<OpenMesh::Vec3d> position = pam.node_positions();
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> adj(sk.node_count());
+  for (const auto& a : sk.arcs)
+    if (a[0] != a[1]) {
+      const double len = (position[a[0]] - position[a[1]]).norm();
+      adj[a[0]].push_back({a[1], len});
+      adj[a[1]].push_back({a[0], len});
+    }
+  // The two ends of the skeleton's longest path, then the node whose larger
+  // distance to them is smallest (the tree's centre). Rib loops only: a
+  // pole is a tip, never a sensible root unless the part is one fan pair.
+  const std::uint32_t a = farthest(skeleton_distances(adj, sk.vertex_node[0]));
+  const std::vector<double> da = skeleton_distances(adj, a);
+  const std::vector<double> db = skeleton_distances(adj, farthest(da));
+  std::uint32_t centre = sk.vertex_node[0];
+  double best = std::numeric_limits<double>::infinity();
+  for (std::uint32_t v = 0; v < sk.node_count(); ++v) {
+    const double e = std::max(da[v], db[v]);
+    if (sk.node_kind[v] != NodeKind::Pole && e < best) best = e, centre = v;
+  }
+  for (std::uint32_t v = 0; v < pam.n_vertices(); ++v)
+    if (sk.vertex_node[v] == centre) return v;
+  return 0;
 }
 
 AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_angle_degrees,

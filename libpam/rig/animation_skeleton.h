@@ -26,6 +26,15 @@ struct JointHierarchy {
 // Cost O(V + nodes).
 JointHierarchy joint_hierarchy(const Mesh& pam, std::uint32_t root_vertex);
 
+// A sane default root: a vertex of the skeleton's centre, the rib loop whose
+// largest distance along the skeleton (node to node, through the arcs) to
+// any other node is smallest; for a figure that is its torso, so every limb
+// hangs off the root as its own chain. On a tree this is exact (two farthest-
+// node sweeps); with handles the cycles are measured as they are. For a
+// mesh in several parts, the centre of the part holding vertex 0. Throws
+// std::logic_error if the mesh is not a labelled PAM. Cost O(V + nodes log nodes).
+std::uint32_t skeleton_centre_vertex(const Mesh& pam);
+
 struct AnimationSkeleton {
   std::vector<std::uint32_t> joint_node;  // the S node of each joint of A (root first)
   std::vector<std::int32_t> parent;       // per joint of A; -1 for the root
