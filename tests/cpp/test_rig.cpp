@@ -6,6 +6,7 @@
 #include "mesh/fixtures.h"
 #include "rig/animation_skeleton.h"
 #include "io/gltf_export.h"
+#include "io/mesh_files.h"
 #include "rig/pose_skin.h"
 #include "rig/skin_weights.h"
 
@@ -20,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace pam {
 namespace {
@@ -177,11 +179,9 @@ std::vector<T> read_accessor(const tinygltf::Model& m, int index, std::size_t co
   return out;
 }
 
-TEST(Rig, SkinnedGltfReloadsWithTheSameJointsAndWeights) {
-  const Mesh m = converted_creature(4);
-  const JointHierarchy S = joint_hierarchy(m, m.structure().poles.front());
-  const AnimationSkeleton A = animation_skeleton(S);
-  const SkinWeights w = skin_weights(m, S, A);
+// Exports a skinned .glb and reads it back through tinygltf: the same
+// joints, hierarchy, weights (to float precision) and inverse bind matrices.
+void expect_gltf_round_trip(const Mesh& m, const JointHierarchy& S, const AnimationSkeleton& A, const SkinWeights& w) {
   GltfSkin skin;
   for (std::uint32_t node : A.joint_node) skin.joint_position.push_back(S.position[node]);
   skin.parent = A.parent;
@@ -236,7 +236,120 @@ TEST(Rig, SkinnedGltfReloadsWithTheSameJointsAndWeights) {
       world += Eigen::Vector3d(t[0], t[1], t[2]);
     }
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(world[c] + ibm[16 * j + 12 + std::size_t(c)], 0, 1e-5);
+    // The node hierarchy is A's.
+    const std::int32_t p = A.parent[j];
+    if (p >= 0) {
+      const auto& children = g.nodes[1 + std::size_t(p)].children;
+      EXPECT_NE(std::find(children.begin(), children.end(), int(1 + j)), children.end()) << "joint " << j;
+    }
   }
+}
+
+TEST(Rig, SkinnedGltfReloadsWithTheSameJointsAndWeights) {
+  const Mesh m = converted_creature(4);
+  const JointHierarchy S = joint_hierarchy(m, m.structure().poles.front());
+  const AnimationSkeleton A = animation_skeleton(S);
+  expect_gltf_round_trip(m, S, A, skin_weights(m, S, A));
+}
+
+std::vector<std::uint32_t> child_counts(const AnimationSkeleton& A) {
+  std::vector<std::uint32_t> kids(A.parent.size(), 0);
+  for (std::int32_t p : A.parent)
+    if (p >= 0) ++kids[std::size_t(p)];
+  return kids;
+}
+
+TEST(Rig, CentreRootMakesEveryTipALeaf) {
+  for (std::uint32_t legs : {2u, 4u}) {
+    const Mesh m = converted_creature(legs);
+    const std::uint32_t root = skeleton_centre_vertex(m);
+    const NodeKind kind = m.structure().skeleton.node_kind[m.structure().skeleton.vertex_node[root]];
+    EXPECT_NE(kind, NodeKind::Pole);
+    const JointHierarchy S = joint_hierarchy(m, root);
+    const std::vector<std::uint32_t> kids = child_counts(animation_skeleton(S));
+    EXPECT_EQ(std::size_t(std::count(kids.begin(), kids.end(), 0u)), m.structure().poles.size());
+  }
+}
+
+// --- the shared man ----------------------------------------------------------
+
+TEST(RigSharedData, ManHasOneChainPerLimbAndAnElbowBendMovesOnlyTheArm) {
+#ifndef PAMESH_SHARED_DATA
+  GTEST_SKIP() << "PAMESH_SHARED_DATA is not defined by the build";
+#else
+  const std::filesystem::path path = std::filesystem::path(PAMESH_SHARED_DATA) / "human_man_smpl.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path.string() << " is absent";
+  const TriangleMesh t = triangles_from_polygons(read_polygons(path.string()));
+  const double diag = (t.positions.colwise().maxCoeff() - t.positions.colwise().minCoeff()).norm();
+  ConvertOptions o;
+  o.slices = 150;
+  o.report_distance = false;
+  const Mesh m =
+      convert_to_pam(t, harmonic_field(t, automatic_constraints(find_protrusions(t, analyse_triangles(t)))), o).pam;
+  const JointHierarchy S = joint_hierarchy(m, skeleton_centre_vertex(m));
+  const AnimationSkeleton A = animation_skeleton(S);
+  const SkinWeights w = skin_weights(m, S, A);
+  // Head, hands and feet of the model (T pose, y up), read off the mesh.
+  const std::vector<Eigen::Vector3d> tips = {
+      {0.026, 1.788, 0.008}, {-0.918, 1.441, -0.060}, {0.920, 1.440, -0.061}, {-0.077, 0.001, 0.176}, {0.068, 0.005, 0.175}};
+  const std::vector<std::uint32_t> kids = child_counts(A);
+  std::vector<int> leaf_at_tip(tips.size(), -1);
+  for (std::size_t j = 0; j < kids.size(); ++j) {
+    if (kids[j] != 0) continue;
+    const OpenMesh::Vec3d p = S.position[A.joint_node[j]];
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < tips.size(); ++i)
+      if ((tips[i] - Eigen::Vector3d(p[0], p[1], p[2])).norm() < (tips[best] - Eigen::Vector3d(p[0], p[1], p[2])).norm())
+        best = i;
+    EXPECT_LT((tips[best] - Eigen::Vector3d(p[0], p[1], p[2])).norm(), 0.05 * diag) << "leaf joint " << j;
+    EXPECT_EQ(leaf_at_tip[best], -1) << "two leaves at tip " << best;
+    leaf_at_tip[best] = int(j);
+  }
+  for (std::size_t i = 0; i < tips.size(); ++i) EXPECT_GE(leaf_at_tip[i], 0) << "no chain ends at tip " << i;
+  // Each limb's chain runs from its leaf up to a branching joint without
+  // passing another branch: one chain per limb.
+  for (int leaf : leaf_at_tip) {
+    if (leaf < 0) continue;
+    std::size_t joints = 0;
+    for (std::int32_t j = leaf; j >= 0 && kids[std::size_t(j)] <= 1; j = A.parent[std::size_t(j)]) ++joints;
+    EXPECT_GE(joints, 2u) << "a limb of at least two joints";
+  }
+  for (std::size_t v = 0; v < m.n_vertices(); ++v) {
+    double sum = 0;
+    for (int k = 0; k < 4; ++k) sum += w.weights[v][std::size_t(k)];
+    ASSERT_NEAR(sum, 1, 1e-6);
+  }
+  expect_gltf_round_trip(m, S, A, w);
+  // Elbow bend of the arm at x < 0: the chain joint nearest the middle of the
+  // hand leaf and the branching joint it hangs from (the shoulder).
+  ASSERT_GE(leaf_at_tip[1], 0);
+  std::vector<std::size_t> chain;
+  std::int32_t j = leaf_at_tip[1];
+  for (; j >= 0 && kids[std::size_t(j)] <= 1; j = A.parent[std::size_t(j)]) chain.push_back(std::size_t(j));
+  ASSERT_GE(j, 0);
+  auto at = [&](std::size_t joint) {
+    const OpenMesh::Vec3d p = S.position[A.joint_node[joint]];
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  const Eigen::Vector3d hand = tips[1], shoulder = at(std::size_t(j)), middle = 0.5 * (hand + shoulder);
+  std::size_t elbow = chain.front();
+  for (std::size_t c : chain)
+    if ((at(c) - middle).norm() < (at(elbow) - middle).norm()) elbow = c;
+  std::vector<Eigen::Quaterniond> rotations(A.joint_node.size(), Eigen::Quaterniond::Identity());
+  rotations[elbow] = Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ());
+  const std::vector<double> posed = pose_vertices(m, w, joint_transforms(S, A, rotations));
+  double largest = 0;
+  const double reach = (hand - shoulder).norm() + 0.02 * diag;
+  for (std::size_t v = 0; v < m.n_vertices(); ++v) {
+    const Eigen::Vector3d rest(m.point(VH(int(v)))[0], m.point(VH(int(v)))[1], m.point(VH(int(v)))[2]);
+    const double d = (Eigen::Vector3d(posed[3 * v], posed[3 * v + 1], posed[3 * v + 2]) - rest).norm();
+    largest = std::max(largest, d);
+    if (d > 1e-6) {
+      EXPECT_LT((rest - hand).norm(), reach) << "vertex " << v << " away from the arm moved by " << d;
+    }
+  }
+  EXPECT_GT(largest, 0.01 * diag);
+#endif
 }
 
 }  // namespace
