@@ -45,6 +45,24 @@
  *    resolution): positions float64 and triangles uint32 in rows of 3 (or
  *    None); out_tips (None or float64) must hold legs + 2 rows of 3.
  *
+ *  - Rigs (§5): pam_rig_create(mesh, options) returns [status, rig]; the
+ *    rig is a plain pointer like a mesh handle (pamesh.Rig owns it).
+ *    pam_rig_get_counts(rig) returns [status, joints, vertices].
+ *    pam_rig_get_joints(out_positions, out_parents, out_nodes, rig) takes
+ *    float64 rows of 3, int32 and uint32 buffers (or None) and passes the
+ *    smallest row count as the capacity; pam_rig_get_weights(out_joints,
+ *    out_weights, rig) takes uint32 and float64 rows of 4;
+ *    pam_rig_pose(out_positions, rig, rotations) takes float64 rows of 3
+ *    out and rows of 4 (w, x, y, z) in. pam_gltf_options.rig is set from a
+ *    rig pointer (or None); the proxy does not keep the rig alive, so keep
+ *    a reference until the export has returned.
+ *  - The kept source: pam_mesh_set_source(mesh, positions, triangles) with
+ *    None, None to clear it; pam_mesh_get_source_counts(mesh) returns
+ *    [status, vertices, triangles]; pam_mesh_get_source(out_positions,
+ *    out_triangles, mesh) takes float64 and uint32 rows of 3 (or None).
+ *  - pam_mesh_get_quad_mesh(out_positions, out_sizes, out_indices, mesh,
+ *    options) returns [status, vertices, faces, indices].
+ *
  * Threads: the GIL is held during every call, so calls on one handle from
  * several Python threads are serialised, which is what the
  * one-handle-one-thread rule of pam.h requires. The exceptions are the calls
@@ -207,6 +225,17 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_convert_auto_constraints__out_values 1
 #define PAMESH_ROWS_pam_example_creature__out_positions 3
 #define PAMESH_ROWS_pam_example_creature__out_triangles 3
+#define PAMESH_ROWS_pam_mesh_get_source__out_positions 3
+#define PAMESH_ROWS_pam_mesh_get_source__out_triangles 3
+#define PAMESH_ROWS_pam_rig_get_joints__out_positions 3
+#define PAMESH_ROWS_pam_rig_get_joints__out_parents 1
+#define PAMESH_ROWS_pam_rig_get_joints__out_nodes 1
+#define PAMESH_ROWS_pam_rig_get_weights__out_joints 4
+#define PAMESH_ROWS_pam_rig_get_weights__out_weights 4
+#define PAMESH_ROWS_pam_rig_pose__out_positions 3
+#define PAMESH_ROWS_pam_mesh_get_quad_mesh__out_positions 3
+#define PAMESH_ROWS_pam_mesh_get_quad_mesh__out_sizes 1
+#define PAMESH_ROWS_pam_mesh_get_quad_mesh__out_indices 1
 
 /* --- conversion: options with Python-held arrays and a progress callback --- */
 
@@ -400,6 +429,16 @@ static void pamesh_convert_call_end(pamesh_convert_call* call) {
 }
 %apply pam_mesh** out { pam_mesh** out_piece };
 
+/* New rigs. The Python layer (pamesh.Rig) owns them and calls pam_rig_destroy. */
+%typemap(in, numinputs=0) pam_rig** out (pam_rig* handle = NULL) {
+    $1 = &handle;
+}
+%typemap(argout) pam_rig** out {
+    %append_output(handle$argnum != NULL
+                       ? SWIG_NewPointerObj(SWIG_as_voidptr(handle$argnum), $descriptor(pam_rig*), 0)
+                       : SWIG_Py_Void());
+}
+
 %typemap(in, numinputs=0) size_t* PAMESH_OUT_SIZE (size_t value = 0) {
     $1 = &value;
 }
@@ -419,7 +458,8 @@ static void pamesh_convert_call_end(pamesh_convert_call* call) {
     %append_output(PyLong_FromUnsignedLong((unsigned long)value$argnum));
 }
 %apply uint32_t* PAMESH_OUT_ID { uint32_t* out_edge, uint32_t* out_first_new_vertex,
-                                uint32_t* out_pole, uint32_t* out_loop, uint32_t* out_removed };
+                                uint32_t* out_pole, uint32_t* out_loop, uint32_t* out_removed,
+                                uint32_t* out_joint_count, uint32_t* out_vertex_count };
 
 %typemap(in, numinputs=0) pam_edge_kind* out (pam_edge_kind value = PAM_EDGE_RIB) {
     $1 = &value;
@@ -511,6 +551,35 @@ PAMESH_OUT_ROWS(double, PAMESH_FLOAT, out_positions)
     if ($1 != NULL && ($2 == NULL || rows$argnum < $3)) $3 = rows$argnum;
 }
 
+/* pam_rig_get_weights(out_joints, out_weights, capacity): rows of 4, one
+ * capacity in vertices, the smaller of the two buffers given. */
+PAMESH_OUT_ROWS(uint32_t, PAMESH_UNSIGNED, out_joints)
+%apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_weights, size_t capacity) };
+%typemap(check) (uint32_t* out_joints, double* out_weights, size_t capacity) {
+    if ($1 != NULL && ($2 == NULL || rows$argnum < $3)) $3 = rows$argnum;
+}
+
+/* pam_rig_get_joints(out_positions, out_parents, out_nodes, capacity): three
+ * buffers (rows of 3, 1 and 1) sharing one capacity in joints. out_nodes
+ * brings the capacity through the (out_nodes, capacity) typemap; the check
+ * lowers it to the smallest buffer given. The rows of out_positions and
+ * out_parents are the typemap locals of arguments 1 and 2, the positions
+ * these parameters have in pam_rig_get_joints (the only function with this
+ * parameter sequence). */
+PAMESH_OUT_ROWS(int32_t, PAMESH_SIGNED, out_parents)
+%typemap(check) (double* out_positions, int32_t* out_parents, uint32_t* out_nodes, size_t capacity) {
+    size_t cap = (size_t)-1;
+    if ($3 != NULL) cap = $4;
+    if ($1 != NULL && rows1 < cap) cap = rows1;
+    if ($2 != NULL && rows2 < cap) cap = rows2;
+    $4 = cap == (size_t)-1 ? 0 : cap;
+}
+
+/* pam_mesh_get_source and pam_mesh_get_quad_mesh: positions with their own
+ * capacity in vertices (the triangles, sizes and indices buffers reuse the
+ * typemaps above). */
+%apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_positions, size_t vertex_capacity) };
+
 /* ------------------------------------------------------------------ */
 /* Input buffers                                                      */
 /* ------------------------------------------------------------------ */
@@ -552,6 +621,10 @@ PAMESH_IN_BUFFER(uint32_t, PAMESH_UNSIGNED, 1, face_indices, index_count)
 
 /* pam_mesh_incise: the path's vertex ids, uint32, its length from the buffer. */
 PAMESH_IN_BUFFER(uint32_t, PAMESH_UNSIGNED, 1, path, path_count)
+
+/* pam_rig_pose: quaternions (w, x, y, z) as float64 rows of 4, their count
+ * from the buffer. */
+PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 4, rotations, joint_count)
 
 /* pam_mesh_set_positions(mesh, ids, count, positions): Python passes
  * (mesh, ids or None, positions). count is the number of position rows; ids,
@@ -832,3 +905,9 @@ PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 1, constraint_values, constraint_count)
 }
 
 %include "pam.h"
+
+/* pam.h defines PAM_RIG_ROOT_CENTRE as UINT32_MAX, a value SWIG's own
+ * preprocessor cannot evaluate, so it would be left out: state it here
+ * (undefined first, or SWIG would expand the name itself). */
+#undef PAM_RIG_ROOT_CENTRE
+%constant unsigned int PAM_RIG_ROOT_CENTRE = 0xFFFFFFFFu;

@@ -112,6 +112,10 @@ PAM_API const char* pam_status_name(pam_status status);
 /* A PAM with its derived structure and its undo journal. */
 typedef struct pam_mesh pam_mesh;
 
+/* An animation skeleton with skin weights made from a PAM (§5); see
+ * pam_rig_create. Added in 0.1. */
+typedef struct pam_rig pam_rig;
+
 /* §3: rib edges bound regions; spine edges run in the generator direction. */
 typedef enum pam_edge_kind { PAM_EDGE_RIB = 0, PAM_EDGE_SPINE = 1 } pam_edge_kind;
 
@@ -212,7 +216,8 @@ PAM_API pam_status pam_mesh_create_from_file(pam_mesh** out,
                                              const char* path,
                                              const pam_label_options* options);
 
-/* A deep copy of positions, connectivity and labels; the copy's journal is empty. */
+/* A deep copy of positions, connectivity and labels; the copy's journal is
+ * empty. The copy shares the kept source mesh (pam_mesh_set_source). */
 PAM_API pam_status pam_mesh_clone(pam_mesh** out, const pam_mesh* mesh);
 
 /* Free a mesh and its journal. NULL is a no-op. */
@@ -666,7 +671,8 @@ typedef struct pam_convert_report {
 /* Convert a closed triangle mesh (positions double[3*vertex_count],
  * triangles uint32_t[3*triangle_count], counter-clockwise from outside)
  * into a new, labelled and validated PAM with the input's genus and parts
- * (*out; its journal starts empty). options may be NULL (defaults);
+ * (*out; its journal starts empty; it keeps a copy of the input as its
+ * source mesh, see pam_mesh_set_source). options may be NULL (defaults);
  * report may be NULL (set report->struct_size first).
  * Errors: PAM_ERR_INVALID_MESH (open boundary, non-manifold edge or vertex,
  * inconsistent orientation, degenerate or duplicate face, unused vertex),
@@ -750,19 +756,28 @@ PAM_API pam_status pam_mesh_simplify(uint32_t* out_removed, pam_mesh* mesh, cons
 
 typedef struct pam_refit_options {
     size_t struct_size;
-    uint32_t iterations; /* default 10 */
+    uint32_t iterations; /* default 5 */
     double step;         /* fraction of the way to the neighbours' mean per iteration, (0, 1]; default 0.5 */
     int keep_poles;      /* poles are neither moved nor projected; default 1 */
+    uint32_t fit_rounds; /* least-squares fit along the normals after the relaxation (0..10000; 0: the
+                            paper's on-surface refit); default 4. A struct_size that ends before
+                            this field (an older caller) means the default */
 } pam_refit_options;
 PAM_API void pam_refit_options_init(pam_refit_options* options);
 
 /* Refit (§5, Figure 9): move every free vertex onto the source triangle
  * mesh (positions double[3*vertex_count], triangles uint32_t[3*triangle_count],
  * closed) and relax it in its tangent plane, putting it back on the source
- * by closest-point queries after each iteration. Positions only change. One
- * journal step. Errors: PAM_ERR_INVALID_ARGUMENT (options, indices),
- * PAM_ERR_INVALID_MESH / PAM_ERR_NON_FINITE (the source), PAM_ERR_NOT_PAM;
- * mesh unchanged. Cost O(iterations * V log m). */
+ * by closest-point queries after each iteration; then fit_rounds rounds of a
+ * least-squares fit along the vertex normals pull the faces onto the source
+ * (vertices end up to half a chord's sag off it, which lowers the two-sided
+ * distance below that of the on-surface mesh). Positions only change. One
+ * journal step. With no source given (vertex_count and triangle_count
+ * both 0; positions and triangles may then be NULL) it refits to the source
+ * mesh kept with the PAM (see pam_mesh_set_source). Errors:
+ * PAM_ERR_INVALID_ARGUMENT (options, indices, no source given and none
+ * kept), PAM_ERR_INVALID_MESH / PAM_ERR_NON_FINITE (the source),
+ * PAM_ERR_NOT_PAM; mesh unchanged. Cost O((iterations + fit_rounds) * (V + m) log(V + m)). */
 PAM_API pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex_count,
                                   const uint32_t* triangles, size_t triangle_count,
                                   const pam_refit_options* options);
@@ -779,11 +794,22 @@ typedef struct pam_gltf_options {
     size_t struct_size;
     int region_colors; /* colour each region distinctly (COLOR_0); default 1 */
     int binary;        /* -1: by extension (.glb binary, .gltf text with embedded buffer); 0; 1 */
+    /* A rig (pam_rig_create) to export as a glTF skin, or NULL (default).
+     * Added in 0.1; read only when struct_size covers it. */
+    const pam_rig* rig;
 } pam_gltf_options;
 PAM_API void pam_gltf_options_init(pam_gltf_options* options);
 
 /* Export glTF 2.0 (triangulated, with normals and optional per-region
- * colours) through tinygltf. options may be NULL. PAM_ERR_IO on failure. */
+ * colours) through tinygltf. options may be NULL. With options->rig, the
+ * file also holds the rig as a skin: joint j is node 1 + j (translated from
+ * its parent joint; root joints are scene roots), the skin's inverse bind
+ * matrices undo each joint's rest position, and every vertex carries
+ * JOINTS_0 (uint16) and WEIGHTS_0 (float, renormalised to sum to 1). The
+ * mesh's current positions are the bind pose; the rig need not be made from
+ * this very mesh, but it must have as many vertices. Errors: PAM_ERR_IO
+ * (path, extension, write failure), PAM_ERR_INVALID_ARGUMENT (options, a
+ * rig with another vertex count: nothing is written). */
 PAM_API pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
                                         const pam_gltf_options* options);
 
@@ -829,6 +855,151 @@ PAM_API pam_status pam_journal_clear(pam_mesh* mesh);
  * PAM_ERR_NOTHING_TO_UNDO when the journal is empty. */
 PAM_API pam_status pam_journal_get_undo_name(char* out_name, size_t capacity,
                                              size_t* out_length, const pam_mesh* mesh);
+
+/* ------------------------------------------------------------------ */
+/* The kept source mesh (§5: refit after any edit)                    */
+/* ------------------------------------------------------------------ */
+
+/* A PAM may keep the triangle mesh it was made from, so that it can be
+ * refitted to it after any edit (pam_mesh_refit with no source given).
+ * pam_convert_run and pam_convert_file keep their input; pam_mesh_clone
+ * shares it with the copy; pam_mesh_split_component's piece has none. The
+ * source is not part of the mesh's state as the journal sees it: undo and
+ * redo leave it as it is, and it survives every edit, including those
+ * that change the connectivity (pam_mesh_subdivide_polar, pam_mesh_simplify,
+ * pam_mesh_load, ...). */
+
+/* Keep (a copy of) the closed triangle mesh positions double[3*vertex_count],
+ * triangles uint32_t[3*triangle_count] as the mesh's source, replacing any
+ * previous one; both counts 0 (positions and triangles may then be NULL)
+ * removes it. Checked like pam_mesh_refit's source. No journal step.
+ * Errors: PAM_ERR_INVALID_ARGUMENT (NULL mesh or arrays, bad index),
+ * PAM_ERR_INVALID_MESH (open, non-manifold, inconsistently oriented,
+ * degenerate, unused vertex), PAM_ERR_NON_FINITE; the kept source is then
+ * unchanged. Cost O(m log m). */
+PAM_API pam_status pam_mesh_set_source(pam_mesh* mesh, const double* positions, size_t vertex_count,
+                                       const uint32_t* triangles, size_t triangle_count);
+
+/* The kept source's vertex and triangle counts (0, 0 when there is none).
+ * Either out-pointer may be NULL. O(1). */
+PAM_API pam_status pam_mesh_get_source_counts(size_t* out_vertex_count, size_t* out_triangle_count,
+                                              const pam_mesh* mesh);
+
+/* The kept source: positions (3 doubles per vertex, vertex_capacity in
+ * vertices) and triangles (3 indices each, triangle_capacity in triangles);
+ * either buffer may be NULL. PAM_ERR_BUFFER_TOO_SMALL (nothing written) when
+ * a given buffer is smaller than pam_mesh_get_source_counts says; with no
+ * source nothing is written. Cost O(n + m). */
+PAM_API pam_status pam_mesh_get_source(double* out_positions, size_t vertex_capacity,
+                                       uint32_t* out_triangles, size_t triangle_capacity,
+                                       const pam_mesh* mesh);
+
+/* ------------------------------------------------------------------ */
+/* Rig: animation skeleton and skin weights (§5)                      */
+/* ------------------------------------------------------------------ */
+
+/* pam_rig_options.root_vertex for the default root: the centre of the line
+ * skeleton (the rib loop whose largest distance along the skeleton to any
+ * other node is smallest; for a figure, its torso). */
+#define PAM_RIG_ROOT_CENTRE UINT32_MAX
+
+typedef struct pam_rig_options {
+    size_t struct_size;
+    uint32_t root_vertex;          /* a vertex of the root's node, or PAM_RIG_ROOT_CENTRE (default) */
+    double straight_angle_degrees; /* joints straighter than this collapse, (0, 180]; default 164 */
+    uint32_t branch_collapses;     /* how far a branching joint moves towards the root; default 2 */
+} pam_rig_options;
+PAM_API void pam_rig_options_init(pam_rig_options* options);
+
+/* Build the rig of §5 from a closed, valid PAM: the joint hierarchy S (every
+ * skeleton node, a breadth-first tree from the root's node; regions closing
+ * a cycle are left out), the animation skeleton A (S with the joints
+ * straighter than straight_angle_degrees collapsed, branch joints moved up
+ * to branch_collapses nodes towards the root) and skin weights (up to 4
+ * joints per vertex, from arc length along the bones). Joints are numbered
+ * parents first, the root joint 0; on a model without handles every leaf
+ * joint is a pole (with the centre root, every pole is a leaf). The rig
+ * copies what it needs (rest positions included): it is independent of the
+ * mesh, which may be edited or destroyed afterwards. options may be NULL.
+ * Errors: PAM_ERR_INVALID_ARGUMENT (NULL out or mesh, options, an angle
+ * outside (0, 180]), PAM_ERR_OUT_OF_RANGE (root_vertex is not a vertex),
+ * PAM_ERR_NOT_PAM (an open or invalid PAM); *out untouched then.
+ * Cost O(V + nodes log nodes). */
+PAM_API pam_status pam_rig_create(pam_rig** out, const pam_mesh* mesh, const pam_rig_options* options);
+
+/* Free a rig. NULL is a no-op. */
+PAM_API void pam_rig_destroy(pam_rig* rig);
+
+/* The number of joints of A and of vertices the rig was made for. Either
+ * out-pointer may be NULL. O(1). */
+PAM_API pam_status pam_rig_get_counts(uint32_t* out_joint_count, uint32_t* out_vertex_count,
+                                      const pam_rig* rig);
+
+/* Per joint (capacity counts joints; each buffer may be NULL): its rest
+ * position (3 doubles, the barycentre of its skeleton node), its parent
+ * joint (-1 for a root; parents come first) and its skeleton node id (as
+ * pam_skeleton_get_nodes numbers them in the mesh the rig was made from).
+ * PAM_ERR_BUFFER_TOO_SMALL (nothing written) when a buffer is given and
+ * capacity is below the joint count. O(joints). */
+PAM_API pam_status pam_rig_get_joints(double* out_positions, int32_t* out_parents, uint32_t* out_nodes,
+                                      size_t capacity, const pam_rig* rig);
+
+/* Skin weights per vertex (capacity counts vertices; either buffer may be
+ * NULL): 4 joint ids and 4 weights, sorted by decreasing weight, summing to
+ * 1; unused slots hold joint 0 with weight 0. PAM_ERR_BUFFER_TOO_SMALL as
+ * pam_rig_get_joints. O(V). */
+PAM_API pam_status pam_rig_get_weights(uint32_t* out_joints, double* out_weights, size_t capacity,
+                                       const pam_rig* rig);
+
+/* Linear blend skinning of the rest positions (Figure 3 right): rotations
+ * holds joint_count = the joint count quaternions (w, x, y, z), each the
+ * joint's local rotation about its rest position, composed parent first;
+ * vertex v goes to sum_k w_k T_{j_k} x_v. Quaternions are normalised;
+ * (1, 0, 0, 0) everywhere gives the rest positions. Writes 3 doubles per
+ * vertex (capacity in vertices). Errors: PAM_ERR_INVALID_ARGUMENT (NULL,
+ * joint_count not the joint count, a zero quaternion),
+ * PAM_ERR_NON_FINITE (a quaternion component), PAM_ERR_BUFFER_TOO_SMALL;
+ * nothing is written then. O(V + joints). */
+PAM_API pam_status pam_rig_pose(double* out_positions, size_t capacity, const pam_rig* rig,
+                                const double* rotations, size_t joint_count);
+
+/* ------------------------------------------------------------------ */
+/* Quad export (§5 "Pole Quadrangulation", Figure 10)                 */
+/* ------------------------------------------------------------------ */
+
+typedef struct pam_quad_options {
+    size_t struct_size;
+    uint32_t catmull_clark_levels; /* 0..4; default 1 (from 1 on, no triangle is left) */
+    int limit_positions;           /* put the vertices on the limit surface (levels >= 1); default 0 */
+} pam_quad_options;
+PAM_API void pam_quad_options_init(pam_quad_options* options);
+
+/* The mesh for tools that dislike poles: every pole's fan of valence >= 5
+ * rebuilt from quads around a short chain of new vertices (at most two
+ * triangles per such pole remain; poles of valence 3 and 4 keep their fans;
+ * original vertices keep their ids, new ones follow), then catmull_clark_levels
+ * uniform Catmull-Clark levels, after which every face is a quad. The mesh
+ * is not changed. Positions (3 doubles per vertex, vertex_capacity in
+ * vertices), face sizes (face_capacity) and flat indices (index_capacity),
+ * each buffer may be NULL; *out_vertex_count, *out_face_count and
+ * *out_index_count (none may be NULL) receive the totals. Every call
+ * computes the whole result, so the query costs as much as the fill.
+ * Errors: PAM_ERR_INVALID_ARGUMENT (options: levels above 4, limit with 0
+ * levels), PAM_ERR_NOT_PAM (an open or invalid PAM),
+ * PAM_ERR_BUFFER_TOO_SMALL (nothing written). Cost O(4^levels * faces). */
+PAM_API pam_status pam_mesh_get_quad_mesh(double* out_positions, size_t vertex_capacity,
+                                          uint32_t* out_sizes, size_t face_capacity,
+                                          uint32_t* out_indices, size_t index_capacity,
+                                          size_t* out_vertex_count, size_t* out_face_count,
+                                          size_t* out_index_count, const pam_mesh* mesh,
+                                          const pam_quad_options* options);
+
+/* pam_mesh_get_quad_mesh written as OBJ, PLY or OFF (by extension), like
+ * pam_mesh_save (through `<path>.partial`, so a failure leaves any previous
+ * file intact). options may be NULL. Errors as pam_mesh_get_quad_mesh, and
+ * PAM_ERR_IO (extension, unwritable path). */
+PAM_API pam_status pam_mesh_export_quads(const pam_mesh* mesh, const char* path,
+                                         const pam_quad_options* options);
 
 #ifdef __cplusplus
 }

@@ -9,7 +9,7 @@ BUILD="${PAMESH_BUILD_DIR:-$REPO/build}"
 
 DEB_PACKAGES=(cmake ninja-build g++ pkg-config binutils libeigen3-dev libopenmesh-dev libosd-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev swig libgtest-dev python3-numpy libpam0g)
-PY_PACKAGES=(numpy pytest scikit-build-core)
+PY_PACKAGES=(numpy pytest scikit-build-core pygltflib)
 
 log() { printf '\033[1m[pamesh]\033[0m %s\n' "$*"; }
 

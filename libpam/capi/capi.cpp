@@ -25,10 +25,16 @@
 #include "ops/remove_feature.h"
 #include "ops/split_component.h"
 #include "ops/stitch.h"
+#include "process/catmull_clark.h"
 #include "process/polar_subdivision.h"
+#include "process/pole_quadrangulation.h"
 #include "process/refit.h"
 #include "process/simplify.h"
+#include "rig/animation_skeleton.h"
+#include "rig/pose_skin.h"
+#include "rig/skin_weights.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -43,6 +49,20 @@
 struct pam_mesh {
   pam::Mesh mesh;
   pam::Journal journal;
+  // The triangle mesh the PAM was made from (or was given later), for
+  // pam_mesh_refit without a source. Immutable once kept, so clones share
+  // it; deliberately outside the journal: undo and redo never change it.
+  std::shared_ptr<const pam::TriangleMesh> source;
+};
+
+// The rig of §5, self-contained: the hierarchy S, the animation skeleton A,
+// the weights and the rest positions they were made for (copied, so the
+// mesh may change or go away).
+struct pam_rig {
+  pam::JointHierarchy hierarchy;
+  pam::AnimationSkeleton skeleton;
+  pam::SkinWeights weights;
+  std::vector<double> rest;  // 3 per vertex
 };
 
 namespace {
@@ -159,8 +179,9 @@ pam_status check_vertices(const char* fn, const pam_mesh* mesh, std::initializer
   return PAM_OK;
 }
 
-pam_status make_handle(pam_mesh** out, pam::Mesh mesh) {
-  *out = new pam_mesh{std::move(mesh), {}};
+pam_status make_handle(pam_mesh** out, pam::Mesh mesh,
+                       std::shared_ptr<const pam::TriangleMesh> source = nullptr) {
+  *out = new pam_mesh{std::move(mesh), {}, std::move(source)};
   return PAM_OK;
 }
 
@@ -222,7 +243,7 @@ void pam_validate_options_init(pam_validate_options* o) {
   if (o) *o = {sizeof(*o), 1, 0};
 }
 void pam_gltf_options_init(pam_gltf_options* o) {
-  if (o) *o = {sizeof(*o), 1, -1};
+  if (o) *o = {sizeof(*o), 1, -1, nullptr};
 }
 
 // --- creation ---------------------------------------------------------------
@@ -271,7 +292,7 @@ pam_status pam_mesh_clone(pam_mesh** out, const pam_mesh* mesh) {
   return guarded(fn, [&]() -> pam_status {
     PAM_REQUIRE(out, fn, "out is NULL");
     PAM_REQUIRE(mesh, fn, "mesh is NULL");
-    return make_handle(out, mesh->mesh);
+    return make_handle(out, mesh->mesh, mesh->source);
   });
 }
 
@@ -1098,12 +1119,32 @@ pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
     PAM_REQUIRE(path, fn, "path is NULL");
-    if (!options_ok(options, sizeof(pam_gltf_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    // Callers built against the header before `rig` pass a shorter struct.
+    if (!options_ok(options, offsetof(pam_gltf_options, rig), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
     pam::GltfOptions go;
+    pam::GltfSkin skin;
     if (options) {
       go.region_colors = options->region_colors != 0;
       PAM_REQUIRE(options->binary >= -1 && options->binary <= 1, fn, "options->binary must be -1, 0 or 1");
       go.binary = options->binary;
+      const pam_rig* rig =
+          options->struct_size >= offsetof(pam_gltf_options, rig) + sizeof(options->rig) ? options->rig : nullptr;
+      if (rig) {
+        // Checked here, before anything is written, so the message names
+        // the arguments rather than the exporter's arrays.
+        const std::size_t nv = mesh->mesh.n_vertices(), rv = rig->weights.joints.size();
+        PAM_REQUIRE(rv == nv, fn,
+                    "options->rig was made for " + std::to_string(rv) + " vertices, but the mesh has " +
+                        std::to_string(nv) + "; make the rig from this mesh (pam_rig_create)");
+        const std::size_t nj = rig->skeleton.joint_node.size();
+        PAM_REQUIRE(nj <= 65535, fn,
+                    "options->rig has " + std::to_string(nj) + " joints; glTF's JOINTS_0 holds at most 65535");
+        for (std::uint32_t node : rig->skeleton.joint_node) skin.joint_position.push_back(rig->hierarchy.position[node]);
+        skin.parent = rig->skeleton.parent;
+        skin.joints = rig->weights.joints;
+        skin.weights = rig->weights.weights;
+        go.skin = &skin;
+      }
     }
     pam::export_gltf(mesh->mesh, path, go);
     return PAM_OK;
@@ -1253,8 +1294,11 @@ Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam::TriangleTop
                           "options->field is " + std::to_string(int(o.field)) + ", not a pam_field_kind");
 }
 
-pam_status run_conversion(pam_mesh** out, pam_convert_report* report, const pam::TriangleMesh& t,
-                          const pam_convert_options* options, const char* fn) {
+// Converts `source` and keeps it with the result (pam_mesh_set_source).
+pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
+                          std::shared_ptr<const pam::TriangleMesh> source, const pam_convert_options* options,
+                          const char* fn) {
+  const pam::TriangleMesh& t = *source;
   pam_convert_options o;
   pam_convert_options_init(&o);
   if (options) {
@@ -1295,7 +1339,7 @@ pam_status run_conversion(pam_mesh** out, pam_convert_report* report, const pam:
                                  x.regions, x.skeleton_nodes, x.diagonal, x.max_distance, x.rms_distance,
                                  field_seconds, x.seconds};
   }
-  return make_handle(out, std::move(r.pam));
+  return make_handle(out, std::move(r.pam), std::move(source));
 }
 
 }  // namespace
@@ -1323,10 +1367,10 @@ pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, const dou
   const char* fn = "pam_convert_run";
   return guarded(fn, [&]() -> pam_status {
     PAM_REQUIRE(out, fn, "out is NULL");
-    pam::TriangleMesh t;
-    if (const pam_status st = triangle_input(t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
+    auto t = std::make_shared<pam::TriangleMesh>();
+    if (const pam_status st = triangle_input(*t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
       return st;
-    return run_conversion(out, report, t, options, fn);
+    return run_conversion(out, report, std::move(t), options, fn);
   });
 }
 
@@ -1339,8 +1383,8 @@ pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const ch
     PAM_REQUIRE(!options || options->struct_size < sizeof(pam_convert_options) || options->field != PAM_FIELD_GIVEN ||
                     options->field_value_count != 0,
                 fn, "a given field needs field_value_count: the file's vertex count is not known in advance");
-    const pam::TriangleMesh t = pam::triangles_from_polygons(pam::read_polygons(path));
-    return run_conversion(out, report, t, options, fn);
+    auto t = std::make_shared<const pam::TriangleMesh>(pam::triangles_from_polygons(pam::read_polygons(path)));
+    return run_conversion(out, report, std::move(t), options, fn);
   });
 }
 
@@ -1492,7 +1536,7 @@ pam_status pam_mesh_simplify(uint32_t* out_removed, pam_mesh* mesh, const pam_si
 void pam_refit_options_init(pam_refit_options* o) {
   if (!o) return;
   const pam::RefitOptions d;
-  *o = pam_refit_options{sizeof(pam_refit_options), d.iterations, d.step, d.keep_poles ? 1 : 0};
+  *o = pam_refit_options{sizeof(pam_refit_options), d.iterations, d.step, d.keep_poles ? 1 : 0, d.fit_rounds};
 }
 
 pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex_count, const uint32_t* triangles,
@@ -1500,25 +1544,298 @@ pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex
   const char* fn = "pam_mesh_refit";
   return guarded(fn, [&]() -> pam_status {
     PAM_MESH_REQUIRED(fn);
-    if (!options_ok(options, sizeof(pam_refit_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    if (!options_ok(options, offsetof(pam_refit_options, fit_rounds), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
     pam_refit_options o;
     pam_refit_options_init(&o);
-    if (options) o = *options;
+    if (options) std::memcpy(&o, options, std::min(options->struct_size, sizeof(o)));  // older callers: defaults after
+    o.struct_size = sizeof(o);
     PAM_REQUIRE(o.iterations <= 10000, fn, "iterations must be at most 10000");
+    PAM_REQUIRE(o.fit_rounds <= 10000, fn, "fit_rounds must be at most 10000");
     PAM_REQUIRE(o.step > 0 && o.step <= 1, fn, "step must be in (0, 1]");
-    pam::TriangleMesh source;
-    if (const pam_status st = triangle_input(source, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
-      return st;
-    pam::analyse_triangles(source);  // closed, manifold, finite: named errors before any change
+    std::shared_ptr<const pam::TriangleMesh> source;
+    pam::TriangleMesh given;
+    if (vertex_count == 0 && triangle_count == 0) {
+      // No source given (an empty one is never valid): the kept one, which
+      // was checked when it was kept.
+      if (!mesh->source)
+        return fail(PAM_ERR_INVALID_ARGUMENT,
+                    std::string(fn) + ": no source mesh kept; pass one or call pam_mesh_set_source");
+      source = mesh->source;
+    } else {
+      if (const pam_status st = triangle_input(given, fn, positions, vertex_count, triangles, triangle_count);
+          st != PAM_OK)
+        return st;
+      pam::analyse_triangles(given);  // closed, manifold, finite: named errors before any change
+    }
     if (const pam::Violation v = pam::validate(mesh->mesh))
       return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": refitting needs a valid PAM: " + v.message);
     pam::Mesh work = mesh->mesh;
-    pam::refit(work, source, {o.iterations, o.step, o.keep_poles != 0});
+    pam::refit(work, source ? *source : given, {o.iterations, o.step, o.keep_poles != 0, o.fit_rounds});
     std::vector<std::uint32_t> ids(mesh->mesh.n_vertices());
     for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
     mesh->journal.record_move(mesh->mesh, "refit", std::move(ids));
     for (std::uint32_t i = 0; i < mesh->mesh.n_vertices(); ++i)
       mesh->mesh.set_point(pam::VH(int(i)), work.point(pam::VH(int(i))));
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"
+
+// --- The kept source mesh ------------------------------------------------------
+
+extern "C" {
+
+pam_status pam_mesh_set_source(pam_mesh* mesh, const double* positions, size_t vertex_count,
+                               const uint32_t* triangles, size_t triangle_count) {
+  const char* fn = "pam_mesh_set_source";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    if (vertex_count == 0 && triangle_count == 0) {
+      mesh->source.reset();
+      return PAM_OK;
+    }
+    auto t = std::make_shared<pam::TriangleMesh>();
+    if (const pam_status st = triangle_input(*t, fn, positions, vertex_count, triangles, triangle_count); st != PAM_OK)
+      return st;
+    pam::analyse_triangles(*t);  // closed, manifold, finite, as pam_mesh_refit requires
+    mesh->source = std::move(t);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_get_source_counts(size_t* out_vertex_count, size_t* out_triangle_count, const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_source_counts";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const pam::TriangleMesh* t = mesh->source.get();
+    if (out_vertex_count) *out_vertex_count = t ? std::size_t(t->positions.rows()) : 0;
+    if (out_triangle_count) *out_triangle_count = t ? std::size_t(t->triangles.rows()) : 0;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_get_source(double* out_positions, size_t vertex_capacity, uint32_t* out_triangles,
+                               size_t triangle_capacity, const pam_mesh* mesh) {
+  const char* fn = "pam_mesh_get_source";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_MESH_REQUIRED(fn);
+    const pam::TriangleMesh* t = mesh->source.get();
+    if (!t) return PAM_OK;
+    const std::size_t nv = std::size_t(t->positions.rows()), nt = std::size_t(t->triangles.rows());
+    if ((out_positions && vertex_capacity < nv) || (out_triangles && triangle_capacity < nt))
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": needs room for " + std::to_string(nv) +
+                                                " vertices and " + std::to_string(nt) + " triangles");
+    if (out_positions)
+      for (std::size_t v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) out_positions[3 * v + std::size_t(c)] = t->positions(Eigen::Index(v), c);
+    if (out_triangles)
+      for (std::size_t i = 0; i < nt; ++i)
+        for (int c = 0; c < 3; ++c)
+          out_triangles[3 * i + std::size_t(c)] = std::uint32_t(t->triangles(Eigen::Index(i), c));
+    return PAM_OK;
+  });
+}
+
+// --- Rig (§5) ----------------------------------------------------------------------
+
+void pam_rig_options_init(pam_rig_options* o) {
+  if (!o) return;
+  *o = pam_rig_options{sizeof(pam_rig_options), PAM_RIG_ROOT_CENTRE, 164.0, 2};
+}
+
+pam_status pam_rig_create(pam_rig** out, const pam_mesh* mesh, const pam_rig_options* options) {
+  const char* fn = "pam_rig_create";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out, fn, "out is NULL");
+    PAM_MESH_REQUIRED(fn);
+    if (!options_ok(options, sizeof(pam_rig_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+    pam_rig_options o;
+    pam_rig_options_init(&o);
+    if (options) o = *options;
+    PAM_REQUIRE(std::isfinite(o.straight_angle_degrees) && o.straight_angle_degrees > 0 &&
+                    o.straight_angle_degrees <= 180,
+                fn, "straight_angle_degrees must be in (0, 180], got " + std::to_string(o.straight_angle_degrees));
+    const pam::Mesh& m = mesh->mesh;
+    if (o.root_vertex != PAM_RIG_ROOT_CENTRE && o.root_vertex >= m.n_vertices())
+      return fail(PAM_ERR_OUT_OF_RANGE, std::string(fn) + ": root_vertex " + std::to_string(o.root_vertex) +
+                                            " out of range (" + std::to_string(m.n_vertices()) +
+                                            " vertices; PAM_RIG_ROOT_CENTRE for the skeleton's centre)");
+    if (const pam::Violation v = pam::validate(m))
+      return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": a rig needs a closed, valid PAM: " + v.message);
+    auto rig = std::make_unique<pam_rig>();
+    const std::uint32_t root = o.root_vertex == PAM_RIG_ROOT_CENTRE ? pam::skeleton_centre_vertex(m) : o.root_vertex;
+    rig->hierarchy = pam::joint_hierarchy(m, root);
+    rig->skeleton = pam::animation_skeleton(rig->hierarchy, o.straight_angle_degrees, o.branch_collapses);
+    rig->weights = pam::skin_weights(m, rig->hierarchy, rig->skeleton);
+    rig->rest = pam::flat_positions(m);
+    *out = rig.release();
+    return PAM_OK;
+  });
+}
+
+void pam_rig_destroy(pam_rig* rig) { delete rig; }
+
+#define PAM_RIG_REQUIRED(fn) PAM_REQUIRE(rig, fn, "rig is NULL")
+
+pam_status pam_rig_get_counts(uint32_t* out_joint_count, uint32_t* out_vertex_count, const pam_rig* rig) {
+  const char* fn = "pam_rig_get_counts";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_RIG_REQUIRED(fn);
+    if (out_joint_count) *out_joint_count = std::uint32_t(rig->skeleton.joint_node.size());
+    if (out_vertex_count) *out_vertex_count = std::uint32_t(rig->weights.joints.size());
+    return PAM_OK;
+  });
+}
+
+pam_status pam_rig_get_joints(double* out_positions, int32_t* out_parents, uint32_t* out_nodes, size_t capacity,
+                              const pam_rig* rig) {
+  const char* fn = "pam_rig_get_joints";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_RIG_REQUIRED(fn);
+    const pam::AnimationSkeleton& A = rig->skeleton;
+    const std::size_t nj = A.joint_node.size();
+    if ((out_positions || out_parents || out_nodes) && capacity < nj)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffers hold " + std::to_string(capacity) +
+                                                " joints, " + std::to_string(nj) + " needed");
+    for (std::size_t j = 0; j < nj; ++j) {
+      if (out_positions)
+        for (int c = 0; c < 3; ++c) out_positions[3 * j + std::size_t(c)] = rig->hierarchy.position[A.joint_node[j]][c];
+      if (out_parents) out_parents[j] = A.parent[j];
+      if (out_nodes) out_nodes[j] = A.joint_node[j];
+    }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_rig_get_weights(uint32_t* out_joints, double* out_weights, size_t capacity, const pam_rig* rig) {
+  const char* fn = "pam_rig_get_weights";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_RIG_REQUIRED(fn);
+    const pam::SkinWeights& w = rig->weights;
+    const std::size_t nv = w.joints.size();
+    if ((out_joints || out_weights) && capacity < nv)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffers hold " + std::to_string(capacity) +
+                                                " vertices, " + std::to_string(nv) + " needed");
+    for (std::size_t v = 0; v < nv; ++v)
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (out_joints) out_joints[4 * v + k] = w.joints[v][k];
+        if (out_weights) out_weights[4 * v + k] = w.weights[v][k];
+      }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_rig_pose(double* out_positions, size_t capacity, const pam_rig* rig, const double* rotations,
+                        size_t joint_count) {
+  const char* fn = "pam_rig_pose";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_positions, fn, "out_positions is NULL");
+    PAM_RIG_REQUIRED(fn);
+    PAM_REQUIRE(rotations, fn, "rotations is NULL");
+    const std::size_t nj = rig->skeleton.joint_node.size(), nv = rig->weights.joints.size();
+    PAM_REQUIRE(joint_count == nj, fn,
+                "joint_count is " + std::to_string(joint_count) + ", the rig has " + std::to_string(nj) + " joints");
+    if (capacity < nv)
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": buffer holds " + std::to_string(capacity) +
+                                                " vertices, " + std::to_string(nv) + " needed");
+    std::vector<Eigen::Quaterniond> q(nj);
+    for (std::size_t j = 0; j < nj; ++j) {
+      const double* r = rotations + 4 * j;
+      double scale = 0;
+      for (int c = 0; c < 4; ++c) {
+        if (!std::isfinite(r[c]))
+          return fail(PAM_ERR_NON_FINITE, std::string(fn) + ": rotations[" + std::to_string(4 * j + std::size_t(c)) +
+                                              "] (joint " + std::to_string(j) + ") is not finite");
+        scale = std::max(scale, std::abs(r[c]));
+      }
+      PAM_REQUIRE(scale > 0, fn, "the rotation of joint " + std::to_string(j) + " is the zero quaternion");
+      // Scaled first so that the norm neither underflows nor overflows.
+      q[j] = Eigen::Quaterniond(r[0] / scale, r[1] / scale, r[2] / scale, r[3] / scale).normalized();
+    }
+    const std::vector<Eigen::Isometry3d> T = pam::joint_transforms(rig->hierarchy, rig->skeleton, q);
+    const pam::SkinWeights& w = rig->weights;
+    // pose_vertices' blend, over the rest positions the rig keeps.
+    for (std::size_t v = 0; v < nv; ++v) {
+      const Eigen::Vector3d x(rig->rest[3 * v], rig->rest[3 * v + 1], rig->rest[3 * v + 2]);
+      Eigen::Vector3d y = Eigen::Vector3d::Zero();
+      for (std::size_t k = 0; k < 4; ++k)
+        if (w.weights[v][k] > 0) y += w.weights[v][k] * (T[w.joints[v][k]] * x);
+      for (int c = 0; c < 3; ++c) out_positions[3 * v + std::size_t(c)] = y[c];
+    }
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"
+
+// --- Quad export (§5, Figure 10) -----------------------------------------------
+
+namespace {
+
+// The pole-quadrangulated, optionally Catmull-Clark-refined polygon mesh.
+pam_status quad_mesh(pam::PolygonArrays& out, const char* fn, const pam_mesh* mesh, const pam_quad_options* options) {
+  PAM_MESH_REQUIRED(fn);
+  if (!options_ok(options, sizeof(pam_quad_options), fn, "options")) return PAM_ERR_INVALID_ARGUMENT;
+  pam_quad_options o;
+  pam_quad_options_init(&o);
+  if (options) o = *options;
+  PAM_REQUIRE(o.catmull_clark_levels <= 4, fn,
+              "catmull_clark_levels must be between 0 and 4, got " + std::to_string(o.catmull_clark_levels));
+  PAM_REQUIRE(!o.limit_positions || o.catmull_clark_levels >= 1, fn,
+              "limit_positions needs catmull_clark_levels >= 1");
+  if (const pam::Violation v = pam::validate(mesh->mesh))
+    return fail(PAM_ERR_NOT_PAM, std::string(fn) + ": quad export needs a closed, valid PAM: " + v.message);
+  out = pam::quadrangulate_poles(mesh->mesh);
+  if (o.catmull_clark_levels >= 1) {
+    pam::CatmullClarkResult r = pam::catmull_clark(out, int(o.catmull_clark_levels));
+    out = std::move(r.mesh);
+    if (o.limit_positions) out.positions = std::move(r.limit);
+  }
+  return PAM_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+void pam_quad_options_init(pam_quad_options* o) {
+  if (!o) return;
+  *o = pam_quad_options{sizeof(pam_quad_options), 1, 0};
+}
+
+pam_status pam_mesh_get_quad_mesh(double* out_positions, size_t vertex_capacity, uint32_t* out_sizes,
+                                  size_t face_capacity, uint32_t* out_indices, size_t index_capacity,
+                                  size_t* out_vertex_count, size_t* out_face_count, size_t* out_index_count,
+                                  const pam_mesh* mesh, const pam_quad_options* options) {
+  const char* fn = "pam_mesh_get_quad_mesh";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(out_vertex_count && out_face_count && out_index_count, fn, "a count out-pointer is NULL");
+    pam::PolygonArrays q;
+    if (const pam_status st = quad_mesh(q, fn, mesh, options); st != PAM_OK) return st;
+    const std::size_t nv = q.positions.size() / 3;
+    *out_vertex_count = nv;
+    *out_face_count = q.sizes.size();
+    *out_index_count = q.indices.size();
+    if ((out_positions && vertex_capacity < nv) || (out_sizes && face_capacity < q.sizes.size()) ||
+        (out_indices && index_capacity < q.indices.size()))
+      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": a buffer is too small (" + std::to_string(nv) +
+                                                " vertices, " + std::to_string(q.sizes.size()) + " faces, " +
+                                                std::to_string(q.indices.size()) + " indices needed)");
+    if (out_positions) std::copy(q.positions.begin(), q.positions.end(), out_positions);
+    if (out_sizes) std::copy(q.sizes.begin(), q.sizes.end(), out_sizes);
+    if (out_indices) std::copy(q.indices.begin(), q.indices.end(), out_indices);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_export_quads(const pam_mesh* mesh, const char* path, const pam_quad_options* options) {
+  const char* fn = "pam_mesh_export_quads";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(path, fn, "path is NULL");
+    pam::PolygonArrays q;
+    if (const pam_status st = quad_mesh(q, fn, mesh, options); st != PAM_OK) return st;
+    pam::save_polygons(q, path);
     return PAM_OK;
   });
 }

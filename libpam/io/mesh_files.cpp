@@ -569,10 +569,10 @@ void append_vertex_line(std::string& s, const double* p, const char* prefix) {
   s += '\n';
 }
 
-std::string encode(const Mesh& mesh, Format format) {
-  const std::vector<double> positions = flat_positions(mesh);
-  std::vector<std::uint32_t> sizes, indices;
-  face_arrays(mesh, sizes, indices);
+// The file text of a polygon mesh; `edge_count` is the count OFF's header
+// carries.
+std::string encode(const std::vector<double>& positions, const std::vector<std::uint32_t>& sizes,
+                   const std::vector<std::uint32_t>& indices, std::size_t edge_count, Format format) {
   const std::size_t nv = positions.size() / 3, nf = sizes.size();
   std::string s;
   s.reserve(nv * 60 + indices.size() * 8 + 256);
@@ -601,7 +601,7 @@ std::string encode(const Mesh& mesh, Format format) {
       s += ' ';
       append_number(s, std::uint64_t{nf});
       s += ' ';
-      append_number(s, std::uint64_t{mesh.n_edges()});
+      append_number(s, std::uint64_t{edge_count});
       s += '\n';
       for (std::size_t v = 0; v < nv; ++v) append_vertex_line(s, &positions[3 * v], "");
       std::size_t at = 0;
@@ -685,7 +685,42 @@ Mesh load_mesh(const std::string& path, const LabelOptions& options) {
 
 void save_mesh(const Mesh& mesh, const std::string& path) {
   const Format format = format_of(path, "write");
-  write_file(path, encode(mesh, format));
+  std::vector<std::uint32_t> sizes, indices;
+  face_arrays(mesh, sizes, indices);
+  write_file(path, encode(flat_positions(mesh), sizes, indices, mesh.n_edges(), format));
+}
+
+void save_polygons(const PolygonArrays& mesh, const std::string& path) {
+  const Format format = format_of(path, "write");
+  if (mesh.positions.size() % 3 != 0)
+    throw std::invalid_argument("save_polygons: " + std::to_string(mesh.positions.size()) +
+                                " coordinates are not whole vertices");
+  const std::size_t nv = mesh.positions.size() / 3;
+  std::size_t total = 0;
+  for (const std::uint32_t n : mesh.sizes) {
+    if (n < 3) throw std::invalid_argument("save_polygons: a face with fewer than 3 corners");
+    total += n;
+  }
+  if (total != mesh.indices.size())
+    throw std::invalid_argument("save_polygons: face sizes add up to " + std::to_string(total) + ", but " +
+                                std::to_string(mesh.indices.size()) + " indices were given");
+  // OFF's header counts the distinct undirected edges.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(total);
+  std::size_t at = 0;
+  for (const std::uint32_t n : mesh.sizes) {
+    for (std::uint32_t c = 0; c < n; ++c) {
+      const std::uint64_t a = mesh.indices[at + c], b = mesh.indices[at + (c + 1) % n];
+      if (a >= nv || b >= nv)
+        throw std::invalid_argument("save_polygons: vertex index " + std::to_string(std::max(a, b)) + " of " +
+                                    std::to_string(nv) + " vertices");
+      edges.push_back(std::min(a, b) << 32 | std::max(a, b));
+    }
+    at += n;
+  }
+  std::sort(edges.begin(), edges.end());
+  const std::size_t edge_count = std::size_t(std::unique(edges.begin(), edges.end()) - edges.begin());
+  write_file(path, encode(mesh.positions, mesh.sizes, mesh.indices, edge_count, format));
 }
 
 }  // namespace pam

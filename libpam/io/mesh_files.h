@@ -36,4 +36,12 @@ Mesh load_mesh(const std::string& path, const LabelOptions& options = {});
 // location). Cost O(V + F).
 void save_mesh(const Mesh& mesh, const std::string& path);
 
+// The same for polygon arrays of any face degree (pole quadrangulation and
+// Catmull-Clark results, which are not PAMs): same formats, number forms
+// and `.partial`-then-rename. Throws std::invalid_argument for inconsistent
+// arrays (positions not whole vertices, sizes not adding up to the indices,
+// a face below 3 corners, an index beyond the vertices), IoError as
+// save_mesh. Cost O(V + F log F).
+void save_polygons(const PolygonArrays& mesh, const std::string& path);
+
 }  // namespace pam

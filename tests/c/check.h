@@ -282,5 +282,11 @@ void test_subdivide_errors_change_nothing(void);
 void test_simplify_halves_and_undoes(void);
 void test_refit_moves_positions_only(void);
 void test_process_errors_change_nothing(void);
+void test_rig_creature(void);
+void test_rig_pose(void);
+void test_rig_gltf(void);
+void test_rig_errors_change_nothing(void);
+void test_source_kept_and_refit(void);
+void test_quad_export(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

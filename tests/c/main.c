@@ -225,6 +225,12 @@ static const test_case k_tests[] = {
     TEST(test_simplify_halves_and_undoes),
     TEST(test_refit_moves_positions_only),
     TEST(test_process_errors_change_nothing),
+    TEST(test_rig_creature),
+    TEST(test_rig_pose),
+    TEST(test_rig_gltf),
+    TEST(test_rig_errors_change_nothing),
+    TEST(test_source_kept_and_refit),
+    TEST(test_quad_export),
 };
 
 int main(int argc, char** argv) {

@@ -13,6 +13,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <stddef.h>
 #include <string.h>
 
 typedef struct source {
@@ -96,9 +97,10 @@ void test_refit_moves_positions_only(void) {
     CHECK(state_capture(&before, m), "capture");
     pam_refit_options o;
     pam_refit_options_init(&o);
-    CHECK_EQ(o.iterations, 10);
+    CHECK_EQ(o.iterations, 5);
     CHECK_NEAR(o.step, 0.5, 0);
     CHECK_EQ(o.keep_poles, 1);
+    CHECK_EQ(o.fit_rounds, 4);
     CHECK_OK(pam_mesh_refit(m, s.positions, s.vertex_count, s.triangles, s.triangle_count, &o));
     CHECK(state_capture(&after, m), "capture");
     CHECK_EQ(after.vertex_count, before.vertex_count);
@@ -147,6 +149,18 @@ void test_process_errors_change_nothing(void) {
     CHECK_REJECTED_UNCHANGED(pam_mesh_refit(m, s.positions, s.vertex_count, s.triangles, s.triangle_count, &ro),
                              PAM_ERR_INVALID_ARGUMENT, &st, m);
     CHECK(strstr(pam_last_error_message(), "step") != NULL, "%s", pam_last_error_message());
+    pam_refit_options_init(&ro);
+    ro.fit_rounds = 10001;
+    CHECK_REJECTED_UNCHANGED(pam_mesh_refit(m, s.positions, s.vertex_count, s.triangles, s.triangle_count, &ro),
+                             PAM_ERR_INVALID_ARGUMENT, &st, m);
+    CHECK(strstr(pam_last_error_message(), "fit_rounds") != NULL, "%s", pam_last_error_message());
+    /* A caller built against the options before fit_rounds: accepted, the default used. */
+    pam_refit_options_init(&ro);
+    ro.struct_size = offsetof(pam_refit_options, fit_rounds);
+    ro.fit_rounds = 10001; /* beyond the caller's struct: never read */
+    CHECK_OK(pam_mesh_refit(m, s.positions, s.vertex_count, s.triangles, s.triangle_count, &ro));
+    CHECK_OK(pam_journal_undo(m));
+    CHECK(state_matches(&st, m), "undo after the older-struct refit");
     /* An open source: drop its last triangle. */
     CHECK_REJECTED_UNCHANGED(pam_mesh_refit(m, s.positions, s.vertex_count, s.triangles, s.triangle_count - 1, NULL),
                              PAM_ERR_INVALID_MESH, &st, m);

@@ -102,6 +102,8 @@ def test_refit_errors_change_nothing(creature, pam):
     positions, triangles = creature
     e = assert_rejected(pam, pamesh.InvalidArgumentError, lambda: pam.refit(positions, triangles, step=0))
     assert "step" in str(e)
+    e = assert_rejected(pam, pamesh.InvalidArgumentError, lambda: pam.refit(positions, triangles, fit_rounds=10001))
+    assert "fit_rounds" in str(e)
     e = assert_rejected(pam, pamesh.InvalidMeshError, lambda: pam.refit(positions, triangles[:-1]))
     assert "open" in str(e)
     # Shapes are refused in Python, before the library is called.

@@ -16,6 +16,13 @@ Triangle meshes become PAMs by slicing a scalar field (§4):
     >>> report["poles"]
     6
 
+The rig of §5 (animation skeleton and skin weights) poses it and goes
+into a skinned glTF:
+
+    >>> rig = pamesh.Rig(mesh)
+    >>> len(rig.leaves)
+    6
+
 Arrays go in and out as numpy arrays (positions (n, 3) float64, ids
 uint32). Failures raise subclasses of pamesh.Error carrying the library's
 status code and message. The one-to-one mirror of the C API is
@@ -53,6 +60,7 @@ from ._mesh import (
     octahedron,
     torus,
 )
+from ._rig import Rig
 from ._convert import (
     REPORT_FIELDS,
     auto_constraints,
@@ -121,6 +129,7 @@ __all__ = [
     "PamIOError",
     "REPORT_FIELDS",
     "RegionKind",
+    "Rig",
     "Rule",
     "Status",
     "Violation",

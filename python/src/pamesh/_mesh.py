@@ -885,30 +885,129 @@ class Mesh:
         _check(status)
         return removed
 
-    def refit(self, positions, triangles, iterations: int = 10, step: float = 0.5,
-              keep_poles: bool = True) -> None:
+    def refit(self, positions=None, triangles=None, iterations: int = 5, step: float = 0.5,
+              keep_poles: bool = True, fit_rounds: int = 4) -> None:
         """Refit (§5): move every free vertex onto the closed source triangle
         mesh (positions (n, 3) real numbers, triangles (m, 3) integer vertex
-        indices) and relax it in its tangent plane `iterations` times, each
-        time moving it `step` (in (0, 1]) of the way to its neighbours' mean
-        and putting it back on the source by a closest-point query. With
-        `keep_poles` the poles are neither moved nor projected. Only
-        positions change.
+        indices; both None: the source kept with the mesh, see `source`) and
+        relax it in its tangent plane `iterations` times, each time moving it
+        `step` (in (0, 1]) of the way to its neighbours' mean and putting it
+        back on the source by a closest-point query; then `fit_rounds`
+        rounds of a least-squares fit along the vertex normals pull the faces
+        onto the source (0: the paper's on-surface refit). With `keep_poles`
+        the poles are neither moved nor projected. Only positions change.
 
         Raises TypeError/ValueError for arrays of the wrong type or shape
         (before the library is called), InvalidArgumentError (options,
-        indices), InvalidMeshError or NonFiniteError (the source),
-        NotPamError (an open or invalid PAM); the mesh and journal are then
-        unchanged. One journal step. Cost O(iterations * V log m)."""
+        indices, no source given and none kept), InvalidMeshError or
+        NonFiniteError (the source), NotPamError (an open or invalid PAM);
+        the mesh and journal are then unchanged. One journal step. Cost
+        O((iterations + fit_rounds) * (V + m) log(V + m))."""
         from ._convert import _mesh_arrays  # _convert imports this module
 
-        positions, triangles = _mesh_arrays(positions, triangles)
+        if (positions is None) != (triangles is None):
+            raise ValueError("refit takes both positions and triangles, or neither (the kept source)")
+        if positions is not None:
+            positions, triangles = _mesh_arrays(positions, triangles)
         options = _c.pam_refit_options()
         _c.pam_refit_options_init(options)
         options.iterations = _u32(iterations, "iterations")
         options.step = _real(step, "step")
         options.keep_poles = 1 if keep_poles else 0
+        options.fit_rounds = _u32(fit_rounds, "fit_rounds")
         _check(_c.pam_mesh_refit(self._h, positions, triangles, options))
+
+    # --- the kept source mesh ------------------------------------------------------------
+
+    @property
+    def source(self) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+        """The triangle mesh kept with the PAM for refit() without a source,
+        as (positions (n, 3) float64, triangles (m, 3) uint32), or None.
+        pamesh.convert keeps its input; clone() shares it; undo and redo do
+        not change it. Assign (positions, triangles) or None to replace or
+        remove it (see set_source)."""
+        handle = self._h
+        status, vertices, triangles = _c.pam_mesh_get_source_counts(handle)
+        _check(status)
+        if vertices == 0 and triangles == 0:
+            return None
+        positions = np.empty((vertices, 3), dtype=np.float64)
+        corners = np.empty((triangles, 3), dtype=np.uint32)
+        _check(_c.pam_mesh_get_source(positions, corners, handle))
+        return positions, corners
+
+    @source.setter
+    def source(self, value) -> None:
+        if value is None:
+            self.set_source(None, None)
+            return
+        try:
+            positions, triangles = value
+        except (TypeError, ValueError):
+            raise TypeError("source must be None or a pair (positions, triangles)") from None
+        self.set_source(positions, triangles)
+
+    def set_source(self, positions, triangles) -> None:
+        """Keep (a copy of) the closed triangle mesh positions (n, 3),
+        triangles (m, 3) as this mesh's source, replacing any previous one;
+        None, None removes it. Checked like refit's source: raises
+        InvalidMeshError (open, non-manifold, ...), NonFiniteError,
+        InvalidArgumentError (indices), TypeError/ValueError (shapes); the
+        kept source is then unchanged. No journal step."""
+        from ._convert import _mesh_arrays  # _convert imports this module
+
+        if positions is None and triangles is None:
+            _check(_c.pam_mesh_set_source(self._h, None, None))
+            return
+        if positions is None or triangles is None:
+            raise ValueError("set_source takes both positions and triangles, or neither (to remove it)")
+        positions, triangles = _mesh_arrays(positions, triangles)
+        if positions.shape[0] == 0 and triangles.shape[0] == 0:
+            # The library reads two empty arrays as "remove"; an empty mesh
+            # given on purpose is refused as the library refuses one in refit.
+            raise InvalidArgumentError("set_source: the source mesh is empty")
+        _check(_c.pam_mesh_set_source(self._h, positions, triangles))
+
+    # --- quad export (§5, Figure 10) ------------------------------------------------------
+
+    @staticmethod
+    def _quad_options(levels: int, limit: bool):
+        levels = operator.index(levels)
+        if not 0 <= levels <= _U32_MAX:
+            raise InvalidArgumentError(f"catmull_clark_levels must be between 0 and 4, not {levels}")
+        options = _c.pam_quad_options()
+        _c.pam_quad_options_init(options)
+        options.catmull_clark_levels = levels
+        options.limit_positions = 1 if limit else 0
+        return options
+
+    def quad_mesh(self, levels: int = 1, limit: bool = False) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The mesh for tools that dislike poles (§5, Figure 10): every pole
+        fan of valence >= 5 rebuilt from quads (at most two triangles per
+        such pole remain; original vertices keep their ids), then `levels`
+        (0 to 4) Catmull-Clark levels, after which no triangle is left; with
+        `limit` (levels >= 1) the vertices lie on the limit surface.
+
+        Returns (positions (n, 3) float64, face sizes (f,) uint32, flat
+        indices uint32). This mesh is not changed. Raises
+        InvalidArgumentError (levels, limit with 0 levels) and NotPamError
+        (an open or invalid PAM). Cost O(4^levels * faces)."""
+        options = self._quad_options(levels, limit)
+        handle = self._h
+        status, vertices, faces, indices = _c.pam_mesh_get_quad_mesh(None, None, None, handle, options)
+        _check(status)
+        positions = np.empty((vertices, 3), dtype=np.float64)
+        sizes = np.empty(faces, dtype=np.uint32)
+        corners = np.empty(indices, dtype=np.uint32)
+        status, vertices, faces, indices = _c.pam_mesh_get_quad_mesh(positions, sizes, corners, handle, options)
+        _check(status)
+        return positions, sizes, corners
+
+    def export_quads(self, path: PathLike, levels: int = 1, limit: bool = False) -> None:
+        """Write quad_mesh(levels, limit) as OBJ, PLY or OFF (by extension);
+        a failure leaves any previous file intact. Raises as quad_mesh, and
+        PamIOError (extension, unwritable path)."""
+        _check(_c.pam_mesh_export_quads(self._h, _path(path), self._quad_options(levels, limit)))
 
     # --- files -----------------------------------------------------------------------
 
@@ -917,13 +1016,26 @@ class Mesh:
         _check(_c.pam_mesh_save(self._h, _path(path)))
 
     def export_gltf(self, path: PathLike, region_colors: bool = True,
-                    binary: Optional[bool] = None) -> None:
+                    binary: Optional[bool] = None, rig=None) -> None:
         """Export glTF 2.0 (triangulated, with normals, optionally coloured
-        by region). binary None chooses by extension (.glb binary, .gltf text)."""
+        by region). binary None chooses by extension (.glb binary, .gltf text).
+
+        With a pamesh.Rig the file also holds a skin: joint j is node 1 + j
+        (translated from its parent), inverse bind matrices undo the rest
+        positions, and every vertex has JOINTS_0 and WEIGHTS_0. Raises
+        InvalidArgumentError (a rig with another vertex count; nothing is
+        written) and PamIOError."""
+        from ._rig import Rig  # _rig imports this module
+
         options = _c.pam_gltf_options()
         _c.pam_gltf_options_init(options)
         options.region_colors = 1 if region_colors else 0
         options.binary = -1 if binary is None else (1 if binary else 0)
+        if rig is not None:
+            if not isinstance(rig, Rig):
+                raise TypeError(f"rig must be None or a pamesh.Rig, not {type(rig).__name__}")
+            # `rig` stays referenced here until the call returns.
+            options.rig = rig._h
         _check(_c.pam_mesh_export_gltf(self._h, _path(path), options))
 
     # --- the undo journal ---------------------------------------------------------------

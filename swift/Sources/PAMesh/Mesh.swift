@@ -714,13 +714,21 @@ public final class Mesh {
     /// - Parameters:
     ///   - regionColors: colour each region distinctly (COLOR_0).
     ///   - binary: nil chooses by extension (.glb binary, .gltf text).
-    /// - Throws: `.io` on failure.
-    public func exportGLTF(to path: String, regionColors: Bool = true, binary: Bool? = nil) throws {
+    ///   - rig: also write this rig as a skin (joint nodes, inverse bind
+    ///     matrices, JOINTS_0 and WEIGHTS_0); it must have this mesh's
+    ///     vertex count.
+    /// - Throws: `.io` on failure, `.invalidArgument` for a rig made for
+    ///   another vertex count (nothing is written).
+    public func exportGLTF(to path: String, regionColors: Bool = true, binary: Bool? = nil,
+                           rig: Rig? = nil) throws {
         var options = pam_gltf_options()
         pam_gltf_options_init(&options)
         options.region_colors = regionColors ? 1 : 0
         options.binary = binary.map { $0 ? 1 : 0 } ?? -1
-        try check(pam_mesh_export_gltf(handle, path, &options))
+        try withExtendedLifetime(rig) {
+            options.rig = rig?.handle
+            try check(pam_mesh_export_gltf(handle, path, &options))
+        }
     }
 
     // MARK: - The undo journal

@@ -1,5 +1,7 @@
-// Auxiliary methods (§5) on a mesh: simplification (pam_mesh_simplify) and
-// refitting to a source triangle mesh (pam_mesh_refit).
+// Auxiliary methods (§5) on a mesh: simplification (pam_mesh_simplify),
+// refitting to a source triangle mesh (pam_mesh_refit), the kept source mesh
+// (pam_mesh_set_source/get_source) and quad export (pam_mesh_get_quad_mesh,
+// pam_mesh_export_quads).
 import CPAMesh
 
 extension Mesh {
@@ -34,15 +36,17 @@ extension Mesh {
     /// mesh (`positions`, and `triangles` with three vertex ids each) and
     /// relaxes it in its tangent plane `iterations` times, each time moving
     /// it `step` (in (0, 1]) of the way to its neighbours' mean and putting
-    /// it back on the source by a closest-point query. With `keepPoles` the
-    /// poles are neither moved nor projected. Only positions change.
+    /// it back on the source by a closest-point query; then `fitRounds`
+    /// rounds of a least-squares fit along the vertex normals pull the faces
+    /// onto the source (0: the paper's on-surface refit). With `keepPoles`
+    /// the poles are neither moved nor projected. Only positions change.
     /// - Throws: `.invalidArgument` (a triangle array whose length is not a
     ///   multiple of 3, options, indices), `.invalidMesh` or `.nonFinite`
     ///   (the source), `.notPAM` (an open or invalid PAM); the mesh and
     ///   journal are then unchanged.
-    /// - Complexity: O(iterations · V log m); one journal step.
-    public func refit(positions: [SIMD3<Double>], triangles: [UInt32], iterations: Int = 10,
-                      step: Double = 0.5, keepPoles: Bool = true) throws {
+    /// - Complexity: O((iterations + fitRounds) · (V + m) log(V + m)); one journal step.
+    public func refit(positions: [SIMD3<Double>], triangles: [UInt32], iterations: Int = 5,
+                      step: Double = 0.5, keepPoles: Bool = true, fitRounds: Int = 4) throws {
         guard triangles.count % 3 == 0 else {
             throw invalidArgument("refit: \(triangles.count) triangle indices are not a multiple of 3")
         }
@@ -51,11 +55,126 @@ extension Mesh {
         o.iterations = try uint32(iterations, "iterations")
         o.step = step
         o.keep_poles = keepPoles ? 1 : 0
+        o.fit_rounds = try uint32(fitRounds, "fitRounds")
         let flat = flatten(positions)
         try withNonNull(flat) { p in
             try withNonNull(triangles) { t in
                 try check(pam_mesh_refit(handle, p, positions.count, t, triangles.count / 3, &o))
             }
         }
+    }
+
+    /// Refit (§5) to the source mesh kept with this PAM (`source`): as
+    /// `refit(positions:triangles:...)` with that mesh.
+    /// - Throws: `.invalidArgument` when no source is kept ("no source mesh
+    ///   kept; pass one or call pam_mesh_set_source") or for options,
+    ///   `.notPAM`; the mesh and journal are then unchanged.
+    public func refit(iterations: Int = 5, step: Double = 0.5, keepPoles: Bool = true, fitRounds: Int = 4) throws {
+        var o = pam_refit_options()
+        pam_refit_options_init(&o)
+        o.iterations = try uint32(iterations, "iterations")
+        o.step = step
+        o.keep_poles = keepPoles ? 1 : 0
+        o.fit_rounds = try uint32(fitRounds, "fitRounds")
+        try check(pam_mesh_refit(handle, nil, 0, nil, 0, &o))
+    }
+
+    // MARK: - The kept source mesh
+
+    /// The triangle mesh kept with the PAM for `refit()`, or nil: a
+    /// conversion keeps its input, `clone()` shares it, undo and redo leave
+    /// it as it is.
+    public var source: (positions: [SIMD3<Double>], triangles: [UInt32])? {
+        get throws {
+            var vertices = 0, triangles = 0
+            try check(pam_mesh_get_source_counts(&vertices, &triangles, handle))
+            if vertices == 0 && triangles == 0 { return nil }
+            var p = [Double](repeating: 0, count: 3 * vertices)
+            var t = [UInt32](repeating: 0, count: 3 * triangles)
+            try p.withUnsafeMutableBufferPointer { pb in
+                try t.withUnsafeMutableBufferPointer { tb in
+                    try check(pam_mesh_get_source(pb.baseAddress, vertices, tb.baseAddress, triangles, handle))
+                }
+            }
+            return (unflatten(p), t)
+        }
+    }
+
+    /// Keeps (a copy of) a closed triangle mesh as this PAM's source,
+    /// replacing any previous one. No journal step.
+    /// - Throws: `.invalidArgument` (an empty mesh, a triangle array whose
+    ///   length is not a multiple of 3, indices), `.invalidMesh` (open,
+    ///   non-manifold, ...), `.nonFinite`; the kept source is then unchanged.
+    public func setSource(positions: [SIMD3<Double>], triangles: [UInt32]) throws {
+        guard triangles.count % 3 == 0 else {
+            throw invalidArgument("setSource: \(triangles.count) triangle indices are not a multiple of 3")
+        }
+        guard !positions.isEmpty || !triangles.isEmpty else {
+            throw invalidArgument("setSource: the source mesh is empty; use removeSource() to remove it")
+        }
+        let flat = flatten(positions)
+        try withNonNull(flat) { p in
+            try withNonNull(triangles) { t in
+                try check(pam_mesh_set_source(handle, p, positions.count, t, triangles.count / 3))
+            }
+        }
+    }
+
+    /// Removes the kept source mesh (`refit()` then needs one passed).
+    public func removeSource() throws {
+        try check(pam_mesh_set_source(handle, nil, 0, nil, 0))
+    }
+
+    // MARK: - Quad export (§5, Figure 10)
+
+    private static func quadOptions(levels: Int, limit: Bool) throws -> pam_quad_options {
+        var o = pam_quad_options()
+        pam_quad_options_init(&o)
+        o.catmull_clark_levels = try uint32(levels, "levels")
+        o.limit_positions = limit ? 1 : 0
+        return o
+    }
+
+    /// The mesh for tools that dislike poles: every pole fan of valence
+    /// >= 5 rebuilt from quads (at most two triangles per such pole remain;
+    /// original vertices keep their ids), then `levels` (0...4)
+    /// Catmull-Clark levels, after which no triangle is left; with `limit`
+    /// (levels >= 1) the vertices lie on the limit surface. This mesh is
+    /// not changed.
+    /// - Returns: positions and faces (vertex-id lists).
+    /// - Throws: `.invalidArgument` (levels, limit with 0 levels), `.notPAM`.
+    /// - Complexity: O(4^levels · faces).
+    public func quadMesh(levels: Int = 1, limit: Bool = false) throws
+        -> (positions: [SIMD3<Double>], faces: [[UInt32]]) {
+        var o = try Mesh.quadOptions(levels: levels, limit: limit)
+        var nv = 0, nf = 0, ni = 0
+        try check(pam_mesh_get_quad_mesh(nil, 0, nil, 0, nil, 0, &nv, &nf, &ni, handle, &o))
+        var p = [Double](repeating: 0, count: 3 * nv)
+        var sizes = [UInt32](repeating: 0, count: nf)
+        var indices = [UInt32](repeating: 0, count: ni)
+        try p.withUnsafeMutableBufferPointer { pb in
+            try sizes.withUnsafeMutableBufferPointer { sb in
+                try indices.withUnsafeMutableBufferPointer { ib in
+                    try check(pam_mesh_get_quad_mesh(pb.baseAddress, nv, sb.baseAddress, nf, ib.baseAddress, ni,
+                                                     &nv, &nf, &ni, handle, &o))
+                }
+            }
+        }
+        var faces = [[UInt32]]()
+        faces.reserveCapacity(nf)
+        var at = 0
+        for n in sizes {
+            faces.append(Array(indices[at..<at + Int(n)]))
+            at += Int(n)
+        }
+        return (unflatten(p), faces)
+    }
+
+    /// Writes `quadMesh(levels:limit:)` as OBJ, PLY or OFF (by extension);
+    /// a failure leaves any previous file intact.
+    /// - Throws: as `quadMesh`, and `.io` (extension, unwritable path).
+    public func exportQuads(to path: String, levels: Int = 1, limit: Bool = false) throws {
+        var o = try Mesh.quadOptions(levels: levels, limit: limit)
+        try check(pam_mesh_export_quads(handle, path, &o))
     }
 }

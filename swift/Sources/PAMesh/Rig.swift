@@ -1,0 +1,170 @@
+// The rig of §5 (pam_rig_*): the animation skeleton of a PAM with its skin
+// weights, and linear blend skinning of the rest positions.
+import CPAMesh
+
+/// One vertex's skin weights: up to four joints of the animation skeleton,
+/// sorted by decreasing weight, the weights summing to 1 (unused slots hold
+/// joint 0 with weight 0).
+public struct SkinWeight: Equatable, Sendable {
+    public var joints: SIMD4<UInt32>
+    public var weights: SIMD4<Double>
+}
+
+/// The rig of a PAM (§5): the joint hierarchy over its line skeleton, the
+/// animation skeleton with the straight joints collapsed, and skin weights.
+///
+/// A `Rig` owns one library handle, freed when the object is released. It
+/// copies the rest positions, so it stays valid when the mesh it was made
+/// from is edited or released. Joints are numbered parents first; joint 0 is
+/// the root.
+public final class Rig {
+    /// The `pam_rig*`; never nil, owned by this object.
+    let handle: OpaquePointer
+
+    /// Builds the rig of a closed, valid PAM.
+    /// - Parameters:
+    ///   - rootVertex: a vertex of the root's skeleton node; nil roots the
+    ///     rig at the skeleton's centre, so every tip (pole) is a leaf.
+    ///   - straightAngle: joints straighter than this (degrees, in (0, 180])
+    ///     are collapsed.
+    ///   - branchCollapses: how many nodes a branching joint moves towards
+    ///     the root.
+    /// - Throws: `.outOfRange` (rootVertex), `.invalidArgument`
+    ///   (straightAngle, counts a `uint32_t` cannot hold), `.notPAM` (an
+    ///   open or invalid PAM).
+    /// - Complexity: O(V + nodes log nodes).
+    public init(mesh: Mesh, rootVertex: Int? = nil, straightAngle: Double = 164,
+                branchCollapses: Int = 2) throws {
+        var o = pam_rig_options()
+        pam_rig_options_init(&o)
+        if let rootVertex {
+            // UInt32.max is the C API's "centre" marker, never a vertex.
+            guard let root = UInt32(exactly: rootVertex), root != UInt32.max else {
+                throw PAMError(status: .outOfRange, message: "rootVertex \(rootVertex) is not a vertex id")
+            }
+            o.root_vertex = root
+        }
+        o.straight_angle_degrees = straightAngle
+        o.branch_collapses = try uint32(branchCollapses, "branchCollapses")
+        var out: OpaquePointer?
+        try check(pam_rig_create(&out, mesh.handle, &o))
+        guard let out else {
+            throw PAMError(status: .internalError, message: "the library reported success but returned no rig")
+        }
+        handle = out
+    }
+
+    deinit {
+        pam_rig_destroy(handle)
+    }
+
+    private var counts: (joints: Int, vertices: Int) {
+        get throws {
+            var joints: UInt32 = 0, vertices: UInt32 = 0
+            try check(pam_rig_get_counts(&joints, &vertices, handle))
+            return (Int(joints), Int(vertices))
+        }
+    }
+
+    /// The number of joints of the animation skeleton.
+    public var jointCount: Int { get throws { try counts.joints } }
+
+    /// The vertex count of the mesh the rig was made from.
+    public var vertexCount: Int { get throws { try counts.vertices } }
+
+    /// The rest position of every joint (its skeleton node's barycentre).
+    public var jointPositions: [SIMD3<Double>] {
+        get throws {
+            let n = try jointCount
+            var flat = [Double](repeating: 0, count: 3 * n)
+            try flat.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints($0.baseAddress, nil, nil, n, handle)) }
+            return unflatten(flat)
+        }
+    }
+
+    /// The parent of every joint, -1 for a root; parents come first.
+    public var parents: [Int] {
+        get throws {
+            let n = try jointCount
+            var out = [Int32](repeating: 0, count: n)
+            try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, $0.baseAddress, nil, n, handle)) }
+            return out.map(Int.init)
+        }
+    }
+
+    /// The skeleton node of every joint (`Mesh.skeletonNodes` numbering of
+    /// the mesh the rig was made from).
+    public var nodes: [UInt32] {
+        get throws {
+            let n = try jointCount
+            var out = [UInt32](repeating: 0, count: n)
+            try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, nil, $0.baseAddress, n, handle)) }
+            return out
+        }
+    }
+
+    /// The joints without children, ascending.
+    public var leaves: [Int] {
+        get throws {
+            let p = try parents
+            var hasChild = [Bool](repeating: false, count: p.count)
+            for parent in p where parent >= 0 { hasChild[parent] = true }
+            return hasChild.indices.filter { !hasChild[$0] }
+        }
+    }
+
+    /// The skin weights of every vertex.
+    public var weights: [SkinWeight] {
+        get throws {
+            let n = try vertexCount
+            var joints = [UInt32](repeating: 0, count: 4 * n)
+            var weights = [Double](repeating: 0, count: 4 * n)
+            try joints.withUnsafeMutableBufferPointer { j in
+                try weights.withUnsafeMutableBufferPointer { w in
+                    try check(pam_rig_get_weights(j.baseAddress, w.baseAddress, n, handle))
+                }
+            }
+            return (0..<n).map { v in
+                SkinWeight(joints: SIMD4(joints[4 * v], joints[4 * v + 1], joints[4 * v + 2], joints[4 * v + 3]),
+                           weights: SIMD4(weights[4 * v], weights[4 * v + 1], weights[4 * v + 2], weights[4 * v + 3]))
+            }
+        }
+    }
+
+    /// One identity rotation per joint: the rest pose, to edit and pass to
+    /// `pose(_:)`.
+    public var identityRotations: [SIMD4<Double>] {
+        get throws { [SIMD4<Double>](repeating: SIMD4(1, 0, 0, 0), count: try jointCount) }
+    }
+
+    /// Linear blend skinning of the rest positions: one quaternion per
+    /// joint, given as `SIMD4(w, x, y, z)` (lanes in that order), its local
+    /// rotation about its rest position, composed parent first (normalised
+    /// by the library).
+    /// - Returns: the posed position of every vertex.
+    /// - Throws: `.invalidArgument` (not one rotation per joint, a zero
+    ///   quaternion), `.nonFinite` (NaN or infinite).
+    /// - Complexity: O(V + joints).
+    public func pose(_ rotations: [SIMD4<Double>]) throws -> [SIMD3<Double>] {
+        let n = try vertexCount
+        var flat = [Double]()
+        flat.reserveCapacity(4 * rotations.count)
+        for q in rotations { for k in 0..<4 { flat.append(q[k]) } }
+        var out = [Double](repeating: 0, count: 3 * n)
+        try withNonNull(flat) { q in
+            try out.withUnsafeMutableBufferPointer { o in
+                try withNonNullMutable(o) { try check(pam_rig_pose($0, n, handle, q, rotations.count)) }
+            }
+        }
+        return unflatten(out)
+    }
+}
+
+/// A mutable buffer's storage, never NULL (an empty array's may be).
+private func withNonNullMutable<T, R>(_ buffer: UnsafeMutableBufferPointer<T>,
+                                      _ body: (UnsafeMutablePointer<T>) throws -> R) throws -> R {
+    if let base = buffer.baseAddress { return try body(base) }
+    let dummy = UnsafeMutablePointer<T>.allocate(capacity: 1)
+    defer { dummy.deallocate() }
+    return try body(dummy)
+}
