@@ -320,35 +320,50 @@ TEST(RigSharedData, ManHasOneChainPerLimbAndAnElbowBendMovesOnlyTheArm) {
     ASSERT_NEAR(sum, 1, 1e-6);
   }
   expect_gltf_round_trip(m, S, A, w);
-  // Elbow bend of the arm at x < 0: the chain joint nearest the middle of the
-  // hand leaf and the branching joint it hangs from (the shoulder).
-  ASSERT_GE(leaf_at_tip[1], 0);
-  std::vector<std::size_t> chain;
-  std::int32_t j = leaf_at_tip[1];
-  for (; j >= 0 && kids[std::size_t(j)] <= 1; j = A.parent[std::size_t(j)]) chain.push_back(std::size_t(j));
-  ASSERT_GE(j, 0);
-  auto at = [&](std::size_t joint) {
-    const OpenMesh::Vec3d p = S.position[A.joint_node[joint]];
-    return Eigen::Vector3d(p[0], p[1], p[2]);
-  };
-  const Eigen::Vector3d hand = tips[1], shoulder = at(std::size_t(j)), middle = 0.5 * (hand + shoulder);
-  std::size_t elbow = chain.front();
-  for (std::size_t c : chain)
-    if ((at(c) - middle).norm() < (at(elbow) - middle).norm()) elbow = c;
-  std::vector<Eigen::Quaterniond> rotations(A.joint_node.size(), Eigen::Quaterniond::Identity());
-  rotations[elbow] = Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ());
-  const std::vector<double> posed = pose_vertices(m, w, joint_transforms(S, A, rotations));
-  double largest = 0;
-  const double reach = (hand - shoulder).norm() + 0.02 * diag;
-  for (std::size_t v = 0; v < m.n_vertices(); ++v) {
-    const Eigen::Vector3d rest(m.point(VH(int(v)))[0], m.point(VH(int(v)))[1], m.point(VH(int(v)))[2]);
-    const double d = (Eigen::Vector3d(posed[3 * v], posed[3 * v + 1], posed[3 * v + 2]) - rest).norm();
-    largest = std::max(largest, d);
-    if (d > 1e-6) {
-      EXPECT_LT((rest - hand).norm(), reach) << "vertex " << v << " away from the arm moved by " << d;
+  // An elbow bend of the arm at x < 0 moves only that arm. With the paper's
+  // 164° the straight arm of the T pose keeps no joint between the shoulder
+  // and the wrist, so the joint nearest the arm's middle is the wrist's; at
+  // 179° the arm keeps its bent nodes and that joint is a real elbow.
+  for (const double angle : {164.0, 179.0}) {
+    SCOPED_TRACE("straight angle " + std::to_string(angle));
+    const AnimationSkeleton B = animation_skeleton(S, angle);
+    const SkinWeights wb = skin_weights(m, S, B);
+    const std::vector<std::uint32_t> bk = child_counts(B);
+    auto at = [&](std::size_t joint) {
+      const OpenMesh::Vec3d p = S.position[B.joint_node[joint]];
+      return Eigen::Vector3d(p[0], p[1], p[2]);
+    };
+    const Eigen::Vector3d hand = tips[1];
+    std::size_t leaf = 0;
+    for (std::size_t k = 0; k < bk.size(); ++k)
+      if (bk[k] == 0 && (bk[leaf] != 0 || (at(k) - hand).norm() < (at(leaf) - hand).norm())) leaf = k;
+    std::vector<std::size_t> chain;
+    std::int32_t j = std::int32_t(leaf);
+    for (; j >= 0 && bk[std::size_t(j)] <= 1; j = B.parent[std::size_t(j)]) chain.push_back(std::size_t(j));
+    ASSERT_GE(j, 0);
+    const Eigen::Vector3d shoulder = at(std::size_t(j)), middle = 0.5 * (hand + shoulder);
+    std::size_t elbow = chain.front();
+    for (std::size_t c : chain)
+      if ((at(c) - middle).norm() < (at(elbow) - middle).norm()) elbow = c;
+    const double arm = (hand - shoulder).norm();
+    if (angle > 170) {
+      EXPECT_GT((at(elbow) - hand).norm(), arm / 3) << "an elbow in the middle third of the arm";
+      EXPECT_LT((at(elbow) - hand).norm(), 2 * arm / 3) << "an elbow in the middle third of the arm";
     }
+    std::vector<Eigen::Quaterniond> rotations(B.joint_node.size(), Eigen::Quaterniond::Identity());
+    rotations[elbow] = Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ());
+    const std::vector<double> posed = pose_vertices(m, wb, joint_transforms(S, B, rotations));
+    double largest = 0;
+    for (std::size_t v = 0; v < m.n_vertices(); ++v) {
+      const Eigen::Vector3d rest(m.point(VH(int(v)))[0], m.point(VH(int(v)))[1], m.point(VH(int(v)))[2]);
+      const double d = (Eigen::Vector3d(posed[3 * v], posed[3 * v + 1], posed[3 * v + 2]) - rest).norm();
+      largest = std::max(largest, d);
+      if (d > 1e-6) {
+        EXPECT_LT((rest - hand).norm(), arm + 0.02 * diag) << "vertex " << v << " away from the arm moved by " << d;
+      }
+    }
+    EXPECT_GT(largest, 0.01 * diag);
   }
-  EXPECT_GT(largest, 0.01 * diag);
 #endif
 }
 
