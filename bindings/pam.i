@@ -41,6 +41,9 @@
  *    pam_convert_file refuses field_values (the call cannot bound them by
  *    the file's vertex count). A pam_convert_report whose struct_size is 0
  *    gets the size this module was built with.
+ *  - pam_read_triangles(out_positions, out_triangles, path): float64 and
+ *    uint32 rows of 3 (or None to query); returns [status, vertices,
+ *    triangles].
  *  - pam_example_creature(out_positions, out_triangles, out_tips, legs,
  *    resolution): positions float64 and triangles uint32 in rows of 3 (or
  *    None); out_tips (None or float64) must hold legs + 2 rows of 3.
@@ -225,6 +228,8 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_convert_auto_constraints__out_values 1
 #define PAMESH_ROWS_pam_example_creature__out_positions 3
 #define PAMESH_ROWS_pam_example_creature__out_triangles 3
+#define PAMESH_ROWS_pam_read_triangles__out_positions 3
+#define PAMESH_ROWS_pam_read_triangles__out_triangles 3
 #define PAMESH_ROWS_pam_mesh_get_source__out_positions 3
 #define PAMESH_ROWS_pam_mesh_get_source__out_triangles 3
 #define PAMESH_ROWS_pam_rig_get_joints__out_positions 3

@@ -4,6 +4,11 @@
 //
 //   pamesh convert INPUT OUTPUT [options]     triangle mesh (or the built-in creature) -> PAM
 //   pamesh info FILE [--seed A B rib|spine]   describe a mesh file
+//   pamesh rig FILE OUTPUT.glb [options]      the §5 rig of a PAM as a skinned glTF
+//   pamesh quads FILE OUTPUT [options]        quad-only export (§5, Figure 10)
+//   pamesh subdivide FILE OUTPUT [options]    polar subdivision (§5)
+//   pamesh simplify FILE OUTPUT [options]     contract regions and co-regions (§5, Figure 9)
+//   pamesh refit FILE SOURCE OUTPUT [options] move a PAM onto a triangle mesh (§5, Figure 9)
 //   pamesh demo [OUTPUT_DIR]                  convert the creature, build the Figure 4 meshes
 //   pamesh --version | help
 //
@@ -41,6 +46,13 @@ void print_usage(std::FILE* out) {
   std::fprintf(out,
                "usage: pamesh convert INPUT OUTPUT [options]\n"
                "       pamesh info FILE [--seed A B rib|spine]\n"
+               "       pamesh rig FILE OUTPUT [--root V] [--angle DEG] [--collapses N]\n"
+               "       pamesh quads FILE OUTPUT [--levels N] [--limit]\n"
+               "       pamesh subdivide FILE OUTPUT [--levels N] [--gltf FILE]\n"
+               "       pamesh simplify FILE OUTPUT [--faces N | --removals N] [--no-regions]\n"
+               "                       [--no-coregions] [--gltf FILE]\n"
+               "       pamesh refit FILE SOURCE OUTPUT [--iterations N] [--step S]\n"
+               "                    [--fit-rounds N] [--move-poles] [--gltf FILE]\n"
                "       pamesh demo [OUTPUT_DIR]\n"
                "       pamesh --version\n"
                "       pamesh help\n"
@@ -74,6 +86,50 @@ void print_usage(std::FILE* out) {
                "           print its counts and structure. Pure-quad and pure-triangle meshes\n"
                "           need a seed edge (two adjacent vertex ids, 0-based in file order)\n"
                "           and its kind.\n"
+               "  rig      read a PAM (OBJ, PLY or OFF), build its animation skeleton and skin\n"
+               "           weights (§5) and write them with the mesh as a skinned glTF 2.0\n"
+               "           (OUTPUT .glb binary or .gltf text); print the joint and leaf counts.\n"
+               "    --root V            root the joint hierarchy at vertex V's skeleton node\n"
+               "                        (default: the skeleton's centre)\n"
+               "    --angle DEG         collapse joints straighter than DEG, in (0, 180]\n"
+               "                        (default 164)\n"
+               "    --collapses N       move branching joints up to N nodes towards the root\n"
+               "                        (default 2)\n"
+               "  quads    read a PAM and write it for tools that dislike poles (§5, Figure\n"
+               "           10): pole fans rebuilt from quads, then Catmull-Clark subdivision;\n"
+               "           OUTPUT is OBJ, PLY or OFF by extension. Prints the face counts.\n"
+               "    --levels N          Catmull-Clark levels, 0..4 (default 1; from 1 on no\n"
+               "                        triangle is left)\n"
+               "    --limit             put the vertices on the limit surface (levels >= 1)\n"
+               "  subdivide read a PAM and apply polar subdivision (§5): Catmull-Clark on the\n"
+               "           rings while every pole keeps its fan (valence doubled); about 4x the\n"
+               "           faces per level, a new rib loop inside every region, the same\n"
+               "           skeleton topology. OUTPUT is OBJ, PLY or OFF by extension. Prints\n"
+               "           the face and skeleton counts before and after.\n"
+               "    --levels N          subdivision levels, 1..6 (default 1)\n"
+               "    --gltf FILE         also export glTF 2.0 (.glb binary or .gltf text)\n"
+               "  simplify read a PAM and contract annular regions and co-regions (§5, Figure\n"
+               "           9), shortest first, never a polar region (no branch vanishes);\n"
+               "           without --faces or --removals, as far as the PAM allows. Prints the\n"
+               "           face counts before and after and the contractions done.\n"
+               "    --faces N           stop at or below N faces\n"
+               "    --removals N        stop after N contractions\n"
+               "    --no-regions        do not contract regions (only co-regions)\n"
+               "    --no-coregions      do not contract co-regions (only regions)\n"
+               "    --gltf FILE         also export glTF 2.0 (.glb binary or .gltf text)\n"
+               "  refit    read a PAM and move it onto SOURCE, a closed mesh (OBJ, PLY or OFF;\n"
+               "           e.g. the triangle mesh it was converted from; polygons are split\n"
+               "           into triangles) (§5, Figure 9): every free vertex is projected onto\n"
+               "           it and relaxed along it, then a least-squares fit pulls the faces\n"
+               "           onto it. Positions only change; OUTPUT is OBJ, PLY or OFF. Prints\n"
+               "           how many vertices moved and how far.\n"
+               "    --iterations N      relaxation iterations, 0..10000 (default 5)\n"
+               "    --step S            fraction of the way to the neighbours' mean per\n"
+               "                        iteration, in (0, 1] (default 0.5)\n"
+               "    --fit-rounds N      least-squares fit rounds, 0..10000 (default 4; 0: the\n"
+               "                        vertices end on SOURCE, the paper's refit)\n"
+               "    --move-poles        move and project the poles too (default: kept)\n"
+               "    --gltf FILE         also export glTF 2.0 (.glb binary or .gltf text)\n"
                "  demo     convert the built-in creature (4 legs, resolution 64, 100 slices)\n"
                "           and print its report, build the example meshes (capsule, torus in\n"
                "           both labellings, octahedron, three-branch junction), check them,\n"
@@ -299,6 +355,25 @@ int cmd_info(int argc, char** argv) {
     return kExitFailure;
   }
   return print_summary(mesh.get(), /*list_skeleton=*/false) ? kExitOk : kExitFailure;
+}
+
+// Reads a PAM file for `command`, printing why it is not one. Null on failure.
+MeshPtr load_pam(const char* command, const std::string& file) {
+  pam_mesh* raw = nullptr;
+  pam_violation violation;
+  pam_violation_init(&violation);
+  const pam_status st = pam_mesh_create_from_file(&raw, &violation, file.c_str(), nullptr);
+  MeshPtr mesh(raw);
+  if (st == PAM_ERR_NOT_PAM || st == PAM_ERR_INVALID_MESH) {
+    std::printf("%s: %s is ", command, file.c_str());
+    print_violation(violation);
+    return nullptr;
+  }
+  if (st != PAM_OK) {
+    print_error(std::string(command) + ": cannot read " + file, st);
+    return nullptr;
+  }
+  return mesh;
 }
 
 // --- convert (§4) -------------------------------------------------------------
@@ -711,6 +786,462 @@ int cmd_convert(int argc, char** argv) {
   return kExitOk;
 }
 
+// --- rig and quads (§5) --------------------------------------------------------
+
+struct RigDeleter {
+  void operator()(pam_rig* r) const { pam_rig_destroy(r); }
+};
+using RigPtr = std::unique_ptr<pam_rig, RigDeleter>;
+
+// Splits `argv` into positional arguments and options; `take(name, value)`
+// handles an option with a value and returns an error message ("" if fine),
+// `flag(name)` one without (false: unknown). Returns "" or a usage error.
+template <class Take, class Flag>
+std::string parse_args(const char* command, int argc, char** argv, std::vector<std::string>& positional,
+                       Take&& take, Flag&& flag) {
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.size() > 1 && a[0] == '-') {
+      if (flag(a)) continue;
+      if (i + 1 < argc) {
+        const std::string error = take(a, argv[i + 1]);
+        if (error != "unknown") {
+          if (!error.empty()) return error;
+          ++i;
+          continue;
+        }
+      } else if (take(a, nullptr) != "unknown") {
+        return a + " needs a value";
+      }
+      return std::string(command) + ": unknown option '" + a + "'";
+    }
+    positional.push_back(a);
+  }
+  return "";
+}
+
+int cmd_rig(int argc, char** argv) {
+  pam_rig_options options;
+  pam_rig_options_init(&options);
+  std::vector<std::string> positional;
+  const std::string error = parse_args(
+      "rig", argc, argv, positional,
+      [&](const std::string& a, const char* v) -> std::string {
+        if (a == "--root") {
+          if (v && (!parse_u32(v, options.root_vertex) || options.root_vertex == PAM_RIG_ROOT_CENTRE))
+            return std::string("--root: '") + v + "' is not a vertex id";
+        } else if (a == "--angle") {
+          if (v && (!parse_finite(v, options.straight_angle_degrees) || !(options.straight_angle_degrees > 0) ||
+                    options.straight_angle_degrees > 180))
+            return std::string("--angle: '") + v + "' is not an angle in (0, 180] degrees";
+        } else if (a == "--collapses") {
+          if (v && !parse_u32(v, options.branch_collapses))
+            return std::string("--collapses: '") + v + "' is not a non-negative integer";
+        } else {
+          return "unknown";
+        }
+        return "";
+      },
+      [](const std::string&) { return false; });
+  if (!error.empty()) return usage_error(error);
+  if (positional.size() < 2)
+    return usage_error(positional.empty() ? "rig: missing FILE and OUTPUT" : "rig: missing OUTPUT");
+  if (positional.size() > 2) return usage_error("rig: one FILE and one OUTPUT, got also '" + positional[2] + "'");
+  const std::string& file = positional[0];
+  const std::string& output = positional[1];
+  const std::string ext = lower_extension(output);
+  if (ext != ".glb" && ext != ".gltf")
+    return usage_error("rig: OUTPUT must end in .glb or .gltf, not '" + output + "'");
+  MeshPtr mesh = load_pam("rig", file);
+  if (!mesh) return kExitFailure;
+  pam_rig* raw = nullptr;
+  pam_status st = pam_rig_create(&raw, mesh.get(), &options);
+  RigPtr rig(raw);
+  if (st != PAM_OK) {
+    print_error("cannot build the rig of " + file, st);
+    return kExitFailure;
+  }
+  std::uint32_t joints = 0, vertices = 0;
+  pam_rig_get_counts(&joints, &vertices, rig.get());
+  std::vector<std::int32_t> parents(joints);
+  std::vector<double> positions(3 * std::size_t(joints));
+  if ((st = pam_rig_get_joints(positions.data(), parents.data(), nullptr, joints, rig.get())) != PAM_OK) {
+    print_error("cannot read the rig's joints", st);
+    return kExitFailure;
+  }
+  std::vector<std::uint32_t> children(joints, 0);
+  for (const std::int32_t p : parents)
+    if (p >= 0) ++children[std::size_t(p)];
+  const std::size_t leaves = std::size_t(std::count(children.begin(), children.end(), 0u));
+  pam_gltf_options gltf;
+  pam_gltf_options_init(&gltf);
+  gltf.rig = rig.get();
+  if ((st = pam_mesh_export_gltf(mesh.get(), output.c_str(), &gltf)) != PAM_OK) {
+    print_error("cannot write " + output, st);
+    return kExitFailure;
+  }
+  std::printf("rig of %s (%u vertices)\n", file.c_str(), vertices);
+  std::printf("joints: %u\nleaves: %zu\n", joints, leaves);
+  std::printf("root joint at (%.6g, %.6g, %.6g)\n", positions[0], positions[1], positions[2]);
+  std::printf("wrote the skinned glTF to %s\n", output.c_str());
+  return kExitOk;
+}
+
+int cmd_quads(int argc, char** argv) {
+  pam_quad_options options;
+  pam_quad_options_init(&options);
+  std::vector<std::string> positional;
+  const std::string error = parse_args(
+      "quads", argc, argv, positional,
+      [&](const std::string& a, const char* v) -> std::string {
+        if (a != "--levels") return "unknown";
+        if (v && (!parse_u32(v, options.catmull_clark_levels) || options.catmull_clark_levels > 4))
+          return std::string("--levels: '") + v + "' is not a level count 0..4";
+        return "";
+      },
+      [&](const std::string& a) {
+        if (a != "--limit") return false;
+        options.limit_positions = 1;
+        return true;
+      });
+  if (!error.empty()) return usage_error(error);
+  if (positional.size() < 2)
+    return usage_error(positional.empty() ? "quads: missing FILE and OUTPUT" : "quads: missing OUTPUT");
+  if (positional.size() > 2)
+    return usage_error("quads: one FILE and one OUTPUT, got also '" + positional[2] + "'");
+  if (options.limit_positions && options.catmull_clark_levels == 0)
+    return usage_error("--limit needs --levels 1 or more");
+  const std::string& file = positional[0];
+  const std::string& output = positional[1];
+  const std::string ext = lower_extension(output);
+  if (ext != ".obj" && ext != ".ply" && ext != ".off")
+    return usage_error("quads: OUTPUT must end in .obj, .ply or .off, not '" + output + "'");
+  MeshPtr mesh = load_pam("quads", file);
+  if (!mesh) return kExitFailure;
+  std::size_t nv = 0, nf = 0, ni = 0;
+  pam_status st = pam_mesh_get_quad_mesh(nullptr, 0, nullptr, 0, nullptr, 0, &nv, &nf, &ni, mesh.get(), &options);
+  std::vector<std::uint32_t> sizes(nf);
+  if (st == PAM_OK)
+    st = pam_mesh_get_quad_mesh(nullptr, 0, sizes.data(), nf, nullptr, 0, &nv, &nf, &ni, mesh.get(), &options);
+  if (st != PAM_OK) {
+    print_error("cannot quadrangulate " + file, st);
+    return kExitFailure;
+  }
+  if ((st = pam_mesh_export_quads(mesh.get(), output.c_str(), &options)) != PAM_OK) {
+    print_error("cannot write " + output, st);
+    return kExitFailure;
+  }
+  std::size_t by_size[2] = {0, 0};  // triangles, quads
+  for (const std::uint32_t n : sizes)
+    if (n == 3 || n == 4) ++by_size[n - 3];
+  std::printf("quads of %s (%u Catmull-Clark level%s%s)\n", file.c_str(), options.catmull_clark_levels,
+              options.catmull_clark_levels == 1 ? "" : "s", options.limit_positions ? ", limit positions" : "");
+  std::printf("vertices: %zu\nfaces: %zu\nquads: %zu\ntriangles: %zu\n", nv, nf, by_size[1], by_size[0]);
+  std::printf("wrote %s\n", output.c_str());
+  return kExitOk;
+}
+
+// --- subdivide, simplify and refit (§5) ----------------------------------------
+
+// What the three editing commands print before and after: the mesh's size
+// and the shape of its line skeleton.
+struct Shape {
+  pam_counts counts{};
+  std::size_t junctions = 0;
+};
+
+bool read_shape(const pam_mesh* mesh, Shape& s) {
+  s.counts = pam_counts{};
+  s.counts.struct_size = sizeof s.counts;
+  pam_status st = pam_mesh_get_counts(&s.counts, mesh);
+  if (st != PAM_OK) {
+    print_error("cannot read the counts", st);
+    return false;
+  }
+  std::vector<std::uint8_t> kinds;
+  if (!fetch(kinds, 1,
+             [&](std::uint8_t* b, std::size_t cap, std::size_t* n) {
+               return pam_skeleton_get_nodes(nullptr, b, cap, n, mesh);
+             },
+             "skeleton nodes"))
+    return false;
+  s.junctions = std::size_t(std::count(kinds.begin(), kinds.end(), std::uint8_t(PAM_NODE_JUNCTION)));
+  return true;
+}
+
+void print_change(const char* name, std::size_t before, std::size_t after) {
+  std::printf("%s: %zu -> %zu\n", name, before, after);
+}
+
+// The skeleton's nodes and arcs before and after, and whether its topology
+// is the same: subdivision only puts new loop nodes into arcs, which keeps
+// the poles, the junctions and nodes - arcs (the graph's Euler
+// characteristic: with the same pieces, the same number of cycles).
+bool print_skeleton_change(const Shape& a, const Shape& b) {
+  std::printf("skeleton nodes: %zu -> %zu (poles %zu -> %zu, junctions %zu -> %zu)\n",
+              a.counts.skeleton_nodes, b.counts.skeleton_nodes, a.counts.poles, b.counts.poles,
+              a.junctions, b.junctions);
+  print_change("skeleton arcs", a.counts.skeleton_arcs, b.counts.skeleton_arcs);
+  auto euler = [](const Shape& s) {
+    return std::int64_t(s.counts.skeleton_nodes) - std::int64_t(s.counts.skeleton_arcs);
+  };
+  return a.counts.poles == b.counts.poles && a.junctions == b.junctions && euler(a) == euler(b);
+}
+
+// The checks shared by subdivide, simplify and refit: the files `names`
+// (the last one the OUTPUT: OBJ, PLY or OFF) and an optional --gltf file.
+// "" or a usage error naming what is missing or extra.
+std::string check_edit_files(const char* command, const std::vector<std::string>& positional,
+                             const std::vector<std::string>& names, const std::string& gltf) {
+  const std::size_t wanted = names.size();
+  if (positional.size() < wanted) {
+    std::string missing;
+    for (std::size_t k = positional.size(); k < wanted; ++k)
+      missing += (k == positional.size() ? "" : k + 1 == wanted ? " and " : ", ") + names[k];
+    return std::string(command) + ": missing " + missing;
+  }
+  if (positional.size() > wanted)
+    return std::string(command) + ": " + std::to_string(wanted) + " files expected, got also '" +
+           positional[wanted] + "'";
+  const std::string ext = lower_extension(positional.back());
+  if (ext != ".obj" && ext != ".ply" && ext != ".off")
+    return std::string(command) + ": OUTPUT must end in .obj, .ply or .off, not '" + positional.back() + "'";
+  if (!gltf.empty() && lower_extension(gltf) != ".glb" && lower_extension(gltf) != ".gltf")
+    return "--gltf: the file must end in .glb or .gltf, not '" + gltf + "'";
+  return "";
+}
+
+int cmd_subdivide(int argc, char** argv) {
+  std::uint32_t levels = 1;
+  std::string gltf;
+  std::vector<std::string> positional;
+  const std::string error = parse_args(
+      "subdivide", argc, argv, positional,
+      [&](const std::string& a, const char* v) -> std::string {
+        if (a == "--levels") {
+          if (v && (!parse_u32(v, levels) || levels < 1 || levels > 6))
+            return std::string("--levels: '") + v + "' is not a level count 1..6";
+        } else if (a == "--gltf") {
+          if (v) gltf = v;
+        } else {
+          return "unknown";
+        }
+        return "";
+      },
+      [](const std::string&) { return false; });
+  if (!error.empty()) return usage_error(error);
+  const std::string files = check_edit_files("subdivide", positional, {"FILE", "OUTPUT"}, gltf);
+  if (!files.empty()) return usage_error(files);
+  const std::string& file = positional[0];
+  const std::string& output = positional[1];
+  MeshPtr mesh = load_pam("subdivide", file);
+  Shape before, after;
+  if (!mesh || !read_shape(mesh.get(), before)) return kExitFailure;
+  const pam_status st = pam_mesh_subdivide_polar(mesh.get(), levels);
+  if (st != PAM_OK) {
+    print_error("cannot subdivide " + file, st);
+    return kExitFailure;
+  }
+  if (!read_shape(mesh.get(), after)) return kExitFailure;
+  std::printf("subdivided %s (%u level%s of polar subdivision)\n", file.c_str(), levels, levels == 1 ? "" : "s");
+  print_change("vertices", before.counts.vertices, after.counts.vertices);
+  std::printf("faces: %zu -> %zu (x%.2f)\n", before.counts.faces, after.counts.faces,
+              before.counts.faces ? double(after.counts.faces) / double(before.counts.faces) : 0.0);
+  if (!print_skeleton_change(before, after)) {
+    // The library promises the subdivided skeleton: a library bug, and no
+    // file is written.
+    std::fprintf(stderr, "pamesh: subdivide: the skeleton's topology changed; nothing written\n");
+    return kExitFailure;
+  }
+  std::printf("skeleton topology kept\n");
+  if (!write_outputs(mesh.get(), output, "", gltf)) return kExitFailure;
+  std::printf("wrote %s\n", output.c_str());
+  if (!gltf.empty()) std::printf("wrote glTF to %s\n", gltf.c_str());
+  return kExitOk;
+}
+
+int cmd_simplify(int argc, char** argv) {
+  pam_simplify_options options;
+  pam_simplify_options_init(&options);
+  bool faces_given = false, removals_given = false;
+  std::string gltf;
+  std::vector<std::string> positional;
+  const std::string error = parse_args(
+      "simplify", argc, argv, positional,
+      [&](const std::string& a, const char* v) -> std::string {
+        if (a == "--faces") {
+          if (v && (!parse_u32(v, options.target_faces) || options.target_faces < 1))
+            return std::string("--faces: '") + v + "' is not a positive face count";
+          faces_given = true;
+        } else if (a == "--removals") {
+          if (v && (!parse_u32(v, options.max_removals) || options.max_removals < 1))
+            return std::string("--removals: '") + v + "' is not a positive number of contractions";
+          removals_given = true;
+        } else if (a == "--gltf") {
+          if (v) gltf = v;
+        } else {
+          return "unknown";
+        }
+        return "";
+      },
+      [&](const std::string& a) {
+        if (a == "--no-regions") options.regions = 0;
+        else if (a == "--no-coregions") options.coregions = 0;
+        else return false;
+        return true;
+      });
+  if (!error.empty()) return usage_error(error);
+  if (faces_given && removals_given) return usage_error("simplify: give --faces or --removals, not both");
+  if (!options.regions && !options.coregions)
+    return usage_error("simplify: --no-regions and --no-coregions together leave nothing to contract");
+  const std::string files = check_edit_files("simplify", positional, {"FILE", "OUTPUT"}, gltf);
+  if (!files.empty()) return usage_error(files);
+  const std::string& file = positional[0];
+  const std::string& output = positional[1];
+  MeshPtr mesh = load_pam("simplify", file);
+  Shape before, after;
+  if (!mesh || !read_shape(mesh.get(), before)) return kExitFailure;
+  std::uint32_t removed = 0;
+  const pam_status st = pam_mesh_simplify(&removed, mesh.get(), &options);
+  if (st != PAM_OK) {
+    print_error("cannot simplify " + file, st);
+    return kExitFailure;
+  }
+  if (!read_shape(mesh.get(), after) || !write_outputs(mesh.get(), output, "", gltf)) return kExitFailure;
+  const char* what = options.regions && options.coregions ? "regions and co-regions"
+                     : options.regions                    ? "regions only"
+                                                          : "co-regions only";
+  if (faces_given)
+    std::printf("simplified %s (target: at most %u faces; %s)\n", file.c_str(), options.target_faces, what);
+  else if (removals_given)
+    std::printf("simplified %s (at most %u contractions; %s)\n", file.c_str(), options.max_removals, what);
+  else
+    std::printf("simplified %s (as far as it goes; %s)\n", file.c_str(), what);
+  print_change("vertices", before.counts.vertices, after.counts.vertices);
+  print_change("faces", before.counts.faces, after.counts.faces);
+  std::printf("contractions: %u\n", removed);
+  print_skeleton_change(before, after);
+  if (faces_given && after.counts.faces > options.target_faces)
+    std::printf("note: %zu faces remain above the target of %u: no other contraction keeps a valid PAM "
+                "(polar regions are never contracted)\n",
+                after.counts.faces, options.target_faces);
+  std::printf("wrote %s\n", output.c_str());
+  if (!gltf.empty()) std::printf("wrote glTF to %s\n", gltf.c_str());
+  return kExitOk;
+}
+
+// --- reading refit's source triangle mesh ----------------------------------------
+//
+// Reads a polygon mesh (OBJ, PLY or OFF by extension) as triangle arrays
+// through pam_read_triangles (polygons split into fans, so a PAM file of
+// quads can be the source too). pam_mesh_refit then checks the triangles
+// (closed, manifold, consistently oriented, finite) and names what is wrong.
+// False (after printing the file and what is wrong) on failure.
+bool read_triangle_mesh(const char* command, const std::string& path, TriangleArrays& t) {
+  // The library's message names the file.
+  std::size_t nv = 0, nt = 0;
+  pam_status st = pam_read_triangles(nullptr, 0, &nv, nullptr, 0, &nt, path.c_str());
+  if (st == PAM_OK) {
+    t.positions.resize(3 * nv);
+    t.triangles.resize(3 * nt);
+    st = pam_read_triangles(t.positions.data(), nv, &nv, t.triangles.data(), nt, &nt, path.c_str());
+  }
+  if (st != PAM_OK) {
+    std::fprintf(stderr, "pamesh: %s: the source mesh: %s\n", command, pam_last_error_message());
+    return false;
+  }
+  return true;
+}
+
+bool read_positions(const pam_mesh* mesh, std::vector<double>& out) {
+  return fetch(out, 3,
+               [&](double* b, std::size_t cap, std::size_t* n) { return pam_mesh_get_positions(b, cap, n, mesh); },
+               "positions");
+}
+
+int cmd_refit(int argc, char** argv) {
+  pam_refit_options options;
+  pam_refit_options_init(&options);
+  std::string gltf;
+  std::vector<std::string> positional;
+  const std::string error = parse_args(
+      "refit", argc, argv, positional,
+      [&](const std::string& a, const char* v) -> std::string {
+        if (a == "--iterations") {
+          if (v && (!parse_u32(v, options.iterations) || options.iterations > 10000))
+            return std::string("--iterations: '") + v + "' is not an iteration count 0..10000";
+        } else if (a == "--step") {
+          if (v && (!parse_finite(v, options.step) || !(options.step > 0) || options.step > 1))
+            return std::string("--step: '") + v + "' is not a step in (0, 1]";
+        } else if (a == "--fit-rounds") {
+          if (v && (!parse_u32(v, options.fit_rounds) || options.fit_rounds > 10000))
+            return std::string("--fit-rounds: '") + v + "' is not a round count 0..10000";
+        } else if (a == "--gltf") {
+          if (v) gltf = v;
+        } else {
+          return "unknown";
+        }
+        return "";
+      },
+      [&](const std::string& a) {
+        if (a != "--move-poles") return false;
+        options.keep_poles = 0;
+        return true;
+      });
+  if (!error.empty()) return usage_error(error);
+  const std::string files = check_edit_files("refit", positional, {"FILE", "SOURCE", "OUTPUT"}, gltf);
+  if (!files.empty()) return usage_error(files);
+  const std::string& file = positional[0];
+  const std::string& source = positional[1];
+  const std::string& output = positional[2];
+  MeshPtr mesh = load_pam("refit", file);
+  if (!mesh) return kExitFailure;
+  TriangleArrays t;
+  if (!read_triangle_mesh("refit", source, t)) return kExitFailure;
+  std::vector<double> before, after;
+  if (!read_positions(mesh.get(), before)) return kExitFailure;
+  const pam_status st = pam_mesh_refit(mesh.get(), t.positions.data(), t.vertex_count(), t.triangles.data(),
+                                       t.triangle_count(), &options);
+  if (st != PAM_OK) {
+    print_error("cannot refit " + file + " to " + source, st);
+    return kExitFailure;
+  }
+  if (!read_positions(mesh.get(), after) || !write_outputs(mesh.get(), output, "", gltf)) return kExitFailure;
+  // No call measures the distance to the source, so report how far the
+  // vertices went, against the source's size.
+  std::size_t moved = 0;
+  double largest = 0, sum_squares = 0;
+  for (std::size_t v = 0; 3 * v < before.size(); ++v) {
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = after[3 * v + std::size_t(c)] - before[3 * v + std::size_t(c)];
+      d2 += d * d;
+    }
+    if (d2 > 0) ++moved;
+    largest = std::max(largest, std::sqrt(d2));
+    sum_squares += d2;
+  }
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (std::size_t i = 0; i < t.positions.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], t.positions[i]);
+    hi[i % 3] = std::max(hi[i % 3], t.positions[i]);
+  }
+  const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  const std::size_t vertices = before.size() / 3;
+  auto percent = [&](double d) { return diagonal > 0 ? 100 * d / diagonal : 0.0; };
+  std::printf("refitted %s to %s (%zu vertices, %zu triangles)\n", file.c_str(), source.c_str(),
+              t.vertex_count(), t.triangle_count());
+  std::printf("iterations: %u\nstep: %g\nfit rounds: %u\npoles: %s\n", options.iterations, options.step,
+              options.fit_rounds, options.keep_poles ? "kept" : "moved");
+  std::printf("vertices moved: %zu of %zu\n", moved, vertices);
+  std::printf("largest move: %.3f %% of the source's bounding-box diagonal (%.6g)\n", percent(largest), largest);
+  std::printf("RMS move: %.3f %% of the source's bounding-box diagonal\n",
+              percent(vertices ? std::sqrt(sum_squares / double(vertices)) : 0.0));
+  std::printf("wrote %s\n", output.c_str());
+  if (!gltf.empty()) std::printf("wrote glTF to %s\n", gltf.c_str());
+  return kExitOk;
+}
+
 // §3.1 in action: open a capsule along two rib edges of its middle loop and
 // attach a branch (an open capsule of 4 ribs) there, through the C ABI.
 pam_status make_capsule_with_branch(pam_mesh** out) {
@@ -899,6 +1430,11 @@ int main(int argc, char** argv) {
   }
   if (cmd == "convert") return cmd_convert(argc - 2, argv + 2);
   if (cmd == "info") return cmd_info(argc - 2, argv + 2);
+  if (cmd == "rig") return cmd_rig(argc - 2, argv + 2);
+  if (cmd == "quads") return cmd_quads(argc - 2, argv + 2);
+  if (cmd == "subdivide") return cmd_subdivide(argc - 2, argv + 2);
+  if (cmd == "simplify") return cmd_simplify(argc - 2, argv + 2);
+  if (cmd == "refit") return cmd_refit(argc - 2, argv + 2);
   if (cmd == "demo") return cmd_demo(argc - 2, argv + 2);
   return usage_error("unknown command '" + std::string(cmd) + "'");
 }

@@ -786,6 +786,21 @@ PAM_API pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_
 /* Files                                                              */
 /* ------------------------------------------------------------------ */
 
+/* Read a mesh file (OBJ, PLY or OFF, by extension) as a triangle mesh, the
+ * arrays pam_mesh_refit, pam_mesh_set_source and pam_convert_run take:
+ * positions (3 doubles per vertex; capacity in vertices) and triangles (3
+ * indices each; capacity in triangles), every polygon split into a fan from
+ * its first corner. Query with NULL buffers; *out_vertex_count and
+ * *out_triangle_count (not NULL) receive the totals; each call reads the
+ * file. The mesh is not checked for being closed or manifold: the function
+ * it is passed to does that and names the problem. Errors:
+ * PAM_ERR_INVALID_ARGUMENT (NULL path or counts), PAM_ERR_IO (missing,
+ * unreadable or malformed file, unknown extension, no faces),
+ * PAM_ERR_BUFFER_TOO_SMALL (nothing written). Cost O(file size). */
+PAM_API pam_status pam_read_triangles(double* out_positions, size_t vertex_capacity, size_t* out_vertex_count,
+                                      uint32_t* out_triangles, size_t triangle_capacity,
+                                      size_t* out_triangle_count, const char* path);
+
 /* Save as OBJ, PLY or OFF (by extension), keeping triangles and quads.
  * Labels are not stored; they are recomputed on load. PAM_ERR_IO on failure. */
 PAM_API pam_status pam_mesh_save(const pam_mesh* mesh, const char* path);

@@ -3,9 +3,11 @@
 # usage: check_cli.sh PAMESH_EXE OUTDIR
 # Runs `pamesh demo` into OUTDIR/demo, checks the files it writes, runs
 # `pamesh info` on them and on bad input, runs `pamesh convert` on the
-# built-in creature and on bad input, and checks the exit codes (0 valid,
-# 1 not a PAM or error, 2 bad usage). Reports every failed check and exits
-# non-zero if there was one.
+# built-in creature and on bad input, `pamesh rig`, `quads`, `subdivide`,
+# `simplify` and `refit` on the converted creature (refit against the
+# creature's triangle mesh that `demo` writes) and on bad input, and checks
+# the exit codes (0 valid, 1 not a PAM or error, 2 bad usage). Reports every
+# failed check and exits non-zero if there was one.
 set -euo pipefail
 
 if [[ $# -ne 2 ]]; then
@@ -60,6 +62,12 @@ run 0 help && {
   expect "usage: pamesh convert INPUT OUTPUT"
   expect "pamesh info FILE"
   expect "pamesh demo [OUTPUT_DIR]"
+  expect "pamesh rig FILE OUTPUT"
+  expect "pamesh quads FILE OUTPUT"
+  expect "pamesh subdivide FILE OUTPUT [--levels N]"
+  expect "pamesh simplify FILE OUTPUT [--faces N | --removals N]"
+  expect "pamesh refit FILE SOURCE OUTPUT [--iterations N] [--step S]"
+  expect "[--fit-rounds N] [--move-poles]"
 }
 
 # --- demo -------------------------------------------------------------------------
@@ -283,6 +291,268 @@ run 1 convert creature "$conv/x.obj" --resolution 24 --field harmonic --constrai
 run 1 convert creature "$conv/x.obj" --resolution 24 --field harmonic --constraint 0=1 \
   --constraint 1=1 && expect "constant"
 [[ ! -e "$conv/x.obj" ]] || fail "a failed conversion wrote $conv/x.obj"
+
+# --- rig and quads (§5) -----------------------------------------------------------
+pam_in="$conv/creature.obj"
+rq="$outdir/rig_quads"
+rm -rf -- "$rq"
+mkdir -p "$rq"
+if [[ -s "$pam_in" ]]; then
+  pam_triangles=$("$exe" info "$pam_in" | awk '/^triangles:/{print $2}')
+  # The centre root: every tip of the creature (head, tail, 4 feet) is a leaf.
+  if run 0 rig "$pam_in" "$rq/rig.glb"; then
+    expect_value joints "[1-9][0-9]*"
+    expect_value leaves 6
+    expect "wrote the skinned glTF to $rq/rig.glb"
+    [[ "$(head -c 4 "$rq/rig.glb" 2>/dev/null)" == "glTF" ]] || fail "rig.glb is not binary glTF"
+    for key in '"skins"' '"inverseBindMatrices"' '"JOINTS_0"' '"WEIGHTS_0"'; do
+      grep -qaF -- "$key" "$rq/rig.glb" || fail "rig.glb has no $key"
+    done
+    joints=$(grep -m1 -E '^joints:' <<<"$out" | awk '{print $2}')
+    # A straighter threshold keeps more joints.
+    if run 0 rig "$pam_in" "$rq/rig.gltf" --angle 179.5 --collapses 0; then
+      more=$(grep -m1 -E '^joints:' <<<"$out" | awk '{print $2}')
+      [[ $more -gt $joints ]] || fail "rig --angle 179.5 kept $more joints, the default $joints"
+      grep -qF '"skins"' "$rq/rig.gltf" || fail "rig.gltf has no skin"
+    fi
+  fi
+  # Rooted at a pole: that tip is the root, the other five are leaves.
+  pole=$("$exe" info "$pam_in" | sed -n 's/^poles: [0-9]* (vertices \([0-9]*\).*/\1/p')
+  if [[ -n "$pole" ]] && run 0 rig "$pam_in" "$rq/rig_pole.glb" --root "$pole"; then
+    expect_value leaves 5
+  fi
+  # Quads: pole quadrangulation leaves fewer triangles, Catmull-Clark none;
+  # the file has the faces the report counts.
+  if run 0 quads "$pam_in" "$rq/quads0.obj" --levels 0; then
+    t0=$(grep -m1 -E '^triangles:' <<<"$out" | awk '{print $2}')
+    [[ -n "$pam_triangles" && $t0 -lt $pam_triangles ]] ||
+      fail "quads --levels 0 left $t0 triangles of the PAM's $pam_triangles"
+    f0=$(grep -m1 -E '^faces:' <<<"$out" | awk '{print $2}')
+    [[ $(grep -c '^f ' "$rq/quads0.obj") -eq $f0 ]] || fail "quads0.obj does not have $f0 faces"
+  fi
+  if run 0 quads "$pam_in" "$rq/quads.obj"; then
+    expect_value triangles 0
+    f1=$(grep -m1 -E '^faces:' <<<"$out" | awk '{print $2}')
+    expect_value quads "$f1"
+    [[ $(grep -c '^f ' "$rq/quads.obj") -eq $f1 ]] || fail "quads.obj does not have $f1 faces"
+    if grep -q '^f [0-9]* [0-9]* [0-9]*$' "$rq/quads.obj"; then fail "quads.obj has a triangle"; fi
+    if run 0 quads "$pam_in" "$rq/quads2.off" --levels 2 --limit; then
+      expect_value triangles 0
+      expect_value faces $((4 * f1))
+      expect "limit positions"
+      [[ "$(head -n 1 "$rq/quads2.off")" == "OFF" ]] || fail "quads2.off is not OFF"
+    fi
+  fi
+  if run 0 quads "$pam_in" "$rq/quads.ply" --levels 1; then
+    grep -qF "element face $f1" "$rq/quads.ply" || fail "quads.ply does not have $f1 faces"
+  fi
+  # Usage errors (exit 2, nothing written) and failures (exit 1).
+  run 2 rig "$pam_in" && expect "missing OUTPUT"
+  run 2 rig && expect "missing FILE and OUTPUT"
+  run 2 rig "$pam_in" "$rq/x.obj" && expect ".glb or .gltf"
+  run 2 rig "$pam_in" "$rq/x.glb" --angle 0 && expect "(0, 180]"
+  run 2 rig "$pam_in" "$rq/x.glb" --angle 181 && expect "(0, 180]"
+  run 2 rig "$pam_in" "$rq/x.glb" --root x && expect "vertex id"
+  run 2 rig "$pam_in" "$rq/x.glb" --collapses -1 && expect "--collapses"
+  run 2 rig "$pam_in" "$rq/x.glb" --root && expect "needs a value"
+  run 2 rig "$pam_in" "$rq/x.glb" --bogus && expect "unknown option '--bogus'"
+  run 2 rig "$pam_in" "$rq/x.glb" extra && expect "extra"
+  run 2 quads "$pam_in" "$rq/x.obj" --levels 5 && expect "0..4"
+  run 2 quads "$pam_in" "$rq/x.obj" --limit --levels 0 && expect "--limit"
+  run 2 quads "$pam_in" "$rq/x.stl" && expect ".obj, .ply or .off"
+  run 2 quads "$pam_in" && expect "missing OUTPUT"
+  run 1 rig "$pam_in" "$rq/x.glb" --root 99999999 && {
+    expect "PAM_ERR_OUT_OF_RANGE"
+    expect "root_vertex"
+  }
+  run 1 rig "$outdir/does-not-exist.obj" "$rq/x.glb" && expect "PAM_ERR_IO"
+  run 1 quads "$pyramid" "$rq/x.obj" && expect "PAM_RULE_FACE_DEGREE"
+  [[ ! -e "$rq/x.glb" && ! -e "$rq/x.obj" && ! -e "$rq/x.stl" ]] || fail "a refused rig or quads call wrote a file"
+else
+  fail "no converted creature to rig ($pam_in)"
+fi
+
+# --- subdivide, simplify and refit (§5) ---------------------------------------------
+ed="$outdir/edit"
+rm -rf -- "$ed"
+mkdir -p "$ed"
+source_mesh="$demo/creature_input.obj"  # the creature's triangle mesh, written by demo
+# count NAME [TEXT]: the first number after "NAME:" in TEXT (default $out).
+count() { grep -m1 -E "^ *$1:" <<<"${2-$out}" | sed -E 's/^[^:]*: *([0-9]+).*/\1/'; }
+# vertex_line FILE ID: the OBJ "v" line of vertex ID (0-based).
+vertex_line() { grep '^v ' "$1" | sed -n "$(($2 + 1))p"; }
+if [[ -s "$pam_in" && -s "$source_mesh" ]]; then
+  info_in=$("$exe" info "$pam_in")
+  f0=$(count faces "$info_in")
+  v0=$(count vertices "$info_in")
+  n0=$(count "skeleton nodes" "$info_in")
+  a0=$(count "skeleton arcs" "$info_in")
+  j0=$(grep -m1 '^skeleton nodes:' <<<"$info_in" | sed -E 's/.* ([0-9]+) junctions.*/\1/')
+  pole=$(sed -n 's/^poles: [0-9]* (vertices \([0-9]*\).*/\1/p' <<<"$info_in")
+
+  # Polar subdivision: 4x the faces per level, a new loop node in every arc
+  # (arcs double, nodes gain one per arc), the same poles and junctions.
+  if run 0 subdivide "$pam_in" "$ed/sub.obj"; then
+    expect "subdivided $pam_in (1 level of polar subdivision)"
+    expect_value faces "$f0 -> $((4 * f0))"
+    expect_value vertices "$v0 -> [0-9]+"
+    expect_value "skeleton nodes" "$n0 -> $((n0 + a0)) \(poles 6 -> 6, junctions $j0 -> $j0\)"
+    expect_value "skeleton arcs" "$a0 -> $((2 * a0))"
+    expect "skeleton topology kept"
+    expect "wrote $ed/sub.obj"
+    if run 0 info "$ed/sub.obj"; then
+      expect "valid PAM"
+      expect_value faces $((4 * f0))
+      expect_value poles "6 .*"
+      expect_value "skeleton nodes" "$((n0 + a0))"
+    fi
+  fi
+  if run 0 subdivide "$pam_in" "$ed/sub2.ply" --levels 2 --gltf "$ed/sub2.glb"; then
+    expect "2 levels of polar subdivision"
+    expect_value faces "$f0 -> $((16 * f0))"
+    expect "wrote glTF to $ed/sub2.glb"
+    grep -qF "element face $((16 * f0))" "$ed/sub2.ply" || fail "sub2.ply does not have $((16 * f0)) faces"
+    [[ "$(head -c 4 "$ed/sub2.glb" 2>/dev/null)" == "glTF" ]] || fail "subdivide --gltf wrote no binary glTF"
+  fi
+
+  # Simplification: at or below the face target, no pole lost, a valid PAM.
+  target=$((f0 / 2))
+  if run 0 simplify "$pam_in" "$ed/simple.obj" --faces "$target"; then
+    expect "target: at most $target faces; regions and co-regions"
+    f1=$(grep -m1 -E '^faces:' <<<"$out" | sed -E 's/.*-> ([0-9]+)$/\1/')
+    [[ -n "$f1" && $f1 -le $target && $f1 -gt 0 ]] || fail "simplify --faces $target left $f1 faces"
+    expect_value faces "$f0 -> $f1"
+    expect_value contractions "[1-9][0-9]*"
+    expect_value "skeleton nodes" "$n0 -> [0-9]+ \(poles 6 -> 6,"
+    if run 0 info "$ed/simple.obj"; then
+      expect "valid PAM"
+      expect_value faces "$f1"
+      expect_value poles "6 .*"
+    fi
+  fi
+  if run 0 simplify "$pam_in" "$ed/simple3.off" --removals 3; then
+    expect_value contractions 3
+    f3=$(grep -m1 -E '^faces:' <<<"$out" | sed -E 's/.*-> ([0-9]+)$/\1/')
+    [[ -n "$f3" && $f3 -lt $f0 ]] || fail "simplify --removals 3 left $f3 of $f0 faces"
+    [[ "$(head -n 1 "$ed/simple3.off")" == "OFF" ]] || fail "simple3.off is not OFF"
+  fi
+  # Co-regions only: their ribs collapse, every rib loop (skeleton node) stays.
+  if run 0 simplify "$pam_in" "$ed/corings.obj" --no-regions --removals 2; then
+    expect "co-regions only"
+    expect_value contractions 2
+    expect_value "skeleton nodes" "$n0 -> $n0"
+  fi
+  # Regions only: each contraction merges two loops, one node fewer.
+  if run 0 simplify "$pam_in" "$ed/rings.obj" --no-coregions --removals 2; then
+    expect "regions only"
+    expect_value "skeleton nodes" "$n0 -> $((n0 - 2))"
+  fi
+  # An unreachable target: as far as the PAM allows, and said so.
+  if run 0 simplify "$pam_in" "$ed/least.obj" --faces 1; then
+    expect "note: "
+    expect "above the target of 1"
+    expect_value "skeleton nodes" "$n0 -> [0-9]+ \(poles 6 -> 6, junctions $j0 -> $j0\)"
+    run 0 info "$ed/least.obj" && expect "valid PAM"
+  fi
+
+  # Refit against the creature's triangle mesh: every free vertex moves,
+  # poles stay bit for bit unless --move-poles, connectivity is untouched.
+  if run 0 refit "$pam_in" "$source_mesh" "$ed/refit.obj"; then
+    src_v=$(grep -c '^v ' "$source_mesh")
+    src_f=$(grep -c '^f ' "$source_mesh")
+    expect "refitted $pam_in to $source_mesh ($src_v vertices, $src_f triangles)"
+    expect_value iterations 5
+    expect_value "fit rounds" 4
+    expect_value poles kept
+    moved=$(count "vertices moved")
+    [[ -n "$moved" && $moved -gt $((v0 / 2)) && $moved -le $((v0 - 6)) ]] ||
+      fail "refit moved $moved of $v0 vertices (6 poles kept)"
+    expect_value "vertices moved" "$moved of $v0"
+    expect_value "largest move" "[0-9.]+ % of the source's bounding-box diagonal"
+    [[ -n "$pole" && "$(vertex_line "$ed/refit.obj" "$pole")" == "$(vertex_line "$pam_in" "$pole")" ]] ||
+      fail "refit moved pole $pole"
+    cmp -s <(grep '^f ' "$ed/refit.obj") <(grep '^f ' "$pam_in") || fail "refit changed the faces"
+    cmp -s "$ed/refit.obj" "$pam_in" && fail "refit wrote the input unchanged"
+    run 0 info "$ed/refit.obj" && expect "valid PAM"
+  fi
+  if run 0 refit "$pam_in" "$source_mesh" "$ed/refit_poles.ply" --move-poles --iterations 2 --step 0.25 \
+    --fit-rounds 0 --gltf "$ed/refit.gltf"; then
+    expect_value iterations 2
+    expect_value step 0.25
+    expect_value "fit rounds" 0
+    expect_value poles moved
+    expect_value "vertices moved" "$v0 of $v0"
+    grep -qF '"asset"' "$ed/refit.gltf" || fail "refit --gltf wrote no text glTF"
+  fi
+  # A simplified PAM back onto the PAM it came from (quads, split into
+  # triangles as the source).
+  if [[ -s "$ed/simple.obj" ]] && run 0 refit "$ed/simple.obj" "$pam_in" "$ed/refit_simple.obj"; then
+    expect "($v0 vertices, $((2 * f0 - $(count triangles "$info_in"))) triangles)"
+    run 0 info "$ed/refit_simple.obj" && expect "valid PAM"
+  fi
+
+  # Usage errors: exit 2, a message naming the problem, nothing written.
+  run 2 subdivide && expect "missing FILE and OUTPUT"
+  run 2 subdivide "$pam_in" && expect "missing OUTPUT"
+  run 2 subdivide "$pam_in" "$ed/x.obj" extra && expect "got also 'extra'"
+  run 2 subdivide "$pam_in" "$ed/x.obj" --levels 7 && expect "'7' is not a level count 1..6"
+  run 2 subdivide "$pam_in" "$ed/x.obj" --levels 0 && expect "1..6"
+  run 2 subdivide "$pam_in" "$ed/x.obj" --levels two && expect "--levels: 'two'"
+  run 2 subdivide "$pam_in" "$ed/x.obj" --levels && expect "--levels needs a value"
+  run 2 subdivide "$pam_in" "$ed/x.obj" --bogus && expect "subdivide: unknown option '--bogus'"
+  run 2 subdivide "$pam_in" "$ed/x.stl" && expect "OUTPUT must end in .obj, .ply or .off"
+  run 2 subdivide "$pam_in" "$ed/x.obj" --gltf "$ed/x.png" && expect ".glb or .gltf"
+  run 2 simplify "$pam_in" "$ed/x.obj" --faces 0 && expect "--faces: '0' is not a positive face count"
+  run 2 simplify "$pam_in" "$ed/x.obj" --faces -5 && expect "--faces: '-5'"
+  run 2 simplify "$pam_in" "$ed/x.obj" --faces 1e3 && expect "--faces: '1e3'"
+  run 2 simplify "$pam_in" "$ed/x.obj" --removals many && expect "--removals: 'many'"
+  run 2 simplify "$pam_in" "$ed/x.obj" --faces 100 --removals 3 && expect "not both"
+  run 2 simplify "$pam_in" "$ed/x.obj" --no-regions --no-coregions && expect "nothing to contract"
+  run 2 simplify "$pam_in" "$ed/x.obj" --faces && expect "--faces needs a value"
+  run 2 simplify "$pam_in" "$ed/x.obj" --no-poles && expect "simplify: unknown option '--no-poles'"
+  run 2 simplify "$pam_in" && expect "missing OUTPUT"
+  run 2 refit "$pam_in" "$ed/x.obj" && expect "refit: missing OUTPUT"
+  run 2 refit "$pam_in" && expect "refit: missing SOURCE and OUTPUT"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" more && expect "got also 'more'"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" --step 0 && expect "--step: '0' is not a step in (0, 1]"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" --step 1.5 && expect "(0, 1]"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" --step half && expect "--step: 'half'"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" --iterations -1 && expect "--iterations: '-1'"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" --fit-rounds 10001 && expect "0..10000"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" --iterations && expect "--iterations needs a value"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.obj" --keep-poles && expect "refit: unknown option '--keep-poles'"
+  run 2 refit "$pam_in" "$source_mesh" "$ed/x.glb" && expect "OUTPUT must end in .obj, .ply or .off"
+  # Failures: exit 1 with the reason, naming the file.
+  run 1 subdivide "$outdir/does-not-exist.obj" "$ed/x.obj" && {
+    expect "does-not-exist.obj"
+    expect "PAM_ERR_IO"
+  }
+  run 1 simplify "$outdir/does-not-exist.obj" "$ed/x.obj" && expect "PAM_ERR_IO"
+  run 1 subdivide "$pyramid" "$ed/x.obj" && expect "PAM_RULE_FACE_DEGREE"
+  run 1 simplify "$pyramid" "$ed/x.obj" && expect "PAM_RULE_FACE_DEGREE"
+  run 1 refit "$outdir/does-not-exist.obj" "$source_mesh" "$ed/x.obj" && expect "PAM_ERR_IO"
+  run 1 refit "$pam_in" "$outdir/does-not-exist.obj" "$ed/x.obj" && {
+    expect "the source mesh: pam_read_triangles: cannot read '$outdir/does-not-exist.obj'"
+    expect "no such file"
+  }
+  run 1 refit "$pam_in" "$outdir/mesh.unknown" "$ed/x.obj" && expect "unsupported extension '.unknown'"
+  run 1 refit "$pam_in" "$open_mesh" "$ed/x.obj" && {
+    expect "PAM_ERR_INVALID_MESH"
+    expect "the mesh is open"
+  }
+  bad_source="$ed/bad_source.obj"
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n' >"$bad_source"
+  run 1 refit "$pam_in" "$bad_source" "$ed/x.obj" && expect "(line 4): face refers to vertex 4 but 3 vertices precede it"
+  printf 'v 0 0 0\nv 1 zero 0\n' >"$bad_source"
+  run 1 refit "$pam_in" "$bad_source" "$ed/x.obj" && expect "(line 2): bad coordinate 'zero'"
+  bad_ply="$ed/bad_source.ply"
+  printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' >"$bad_ply"
+  run 1 refit "$pam_in" "$bad_ply" "$ed/x.obj" && expect "face 0 has a bad vertex index"
+  [[ ! -e "$ed/x.obj" && ! -e "$ed/x.stl" && ! -e "$ed/x.glb" && ! -e "$ed/x.png" ]] ||
+    fail "a refused subdivide, simplify or refit call wrote a file"
+else
+  fail "no converted creature ($pam_in) or creature triangle mesh ($source_mesh) to edit"
+fi
 
 # --- usage errors -----------------------------------------------------------------
 run 2 || true

@@ -1450,6 +1450,42 @@ pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* out_valu
   });
 }
 
+namespace {
+// A triangle mesh into query-then-fill arrays. Capacities count elements
+// (vertices, triangles), as everywhere in pam.h.
+pam_status fill_triangle_arrays(const char* fn, const pam::TriangleMesh& t, double* out_positions,
+                                size_t vertex_capacity, size_t* out_vertex_count, uint32_t* out_triangles,
+                                size_t triangle_capacity, size_t* out_triangle_count) {
+  const size_t nv = size_t(t.positions.rows()), nt = size_t(t.triangles.rows());
+  *out_vertex_count = nv;
+  *out_triangle_count = nt;
+  if ((out_positions && vertex_capacity < nv) || (out_triangles && triangle_capacity < nt))
+    return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": needs room for " + std::to_string(nv) +
+                                              " vertices and " + std::to_string(nt) + " triangles");
+  if (out_positions)
+    for (size_t v = 0; v < nv; ++v)
+      for (int c = 0; c < 3; ++c) out_positions[3 * v + c] = t.positions(Eigen::Index(v), c);
+  if (out_triangles)
+    for (size_t i = 0; i < nt; ++i)
+      for (int c = 0; c < 3; ++c) out_triangles[3 * i + c] = uint32_t(t.triangles(Eigen::Index(i), c));
+  return PAM_OK;
+}
+}  // namespace
+
+pam_status pam_read_triangles(double* out_positions, size_t vertex_capacity, size_t* out_vertex_count,
+                              uint32_t* out_triangles, size_t triangle_capacity, size_t* out_triangle_count,
+                              const char* path) {
+  const char* fn = "pam_read_triangles";
+  return guarded(fn, [&]() -> pam_status {
+    PAM_REQUIRE(path, fn, "path is NULL");
+    PAM_REQUIRE(out_vertex_count && out_triangle_count, fn, "out_vertex_count or out_triangle_count is NULL");
+    const pam::PolygonArrays polygons = pam::read_polygons(path);
+    if (polygons.sizes.empty()) return fail(PAM_ERR_IO, std::string(fn) + ": '" + path + "' holds no faces");
+    return fill_triangle_arrays(fn, pam::fan_triangulation(polygons), out_positions, vertex_capacity,
+                                out_vertex_count, out_triangles, triangle_capacity, out_triangle_count);
+  });
+}
+
 pam_status pam_example_creature(double* out_positions, size_t position_capacity, size_t* out_vertex_count,
                                 uint32_t* out_triangles, size_t triangle_capacity, size_t* out_triangle_count,
                                 double* out_tips, uint32_t legs, uint32_t resolution) {
@@ -1462,19 +1498,10 @@ pam_status pam_example_creature(double* out_positions, size_t position_capacity,
     co.legs = legs;
     co.resolution = resolution;
     const pam::TriangleMesh t = pam::make_creature(co);
-    const size_t nv = size_t(t.positions.rows()), nt = size_t(t.triangles.rows());
-    *out_vertex_count = nv;
-    *out_triangle_count = nt;
-    // Capacities count elements (vertices, triangles), as everywhere in pam.h.
-    if ((out_positions && position_capacity < nv) || (out_triangles && triangle_capacity < nt))
-      return fail(PAM_ERR_BUFFER_TOO_SMALL, std::string(fn) + ": needs room for " + std::to_string(nv) +
-                                                " vertices and " + std::to_string(nt) + " triangles");
-    if (out_positions)
-      for (size_t v = 0; v < nv; ++v)
-        for (int c = 0; c < 3; ++c) out_positions[3 * v + c] = t.positions(Eigen::Index(v), c);
-    if (out_triangles)
-      for (size_t i = 0; i < nt; ++i)
-        for (int c = 0; c < 3; ++c) out_triangles[3 * i + c] = uint32_t(t.triangles(Eigen::Index(i), c));
+    if (const pam_status st = fill_triangle_arrays(fn, t, out_positions, position_capacity, out_vertex_count,
+                                                   out_triangles, triangle_capacity, out_triangle_count);
+        st != PAM_OK)
+      return st;
     if (out_tips) {
       const std::vector<Eigen::Vector3d> tips = pam::creature_tips(co);
       for (size_t i = 0; i < tips.size(); ++i)

@@ -217,6 +217,7 @@ void test_journal_undo_name(void);
 void test_journal_round_trip_100_edits(void);
 void test_file_round_trip(void);
 void test_file_errors(void);
+void test_read_triangles(void);
 void test_load(void);
 void test_gltf_export(void);
 void test_refine_region_every_region(void);

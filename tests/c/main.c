@@ -160,6 +160,7 @@ static const test_case k_tests[] = {
     TEST(test_journal_round_trip_100_edits),
     TEST(test_file_round_trip),
     TEST(test_file_errors),
+    TEST(test_read_triangles),
     TEST(test_load),
     TEST(test_gltf_export),
     TEST(test_refine_region_every_region),

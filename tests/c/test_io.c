@@ -397,3 +397,49 @@ void test_gltf_export(void) {
     state_free(&before);
     pam_mesh_destroy(m);
 }
+
+/* pam_read_triangles: a saved capsule (quads and fan triangles) comes back
+ * as triangles, each quad as two, with the same positions; then the errors. */
+void test_read_triangles(void) {
+    pam_capsule_options co;
+    pam_capsule_options_init(&co);
+    co.rib_loops = 3;
+    co.spines = 6;
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_capsule(&m, &co))) return;
+    char path[4096];
+    output_path(path, sizeof path, "read_triangles.obj");
+    CHECK_OK(pam_mesh_save(m, path));
+    pam_counts c;
+    memset(&c, 0, sizeof c);
+    CHECK_OK(pam_mesh_get_counts(&c, m));
+    size_t nv = 0, nt = 0;
+    CHECK_OK(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, path));
+    CHECK_EQ(nv, c.vertices);
+    CHECK_EQ(nt, 2 * c.quads + c.triangles);
+    double* p = (double*)test_calloc(3 * nv, sizeof(double));
+    uint32_t* t = (uint32_t*)test_calloc(3 * nt, sizeof(uint32_t));
+    /* One triangle short: nothing written. */
+    t[0] = 12345;
+    CHECK_STATUS(pam_read_triangles(p, nv, &nv, t, nt - 1, &nt, path), PAM_ERR_BUFFER_TOO_SMALL);
+    CHECK_EQ(t[0], 12345);
+    CHECK_OK(pam_read_triangles(p, nv, &nv, t, nt, &nt, path));
+    double* q = (double*)test_calloc(3 * nv, sizeof(double));
+    size_t n = 0;
+    CHECK_OK(pam_mesh_get_positions(q, nv, &n, m));
+    CHECK(memcmp(p, q, 3 * nv * sizeof(double)) == 0, "positions differ after the OBJ round trip");
+    size_t bad = 0;
+    for (size_t i = 0; i < 3 * nt; ++i) bad += t[i] >= nv;
+    CHECK_EQ(bad, 0);
+    /* The triangles are a source pam_mesh_refit accepts (closed, consistent). */
+    CHECK_OK(pam_mesh_refit(m, p, nv, t, nt, NULL));
+    CHECK_STATUS(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, "no-such-dir/none.obj"), PAM_ERR_IO);
+    CHECK(strstr(pam_last_error_message(), "none.obj") != NULL, "%s", pam_last_error_message());
+    CHECK_STATUS(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, "mesh.xyz"), PAM_ERR_IO);
+    CHECK_STATUS(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_read_triangles(NULL, 0, NULL, NULL, 0, &nt, path), PAM_ERR_INVALID_ARGUMENT);
+    free(p);
+    free(q);
+    free(t);
+    pam_mesh_destroy(m);
+}

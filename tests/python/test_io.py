@@ -112,3 +112,21 @@ def test_gltf_export(tmp_path):
 
         with pytest.raises(pamesh.PamIOError):
             mesh.export_gltf(tmp_path / "missing" / "x.glb")
+
+
+@pytest.mark.parametrize("extension", ["obj", "ply", "off"])
+def test_read_triangles_splits_quads_and_feeds_refit(tmp_path, extension):
+    m = pamesh.capsule(rib_loops=3, spines=6)
+    path = tmp_path / f"capsule.{extension}"
+    m.save(path)
+    positions, triangles = pamesh.read_triangles(path)
+    counts = m.counts
+    assert positions.shape == (counts.vertices, 3) and positions.dtype == np.float64
+    assert triangles.shape == (2 * counts.quads + counts.triangles, 3) and triangles.dtype == np.uint32
+    np.testing.assert_array_equal(positions, m.positions)
+    assert triangles.max() < counts.vertices
+    m.refit(positions, triangles)  # a closed, consistently oriented source
+    with pytest.raises(pamesh.PamIOError, match="nothing.obj"):
+        pamesh.read_triangles(tmp_path / "nothing.obj")
+    with pytest.raises(pamesh.PamIOError, match="extension"):
+        pamesh.read_triangles(tmp_path / "capsule.xyz")

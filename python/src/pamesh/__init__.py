@@ -68,6 +68,7 @@ from ._convert import (
     convert_field,
     convert_file,
     example_creature,
+    read_triangles,
     field_coordinate,
     field_harmonic,
 )
@@ -142,6 +143,7 @@ __all__ = [
     "convert_file",
     "error_class",
     "example_creature",
+    "read_triangles",
     "field_coordinate",
     "field_harmonic",
     "from_arrays",

@@ -432,6 +432,23 @@ def example_creature(legs: int = 4, resolution: int = 64) -> Tuple[np.ndarray, n
     return positions[:vertex_count], triangles[:triangle_count], tips
 
 
+def read_triangles(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
+    """Read a mesh file (OBJ, PLY or OFF, by extension) as a triangle mesh,
+    every polygon split into a fan: (positions (n, 3) float64, triangles
+    (m, 3) uint32), ready for `convert`, `Mesh.refit` or `Mesh.set_source`.
+    The mesh is not checked here (those calls check it and name the problem).
+    IoError for a missing, unreadable or malformed file or an unknown
+    extension. Cost O(file size), paid twice (query, fill)."""
+    path = _path(path)
+    status, vertex_count, triangle_count = _c.pam_read_triangles(None, None, path)
+    _check(status)
+    positions = np.empty((vertex_count, 3), dtype=np.float64)
+    triangles = np.empty((triangle_count, 3), dtype=np.uint32)
+    status, vertex_count, triangle_count = _c.pam_read_triangles(positions, triangles, path)
+    _check(status)
+    return positions[:vertex_count], triangles[:triangle_count]
+
+
 # --- scalar fields ------------------------------------------------------------------
 
 
