@@ -173,7 +173,48 @@ def _path(path: PathLike):
 # --- the mesh ------------------------------------------------------------------------
 
 
-class Mesh:
+class _OwnedHandle:
+    """Ownership of one library handle: `close()` (or leaving a `with` block,
+    or garbage collection) frees it with the class's `_destroy` function;
+    later use raises ValueError naming the class."""
+
+    __slots__ = ()
+    _destroy = ""  # name of the capi function that frees the handle
+
+    @property
+    def _h(self):
+        handle = self._handle
+        if handle is None:
+            raise ValueError(f"operation on a closed pamesh.{type(self).__name__}")
+        return handle
+
+    @property
+    def closed(self) -> bool:
+        return self._handle is None
+
+    def close(self) -> None:
+        """Free the handle now. Further use raises ValueError; closing twice is harmless."""
+        handle, self._handle = self._handle, None
+        if handle is not None:
+            getattr(_c, self._destroy)(handle)
+
+    def __enter__(self):
+        self._h
+        return self
+
+    def __exit__(self, *exc_info) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        handle = getattr(self, "_handle", None)
+        if handle is not None:
+            self._handle = None
+            destroy = getattr(_c, self._destroy, None)
+            if destroy is not None:  # None during interpreter shutdown
+                destroy(handle)
+
+
+class Mesh(_OwnedHandle):
     """A Polar-Annular Mesh with its derived structure and undo journal.
 
     Create one with Mesh.from_polygons, Mesh.from_arrays, Mesh.load or the
@@ -183,6 +224,7 @@ class Mesh:
     """
 
     __slots__ = ("_handle", "__weakref__")
+    _destroy = "pam_mesh_destroy"
 
     def __init__(self) -> None:
         raise TypeError(
@@ -324,39 +366,7 @@ class Mesh:
     def __deepcopy__(self, memo) -> "Mesh":
         return self.clone()
 
-    # --- lifetime ----------------------------------------------------------------
-
-    @property
-    def _h(self):
-        handle = self._handle
-        if handle is None:
-            raise ValueError("operation on a closed pamesh.Mesh")
-        return handle
-
-    @property
-    def closed(self) -> bool:
-        return self._handle is None
-
-    def close(self) -> None:
-        """Free the mesh now. Further use raises ValueError; closing twice is harmless."""
-        handle, self._handle = self._handle, None
-        if handle is not None:
-            _c.pam_mesh_destroy(handle)
-
-    def __enter__(self) -> "Mesh":
-        self._h
-        return self
-
-    def __exit__(self, *exc_info) -> None:
-        self.close()
-
-    def __del__(self) -> None:
-        handle = getattr(self, "_handle", None)
-        if handle is not None:
-            self._handle = None
-            destroy = getattr(_c, "pam_mesh_destroy", None)
-            if destroy is not None:  # None during interpreter shutdown
-                destroy(handle)
+    # --- lifetime: close(), with, closed (_OwnedHandle) ----------------------------
 
     def __repr__(self) -> str:
         if self._handle is None:

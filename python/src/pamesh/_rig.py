@@ -16,7 +16,7 @@ import numpy as np
 
 from . import capi as _c
 from ._errors import OutOfRangeError, _from_status
-from ._mesh import Mesh, _real, _u32
+from ._mesh import Mesh, _OwnedHandle, _real, _u32
 
 _U32_MAX = 0xFFFFFFFF
 
@@ -26,7 +26,7 @@ def _check(status: int) -> None:
         raise _from_status(status)
 
 
-class Rig:
+class Rig(_OwnedHandle):
     """The rig of a PAM (§5): joints, their hierarchy and the skin weights.
 
     Rig(mesh, root_vertex=None, straight_angle=164.0, branch_collapses=2)
@@ -43,6 +43,7 @@ class Rig:
     """
 
     __slots__ = ("_handle", "__weakref__")
+    _destroy = "pam_rig_destroy"
 
     def __init__(self, mesh: Mesh, root_vertex: Optional[int] = None, straight_angle: float = 164.0,
                  branch_collapses: int = 2) -> None:
@@ -63,39 +64,7 @@ class Rig:
         _check(status)
         self._handle = handle
 
-    # --- lifetime ----------------------------------------------------------------
-
-    @property
-    def _h(self):
-        handle = self._handle
-        if handle is None:
-            raise ValueError("operation on a closed pamesh.Rig")
-        return handle
-
-    @property
-    def closed(self) -> bool:
-        return self._handle is None
-
-    def close(self) -> None:
-        """Free the rig now. Further use raises ValueError; closing twice is harmless."""
-        handle, self._handle = self._handle, None
-        if handle is not None:
-            _c.pam_rig_destroy(handle)
-
-    def __enter__(self) -> "Rig":
-        self._h
-        return self
-
-    def __exit__(self, *exc_info) -> None:
-        self.close()
-
-    def __del__(self) -> None:
-        handle = getattr(self, "_handle", None)
-        if handle is not None:
-            self._handle = None
-            destroy = getattr(_c, "pam_rig_destroy", None)
-            if destroy is not None:  # None during interpreter shutdown
-                destroy(handle)
+    # --- lifetime: close(), with, closed (_OwnedHandle) ----------------------------
 
     def __repr__(self) -> str:
         if self._handle is None:
