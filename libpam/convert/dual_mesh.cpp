@@ -7,8 +7,7 @@
 
 namespace pam {
 
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topology, const TriangleIndex& surface,
-                        const Front& fr) {
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr) {
   PolygonArrays out;
   const std::size_t nr = fr.rib_pole.size();
   out.positions.resize(3 * nr);
@@ -28,34 +27,23 @@ PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topolo
         }
       }
       centroid /= count;
-      // The samples' own triangles and their neighbours first (the centroid
-      // lies between two curves, usually a triangle or two from the
-      // samples); where curves pass a saddle or wrap a fold they can lie
-      // across a gap from the centroid, and then the closest point of the
-      // whole surface is taken.
+      // The samples' own triangles first; where curves pass a saddle or wrap
+      // a fold they can lie across a gap from the centroid, and then the
+      // closest point of the whole surface is taken.
       double spread = 0, best = std::numeric_limits<double>::infinity();
-      int best_triangle = -1;
-      auto try_triangle = [&](std::uint32_t t) {
-        const Eigen::Vector3d q = closest_point_on_triangle(centroid, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
-                                                            mesh.positions.row(mesh.triangles(t, 1)).transpose(),
-                                                            mesh.positions.row(mesh.triangles(t, 2)).transpose());
-        if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q, best_triangle = int(t);
-      };
       for (std::uint32_t i = fr.rib_begin[r]; i < fr.rib_begin[r + 1]; ++i) {
         const CurveGap g = fr.rib_gaps[i];
         const std::uint32_t n = fr.count[g.curve], base = fr.sample_base[g.curve];
         for (std::uint32_t k : {(g.gap + n - 1) % n, g.gap}) {
           spread = std::max(spread, (fr.sample_point[base + k] - centroid).squaredNorm());
           const std::uint32_t t = fr.sample_triangle[base + k];
-          try_triangle(t);
-          for (int c = 0; c < 3; ++c) {
-            const std::uint32_t e = topology.corner_edge[3 * t + std::size_t(c)];
-            const std::uint32_t a = topology.edge_triangle[2 * e], b = topology.edge_triangle[2 * e + 1];
-            try_triangle(a == t ? b : a);
-          }
+          const Eigen::Vector3d q = closest_point_on_triangle(centroid, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
+                                                              mesh.positions.row(mesh.triangles(t, 1)).transpose(),
+                                                              mesh.positions.row(mesh.triangles(t, 2)).transpose());
+          if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q;
         }
       }
-      if (best > 0.01 * spread) p = surface.closest(centroid, nullptr, best_triangle);
+      if (best > 0.01 * spread) p = surface.closest(centroid);
     }
     for (int k = 0; k < 3; ++k) out.positions[3 * r + k] = p[k];
   }

@@ -7,18 +7,15 @@
 
 #include "convert/front_propagation.h"
 #include "convert/surface_distance.h"
-#include "convert/triangle_topology.h"
 #include "mesh/build_mesh.h"
 
 namespace pam {
 
 // The PAM polygons of a planned front. A rib vertex sits at the centroid of
 // its pre-dual face's samples, moved to the closest point of the input
-// surface (`surface` indexes `mesh`, `topology` is its adjacency; the
-// triangles around the samples are tried first), so the PAM lies on the input; a pole sits on the
+// surface (`surface` indexes `mesh`), so the PAM lies on the input; a pole sits on the
 // extremum of its disc. O(samples). Throws ConvertError(Failed) if a face
 // would be degenerate.
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleTopology& topology, const TriangleIndex& surface,
-                        const Front& front);
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& front);
 
 }  // namespace pam
