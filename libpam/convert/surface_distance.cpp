@@ -152,12 +152,18 @@ Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle, 
     best_triangle = hint;
   }
   // Depth-first, nearer child first, pruned by the best distance so far.
-  std::uint32_t stack[128];
+  // Each entry keeps its box's distance, computed once when it was pushed.
+  struct Entry {
+    std::uint32_t node;
+    double distance;
+  };
+  Entry stack[128];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, I.nodes[0].box.squaredExteriorDistance(p)};
   while (top > 0) {
-    const Impl::Node& n = I.nodes[stack[--top]];
-    if (n.box.squaredExteriorDistance(p) >= best) continue;
+    const Entry e = stack[--top];
+    if (e.distance >= best) continue;
+    const Impl::Node& n = I.nodes[e.node];
     if (n.count > 0) {
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
         const Eigen::Vector3d q = closest_point_on_triangle(p, I.corner[3 * i], I.corner[3 * i + 1], I.corner[3 * i + 2]);
@@ -167,8 +173,10 @@ Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle, 
     }
     const double da = I.nodes[n.first].box.squaredExteriorDistance(p), db = I.nodes[n.first + 1].box.squaredExteriorDistance(p);
     if (top + 2 > 128) continue;  // depth is about log2(m): never reached
-    if (da < db) stack[top++] = n.first + 1, stack[top++] = n.first;
-    else stack[top++] = n.first, stack[top++] = n.first + 1;
+    // Farther child below the nearer one; children beyond the bound are not pushed.
+    const Entry near{da < db ? n.first : n.first + 1, std::min(da, db)}, far{da < db ? n.first + 1 : n.first, std::max(da, db)};
+    if (far.distance < best) stack[top++] = far;
+    if (near.distance < best) stack[top++] = near;
   }
   if (triangle) *triangle = best_triangle;
   return best_point;
