@@ -5,7 +5,8 @@
 // iterations (the paper's method) run in the same process to the same
 // residual. Constraints: automatic (protrusion tips). Then the scaling run:
 // a generated creature at 10^4, 10^5 and 10^6 triangles with the fitted
-// growth exponent.
+// growth exponent. Every row also names the solver the field took
+// (SparseLU, or multigrid with its iterations, levels and residual).
 // Goals (conversion issue): field + conversion >= 100x faster than the
 // paper on every row; direct solve >= 50x faster than Jacobi; 10^6
 // triangles in < 15 s and < 4 GB.
@@ -62,6 +63,18 @@ Run convert_auto(const pam::TriangleMesh& mesh, std::uint32_t slices) {
   return run;
 }
 
+// Which solver the harmonic field took, for the tables.
+std::string solver_text(const pam::HarmonicFieldReport& r) {
+  char text[96];
+  if (r.solver == pam::HarmonicSolver::Multigrid)
+    std::snprintf(text, sizeof text, "multigrid %d it %d lv res %.1e", r.multigrid.iterations,
+                  r.multigrid.levels, r.multigrid.residual);
+  else
+    std::snprintf(text, sizeof text, "%s",
+                  r.multigrid_failed ? "SparseLU (multigrid failed)" : "SparseLU");
+  return text;
+}
+
 void print_report(const char* name, const pam::ConvertReport& r, double field_s) {
   std::printf("%-12s tri %7u  levels %4u (+%u)  faces %7u  quads %5.1f%%  poles %3u  regions %5u  nodes %5u  "
               "dist max %.4f rms %.5f  field %.3f s  convert %.3f s\n",
@@ -112,11 +125,12 @@ bool table1() {
     Eigen::VectorXd f;
     pam::FieldConstraints c;
     pam::ConvertReport rep, rep_refit;
+    pam::HarmonicFieldReport solver;
     for (int run = 0; run < 3; ++run) {
       auto t0 = clock_type::now();
       const pam::TriangleTopology topo = pam::analyse_triangles(t);
       c = pam::automatic_constraints(pam::find_protrusions(t, topo));
-      f = pam::harmonic_field(t, c);
+      f = pam::harmonic_field(t, c, pam::HarmonicFieldOptions{}, &solver);
       field_s = std::min(field_s, seconds_since(t0));
       pam::ConvertOptions o;
       o.slices = r.slices;
@@ -142,7 +156,8 @@ bool table1() {
     std::vector<bool> fixed(std::size_t(t.positions.rows()), false);
     Eigen::VectorXd g = Eigen::VectorXd::Constant(t.positions.rows(), 0.5);
     for (auto [v, x] : c.vertices) fixed[v] = true, g[v] = x;
-    const double target = std::max(pam::harmonic_residual(L, f, fixed), 1e-10);
+    const double residual = pam::harmonic_residual(L, f, fixed);
+    const double target = std::max(residual, 1e-10);
     auto t0 = clock_type::now();
     bool converged = false;
     while (seconds_since(t0) < 20)
@@ -159,6 +174,8 @@ bool table1() {
     std::printf("%-10s %24s %7u %15s %9.3f %20s %8.0fx %7.2f%% %7.3f%%\n", "  refit", "", rep_refit.levels, "",
                 refit_s, "", (r.paper_field_s + r.paper_pam_s) / (field_s + refit_s), 100 * quality_refit.max_distance,
                 100 * quality_refit.rms_distance);
+    std::printf("%-10s field solver: %s, %lld unknowns, residual %.1e\n", "",
+                solver_text(solver).c_str(), (long long)solver.unknowns, residual);
     if (vs_jacobi < 50 || vs_paper < 100) ok = false;
   }
   if (!any) {
@@ -174,7 +191,8 @@ bool table1() {
 // Growth with input size: the built-in creature at three resolutions.
 bool scaling() {
   std::printf("scaling: creature with 4 legs, 100 slices, automatic constraints\n");
-  std::printf("%10s %10s %10s %10s %10s %12s\n", "tri in", "field s", "conv s", "total s", "faces out", "peak RSS MB");
+  std::printf("%10s %10s %10s %10s %10s %12s  %s\n", "tri in", "field s", "conv s", "total s",
+              "faces out", "peak RSS MB", "field solver");
   double lx[3], lt[3], lc[3];
   int k = 0;
   bool ok = true;
@@ -183,7 +201,10 @@ bool scaling() {
     co.resolution = res;
     const pam::TriangleMesh t = pam::make_creature(co);
     auto t0 = clock_type::now();
-    const Eigen::VectorXd f = pam::harmonic_field(t, pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t))));
+    pam::HarmonicFieldReport solver;
+    const Eigen::VectorXd f = pam::harmonic_field(
+        t, pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t))),
+        pam::HarmonicFieldOptions{}, &solver);
     const double field_s = seconds_since(t0);
     pam::ConvertOptions o;
     o.report_distance = false;
@@ -193,7 +214,8 @@ bool scaling() {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     const double mb = double(ru.ru_maxrss) / 1024;
-    std::printf("%10u %10.3f %10.3f %10.3f %10u %12.0f\n", rep.triangles_in, field_s, conv_s, field_s + conv_s, rep.faces, mb);
+    std::printf("%10u %10.3f %10.3f %10.3f %10u %12.0f  %s\n", rep.triangles_in, field_s, conv_s,
+                field_s + conv_s, rep.faces, mb, solver_text(solver).c_str());
     lx[k] = std::log(double(rep.triangles_in));
     lt[k] = std::log(field_s + conv_s);
     lc[k] = std::log(conv_s);

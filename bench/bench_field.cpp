@@ -6,6 +6,10 @@
 // two vertices extreme along the longest bounding-box axis (values 0 and 1).
 // Reads ../shared/data (or $PAMESH_DATA); prints what it skips and why.
 //
+// The last column names the solver the field took (SparseLU below
+// HarmonicFieldOptions::multigrid_min_unknowns free vertices, multigrid with
+// its iteration count above).
+//
 // Goal (conversion issue): the direct solve at least 50x faster than Jacobi.
 #include "convert/scalar_field.h"
 #include "convert/triangle_topology.h"
@@ -40,8 +44,8 @@ int main() {
               {"Man", "human_man_smpl.obj", 8.66},
               {"Head", "maxplanck_head_10540_libigl.obj", 7.17}};
   std::printf("harmonic field, mean-value weights; direct = Laplacian + SparseLU, Jacobi to the same residual\n");
-  std::printf("%-10s %8s %10s %12s %12s %9s %11s\n", "model", "tri", "direct s", "Jacobi s", "iterations",
-              "speed-up", "paper f s");
+  std::printf("%-10s %8s %10s %12s %12s %9s %11s  %s\n", "model", "tri", "direct s", "Jacobi s",
+              "iterations", "speed-up", "paper f s", "solver");
   bool ok = true, any = false;
   for (const Row& r : rows) {
     const std::filesystem::path path = data / r.file;
@@ -61,7 +65,8 @@ int main() {
     pam::FieldConstraints c;
     c.vertices = {{std::uint32_t(vmin), 0.0}, {std::uint32_t(vmax), 1.0}};
     auto t0 = clock_type::now();
-    const Eigen::VectorXd f = pam::harmonic_field(t, c);
+    pam::HarmonicFieldReport solver;
+    const Eigen::VectorXd f = pam::harmonic_field(t, c, pam::HarmonicFieldOptions{}, &solver);
     const double direct = seconds_since(t0);
     const auto L = pam::mean_value_laplacian(t);
     std::vector<bool> fixed(std::size_t(t.positions.rows()), false);
@@ -84,8 +89,13 @@ int main() {
     }
     const double jacobi = seconds_since(t0);
     const double speedup = jacobi / direct;
-    std::printf("%-10s %8lld %10.4f %11.2f%s %12d %8.0fx %11.2f\n", r.name, (long long)t.triangles.rows(), direct,
-                jacobi, converged ? " " : "+", iterations, speedup, r.paper_field_s);
+    const std::string used =
+        solver.solver == pam::HarmonicSolver::Multigrid
+            ? "multigrid " + std::to_string(solver.multigrid.iterations) + " it"
+            : std::string("SparseLU");
+    std::printf("%-10s %8lld %10.4f %11.2f%s %12d %8.0fx %11.2f  %s\n", r.name,
+                (long long)t.triangles.rows(), direct, jacobi, converged ? " " : "+", iterations,
+                speedup, r.paper_field_s, used.c_str());
     if (speedup < 50) ok = false;
   }
   if (!any) {

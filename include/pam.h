@@ -589,7 +589,9 @@ PAM_API pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, u
  * closed triangle mesh (positions double[3*vertex_count], triangles
  * uint32_t[3*triangle_count]), with f fixed to constraint_values[i] at
  * constraint_vertices[i]; a loop constraint is the same value given for
- * every vertex of the loop. Solved by a sparse LU factorisation. Writes
+ * every vertex of the loop. Solved by a sparse LU factorisation (below
+ * 20000 free vertices) or algebraic multigrid to the same residual (above,
+ * with the LU as its fallback). Writes
  * vertex_count values (query with NULL). Errors: PAM_ERR_INVALID_ARGUMENT
  * naming the problem (bad index, a zero-length edge, no constraints, one
  * value only, a vertex given two values, a connected part without a

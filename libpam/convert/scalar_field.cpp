@@ -48,6 +48,14 @@ Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh) {
 }
 
 Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints& constraints) {
+  return harmonic_field(mesh, constraints, HarmonicFieldOptions{});
+}
+
+Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints& constraints,
+                               const HarmonicFieldOptions& options, HarmonicFieldReport* report) {
+  HarmonicFieldReport local;
+  HarmonicFieldReport& rep = report ? *report : local;
+  rep = HarmonicFieldReport{};
   const Eigen::Index n = mesh.positions.rows();
   std::vector<bool> fixed(std::size_t(n), false);
   Eigen::VectorXd value = Eigen::VectorXd::Zero(n);
@@ -108,17 +116,37 @@ Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints&
       else rhs[r] -= it.value() * value[it.col()];
     }
   Eigen::VectorXd f = value;
+  rep.unknowns = nf;
   if (nf > 0) {
     Eigen::SparseMatrix<double> A(nf, nf);
     A.setFromTriplets(t.begin(), t.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.analyzePattern(A);
-    lu.factorize(A);
-    if (lu.info() != Eigen::Success)
-      throw FieldError("the harmonic system is singular: a connected part of the mesh has no constraint");
-    const Eigen::VectorXd x = lu.solve(rhs);
-    if (lu.info() != Eigen::Success || !x.allFinite())
-      throw FieldError("the harmonic system could not be solved: a connected part of the mesh has no constraint");
+    std::vector<Eigen::Triplet<double>>().swap(t);  // the solvers need the memory more
+    Eigen::VectorXd x;
+    bool solved = false;
+    if (nf >= options.multigrid_min_unknowns) {
+      // The residual's rounding floor grows with the field's magnitude, so
+      // the tolerance is relative to it (the maximum principle bounds the
+      // field by the largest |constraint value|).
+      MultigridOptions mg = options.multigrid;
+      mg.tolerance *= std::max(std::abs(lo), std::abs(hi));
+      rep.multigrid = multigrid_solve(A, rhs, x, mg);
+      solved = rep.multigrid.converged && x.allFinite();
+      rep.solver = solved ? HarmonicSolver::Multigrid : HarmonicSolver::SparseLU;
+      rep.multigrid_failed = !solved;
+    }
+    if (!solved) {
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+      lu.analyzePattern(A);
+      lu.factorize(A);
+      if (lu.info() != Eigen::Success)
+        throw FieldError(
+            "the harmonic system is singular: a connected part of the mesh has no constraint");
+      x = lu.solve(rhs);
+      if (lu.info() != Eigen::Success || !x.allFinite())
+        throw FieldError(
+            "the harmonic system could not be solved: a connected part of the mesh has no "
+            "constraint");
+    }
     for (Eigen::Index v = 0; v < n; ++v)
       if (index[std::size_t(v)] >= 0) f[v] = x[index[std::size_t(v)]];
   }

@@ -2,9 +2,12 @@
 // §4: the harmonic function Δf = 0 with mean-value weights (Floater 2003;
 // the paper, §4 "Scalar Field Generation", prefers them to cotangent weights
 // because they never turn negative) from vertex and loop constraints, solved
-// with Eigen's sparse LU, and the coordinate function along an axis.
+// with Eigen's sparse LU (small and medium meshes) or algebraic multigrid
+// (large ones, see multigrid_solve.h), and the coordinate function along an
+// axis.
 #pragma once
 
+#include "convert/multigrid_solve.h"
 #include "mesh/build_mesh.h"
 
 #include <Eigen/Core>
@@ -40,11 +43,46 @@ struct FieldConstraints {
 // degenerate triangle (zero-length edge).
 Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh);
 
+// Which solver produced a harmonic field.
+enum class HarmonicSolver { SparseLU, Multigrid };
+
+struct HarmonicFieldOptions {
+  // Reduced systems with at least this many free vertices go to multigrid,
+  // smaller ones to SparseLU. Measured on the creature meshes (bench/): the
+  // two break even near 1e4 unknowns; multigrid is 1.5x faster at 2e4, 3.3x
+  // at 1.2e5, 5x at 5.5e5 (SparseLU's fill grows faster than linearly).
+  // Below 2e4 SparseLU takes under 0.2 s and keeps its exact behaviour.
+  Eigen::Index multigrid_min_unknowns = 20000;
+  // The multigrid's settings. Its tolerance is taken relative to the largest
+  // |constraint value|, because the rounding floor of the residual scales
+  // with the field: 1e-15 is at or below what SparseLU reaches on every
+  // system of 2e4 unknowns or more we measured (1.5e-15 to 2.4e-14 for
+  // fields in [0, 1]) and 2-4x above the floor.
+  MultigridOptions multigrid = {.tolerance = 1e-15};
+};
+
+struct HarmonicFieldReport {
+  HarmonicSolver solver = HarmonicSolver::SparseLU;  // the solver whose result was returned
+  bool multigrid_failed = false;  // multigrid ran, did not converge; SparseLU took over
+  Eigen::Index unknowns = 0;      // free vertices (the size of the reduced system)
+  MultigridReport multigrid;      // when multigrid ran
+};
+
 // Solve L f = 0 on free vertices with f fixed on constrained ones (each
 // connected component needs a constraint with two distinct values overall).
-// Cost: one sparse LU factorisation. Throws FieldError naming the problem
-// (bad vertex id, conflicting values for one vertex, non-finite value, no or
-// constant constraints, a component without constraints).
+// Solver: SparseLU below options.multigrid_min_unknowns free vertices;
+// above, multigrid_solve, with SparseLU as the fallback if it does not
+// reach its tolerance (report->multigrid_failed). `report` (optional)
+// receives which solver ran. Cost: one sparse LU factorisation, or O(m)
+// per multigrid iteration (7-20 iterations measured). Deterministic. Throws
+// FieldError naming the problem (bad vertex id, conflicting values for one
+// vertex, non-finite value, no or constant constraints, a component without
+// constraints).
+Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints& constraints,
+                               const HarmonicFieldOptions& options,
+                               HarmonicFieldReport* report = nullptr);
+
+// The same with the default options.
 Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints& constraints);
 
 // f(v) = <x_v, axis>. Throws FieldError for a zero or non-finite axis.

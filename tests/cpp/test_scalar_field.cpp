@@ -1,6 +1,10 @@
 // Scalar fields for conversion (§4): mean-value Laplacian, harmonic fields
 // from vertex and loop constraints, coordinate fields, errors.
+#include "convert/auto_constraints.h"
+#include "convert/multigrid_solve.h"
 #include "convert/scalar_field.h"
+#include "convert/triangle_topology.h"
+#include "examples/implicit_creature.h"
 #include "mesh/fixtures.h"
 
 #include <gtest/gtest.h>
@@ -139,4 +143,93 @@ TEST(ConvertScalarField, BadConstraintsAreNamed) {
   TriangleMesh bad = t;
   bad.positions.row(1) = bad.positions.row(2);
   EXPECT_THROW(mean_value_laplacian(bad), FieldError);
+}
+
+// The multigrid path (taken above HarmonicFieldOptions::multigrid_min_unknowns
+// free vertices) against SparseLU on one mesh: the creature at resolution 60
+// (about 2.2e4 triangles, 1.1e4 unknowns) with its automatic constraints,
+// forced through multigrid by a zero threshold.
+TEST(ConvertScalarField, MultigridGivesTheSparseLUField) {
+  CreatureOptions co;
+  co.resolution = 60;
+  const TriangleMesh t = make_creature(co);
+  const FieldConstraints c = automatic_constraints(find_protrusions(t, analyse_triangles(t)));
+  HarmonicFieldReport direct_report, mg_report;
+  const Eigen::VectorXd direct = harmonic_field(t, c, HarmonicFieldOptions{}, &direct_report);
+  EXPECT_EQ(direct_report.solver, HarmonicSolver::SparseLU);
+  EXPECT_LT(direct_report.unknowns, HarmonicFieldOptions{}.multigrid_min_unknowns);
+  HarmonicFieldOptions o;
+  o.multigrid_min_unknowns = 0;
+  const Eigen::VectorXd mg = harmonic_field(t, c, o, &mg_report);
+  ASSERT_EQ(mg_report.solver, HarmonicSolver::Multigrid);
+  EXPECT_FALSE(mg_report.multigrid_failed);
+  EXPECT_TRUE(mg_report.multigrid.converged);
+  EXPECT_GE(mg_report.multigrid.levels, 2);
+  EXPECT_GT(mg_report.multigrid.iterations, 0);
+  EXPECT_LE(mg_report.multigrid.iterations, 40);
+  EXPECT_LE(mg_report.multigrid.residual, 1e-15);
+  for (auto [v, x] : c.vertices) EXPECT_EQ(mg[v], x);
+  // The fields agree to what the conditioning allows (both residuals are
+  // ~1e-15; the difference measured is ~4e-13).
+  EXPECT_LT((mg - direct).cwiseAbs().maxCoeff(), 1e-10);
+  std::vector<bool> fixed(std::size_t(t.positions.rows()), false);
+  for (auto [v, x] : c.vertices) fixed[v] = true;
+  const auto L = mean_value_laplacian(t);
+  EXPECT_LE(harmonic_residual(L, mg, fixed), 2e-15);
+  // Deterministic: a second run gives the same bits.
+  const Eigen::VectorXd again = harmonic_field(t, c, o);
+  EXPECT_EQ((again - mg).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(ConvertScalarField, MultigridFallsBackToSparseLUWhenItDoesNotConverge) {
+  const TriangleMesh t = triangulated_capsule(30, 40);
+  FieldConstraints c;
+  c.vertices = {{0, 0.0}, {std::uint32_t(t.positions.rows() - 1), 1.0}};
+  const Eigen::VectorXd direct = harmonic_field(t, c);
+  HarmonicFieldOptions o;
+  o.multigrid_min_unknowns = 0;
+  o.multigrid.coarse_unknowns = 100;  // several levels, not one direct solve
+  o.multigrid.max_iterations = 1;     // far too few
+  HarmonicFieldReport report;
+  const Eigen::VectorXd f = harmonic_field(t, c, o, &report);
+  EXPECT_TRUE(report.multigrid_failed);
+  EXPECT_FALSE(report.multigrid.converged);
+  EXPECT_EQ(report.solver, HarmonicSolver::SparseLU);
+  EXPECT_EQ((f - direct).cwiseAbs().maxCoeff(), 0.0);
+  // The errors of the direct path stay the same on the multigrid path.
+  TriangleMesh two = t;
+  const Eigen::Index n = t.positions.rows(), m = t.triangles.rows();
+  two.positions.conservativeResize(2 * n, 3);
+  two.positions.bottomRows(n) = t.positions.rowwise() + Eigen::RowVector3d(5, 0, 0);
+  two.triangles.conservativeResize(2 * m, 3);
+  two.triangles.bottomRows(m) = t.triangles.array() + int(n);
+  EXPECT_THROW(harmonic_field(two, c, o), FieldError);
+}
+
+TEST(ConvertScalarField, MultigridSolveReportsWhatItCannotDo) {
+  // A zero on the diagonal: no smoother, no throw, not converged.
+  Eigen::SparseMatrix<double> A(2, 2);
+  A.insert(0, 1) = 1.0;
+  A.insert(1, 0) = 1.0;
+  A.makeCompressed();
+  Eigen::VectorXd x, b = Eigen::VectorXd::Ones(2);
+  const MultigridReport r = multigrid_solve(A, b, x);
+  EXPECT_FALSE(r.converged);
+  ASSERT_EQ(x.size(), 2);
+  // A small M-matrix (a path graph held at both ends) is solved exactly
+  // on its single level.
+  const int n = 50;
+  Eigen::SparseMatrix<double> P(n, n);
+  for (int i = 0; i < n; ++i) {
+    P.insert(i, i) = 2.0;
+    if (i > 0) P.insert(i, i - 1) = -1.0;
+    if (i + 1 < n) P.insert(i, i + 1) = -1.0;
+  }
+  P.makeCompressed();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n), y;
+  rhs[n - 1] = 1.0;  // u(0) = 0, u(n+1) = 1: u_i = i / (n + 1)
+  const MultigridReport q = multigrid_solve(P, rhs, y);
+  EXPECT_TRUE(q.converged);
+  EXPECT_EQ(q.levels, 1);
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(y[i], double(i + 1) / (n + 1), 1e-12);
 }

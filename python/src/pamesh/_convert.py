@@ -453,7 +453,7 @@ def read_triangles(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
 
 
 def field_harmonic(positions, triangles, constraints: Constraints) -> np.ndarray:
-    """The harmonic field (mean-value Laplacian, sparse LU) on a closed
+    """The harmonic field (mean-value Laplacian; sparse LU, multigrid on large meshes) on a closed
     triangle mesh with f fixed at the constraints ({vertex: value} or
     (vertices, values); a loop constraint gives one value to every vertex of
     the loop). Returns an (n,) float64 array. Raises InvalidArgumentError

@@ -360,7 +360,7 @@ extension Mesh {
 
     // MARK: - Scalar fields (§4)
 
-    /// The harmonic field (mean-value Laplacian, sparse LU) on a closed
+    /// The harmonic field (mean-value Laplacian; sparse LU, multigrid on large meshes) on a closed
     /// triangle mesh, fixed to `values[i]` at `vertices[i]`; a loop
     /// constraint gives one value to every vertex of the loop.
     /// - Throws: `.invalidArgument` (bad index, a zero-length edge, no
