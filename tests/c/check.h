@@ -144,6 +144,15 @@ size_t poly_face_offset(const poly* p, size_t face);
 void poly_free(poly* p);
 pam_status poly_create(pam_mesh** out, pam_violation* violation, const poly* p,
                        const pam_label_options* options);
+/* The built-in creature as a conversion/refit source (pam_example_creature,
+ * 4 legs, resolution 32); free with source_free. */
+typedef struct source {
+    double* positions;
+    uint32_t* triangles;
+    size_t vertex_count, triangle_count;
+} source;
+source creature_source(void);
+void source_free(source* s);
 /* Writes an OBJ (1-based, %.17g); returns 1 on success. */
 int poly_write_obj(const poly* p, const char* path);
 /* Writes `text` to path; returns 1 on success. */

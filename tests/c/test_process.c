@@ -16,22 +16,6 @@
 #include <stddef.h>
 #include <string.h>
 
-typedef struct source {
-    double* positions;
-    uint32_t* triangles;
-    size_t vertex_count, triangle_count;
-} source;
-
-static source creature_source(void) {
-    source s;
-    memset(&s, 0, sizeof s);
-    CHECK_OK(pam_example_creature(NULL, 0, &s.vertex_count, NULL, 0, &s.triangle_count, NULL, 4, 32));
-    s.positions = (double*)test_calloc(3 * s.vertex_count, sizeof(double));
-    s.triangles = (uint32_t*)test_calloc(3 * s.triangle_count, sizeof(uint32_t));
-    CHECK_OK(pam_example_creature(s.positions, s.vertex_count, &s.vertex_count, s.triangles, s.triangle_count,
-                                  &s.triangle_count, NULL, 4, 32));
-    return s;
-}
 
 static pam_mesh* convert_coarse(const source* s) {
     pam_convert_options o;

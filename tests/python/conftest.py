@@ -28,3 +28,19 @@ def rng():
     import numpy as np
 
     return np.random.default_rng(20240611)
+
+
+@pytest.fixture(scope="module")
+def creature():
+    """The built-in creature (4 legs, resolution 32) as (positions, triangles).
+    (test_convert.py has its own, with the tips.)"""
+    positions, triangles, _ = pamesh.example_creature(legs=4, resolution=32)
+    return positions, triangles
+
+
+@pytest.fixture
+def pam(creature):
+    """A coarse PAM of the creature (40 slices, no refit by slicing), closed after the test."""
+    mesh, _ = pamesh.convert(*creature, slices=40, fit_tolerance=0, report_distance=False)
+    with mesh:
+        yield mesh

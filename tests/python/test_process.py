@@ -14,19 +14,6 @@ import pamesh
 from pam_helpers import assert_same_state, node_degrees, snapshot
 
 
-@pytest.fixture(scope="module")
-def creature():
-    positions, triangles, _ = pamesh.example_creature(legs=4, resolution=32)
-    return positions, triangles
-
-
-@pytest.fixture
-def pam(creature):
-    mesh, _ = pamesh.convert(*creature, slices=40, fit_tolerance=0, report_distance=False)
-    with mesh:
-        yield mesh
-
-
 def leaves(mesh):
     return int(np.count_nonzero(node_degrees(mesh) == 1))
 

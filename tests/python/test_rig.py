@@ -22,19 +22,6 @@ import pamesh
 from pam_helpers import assert_same_state, snapshot
 
 
-@pytest.fixture(scope="module")
-def creature():
-    positions, triangles, _ = pamesh.example_creature(legs=4, resolution=32)
-    return positions, triangles
-
-
-@pytest.fixture
-def pam(creature):
-    mesh, _ = pamesh.convert(*creature, slices=40, fit_tolerance=0, report_distance=False)
-    with mesh:
-        yield mesh
-
-
 def check_weights(rig):
     joints, weights = rig.weights
     assert joints.shape == weights.shape == (rig.vertex_count, 4)
