@@ -39,6 +39,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <type_traits>
 #include <initializer_list>
 #include <memory>
 #include <new>
@@ -1258,7 +1259,12 @@ namespace {
 // The field the options ask for (checks the mesh first, so bad input is
 // named as such rather than as a field problem).
 Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam::TriangleTopology& topo, const pam_convert_options& o) {
-  switch (o.field) {
+  // A caller may store any integer in the enum field: read its bytes, since
+  // loading an out-of-range value as the enum type is undefined in C++.
+  std::underlying_type_t<pam_field_kind> raw;
+  static_assert(sizeof raw == sizeof o.field);
+  std::memcpy(&raw, &o.field, sizeof raw);
+  switch (raw) {
     case PAM_FIELD_AUTOMATIC: {
       pam::AutoConstraintOptions ao;
       if (o.persistence > 0) ao.persistence = o.persistence;
@@ -1291,7 +1297,7 @@ Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam::TriangleTop
     }
   }
   throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
-                          "options->field is " + std::to_string(int(o.field)) + ", not a pam_field_kind");
+                          "options->field is " + std::to_string(raw) + ", not a pam_field_kind");
 }
 
 // Converts `source` and keeps it with the result (pam_mesh_set_source).

@@ -92,9 +92,11 @@ void expect_limit_matches_patches(const CatmullClarkResult& r) {
     }
   }
   if (nlocal > 0) {
-    const osd::Far::StencilTable* st = patches->GetLocalPointStencilTable();
+    // The templated accessor: the plain one downcasts to StencilTable, which
+    // UBSan flags (the table is a StencilTableReal<float>).
+    const osd::Far::StencilTableReal<float>* st = patches->GetLocalPointStencilTable<float>();
     for (int s = 0; s < st->GetNumStencils(); ++s) {
-      const osd::Far::Stencil stencil = st->GetStencil(osd::Far::Index(s));
+      const osd::Far::StencilReal<float> stencil = st->GetStencil(osd::Far::Index(s));
       for (int k = 0; k < stencil.GetSize(); ++k)
         for (int c = 0; c < 3; ++c)
           cv[3 * (nrefined + std::size_t(s)) + std::size_t(c)] +=
