@@ -153,6 +153,9 @@ typedef struct source {
 } source;
 source creature_source(void);
 void source_free(source* s);
+/* Its coarse PAM (40 slices, no refit by slicing, no distance report);
+ * NULL, after a failed check, if the conversion fails. */
+pam_mesh* convert_coarse(const source* s);
 /* Writes an OBJ (1-based, %.17g); returns 1 on success. */
 int poly_write_obj(const poly* p, const char* path);
 /* Writes `text` to path; returns 1 on success. */

@@ -712,3 +712,14 @@ void source_free(source* s) {
     free(s->positions);
     free(s->triangles);
 }
+
+pam_mesh* convert_coarse(const source* s) {
+    pam_convert_options o;
+    pam_convert_options_init(&o);
+    o.slices = 40;
+    o.report_distance = 0;
+    o.fit_tolerance = 0;
+    pam_mesh* m = NULL;
+    CHECK_OK(pam_convert_run(&m, NULL, s->positions, s->vertex_count, s->triangles, s->triangle_count, &o));
+    return m;
+}

@@ -16,18 +16,6 @@
 #include <stddef.h>
 #include <string.h>
 
-
-static pam_mesh* convert_coarse(const source* s) {
-    pam_convert_options o;
-    pam_convert_options_init(&o);
-    o.slices = 40;
-    o.report_distance = 0;
-    o.fit_tolerance = 0;
-    pam_mesh* m = NULL;
-    CHECK_OK(pam_convert_run(&m, NULL, s->positions, s->vertex_count, s->triangles, s->triangle_count, &o));
-    return m;
-}
-
 static size_t leaf_count(const pam_mesh* m) {
     size_t n = 0, leaves = 0;
     uint32_t* d = skeleton_degrees(m, &n);

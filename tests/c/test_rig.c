@@ -20,19 +20,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-
-
-static pam_mesh* convert_creature(const source* s) {
-    pam_convert_options o;
-    pam_convert_options_init(&o);
-    o.slices = 40;
-    o.report_distance = 0;
-    o.fit_tolerance = 0;
-    pam_mesh* m = NULL;
-    CHECK_OK(pam_convert_run(&m, NULL, s->positions, s->vertex_count, s->triangles, s->triangle_count, &o));
-    return m;
-}
-
 /* Everything a rig exposes, read through the C ABI. */
 typedef struct rig_data {
     uint32_t joints, vertices;
@@ -132,7 +119,7 @@ static void check_rig_shape(const rig_data* d, const pam_mesh* m, const char* wh
 
 void test_rig_creature(void) {
     source s = creature_source();
-    pam_mesh* m = convert_creature(&s);
+    pam_mesh* m = convert_coarse(&s);
     if (!m) {
         source_free(&s);
         return;
@@ -205,7 +192,7 @@ void test_rig_creature(void) {
 
 void test_rig_pose(void) {
     source s = creature_source();
-    pam_mesh* m = convert_creature(&s);
+    pam_mesh* m = convert_coarse(&s);
     pam_rig* rig = NULL;
     if (!m || !CHECK_OK(pam_rig_create(&rig, m, NULL))) {
         pam_mesh_destroy(m);
@@ -307,7 +294,7 @@ static int file_exists(const char* path) {
 
 void test_rig_gltf(void) {
     source s = creature_source();
-    pam_mesh* m = convert_creature(&s);
+    pam_mesh* m = convert_coarse(&s);
     pam_rig* rig = NULL;
     pam_mesh* capsule = capsule_mesh(4, 8);
     pam_rig* other = NULL;
@@ -370,7 +357,7 @@ done:
 
 void test_rig_errors_change_nothing(void) {
     source s = creature_source();
-    pam_mesh* m = convert_creature(&s);
+    pam_mesh* m = convert_coarse(&s);
     pam_rig* rig = NULL;
     if (!m || !CHECK_OK(pam_rig_create(&rig, m, NULL))) goto done;
     mesh_state st;
@@ -460,7 +447,7 @@ static void source_counts(const pam_mesh* m, size_t* nv, size_t* nt) {
 
 void test_source_kept_and_refit(void) {
     source s = creature_source();
-    pam_mesh* m = convert_creature(&s);
+    pam_mesh* m = convert_coarse(&s);
     if (!m) {
         source_free(&s);
         return;
@@ -628,7 +615,7 @@ static size_t count_lines(const char* path, const char* prefix) {
 
 void test_quad_export(void) {
     source s = creature_source();
-    pam_mesh* m = convert_creature(&s);
+    pam_mesh* m = convert_coarse(&s);
     if (!m) {
         source_free(&s);
         return;

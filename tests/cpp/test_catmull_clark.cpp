@@ -9,6 +9,8 @@
 
 #include <algorithm>
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <opensubdiv/far/patchMap.h>
@@ -20,12 +22,7 @@
 namespace pam {
 namespace {
 
-PolygonArrays arrays_of(const Mesh& m) {
-  PolygonArrays a;
-  a.positions = flat_positions(m);
-  face_arrays(m, a.sizes, a.indices);
-  return a;
-}
+using test::arrays_of;
 
 TEST(CatmullClark, TwoLevelsOfAQuadTorusAreQuadsAndAPam) {
   const Mesh torus = make_torus(8, 6);

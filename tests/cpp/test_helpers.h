@@ -37,6 +37,14 @@ inline State state_of(const Mesh& m) {
   return s;
 }
 
+// The mesh as polygon arrays (positions, face sizes, indices).
+inline PolygonArrays arrays_of(const Mesh& m) {
+  PolygonArrays a;
+  a.positions = flat_positions(m);
+  face_arrays(m, a.sizes, a.indices);
+  return a;
+}
+
 // Remove face f from polygon arrays.
 inline PolygonArrays without_face(const PolygonArrays& a, std::size_t f) {
   PolygonArrays b;

@@ -10,6 +10,8 @@
 #include "process/catmull_clark.h"
 #include "process/pole_quadrangulation.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -17,6 +19,8 @@
 
 namespace pam {
 namespace {
+
+using test::arrays_of;
 
 struct Counts {
   std::size_t vertices = 0, edges = 0, faces = 0, triangles = 0;
@@ -43,13 +47,6 @@ Counts check_closed_manifold(const PolygonArrays& a) {
     if (e.first < e.second) ++c.edges, ++c.valence[e.first], ++c.valence[e.second];
   }
   return c;
-}
-
-PolygonArrays arrays_of(const Mesh& m) {
-  PolygonArrays a;
-  a.positions = flat_positions(m);
-  face_arrays(m, a.sizes, a.indices);
-  return a;
 }
 
 // The paper's rule gives a triangle per cluster with an even spoke count

@@ -10,6 +10,8 @@
 #include "process/polar_subdivision.h"
 #include "process/refit.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,12 +21,7 @@
 namespace pam {
 namespace {
 
-TriangleMesh triangles_of(const Mesh& m) {
-  PolygonArrays a;
-  a.positions = flat_positions(m);
-  face_arrays(m, a.sizes, a.indices);
-  return fan_triangulation(a);
-}
+TriangleMesh triangles_of(const Mesh& m) { return fan_triangulation(test::arrays_of(m)); }
 
 TEST(Refit, CloserToTheSourcePolesFixedConnectivityKept) {
   const TriangleMesh src = make_creature({4, 48});

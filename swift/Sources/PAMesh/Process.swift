@@ -50,12 +50,7 @@ extension Mesh {
         guard triangles.count % 3 == 0 else {
             throw invalidArgument("refit: \(triangles.count) triangle indices are not a multiple of 3")
         }
-        var o = pam_refit_options()
-        pam_refit_options_init(&o)
-        o.iterations = try uint32(iterations, "iterations")
-        o.step = step
-        o.keep_poles = keepPoles ? 1 : 0
-        o.fit_rounds = try uint32(fitRounds, "fitRounds")
+        var o = try refitOptions(iterations, step, keepPoles, fitRounds)
         let flat = flatten(positions)
         try withNonNull(flat) { p in
             try withNonNull(triangles) { t in
@@ -70,13 +65,20 @@ extension Mesh {
     ///   kept; pass one or call pam_mesh_set_source") or for options,
     ///   `.notPAM`; the mesh and journal are then unchanged.
     public func refit(iterations: Int = 5, step: Double = 0.5, keepPoles: Bool = true, fitRounds: Int = 4) throws {
+        var o = try refitOptions(iterations, step, keepPoles, fitRounds)
+        try check(pam_mesh_refit(handle, nil, 0, nil, 0, &o))
+    }
+
+    /// The options of both `refit` overloads; throws for counts out of range.
+    private func refitOptions(_ iterations: Int, _ step: Double, _ keepPoles: Bool,
+                              _ fitRounds: Int) throws -> pam_refit_options {
         var o = pam_refit_options()
         pam_refit_options_init(&o)
         o.iterations = try uint32(iterations, "iterations")
         o.step = step
         o.keep_poles = keepPoles ? 1 : 0
         o.fit_rounds = try uint32(fitRounds, "fitRounds")
-        try check(pam_mesh_refit(handle, nil, 0, nil, 0, &o))
+        return o
     }
 
     // MARK: - The kept source mesh
