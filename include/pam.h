@@ -37,7 +37,13 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#if defined(SWIG)
+/* PAM_API marks the functions libpamesh exports. A shared libpamesh exports
+ * them (default visibility; dllexport while building it and dllimport for its
+ * users on Windows). For a static libpamesh.a, define PAM_STATIC (the CMake
+ * target pamesh::pamesh and the static pamesh.pc do it for you): PAM_API is
+ * then empty, so nothing is imported from a DLL and a shared library that
+ * embeds the archive does not re-export the pam_* functions. Empty for SWIG. */
+#if defined(SWIG) || defined(PAM_STATIC)
 #define PAM_API
 #elif defined(_WIN32)
 #if defined(PAMESH_BUILDING)
