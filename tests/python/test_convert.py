@@ -126,24 +126,8 @@ def test_report_has_every_field_of_the_c_record(auto_result):
     assert report["field_seconds"] > 0 and report["convert_seconds"] > 0
 
 
-def test_python_defaults_are_the_library_defaults():
-    options = capi.pam_convert_options()
-    capi.pam_convert_options_init(options)
-    defaults = {
-        name: p.default for name, p in inspect.signature(pamesh.convert).parameters.items()
-        if p.kind is inspect.Parameter.KEYWORD_ONLY
-    }
-    assert defaults["slices"] == options.slices
-    assert defaults["target_edge"] == options.target_edge
-    assert defaults["zero_level_samples"] == options.zero_level_samples
-    assert defaults["adaptive_sampling"] == bool(options.adaptive_sampling)
-    assert defaults["surface_spacing"] == bool(options.surface_spacing)
-    assert defaults["fit_tolerance"] == options.fit_tolerance
-    assert defaults["fit_rounds"] == options.fit_rounds
-    assert defaults["report_distance"] == bool(options.report_distance)
-    assert pamesh.FieldKind[{"auto": "AUTOMATIC"}[defaults["field"]]] == options.field
-    assert tuple(defaults["axis"]) == options.axis
-    assert defaults["persistence"] == options.persistence
+def test_convert_file_takes_the_options_of_convert():
+    # Their defaults (None: the library's) are checked in test_defaults.py.
     assert inspect.signature(pamesh.convert_file).parameters.keys() - {"path"} == \
         inspect.signature(pamesh.convert).parameters.keys() - {"positions", "triangles"}
 

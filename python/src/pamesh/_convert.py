@@ -19,11 +19,21 @@ from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple, Unio
 import numpy as np
 
 from . import capi as _c
-from ._errors import InvalidArgumentError, _from_status
-from ._mesh import Mesh, PathLike, _float_array, _index_array, _path, _point3, _real, _u32
+from ._errors import InvalidArgumentError, _check
+from ._inputs import (
+    PathLike,
+    _flag,
+    _float_array,
+    _index_array,
+    _mesh_arrays,
+    _path,
+    _point3,
+    _real,
+    _u32,
+    _values,
+)
+from ._mesh import Mesh
 from ._types import ConvertStage, FieldKind
-
-_U32_MAX = 0xFFFFFFFF
 
 #: The fields of the report dict, in the order of pam_convert_report.
 REPORT_FIELDS: Tuple[str, ...] = (
@@ -58,64 +68,12 @@ _FIELD_NAMES = {
 }
 
 
-def _library_defaults():
-    options = _c.pam_convert_options()
-    _c.pam_convert_options_init(options)
-    return options
-
-
-# The keyword defaults below are read from pam_convert_options_init, so they
-# are always the defaults of the library the module was built against.
-_D = _library_defaults()
-
 Constraints = Union[None, Mapping[int, float], Tuple[Any, Any]]
 Progress = Optional[Callable[[str, float], Optional[bool]]]
-
-
-def _check(status: int) -> None:
-    if status != _c.PAM_OK:
-        raise _from_status(status)
+Field = Union[None, str, FieldKind]
 
 
 # --- input conversion ----------------------------------------------------------
-
-
-def _triangles(values, name: str = "triangles") -> np.ndarray:
-    """values as a C-contiguous (m, 3) uint32 array of vertex indices.
-
-    Indices that uint32 cannot hold (negative or too large) raise
-    InvalidArgumentError, as the library does for indices beyond the
-    vertex count."""
-    array = np.asarray(values)
-    if array.size == 0 and array.ndim <= 1:
-        return np.zeros((0, 3), dtype=np.uint32)
-    if array.dtype.kind not in "iu":
-        raise TypeError(f"{name} must hold integers, not {array.dtype}")
-    if array.ndim != 2 or array.shape[1] != 3:
-        raise ValueError(f"{name} must have shape (m, 3), not {array.shape}")
-    if array.size:
-        low, high = int(array.min()), int(array.max())
-        if low < 0:
-            raise InvalidArgumentError(f"{name} hold the negative vertex index {low}")
-        if high > _U32_MAX:
-            raise InvalidArgumentError(f"{name} hold the vertex index {high}, beyond the uint32 range")
-    return np.ascontiguousarray(array, dtype=np.uint32)
-
-
-def _mesh_arrays(positions, triangles) -> Tuple[np.ndarray, np.ndarray]:
-    return _float_array(positions, "positions", 3), _triangles(triangles)
-
-
-def _values(values, name: str) -> np.ndarray:
-    """values as a C-contiguous 1-D float64 array."""
-    array = np.asarray(values)
-    if array.size == 0 and array.dtype == object:
-        array = array.astype(np.float64)
-    if array.dtype.kind not in "biuf":
-        raise TypeError(f"{name} must hold real numbers, not {array.dtype}")
-    if array.ndim != 1:
-        raise ValueError(f"{name} must be one-dimensional, not of shape {array.shape}")
-    return np.ascontiguousarray(array, dtype=np.float64)
 
 
 def _constraints(constraints: Constraints) -> Tuple[np.ndarray, np.ndarray]:
@@ -183,41 +141,44 @@ def _progress_adapter(progress: Progress):
 
 def _options(
     *,
-    slices=_D.slices,
-    target_edge=_D.target_edge,
-    zero_level_samples=_D.zero_level_samples,
-    adaptive_sampling=bool(_D.adaptive_sampling),
-    surface_spacing=bool(_D.surface_spacing),
-    fit_tolerance=_D.fit_tolerance,
-    fit_rounds=_D.fit_rounds,
-    report_distance=bool(_D.report_distance),
-    field="auto",
+    slices=None,
+    target_edge=None,
+    zero_level_samples=None,
+    adaptive_sampling=None,
+    surface_spacing=None,
+    fit_tolerance=None,
+    fit_rounds=None,
+    report_distance=None,
+    field: Field = None,
     constraints: Constraints = None,
-    axis=_D.axis,
+    axis=None,
     field_values=None,
-    persistence=_D.persistence,
+    persistence=None,
     progress: Progress = None,
     vertex_count: Optional[int] = None,
 ):
-    """A pam_convert_options (with its held arrays) for the keyword options."""
-    kind = _field_kind(field)
+    """A pam_convert_options (with its held arrays) for the keyword options;
+    each one None keeps the value pam_convert_options_init gave it."""
+    options = _c.pam_convert_options()
+    _c.pam_convert_options_init(options)
+    kind = FieldKind(options.field) if field is None else _field_kind(field)
     if constraints is not None and kind != FieldKind.HARMONIC:
         raise ValueError(f"constraints are used with field='harmonic' only, not with {_field_label(kind)}")
     if field_values is not None and kind != FieldKind.GIVEN:
         raise ValueError(f"field_values are used with field='given' only, not with {_field_label(kind)}")
-    options = _c.pam_convert_options()
-    _c.pam_convert_options_init(options)
-    options.slices = _u32(slices, "slices")
-    options.target_edge = _real(target_edge, "target_edge")
-    options.zero_level_samples = _u32(zero_level_samples, "zero_level_samples")
-    options.adaptive_sampling = 1 if adaptive_sampling else 0
-    options.surface_spacing = 1 if surface_spacing else 0
-    options.fit_tolerance = _real(fit_tolerance, "fit_tolerance")
-    options.fit_rounds = _u32(fit_rounds, "fit_rounds")
-    options.report_distance = 1 if report_distance else 0
+    options.slices = _u32(slices, "slices", default=options.slices)
+    options.target_edge = _real(target_edge, "target_edge", default=options.target_edge)
+    options.zero_level_samples = _u32(zero_level_samples, "zero_level_samples",
+                                      default=options.zero_level_samples)
+    options.adaptive_sampling = _flag(adaptive_sampling, options.adaptive_sampling)
+    options.surface_spacing = _flag(surface_spacing, options.surface_spacing)
+    options.fit_tolerance = _real(fit_tolerance, "fit_tolerance", default=options.fit_tolerance)
+    options.fit_rounds = _u32(fit_rounds, "fit_rounds", default=options.fit_rounds)
+    options.report_distance = _flag(report_distance, options.report_distance)
     options.field = int(kind)
-    options.axis = tuple(_point3(axis, "axis"))
-    options.persistence = _real(persistence, "persistence")
+    if axis is not None:
+        options.axis = tuple(_point3(axis, "axis"))
+    options.persistence = _real(persistence, "persistence", default=options.persistence)
     if kind == FieldKind.HARMONIC:
         options.constraint_vertices, options.constraint_values = _constraints(constraints)
     if kind == FieldKind.GIVEN:
@@ -260,19 +221,19 @@ def convert(
     positions,
     triangles,
     *,
-    slices: int = _D.slices,
-    target_edge: float = _D.target_edge,
-    zero_level_samples: int = _D.zero_level_samples,
-    adaptive_sampling: bool = bool(_D.adaptive_sampling),
-    surface_spacing: bool = bool(_D.surface_spacing),
-    fit_tolerance: float = _D.fit_tolerance,
-    fit_rounds: int = _D.fit_rounds,
-    report_distance: bool = bool(_D.report_distance),
-    field: Union[str, FieldKind] = "auto",
+    slices: Optional[int] = None,
+    target_edge: Optional[float] = None,
+    zero_level_samples: Optional[int] = None,
+    adaptive_sampling: Optional[bool] = None,
+    surface_spacing: Optional[bool] = None,
+    fit_tolerance: Optional[float] = None,
+    fit_rounds: Optional[int] = None,
+    report_distance: Optional[bool] = None,
+    field: Field = None,
     constraints: Constraints = None,
-    axis: Sequence[float] = _D.axis,
+    axis: Optional[Sequence[float]] = None,
     field_values=None,
-    persistence: float = _D.persistence,
+    persistence: Optional[float] = None,
     progress: Progress = None,
 ) -> Tuple[Mesh, Dict[str, Union[int, float]]]:
     """Convert a closed triangle mesh into a labelled, validated PAM (§4).
@@ -281,8 +242,8 @@ def convert(
     indices, counter-clockwise seen from outside. The result has the
     input's genus and connected parts; its journal is empty.
 
-    Options (pam_convert_options; the defaults in the signature are the
-    library's, read from pam_convert_options_init): `slices` levels over
+    Options (pam_convert_options; each one None is the library's default,
+    from pam_convert_options_init, see pam.h): `slices` levels over
     each part's range of the field; `target_edge` > 0 sets the edge length along level
     curves (0: square quads); `zero_level_samples` > 0 sets the sample count
     on the longest middle-level curve; `adaptive_sampling` chooses counts
@@ -292,11 +253,12 @@ def convert(
     diagonal; 0 disables), for at most `fit_rounds` refits;
     `report_distance` measures the two-sided distance for the report.
 
-    The field: "auto" (harmonic, constraints found by pamesh: protrusion
-    tips 1, one root 0, tips protruding at least `persistence` of the
-    longest geodesic distance), "harmonic" with `constraints` ({vertex:
-    value} or (vertices, values)), "axis" (the coordinate along `axis`) or
-    "given" (`field_values`, one per vertex, e.g. from convert_field).
+    The field (None: the library's default kind): "auto" (harmonic,
+    constraints found by pamesh: protrusion tips 1, one root 0, tips
+    protruding at least `persistence` of the longest geodesic distance),
+    "harmonic" with `constraints` ({vertex: value} or (vertices, values)),
+    "axis" (the coordinate along `axis`) or "given" (`field_values`, one
+    per vertex, e.g. from convert_field).
 
     progress: None or progress(stage_name, fraction) with fraction in
     [0, 1] and stage names as in ConvertStage; a true result cancels
@@ -328,19 +290,19 @@ def convert(
 def convert_file(
     path: PathLike,
     *,
-    slices: int = _D.slices,
-    target_edge: float = _D.target_edge,
-    zero_level_samples: int = _D.zero_level_samples,
-    adaptive_sampling: bool = bool(_D.adaptive_sampling),
-    surface_spacing: bool = bool(_D.surface_spacing),
-    fit_tolerance: float = _D.fit_tolerance,
-    fit_rounds: int = _D.fit_rounds,
-    report_distance: bool = bool(_D.report_distance),
-    field: Union[str, FieldKind] = "auto",
+    slices: Optional[int] = None,
+    target_edge: Optional[float] = None,
+    zero_level_samples: Optional[int] = None,
+    adaptive_sampling: Optional[bool] = None,
+    surface_spacing: Optional[bool] = None,
+    fit_tolerance: Optional[float] = None,
+    fit_rounds: Optional[int] = None,
+    report_distance: Optional[bool] = None,
+    field: Field = None,
     constraints: Constraints = None,
-    axis: Sequence[float] = _D.axis,
+    axis: Optional[Sequence[float]] = None,
     field_values=None,
-    persistence: float = _D.persistence,
+    persistence: Optional[float] = None,
     progress: Progress = None,
 ) -> Tuple[Mesh, Dict[str, Union[int, float]]]:
     """As convert, reading the triangle mesh from an OBJ, PLY or OFF file
@@ -348,7 +310,7 @@ def convert_file(
     unreadable file. field="given" is refused (InvalidArgumentError): the
     C call cannot check field_values against the file's vertex count, so
     read the mesh and call convert."""
-    if _field_kind(field) == FieldKind.GIVEN:
+    if field is not None and _field_kind(field) == FieldKind.GIVEN:
         raise InvalidArgumentError(
             "convert_file cannot take field='given' (the values cannot be checked against the "
             "file's vertex count); read the mesh and call convert"
@@ -370,11 +332,11 @@ def convert_field(
     positions,
     triangles,
     *,
-    field: Union[str, FieldKind] = "auto",
+    field: Field = None,
     constraints: Constraints = None,
-    axis: Sequence[float] = _D.axis,
+    axis: Optional[Sequence[float]] = None,
     field_values=None,
-    persistence: float = _D.persistence,
+    persistence: Optional[float] = None,
 ) -> np.ndarray:
     """The per-vertex field convert would use with these field options, an
     (n,) float64 array: inspect or edit it and pass it back with
@@ -390,13 +352,15 @@ def convert_field(
     return out[:count]
 
 
-def auto_constraints(positions, triangles, persistence: float = 0.0) -> Tuple[np.ndarray, np.ndarray]:
+def auto_constraints(positions, triangles,
+                     persistence: Optional[float] = None) -> Tuple[np.ndarray, np.ndarray]:
     """The constraints field="auto" uses: (vertices, values), a uint32 and a
     float64 array of equal length, 0 at each part's root and 1 at each
-    protrusion tip. persistence <= 0 means the library's default (0.06 of
-    the longest geodesic distance). Errors as convert. O(n log n)."""
+    protrusion tip. persistence None or <= 0 means the library's default
+    (that of convert). Errors as convert. O(n log n)."""
     positions, triangles = _mesh_arrays(positions, triangles)
-    persistence = _real(persistence, "persistence")
+    # 0 is the C call's "default" marker (pam.h), so no value is repeated here.
+    persistence = _real(persistence, "persistence", default=0.0)
     # Every constraint names a distinct vertex, so n entries always suffice;
     # the retry only guards against a library that thinks otherwise.
     capacity = positions.shape[0]

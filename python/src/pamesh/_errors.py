@@ -161,3 +161,9 @@ def _from_status(status: int, violation: Optional[Violation] = None) -> Error:
         # A code newer than this module: keep the number.
         error.status = int(status)
     return error
+
+
+def _check(status: int, violation: Optional[Violation] = None) -> None:
+    """Raise the exception matching a failed status (nothing for PAM_OK)."""
+    if status != _c.PAM_OK:
+        raise _from_status(status, violation)

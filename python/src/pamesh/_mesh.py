@@ -1,35 +1,39 @@
 """pamesh.Mesh: a PAM handle with numpy arrays in and out.
 
 Every array a Mesh returns is a fresh copy the caller owns. Inputs are
-converted and checked here (shapes, element types, index ranges that C
-types cannot hold) so that bad input raises ValueError, TypeError or the
-matching pamesh error and never reaches C malformed.
+converted and checked by _inputs (shapes, element types, index ranges that
+C types cannot hold) so that bad input raises ValueError, TypeError or the
+matching pamesh error and never reaches C malformed. An option given as
+None keeps the library's default (pam_<x>_options_init; see pam.h).
 """
 
 from __future__ import annotations
 
 import operator
-import os
-from typing import List, Optional, Tuple, Union
+from typing import List, Optional, Tuple
 
 import numpy as np
 
 from . import capi as _c
-from ._errors import Error, InvalidArgumentError, OutOfRangeError, _from_status
+from ._errors import Error, InvalidArgumentError, OutOfRangeError, _check
+from ._handle import _OwnedHandle, _RigHandle
+from ._inputs import (
+    _U32_MAX,
+    PathLike,
+    Seed,
+    _c_int,
+    _faces_arrays,
+    _flag,
+    _float_array,
+    _index_array,
+    _label_options,
+    _mesh_arrays,
+    _path,
+    _point3,
+    _real,
+    _u32,
+)
 from ._types import Branch, Counts, EdgeKind, JournalInfo, Violation
-
-_U32_MAX = 0xFFFFFFFF
-_I32_MIN, _I32_MAX = -(2**31), 2**31 - 1
-_I64_MAX = 2**63 - 1
-
-PathLike = Union[str, bytes, "os.PathLike[str]", "os.PathLike[bytes]"]
-Seed = Optional[Tuple[int, int, Union[EdgeKind, int, str]]]
-
-
-def _check(status: int, violation=None) -> None:
-    """Raise the exception matching a failed status."""
-    if status != _c.PAM_OK:
-        raise _from_status(status, violation)
 
 
 def _violation_of(record) -> Optional[Violation]:
@@ -42,176 +46,7 @@ def _new_violation():
     return record
 
 
-# --- input conversion ----------------------------------------------------------
-
-
-def _float_array(values, name: str, columns: int) -> np.ndarray:
-    """values as a C-contiguous float64 array of shape (n, columns)."""
-    array = np.asarray(values)
-    if array.size == 0 and array.dtype == object:
-        array = array.astype(np.float64)
-    if array.dtype.kind not in "biuf":
-        raise TypeError(f"{name} must hold real numbers, not {array.dtype}")
-    array = np.ascontiguousarray(array, dtype=np.float64)
-    if array.size == 0 and array.ndim == 1:
-        array = array.reshape(0, columns)
-    if array.ndim != 2 or array.shape[1] != columns:
-        raise ValueError(f"{name} must have shape (n, {columns}), not {array.shape}")
-    return array
-
-
-def _index_array(values, name: str, *, negative=ValueError) -> np.ndarray:
-    """values as a C-contiguous 1-D uint32 array of ids.
-
-    Negative entries raise `negative` (a ValueError or OutOfRangeError
-    class); entries above the uint32 range raise the same.
-    """
-    array = np.asarray(values)
-    if array.size == 0:
-        return np.zeros(0, dtype=np.uint32)
-    if array.dtype.kind not in "iu":
-        raise TypeError(f"{name} must hold integers, not {array.dtype}")
-    if array.ndim != 1:
-        raise ValueError(f"{name} must be one-dimensional, not of shape {array.shape}")
-    low, high = int(array.min()), int(array.max())
-    if low < 0:
-        raise negative(f"{name} holds the negative id {low}")
-    if high > _U32_MAX:
-        raise negative(f"{name} holds the id {high}, beyond the uint32 range")
-    return np.ascontiguousarray(array, dtype=np.uint32)
-
-
-def _faces_arrays(faces) -> Tuple[np.ndarray, np.ndarray]:
-    """Face sizes and flat indices from an (m, k) integer array or a
-    sequence of vertex-index sequences."""
-    if isinstance(faces, np.ndarray) and faces.ndim == 2:
-        if faces.dtype.kind not in "iu":
-            raise TypeError(f"faces must hold integers, not {faces.dtype}")
-        sizes = np.full(faces.shape[0], faces.shape[1], dtype=np.uint32)
-        return sizes, _index_array(faces.reshape(-1), "faces")
-    if isinstance(faces, np.ndarray) and faces.ndim != 1:
-        raise ValueError(f"a face array must have shape (m, 3) or (m, 4), not {faces.shape}")
-    if isinstance(faces, (str, bytes)):
-        raise TypeError("faces must be a sequence of vertex-index sequences")
-    sizes: List[int] = []
-    flat: List[np.ndarray] = []
-    for i, face in enumerate(faces):
-        corners = np.asarray(face)
-        if corners.ndim != 1:
-            raise ValueError(f"face {i} must be a sequence of vertex indices")
-        sizes.append(corners.size)
-        flat.append(_index_array(corners, f"face {i}"))
-    indices = np.concatenate(flat) if flat else np.zeros(0, dtype=np.uint32)
-    return np.asarray(sizes, dtype=np.uint32), np.ascontiguousarray(indices, dtype=np.uint32)
-
-
-def _label_options(seed: Seed):
-    """A pam_label_options for a seed (a, b, kind), or None for no seed."""
-    if seed is None:
-        return None
-    try:
-        a, b, kind = seed
-    except (TypeError, ValueError):
-        raise TypeError("seed must be None or a tuple (vertex_a, vertex_b, kind)") from None
-    a, b = operator.index(a), operator.index(b)
-    for name, vertex in (("vertex_a", a), ("vertex_b", b)):
-        if not 0 <= vertex <= _I64_MAX:
-            # The library reports seeds naming no vertex the same way.
-            raise InvalidArgumentError(f"seed {name} {vertex} is not a vertex id")
-    if isinstance(kind, str):
-        try:
-            kind = EdgeKind[kind.upper()]
-        except KeyError:
-            raise ValueError(f"seed kind must be 'rib' or 'spine', not {kind!r}") from None
-    kind = EdgeKind(operator.index(kind))
-    options = _c.pam_label_options()
-    _c.pam_label_options_init(options)
-    options.seed_vertex_a = a
-    options.seed_vertex_b = b
-    options.seed_kind = int(kind)
-    return options
-
-
-def _u32(value, name: str) -> int:
-    value = operator.index(value)
-    if not 0 <= value <= _U32_MAX:
-        raise ValueError(f"{name} must be in [0, {_U32_MAX}], not {value}")
-    return value
-
-
-def _c_int(value, name: str) -> int:
-    value = operator.index(value)
-    if not _I32_MIN <= value <= _I32_MAX:
-        raise ValueError(f"{name} must fit a C int, not {value}")
-    return value
-
-
-def _real(value, name: str) -> float:
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a real number, not {type(value).__name__}") from None
-
-
-def _point3(values, name: str) -> np.ndarray:
-    """values as a C-contiguous float64 array of shape (3,)."""
-    point = np.asarray(values)
-    if point.dtype.kind not in "biuf":
-        raise TypeError(f"{name} must hold real numbers, not {point.dtype}")
-    if point.shape != (3,):
-        raise ValueError(f"{name} must have shape (3,), not {point.shape}")
-    return np.ascontiguousarray(point, dtype=np.float64)
-
-
-def _path(path: PathLike):
-    path = os.fspath(path)
-    if (b"\0" if isinstance(path, bytes) else "\0") in path:
-        raise ValueError("path contains a NUL character")
-    return path
-
-
 # --- the mesh ------------------------------------------------------------------------
-
-
-class _OwnedHandle:
-    """Ownership of one library handle: `close()` (or leaving a `with` block,
-    or garbage collection) frees it with the class's `_destroy` function;
-    later use raises ValueError naming the class."""
-
-    __slots__ = ()
-    _destroy = ""  # name of the capi function that frees the handle
-
-    @property
-    def _h(self):
-        handle = self._handle
-        if handle is None:
-            raise ValueError(f"operation on a closed pamesh.{type(self).__name__}")
-        return handle
-
-    @property
-    def closed(self) -> bool:
-        return self._handle is None
-
-    def close(self) -> None:
-        """Free the handle now. Further use raises ValueError; closing twice is harmless."""
-        handle, self._handle = self._handle, None
-        if handle is not None:
-            getattr(_c, self._destroy)(handle)
-
-    def __enter__(self):
-        self._h
-        return self
-
-    def __exit__(self, *exc_info) -> None:
-        self.close()
-
-    def __del__(self) -> None:
-        handle = getattr(self, "_handle", None)
-        if handle is not None:
-            self._handle = None
-            destroy = getattr(_c, self._destroy, None)
-            if destroy is not None:  # None during interpreter shutdown
-                destroy(handle)
 
 
 class Mesh(_OwnedHandle):
@@ -293,31 +128,38 @@ class Mesh(_OwnedHandle):
         return cls._adopt(handle)
 
     @classmethod
-    def capsule(cls, rib_loops: int = 4, spines: int = 8, radius: float = 1.0,
-                length: float = 4.0) -> "Mesh":
+    def capsule(cls, rib_loops: Optional[int] = None, spines: Optional[int] = None,
+                radius: Optional[float] = None, length: Optional[float] = None) -> "Mesh":
         """The capsule of Figure 4b along the z axis: `rib_loops` loops of
-        `spines` vertices between two polar fans."""
+        `spines` vertices between two polar fans, `length` between the poles.
+        Each option None is the library's default (pam_capsule_options_init,
+        see pam.h). InvalidArgumentError for rib_loops < 1, spines < 3 or a
+        radius or length that is not positive."""
         options = _c.pam_capsule_options()
         _c.pam_capsule_options_init(options)
-        options.rib_loops = _u32(rib_loops, "rib_loops")
-        options.spines = _u32(spines, "spines")
-        options.radius = _real(radius, "radius")
-        options.length = _real(length, "length")
+        options.rib_loops = _u32(rib_loops, "rib_loops", default=options.rib_loops)
+        options.spines = _u32(spines, "spines", default=options.spines)
+        options.radius = _real(radius, "radius", default=options.radius)
+        options.length = _real(length, "length", default=options.length)
         return cls._create(_c.pam_mesh_create_capsule(options))
 
     @classmethod
-    def torus(cls, major_segments: int = 16, minor_segments: int = 8, major_radius: float = 2.0,
-              minor_radius: float = 0.5, ribs_around_tube: bool = True) -> "Mesh":
+    def torus(cls, major_segments: Optional[int] = None, minor_segments: Optional[int] = None,
+              major_radius: Optional[float] = None, minor_radius: Optional[float] = None,
+              ribs_around_tube: Optional[bool] = None) -> "Mesh":
         """A quad torus around the z axis (Figure 4a). With ribs_around_tube
         the rib loops are the small circles around the tube (a skeleton cycle
-        of major_segments nodes), otherwise they run around the z axis."""
+        of major_segments nodes), otherwise they run around the z axis. Each
+        option None is the library's default (pam_torus_options_init, see
+        pam.h). InvalidArgumentError for fewer than 3 segments or radii
+        outside 0 < minor_radius < major_radius."""
         options = _c.pam_torus_options()
         _c.pam_torus_options_init(options)
-        options.major_segments = _u32(major_segments, "major_segments")
-        options.minor_segments = _u32(minor_segments, "minor_segments")
-        options.major_radius = _real(major_radius, "major_radius")
-        options.minor_radius = _real(minor_radius, "minor_radius")
-        options.ribs_around_tube = 1 if ribs_around_tube else 0
+        options.major_segments = _u32(major_segments, "major_segments", default=options.major_segments)
+        options.minor_segments = _u32(minor_segments, "minor_segments", default=options.minor_segments)
+        options.major_radius = _real(major_radius, "major_radius", default=options.major_radius)
+        options.minor_radius = _real(minor_radius, "minor_radius", default=options.minor_radius)
+        options.ribs_around_tube = _flag(ribs_around_tube, options.ribs_around_tube)
         return cls._create(_c.pam_mesh_create_torus(options))
 
     @classmethod
@@ -329,15 +171,20 @@ class Mesh(_OwnedHandle):
         )
 
     @classmethod
-    def junction(cls, arc_vertices: int = 3, loops_per_branch: int = 3, branch_length: float = 3.0,
-                 radius: float = 0.6) -> "Mesh":
-        """Three capped branches meeting at a junction (Figure 4d)."""
+    def junction(cls, arc_vertices: Optional[int] = None, loops_per_branch: Optional[int] = None,
+                 branch_length: Optional[float] = None, radius: Optional[float] = None) -> "Mesh":
+        """Three capped branches meeting at a junction (Figure 4d), each with
+        `loops_per_branch` rib loops of 2 * (arc_vertices + 1) vertices. Each
+        option None is the library's default (pam_junction_options_init, see
+        pam.h). InvalidArgumentError for counts below 1 or a length or radius
+        that is not positive."""
         options = _c.pam_junction_options()
         _c.pam_junction_options_init(options)
-        options.arc_vertices = _u32(arc_vertices, "arc_vertices")
-        options.loops_per_branch = _u32(loops_per_branch, "loops_per_branch")
-        options.branch_length = _real(branch_length, "branch_length")
-        options.radius = _real(radius, "radius")
+        options.arc_vertices = _u32(arc_vertices, "arc_vertices", default=options.arc_vertices)
+        options.loops_per_branch = _u32(loops_per_branch, "loops_per_branch",
+                                        default=options.loops_per_branch)
+        options.branch_length = _real(branch_length, "branch_length", default=options.branch_length)
+        options.radius = _real(radius, "radius", default=options.radius)
         return cls._create(_c.pam_mesh_create_junction(options))
 
     @classmethod
@@ -366,7 +213,7 @@ class Mesh(_OwnedHandle):
     def __deepcopy__(self, memo) -> "Mesh":
         return self.clone()
 
-    # --- lifetime: close(), with, closed (_OwnedHandle) ----------------------------
+    # --- lifetime: close(), with, closed (_handle._OwnedHandle) -------------------
 
     def __repr__(self) -> str:
         if self._handle is None:
@@ -610,17 +457,18 @@ class Mesh(_OwnedHandle):
 
     # --- validation ------------------------------------------------------------------
 
-    def validate(self, check_positions: bool = True, *,
-                 allow_rib_boundaries: bool = False) -> Optional[Violation]:
+    def validate(self, check_positions: Optional[bool] = None, *,
+                 allow_rib_boundaries: Optional[bool] = None) -> Optional[Violation]:
         """None for a valid PAM, else the first Violation found. With
         check_positions, NaN/infinite coordinates count as violations. With
         allow_rib_boundaries, an open PAM (after incise, or a branch) is
         accepted: boundary loops of rib edges and nothing else open; without
-        it an open mesh reports Rule.OPEN_BOUNDARY."""
+        it an open mesh reports Rule.OPEN_BOUNDARY. None is the library's
+        default (pam_validate_options_init, see pam.h)."""
         options = _c.pam_validate_options()
         _c.pam_validate_options_init(options)
-        options.check_positions = 1 if check_positions else 0
-        options.allow_rib_boundaries = 1 if allow_rib_boundaries else 0
+        options.check_positions = _flag(check_positions, options.check_positions)
+        options.allow_rib_boundaries = _flag(allow_rib_boundaries, options.allow_rib_boundaries)
         violation = _new_violation()
         status = _c.pam_mesh_validate(violation, self._h, options)
         if status == _c.PAM_ERR_NOT_PAM:
@@ -870,15 +718,16 @@ class Mesh(_OwnedHandle):
             raise InvalidArgumentError(f"subdivide_polar: levels must be between 1 and 6, not {levels}")
         _check(_c.pam_mesh_subdivide_polar(self._h, levels))
 
-    def simplify(self, target_faces: int = 0, max_removals: Optional[int] = None,
-                 regions: bool = True, coregions: bool = True) -> int:
+    def simplify(self, target_faces: Optional[int] = None, max_removals: Optional[int] = None,
+                 regions: Optional[bool] = None, coregions: Optional[bool] = None) -> int:
         """Simplification (§5): contract annular regions (`regions`) and
         co-regions (`coregions`), the one with the shortest longest spine
         (region) or rib (co-region) first, until at most `target_faces`
         faces remain (0: no face target) or `max_removals` contractions are
-        done (None: no limit). Polar regions are never contracted, so no
-        branch of the skeleton vanishes; a contraction that would break the
-        PAM is skipped. Returns the number of contractions done.
+        done. Polar regions are never contracted, so no branch of the
+        skeleton vanishes; a contraction that would break the PAM is
+        skipped. Returns the number of contractions done. Each option None
+        is the library's default (pam_simplify_options_init, see pam.h).
 
         Ids are renumbered. Raises InvalidArgumentError for bad options and
         NotPamError for an open or invalid PAM; the mesh and journal are
@@ -886,17 +735,17 @@ class Mesh(_OwnedHandle):
         restores the input bit for bit. Cost O(rounds * n log n)."""
         options = _c.pam_simplify_options()
         _c.pam_simplify_options_init(options)
-        options.target_faces = _u32(target_faces, "target_faces")
-        if max_removals is not None:
-            options.max_removals = _u32(max_removals, "max_removals")
-        options.regions = 1 if regions else 0
-        options.coregions = 1 if coregions else 0
+        options.target_faces = _u32(target_faces, "target_faces", default=options.target_faces)
+        options.max_removals = _u32(max_removals, "max_removals", default=options.max_removals)
+        options.regions = _flag(regions, options.regions)
+        options.coregions = _flag(coregions, options.coregions)
         status, removed = _c.pam_mesh_simplify(self._h, options)
         _check(status)
         return removed
 
-    def refit(self, positions=None, triangles=None, iterations: int = 5, step: float = 0.5,
-              keep_poles: bool = True, fit_rounds: int = 4) -> None:
+    def refit(self, positions=None, triangles=None, iterations: Optional[int] = None,
+              step: Optional[float] = None, keep_poles: Optional[bool] = None,
+              fit_rounds: Optional[int] = None) -> None:
         """Refit (§5): move every free vertex onto the closed source triangle
         mesh (positions (n, 3) real numbers, triangles (m, 3) integer vertex
         indices; both None: the source kept with the mesh, see `source`) and
@@ -906,6 +755,8 @@ class Mesh(_OwnedHandle):
         rounds of a least-squares fit along the vertex normals pull the faces
         onto the source (0: the paper's on-surface refit). With `keep_poles`
         the poles are neither moved nor projected. Only positions change.
+        Each option None is the library's default (pam_refit_options_init,
+        see pam.h).
 
         Raises TypeError/ValueError for arrays of the wrong type or shape
         (before the library is called), InvalidArgumentError (options,
@@ -913,18 +764,16 @@ class Mesh(_OwnedHandle):
         NonFiniteError (the source), NotPamError (an open or invalid PAM);
         the mesh and journal are then unchanged. One journal step. Cost
         O((iterations + fit_rounds) * (V + m) log(V + m))."""
-        from ._convert import _mesh_arrays  # _convert imports this module
-
         if (positions is None) != (triangles is None):
             raise ValueError("refit takes both positions and triangles, or neither (the kept source)")
         if positions is not None:
             positions, triangles = _mesh_arrays(positions, triangles)
         options = _c.pam_refit_options()
         _c.pam_refit_options_init(options)
-        options.iterations = _u32(iterations, "iterations")
-        options.step = _real(step, "step")
-        options.keep_poles = 1 if keep_poles else 0
-        options.fit_rounds = _u32(fit_rounds, "fit_rounds")
+        options.iterations = _u32(iterations, "iterations", default=options.iterations)
+        options.step = _real(step, "step", default=options.step)
+        options.keep_poles = _flag(keep_poles, options.keep_poles)
+        options.fit_rounds = _u32(fit_rounds, "fit_rounds", default=options.fit_rounds)
         _check(_c.pam_mesh_refit(self._h, positions, triangles, options))
 
     # --- the kept source mesh ------------------------------------------------------------
@@ -964,8 +813,6 @@ class Mesh(_OwnedHandle):
         InvalidMeshError (open, non-manifold, ...), NonFiniteError,
         InvalidArgumentError (indices), TypeError/ValueError (shapes); the
         kept source is then unchanged. No journal step."""
-        from ._convert import _mesh_arrays  # _convert imports this module
-
         if positions is None and triangles is None:
             _check(_c.pam_mesh_set_source(self._h, None, None))
             return
@@ -981,17 +828,19 @@ class Mesh(_OwnedHandle):
     # --- quad export (§5, Figure 10) ------------------------------------------------------
 
     @staticmethod
-    def _quad_options(levels: int, limit: bool):
-        levels = operator.index(levels)
-        if not 0 <= levels <= _U32_MAX:
-            raise InvalidArgumentError(f"catmull_clark_levels must be between 0 and 4, not {levels}")
+    def _quad_options(levels: Optional[int], limit: Optional[bool]):
         options = _c.pam_quad_options()
         _c.pam_quad_options_init(options)
-        options.catmull_clark_levels = levels
-        options.limit_positions = 1 if limit else 0
+        if levels is not None:
+            levels = operator.index(levels)
+            if not 0 <= levels <= _U32_MAX:
+                raise InvalidArgumentError(f"catmull_clark_levels must be between 0 and 4, not {levels}")
+            options.catmull_clark_levels = levels
+        options.limit_positions = _flag(limit, options.limit_positions)
         return options
 
-    def quad_mesh(self, levels: int = 1, limit: bool = False) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def quad_mesh(self, levels: Optional[int] = None,
+                  limit: Optional[bool] = None) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The mesh for tools that dislike poles (§5, Figure 10): every pole
         fan of valence >= 5 rebuilt from quads (at most two triangles per
         such pole remain; original vertices keep their ids), then `levels`
@@ -1001,7 +850,8 @@ class Mesh(_OwnedHandle):
         Returns (positions (n, 3) float64, face sizes (f,) uint32, flat
         indices uint32). This mesh is not changed. Raises
         InvalidArgumentError (levels, limit with 0 levels) and NotPamError
-        (an open or invalid PAM). Cost O(4^levels * faces)."""
+        (an open or invalid PAM). levels and limit None are the library's
+        defaults (pam_quad_options_init, see pam.h). Cost O(4^levels * faces)."""
         options = self._quad_options(levels, limit)
         handle = self._h
         status, vertices, faces, indices = _c.pam_mesh_get_quad_mesh(None, None, None, handle, options)
@@ -1013,7 +863,7 @@ class Mesh(_OwnedHandle):
         _check(status)
         return positions, sizes, corners
 
-    def export_quads(self, path: PathLike, levels: int = 1, limit: bool = False) -> None:
+    def export_quads(self, path: PathLike, levels: Optional[int] = None, limit: Optional[bool] = None) -> None:
         """Write quad_mesh(levels, limit) as OBJ, PLY or OFF (by extension);
         a failure leaves any previous file intact. Raises as quad_mesh, and
         PamIOError (extension, unwritable path)."""
@@ -1025,24 +875,24 @@ class Mesh(_OwnedHandle):
         """Save as OBJ, PLY or OFF (by extension). Labels are recomputed on load."""
         _check(_c.pam_mesh_save(self._h, _path(path)))
 
-    def export_gltf(self, path: PathLike, region_colors: bool = True,
+    def export_gltf(self, path: PathLike, region_colors: Optional[bool] = None,
                     binary: Optional[bool] = None, rig=None) -> None:
         """Export glTF 2.0 (triangulated, with normals, optionally coloured
-        by region). binary None chooses by extension (.glb binary, .gltf text).
+        by region). binary None is the library's default, which chooses by
+        extension (.glb binary, .gltf text); region_colors None is the
+        library's default (pam_gltf_options_init, see pam.h).
 
         With a pamesh.Rig the file also holds a skin: joint j is node 1 + j
         (translated from its parent), inverse bind matrices undo the rest
         positions, and every vertex has JOINTS_0 and WEIGHTS_0. Raises
         InvalidArgumentError (a rig with another vertex count; nothing is
         written) and PamIOError."""
-        from ._rig import Rig  # _rig imports this module
-
         options = _c.pam_gltf_options()
         _c.pam_gltf_options_init(options)
-        options.region_colors = 1 if region_colors else 0
-        options.binary = -1 if binary is None else (1 if binary else 0)
+        options.region_colors = _flag(region_colors, options.region_colors)
+        options.binary = _flag(binary, options.binary)
         if rig is not None:
-            if not isinstance(rig, Rig):
+            if not isinstance(rig, _RigHandle):
                 raise TypeError(f"rig must be None or a pamesh.Rig, not {type(rig).__name__}")
             # `rig` stays referenced here until the call returns.
             options.rig = rig._h
@@ -1163,13 +1013,15 @@ def load(path: PathLike, seed: Seed = None) -> Mesh:
     return Mesh.load(path, seed=seed)
 
 
-def capsule(rib_loops: int = 4, spines: int = 8, radius: float = 1.0, length: float = 4.0) -> Mesh:
+def capsule(rib_loops: Optional[int] = None, spines: Optional[int] = None, radius: Optional[float] = None,
+            length: Optional[float] = None) -> Mesh:
     """See Mesh.capsule."""
     return Mesh.capsule(rib_loops, spines, radius, length)
 
 
-def torus(major_segments: int = 16, minor_segments: int = 8, major_radius: float = 2.0,
-          minor_radius: float = 0.5, ribs_around_tube: bool = True) -> Mesh:
+def torus(major_segments: Optional[int] = None, minor_segments: Optional[int] = None,
+          major_radius: Optional[float] = None, minor_radius: Optional[float] = None,
+          ribs_around_tube: Optional[bool] = None) -> Mesh:
     """See Mesh.torus."""
     return Mesh.torus(major_segments, minor_segments, major_radius, minor_radius, ribs_around_tube)
 
@@ -1184,7 +1036,7 @@ def branch(rib_loops: int, spines: int, radius: float = 0.5, length: float = 2.0
     return Mesh.branch(rib_loops, spines, radius, length)
 
 
-def junction(arc_vertices: int = 3, loops_per_branch: int = 3, branch_length: float = 3.0,
-             radius: float = 0.6) -> Mesh:
+def junction(arc_vertices: Optional[int] = None, loops_per_branch: Optional[int] = None,
+             branch_length: Optional[float] = None, radius: Optional[float] = None) -> Mesh:
     """See Mesh.junction."""
     return Mesh.junction(arc_vertices, loops_per_branch, branch_length, radius)

@@ -15,26 +15,23 @@ from typing import Optional, Tuple
 import numpy as np
 
 from . import capi as _c
-from ._errors import OutOfRangeError, _from_status
-from ._mesh import Mesh, _OwnedHandle, _real, _u32
-
-_U32_MAX = 0xFFFFFFFF
-
-
-def _check(status: int) -> None:
-    if status != _c.PAM_OK:
-        raise _from_status(status)
+from ._errors import OutOfRangeError, _check
+from ._handle import _RigHandle
+from ._inputs import _U32_MAX, _real, _u32
+from ._mesh import Mesh
 
 
-class Rig(_OwnedHandle):
+class Rig(_RigHandle):
     """The rig of a PAM (§5): joints, their hierarchy and the skin weights.
 
-    Rig(mesh, root_vertex=None, straight_angle=164.0, branch_collapses=2)
+    Rig(mesh, root_vertex=None, straight_angle=None, branch_collapses=None)
     roots the joint hierarchy at the skeleton node holding `root_vertex`
     (None: the skeleton's centre, so every tip is a leaf), collapses joints
     straighter than `straight_angle` degrees (in (0, 180]) and moves each
-    branching joint up to `branch_collapses` nodes towards the root. Joints
-    are numbered parents first; joint 0 is the root.
+    branching joint up to `branch_collapses` nodes towards the root; None
+    for either is the library's default (pam_rig_options_init, see pam.h;
+    the paper's threshold for the angle). Joints are numbered parents first;
+    joint 0 is the root.
 
     Raises TypeError (not a Mesh), OutOfRangeError (root_vertex is not a
     vertex), InvalidArgumentError (straight_angle outside (0, 180]) and
@@ -43,10 +40,9 @@ class Rig(_OwnedHandle):
     """
 
     __slots__ = ("_handle", "__weakref__")
-    _destroy = "pam_rig_destroy"
 
-    def __init__(self, mesh: Mesh, root_vertex: Optional[int] = None, straight_angle: float = 164.0,
-                 branch_collapses: int = 2) -> None:
+    def __init__(self, mesh: Mesh, root_vertex: Optional[int] = None, straight_angle: Optional[float] = None,
+                 branch_collapses: Optional[int] = None) -> None:
         self._handle = None
         if not isinstance(mesh, Mesh):
             raise TypeError(f"mesh must be a pamesh.Mesh, not {type(mesh).__name__}")
@@ -58,13 +54,14 @@ class Rig(_OwnedHandle):
             if not 0 <= root < _U32_MAX:
                 raise OutOfRangeError(f"root_vertex {root} is not a vertex id")
             options.root_vertex = root
-        options.straight_angle_degrees = _real(straight_angle, "straight_angle")
-        options.branch_collapses = _u32(branch_collapses, "branch_collapses")
+        options.straight_angle_degrees = _real(straight_angle, "straight_angle",
+                                               default=options.straight_angle_degrees)
+        options.branch_collapses = _u32(branch_collapses, "branch_collapses", default=options.branch_collapses)
         status, handle = _c.pam_rig_create(mesh._h, options)
         _check(status)
         self._handle = handle
 
-    # --- lifetime: close(), with, closed (_OwnedHandle) ----------------------------
+    # --- lifetime: close(), with, closed (_handle._OwnedHandle) -------------------
 
     def __repr__(self) -> str:
         if self._handle is None:
