@@ -164,3 +164,19 @@ func uint32(_ value: Int, _ name: String) throws -> UInt32 {
     }
     return v
 }
+
+// Option defaults are defined once, in libpam: an argument left nil keeps
+// the value `pam_<x>_options_init` put into the options struct, passed here
+// as `libraryDefault`.
+
+/// `value` as a `uint32_t`, or `libraryDefault` when it is nil.
+func uint32(_ value: Int?, _ name: String, default libraryDefault: UInt32) throws -> UInt32 {
+    guard let value else { return libraryDefault }
+    return try uint32(value, name)
+}
+
+/// A C `int` flag: 1 or 0, or `libraryDefault` when `value` is nil.
+func flag(_ value: Bool?, default libraryDefault: Int32) -> Int32 {
+    guard let value else { return libraryDefault }
+    return value ? 1 : 0
+}

@@ -105,36 +105,38 @@ public final class Mesh {
 
     /// The capsule of Figure 4b: `ribLoops` rib loops of `spines` vertices
     /// each along the z axis, capped by two polar fans. It has
-    /// 2·spines triangles and (ribLoops − 1)·spines quads.
+    /// 2·spines triangles and (ribLoops − 1)·spines quads. Each argument
+    /// left nil is the library's default (`pam_capsule_options_init`, see pam.h).
     /// - Throws: `.invalidArgument` for ribLoops < 1, spines < 3, or a
     ///   non-positive radius or length.
-    public static func capsule(ribLoops: Int = 4, spines: Int = 8,
-                               radius: Double = 1, length: Double = 4) throws -> Mesh {
+    public static func capsule(ribLoops: Int? = nil, spines: Int? = nil,
+                               radius: Double? = nil, length: Double? = nil) throws -> Mesh {
         var o = pam_capsule_options()
         pam_capsule_options_init(&o)
-        o.rib_loops = try uint32(ribLoops, "ribLoops")
-        o.spines = try uint32(spines, "spines")
-        o.radius = radius
-        o.length = length
+        o.rib_loops = try uint32(ribLoops, "ribLoops", default: o.rib_loops)
+        o.spines = try uint32(spines, "spines", default: o.spines)
+        o.radius = radius ?? o.radius
+        o.length = length ?? o.length
         return Mesh(handle: try create { pam_mesh_create_capsule($0, &o) })
     }
 
     /// A quad torus (Figure 4a) around the z axis. With `ribsAroundTube` the
     /// rib loops are the small circles around the tube (the skeleton is a
     /// cycle of `majorSegments` nodes); otherwise they run around the z axis
-    /// (a cycle of `minorSegments` nodes).
+    /// (a cycle of `minorSegments` nodes). Each argument left nil is the
+    /// library's default (`pam_torus_options_init`, see pam.h).
     /// - Throws: `.invalidArgument` for fewer than 3 segments or radii
     ///   outside 0 < minorRadius < majorRadius.
-    public static func torus(majorSegments: Int = 16, minorSegments: Int = 8,
-                             majorRadius: Double = 2, minorRadius: Double = 0.5,
-                             ribsAroundTube: Bool = true) throws -> Mesh {
+    public static func torus(majorSegments: Int? = nil, minorSegments: Int? = nil,
+                             majorRadius: Double? = nil, minorRadius: Double? = nil,
+                             ribsAroundTube: Bool? = nil) throws -> Mesh {
         var o = pam_torus_options()
         pam_torus_options_init(&o)
-        o.major_segments = try uint32(majorSegments, "majorSegments")
-        o.minor_segments = try uint32(minorSegments, "minorSegments")
-        o.major_radius = majorRadius
-        o.minor_radius = minorRadius
-        o.ribs_around_tube = ribsAroundTube ? 1 : 0
+        o.major_segments = try uint32(majorSegments, "majorSegments", default: o.major_segments)
+        o.minor_segments = try uint32(minorSegments, "minorSegments", default: o.minor_segments)
+        o.major_radius = majorRadius ?? o.major_radius
+        o.minor_radius = minorRadius ?? o.minor_radius
+        o.ribs_around_tube = flag(ribsAroundTube, default: o.ribs_around_tube)
         return Mesh(handle: try create { pam_mesh_create_torus($0, &o) })
     }
 
@@ -147,14 +149,18 @@ public final class Mesh {
     /// Three branches meeting at a junction (Figure 4d): the skeleton has one
     /// junction node of degree 3 and three pole leaves. Each branch has
     /// `loopsPerBranch` rib loops of 2·(arcVertices + 1) vertices and a cap.
-    public static func junction(arcVertices: Int = 3, loopsPerBranch: Int = 3,
-                                branchLength: Double = 3, radius: Double = 0.6) throws -> Mesh {
+    /// Each argument left nil is the library's default
+    /// (`pam_junction_options_init`, see pam.h).
+    /// - Throws: `.invalidArgument` for counts below 1 or a non-positive
+    ///   length or radius.
+    public static func junction(arcVertices: Int? = nil, loopsPerBranch: Int? = nil,
+                                branchLength: Double? = nil, radius: Double? = nil) throws -> Mesh {
         var o = pam_junction_options()
         pam_junction_options_init(&o)
-        o.arc_vertices = try uint32(arcVertices, "arcVertices")
-        o.loops_per_branch = try uint32(loopsPerBranch, "loopsPerBranch")
-        o.branch_length = branchLength
-        o.radius = radius
+        o.arc_vertices = try uint32(arcVertices, "arcVertices", default: o.arc_vertices)
+        o.loops_per_branch = try uint32(loopsPerBranch, "loopsPerBranch", default: o.loops_per_branch)
+        o.branch_length = branchLength ?? o.branch_length
+        o.radius = radius ?? o.radius
         return Mesh(handle: try create { pam_mesh_create_junction($0, &o) })
     }
 
@@ -386,14 +392,16 @@ public final class Mesh {
     ///   - allowRibBoundaries: accept an open PAM (after `incise(path:)`, or
     ///     a `branch`): boundary loops of rib edges and nothing else open.
     ///     Without it an open mesh reports `.openBoundary`.
+    ///   Either left nil is the library's default (`pam_validate_options_init`,
+    ///   see pam.h).
     /// - Returns: nil for a valid PAM, else the first violation found.
     /// - Throws: `PAMError` only when the check itself fails.
     /// - Complexity: O(n).
-    public func validate(checkPositions: Bool = true, allowRibBoundaries: Bool = false) throws -> Violation? {
+    public func validate(checkPositions: Bool? = nil, allowRibBoundaries: Bool? = nil) throws -> Violation? {
         var options = pam_validate_options()
         pam_validate_options_init(&options)
-        options.check_positions = checkPositions ? 1 : 0
-        options.allow_rib_boundaries = allowRibBoundaries ? 1 : 0
+        options.check_positions = flag(checkPositions, default: options.check_positions)
+        options.allow_rib_boundaries = flag(allowRibBoundaries, default: options.allow_rib_boundaries)
         var v = pam_violation()
         pam_violation_init(&v)
         let status = pam_mesh_validate(&v, handle, &options)
@@ -712,19 +720,21 @@ public final class Mesh {
 
     /// Exports glTF 2.0 (triangulated, with normals).
     /// - Parameters:
-    ///   - regionColors: colour each region distinctly (COLOR_0).
-    ///   - binary: nil chooses by extension (.glb binary, .gltf text).
+    ///   - regionColors: colour each region distinctly (COLOR_0); nil is the
+    ///     library's default (`pam_gltf_options_init`, see pam.h).
+    ///   - binary: nil is the library's default, which chooses by extension
+    ///     (.glb binary, .gltf text).
     ///   - rig: also write this rig as a skin (joint nodes, inverse bind
     ///     matrices, JOINTS_0 and WEIGHTS_0); it must have this mesh's
     ///     vertex count.
     /// - Throws: `.io` on failure, `.invalidArgument` for a rig made for
     ///   another vertex count (nothing is written).
-    public func exportGLTF(to path: String, regionColors: Bool = true, binary: Bool? = nil,
+    public func exportGLTF(to path: String, regionColors: Bool? = nil, binary: Bool? = nil,
                            rig: Rig? = nil) throws {
         var options = pam_gltf_options()
         pam_gltf_options_init(&options)
-        options.region_colors = regionColors ? 1 : 0
-        options.binary = binary.map { $0 ? 1 : 0 } ?? -1
+        options.region_colors = flag(regionColors, default: options.region_colors)
+        options.binary = flag(binary, default: options.binary)
         try withExtendedLifetime(rig) {
             options.rig = rig?.handle
             try check(pam_mesh_export_gltf(handle, path, &options))

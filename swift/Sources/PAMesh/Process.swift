@@ -8,10 +8,11 @@ extension Mesh {
     /// Simplification (§5): contracts annular regions (`regions`) and
     /// co-regions (`coregions`), the one with the shortest longest spine
     /// (region) or rib (co-region) first, until at most `targetFaces` faces
-    /// remain (0: no face target) or `maxRemovals` contractions are done
-    /// (nil: no limit). Polar regions are never contracted, so no branch of
-    /// the skeleton vanishes; a contraction that would break the PAM is
-    /// skipped. Ids are renumbered.
+    /// remain (0: no face target) or `maxRemovals` contractions are done.
+    /// Polar regions are never contracted, so no branch of the skeleton
+    /// vanishes; a contraction that would break the PAM is skipped. Ids are
+    /// renumbered. Each argument left nil is the library's default
+    /// (`pam_simplify_options_init`, see pam.h).
     /// - Returns: the number of contractions done.
     /// - Throws: `.invalidArgument` for counts a `uint32_t` cannot hold or
     ///   options the library refuses, `.notPAM` for an open or invalid PAM;
@@ -19,14 +20,14 @@ extension Mesh {
     /// - Complexity: O(rounds · n log n); one journal step (a snapshot), so
     ///   one `undo()` restores the input bit for bit.
     @discardableResult
-    public func simplify(targetFaces: Int = 0, maxRemovals: Int? = nil,
-                         regions: Bool = true, coregions: Bool = true) throws -> Int {
+    public func simplify(targetFaces: Int? = nil, maxRemovals: Int? = nil,
+                         regions: Bool? = nil, coregions: Bool? = nil) throws -> Int {
         var o = pam_simplify_options()
         pam_simplify_options_init(&o)
-        o.target_faces = try uint32(targetFaces, "targetFaces")
-        if let maxRemovals { o.max_removals = try uint32(maxRemovals, "maxRemovals") }
-        o.regions = regions ? 1 : 0
-        o.coregions = coregions ? 1 : 0
+        o.target_faces = try uint32(targetFaces, "targetFaces", default: o.target_faces)
+        o.max_removals = try uint32(maxRemovals, "maxRemovals", default: o.max_removals)
+        o.regions = flag(regions, default: o.regions)
+        o.coregions = flag(coregions, default: o.coregions)
         var removed: UInt32 = 0
         try check(pam_mesh_simplify(&removed, handle, &o))
         return Int(removed)
@@ -40,13 +41,15 @@ extension Mesh {
     /// rounds of a least-squares fit along the vertex normals pull the faces
     /// onto the source (0: the paper's on-surface refit). With `keepPoles`
     /// the poles are neither moved nor projected. Only positions change.
+    /// Each option left nil is the library's default (`pam_refit_options_init`,
+    /// see pam.h).
     /// - Throws: `.invalidArgument` (a triangle array whose length is not a
     ///   multiple of 3, options, indices), `.invalidMesh` or `.nonFinite`
     ///   (the source), `.notPAM` (an open or invalid PAM); the mesh and
     ///   journal are then unchanged.
     /// - Complexity: O((iterations + fitRounds) · (V + m) log(V + m)); one journal step.
-    public func refit(positions: [SIMD3<Double>], triangles: [UInt32], iterations: Int = 5,
-                      step: Double = 0.5, keepPoles: Bool = true, fitRounds: Int = 4) throws {
+    public func refit(positions: [SIMD3<Double>], triangles: [UInt32], iterations: Int? = nil,
+                      step: Double? = nil, keepPoles: Bool? = nil, fitRounds: Int? = nil) throws {
         guard triangles.count % 3 == 0 else {
             throw invalidArgument("refit: \(triangles.count) triangle indices are not a multiple of 3")
         }
@@ -64,20 +67,22 @@ extension Mesh {
     /// - Throws: `.invalidArgument` when no source is kept ("no source mesh
     ///   kept; pass one or call pam_mesh_set_source") or for options,
     ///   `.notPAM`; the mesh and journal are then unchanged.
-    public func refit(iterations: Int = 5, step: Double = 0.5, keepPoles: Bool = true, fitRounds: Int = 4) throws {
+    public func refit(iterations: Int? = nil, step: Double? = nil, keepPoles: Bool? = nil,
+                      fitRounds: Int? = nil) throws {
         var o = try refitOptions(iterations, step, keepPoles, fitRounds)
         try check(pam_mesh_refit(handle, nil, 0, nil, 0, &o))
     }
 
-    /// The options of both `refit` overloads; throws for counts out of range.
-    private func refitOptions(_ iterations: Int, _ step: Double, _ keepPoles: Bool,
-                              _ fitRounds: Int) throws -> pam_refit_options {
+    /// The options of both `refit` overloads (nil: the library's default);
+    /// throws for counts out of range.
+    private func refitOptions(_ iterations: Int?, _ step: Double?, _ keepPoles: Bool?,
+                              _ fitRounds: Int?) throws -> pam_refit_options {
         var o = pam_refit_options()
         pam_refit_options_init(&o)
-        o.iterations = try uint32(iterations, "iterations")
-        o.step = step
-        o.keep_poles = keepPoles ? 1 : 0
-        o.fit_rounds = try uint32(fitRounds, "fitRounds")
+        o.iterations = try uint32(iterations, "iterations", default: o.iterations)
+        o.step = step ?? o.step
+        o.keep_poles = flag(keepPoles, default: o.keep_poles)
+        o.fit_rounds = try uint32(fitRounds, "fitRounds", default: o.fit_rounds)
         return o
     }
 
@@ -129,11 +134,11 @@ extension Mesh {
 
     // MARK: - Quad export (§5, Figure 10)
 
-    private static func quadOptions(levels: Int, limit: Bool) throws -> pam_quad_options {
+    private static func quadOptions(levels: Int?, limit: Bool?) throws -> pam_quad_options {
         var o = pam_quad_options()
         pam_quad_options_init(&o)
-        o.catmull_clark_levels = try uint32(levels, "levels")
-        o.limit_positions = limit ? 1 : 0
+        o.catmull_clark_levels = try uint32(levels, "levels", default: o.catmull_clark_levels)
+        o.limit_positions = flag(limit, default: o.limit_positions)
         return o
     }
 
@@ -142,11 +147,12 @@ extension Mesh {
     /// original vertices keep their ids), then `levels` (0...4)
     /// Catmull-Clark levels, after which no triangle is left; with `limit`
     /// (levels >= 1) the vertices lie on the limit surface. This mesh is
-    /// not changed.
+    /// not changed. `levels` and `limit` left nil are the library's defaults
+    /// (`pam_quad_options_init`, see pam.h).
     /// - Returns: positions and faces (vertex-id lists).
     /// - Throws: `.invalidArgument` (levels, limit with 0 levels), `.notPAM`.
     /// - Complexity: O(4^levels · faces).
-    public func quadMesh(levels: Int = 1, limit: Bool = false) throws
+    public func quadMesh(levels: Int? = nil, limit: Bool? = nil) throws
         -> (positions: [SIMD3<Double>], faces: [[UInt32]]) {
         var o = try Mesh.quadOptions(levels: levels, limit: limit)
         var nv = 0, nf = 0, ni = 0
@@ -175,7 +181,7 @@ extension Mesh {
     /// Writes `quadMesh(levels:limit:)` as OBJ, PLY or OFF (by extension);
     /// a failure leaves any previous file intact.
     /// - Throws: as `quadMesh`, and `.io` (extension, unwritable path).
-    public func exportQuads(to path: String, levels: Int = 1, limit: Bool = false) throws {
+    public func exportQuads(to path: String, levels: Int? = nil, limit: Bool? = nil) throws {
         var o = try Mesh.quadOptions(levels: levels, limit: limit)
         try check(pam_mesh_export_quads(handle, path, &o))
     }

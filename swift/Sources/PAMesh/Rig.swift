@@ -26,15 +26,16 @@ public final class Rig {
     ///   - rootVertex: a vertex of the root's skeleton node; nil roots the
     ///     rig at the skeleton's centre, so every tip (pole) is a leaf.
     ///   - straightAngle: joints straighter than this (degrees, in (0, 180])
-    ///     are collapsed.
+    ///     are collapsed; nil is the library's default (the paper's
+    ///     threshold; `pam_rig_options_init`, see pam.h).
     ///   - branchCollapses: how many nodes a branching joint moves towards
-    ///     the root.
+    ///     the root; nil is the library's default.
     /// - Throws: `.outOfRange` (rootVertex), `.invalidArgument`
     ///   (straightAngle, counts a `uint32_t` cannot hold), `.notPAM` (an
     ///   open or invalid PAM).
     /// - Complexity: O(V + nodes log nodes).
-    public init(mesh: Mesh, rootVertex: Int? = nil, straightAngle: Double = 164,
-                branchCollapses: Int = 2) throws {
+    public init(mesh: Mesh, rootVertex: Int? = nil, straightAngle: Double? = nil,
+                branchCollapses: Int? = nil) throws {
         var o = pam_rig_options()
         pam_rig_options_init(&o)
         if let rootVertex {
@@ -44,8 +45,8 @@ public final class Rig {
             }
             o.root_vertex = root
         }
-        o.straight_angle_degrees = straightAngle
-        o.branch_collapses = try uint32(branchCollapses, "branchCollapses")
+        o.straight_angle_degrees = straightAngle ?? o.straight_angle_degrees
+        o.branch_collapses = try uint32(branchCollapses, "branchCollapses", default: o.branch_collapses)
         var out: OpaquePointer?
         try check(pam_rig_create(&out, mesh.handle, &o))
         guard let out else {
