@@ -1,0 +1,272 @@
+// libpam/capi — scalar fields and triangle mesh -> PAM conversion (§4), and
+// the built-in example input (pam.h "Scalar fields for conversion",
+// "Triangle mesh -> PAM conversion").
+#include "capi/boundary.h"
+
+#include "convert/auto_constraints.h"
+#include "convert/convert_mesh.h"
+#include "convert/triangle_topology.h"
+#include "examples/implicit_creature.h"
+
+#include <chrono>
+
+using namespace pam::capi;
+
+namespace {
+
+// Field values into a caller's buffer (query-then-fill of vertex_count values).
+bool field_buffer(double* out, size_t capacity, size_t* out_count, size_t vertex_count) {
+  set_count(out_count, vertex_count);
+  return check_buffers({{out, capacity, vertex_count, "values"}});
+}
+
+void copy_field(const Eigen::VectorXd& f, double* out) {
+  for (Eigen::Index v = 0; v < f.size(); ++v)
+    if (!std::isfinite(f[v]))
+      raise(PAM_ERR_NON_FINITE, "field value " + std::to_string(v) + " is not finite");
+  std::copy(f.data(), f.data() + f.size(), out);
+}
+
+// The field the options ask for (checks the mesh first, so bad input is
+// named as such rather than as a field problem).
+Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam::TriangleTopology& topo,
+                              const pam_convert_options& o) {
+  switch (enum_value(o.field)) {
+    case PAM_FIELD_AUTOMATIC: {
+      pam::AutoConstraintOptions ao;
+      if (o.persistence > 0) ao.persistence = o.persistence;
+      return pam::harmonic_field(t, pam::automatic_constraints(pam::find_protrusions(t, topo, ao)));
+    }
+    case PAM_FIELD_HARMONIC: {
+      if (o.constraint_count > 0 && (!o.constraint_vertices || !o.constraint_values))
+        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument, "constraint arrays are NULL");
+      pam::FieldConstraints c;
+      for (size_t i = 0; i < o.constraint_count; ++i) {
+        if (!std::isfinite(o.constraint_values[i]))
+          throw pam::ConvertError(pam::ConvertErrorKind::NonFinite,
+                                  "constraint_values[" + std::to_string(i) + "] is not finite");
+        c.vertices.emplace_back(o.constraint_vertices[i], o.constraint_values[i]);
+      }
+      return pam::harmonic_field(t, c);
+    }
+    case PAM_FIELD_COORDINATE:
+      return pam::coordinate_field(t, Eigen::Vector3d(o.axis[0], o.axis[1], o.axis[2]));
+    case PAM_FIELD_GIVEN: {
+      if (!o.field_values)
+        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
+                                "field_values is NULL for PAM_FIELD_GIVEN");
+      if (o.field_value_count != 0 && o.field_value_count != std::size_t(t.positions.rows()))
+        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
+                                "field_value_count is " + std::to_string(o.field_value_count) +
+                                    " for " + std::to_string(t.positions.rows()) + " vertices");
+      Eigen::VectorXd f(t.positions.rows());
+      for (Eigen::Index v = 0; v < f.size(); ++v) f[v] = o.field_values[v];
+      return f;
+    }
+  }
+  throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
+                          "options->field is " + std::to_string(enum_value(o.field)) +
+                              ", not a pam_field_kind");
+}
+
+// Converts `source` and keeps it with the result (pam_mesh_set_source).
+pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
+                          std::shared_ptr<const pam::TriangleMesh> source,
+                          const pam_convert_options& o) {
+  const pam::TriangleMesh& t = *source;
+  if (report)
+    PAM_REQUIRE(report->struct_size >= sizeof(pam_convert_report),
+                "report->struct_size is smaller than pam_convert_report");
+  PAM_REQUIRE(o.slices >= 2 && o.slices <= 100000, "slices must be between 2 and 100000");
+  PAM_REQUIRE(std::isfinite(o.target_edge) && o.target_edge >= 0,
+              "target_edge must be finite and >= 0");
+  PAM_REQUIRE(std::isfinite(o.fit_tolerance) && o.fit_tolerance >= 0,
+              "fit_tolerance must be finite and >= 0");
+  PAM_REQUIRE(o.fit_rounds <= 64, "fit_rounds must be at most 64");
+  auto cancel = [&](pam::ConvertStage stage, double fraction) {
+    return !o.progress ||
+           o.progress(pam_convert_stage(int(stage)), fraction, o.progress_user) == 0;
+  };
+  if (!cancel(pam::ConvertStage::Field, 0)) raise(PAM_ERR_CANCELLED, "cancelled");
+  const auto t0 = std::chrono::steady_clock::now();
+  const pam::TriangleTopology topo = pam::analyse_triangles(t);
+  const Eigen::VectorXd f = convert_field(t, topo, o);
+  const double field_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!cancel(pam::ConvertStage::Field, 1)) raise(PAM_ERR_CANCELLED, "cancelled");
+  pam::ConvertOptions co;
+  co.slices = o.slices;
+  co.target_edge = o.target_edge;
+  co.zero_level_samples = o.zero_level_samples;
+  co.adaptive_sampling = o.adaptive_sampling != 0;
+  co.spacing = o.surface_spacing ? pam::LevelSpacing::Surface : pam::LevelSpacing::Field;
+  co.fit_tolerance = o.fit_tolerance;
+  co.fit_rounds = o.fit_rounds;
+  co.report_distance = o.report_distance != 0;
+  if (o.progress) co.progress = cancel;
+  pam::ConvertResult r = pam::convert_to_pam(t, topo, f, co);
+  if (report) {
+    const pam::ConvertReport& x = r.report;
+    const size_t size = report->struct_size;
+    *report = pam_convert_report{size,         x.triangles_in,    x.components,   x.genus,
+                                 x.levels,     x.inserted_levels, x.faces,        x.quads,
+                                 x.triangles,  x.poles,           x.regions,      x.skeleton_nodes,
+                                 x.diagonal,   x.max_distance,    x.rms_distance, field_seconds,
+                                 x.seconds};
+  }
+  return make_handle(out, std::move(r.pam), std::move(source));
+}
+
+}  // namespace
+
+extern "C" {
+
+pam_status pam_field_harmonic(double* out, size_t capacity, size_t* out_count,
+                              const double* positions, size_t vertex_count,
+                              const uint32_t* triangles, size_t triangle_count,
+                              const uint32_t* constraint_vertices, const double* constraint_values,
+                              size_t constraint_count) {
+  return guarded("pam_field_harmonic", [&]() -> pam_status {
+    PAM_REQUIRE(out_count, "out_count is NULL");
+    PAM_REQUIRE(positions || vertex_count == 0, "positions is NULL");
+    PAM_REQUIRE(triangles || triangle_count == 0, "triangles is NULL");
+    PAM_REQUIRE((constraint_vertices && constraint_values) || constraint_count == 0,
+                "constraint arrays are NULL");
+    if (!field_buffer(out, capacity, out_count, vertex_count)) return PAM_OK;
+    const pam::TriangleMesh t = triangle_input(positions, vertex_count, triangles, triangle_count);
+    check_finite(constraint_values, constraint_count, "constraint_values");
+    pam::FieldConstraints c;
+    for (size_t i = 0; i < constraint_count; ++i)
+      c.vertices.emplace_back(constraint_vertices[i], constraint_values[i]);
+    const Eigen::VectorXd f = pam::harmonic_field(t, c);
+    std::copy(f.data(), f.data() + f.size(), out);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_field_coordinate(double* out, size_t capacity, size_t* out_count,
+                                const double* positions, size_t vertex_count,
+                                const double axis[3]) {
+  return guarded("pam_field_coordinate", [&]() -> pam_status {
+    PAM_REQUIRE(out_count, "out_count is NULL");
+    PAM_REQUIRE(positions || vertex_count == 0, "positions is NULL");
+    PAM_REQUIRE(axis, "axis is NULL");
+    if (!field_buffer(out, capacity, out_count, vertex_count)) return PAM_OK;
+    check_finite(axis, 3, "axis");
+    pam::TriangleMesh t;
+    t.positions = position_input(positions, vertex_count);
+    const Eigen::VectorXd f = pam::coordinate_field(t, Eigen::Vector3d(axis[0], axis[1], axis[2]));
+    std::copy(f.data(), f.data() + f.size(), out);
+    return PAM_OK;
+  });
+}
+
+void pam_convert_options_init(pam_convert_options* o) {
+  if (!o) return;
+  *o = pam_convert_options{};
+  o->struct_size = sizeof(*o);
+  const pam::ConvertOptions d;
+  o->slices = d.slices;
+  o->adaptive_sampling = 1;
+  o->surface_spacing = 1;
+  o->fit_tolerance = d.fit_tolerance;
+  o->fit_rounds = d.fit_rounds;
+  o->report_distance = 1;
+  o->field = PAM_FIELD_AUTOMATIC;
+  o->axis[1] = 1;
+  o->persistence = pam::AutoConstraintOptions{}.persistence;
+}
+
+pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, const double* positions,
+                           size_t vertex_count, const uint32_t* triangles, size_t triangle_count,
+                           const pam_convert_options* options) {
+  return guarded("pam_convert_run", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    auto t = std::make_shared<const pam::TriangleMesh>(
+        triangle_input(positions, vertex_count, triangles, triangle_count));
+    return run_conversion(out, report, std::move(t), read_options(options));
+  });
+}
+
+pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const char* path,
+                            const pam_convert_options* options) {
+  return guarded("pam_convert_file", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    PAM_REQUIRE(path, "path is NULL");
+    const pam_convert_options o = read_options(options);
+    PAM_REQUIRE(enum_value(o.field) != PAM_FIELD_GIVEN || o.field_value_count != 0,
+                "a given field needs field_value_count: the file's vertex count is not known in "
+                "advance");
+    auto t = std::make_shared<const pam::TriangleMesh>(
+        pam::triangles_from_polygons(pam::read_polygons(path)));
+    return run_conversion(out, report, std::move(t), o);
+  });
+}
+
+pam_status pam_convert_field(double* out, size_t capacity, size_t* out_count,
+                             const double* positions, size_t vertex_count,
+                             const uint32_t* triangles, size_t triangle_count,
+                             const pam_convert_options* options) {
+  return guarded("pam_convert_field", [&]() -> pam_status {
+    PAM_REQUIRE(out_count, "out_count is NULL");
+    const pam_convert_options o = read_options(options);
+    const pam::TriangleMesh t = triangle_input(positions, vertex_count, triangles, triangle_count);
+    if (!out) {  // a query: the input is checked, the field not solved
+      pam::analyse_triangles(t);
+      *out_count = vertex_count;
+      return PAM_OK;
+    }
+    field_buffer(out, capacity, out_count, vertex_count);
+    copy_field(convert_field(t, pam::analyse_triangles(t), o), out);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* out_values,
+                                        size_t capacity, size_t* out_count,
+                                        const double* positions, size_t vertex_count,
+                                        const uint32_t* triangles, size_t triangle_count,
+                                        double persistence) {
+  return guarded("pam_convert_auto_constraints", [&]() -> pam_status {
+    PAM_REQUIRE(out_count, "out_count is NULL");
+    PAM_REQUIRE(std::isfinite(persistence), "persistence is not finite");
+    const pam::TriangleMesh t = triangle_input(positions, vertex_count, triangles, triangle_count);
+    pam::AutoConstraintOptions ao;
+    if (persistence > 0) ao.persistence = persistence;
+    const pam::FieldConstraints c =
+        pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t), ao));
+    set_count(out_count, c.vertices.size());
+    check_buffers({{out_vertices, capacity, c.vertices.size(), "vertices"},
+                   {out_values, capacity, c.vertices.size(), "values"}});
+    for (size_t i = 0; i < c.vertices.size(); ++i) {
+      if (out_vertices) out_vertices[i] = c.vertices[i].first;
+      if (out_values) out_values[i] = c.vertices[i].second;
+    }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_example_creature(double* out_positions, size_t position_capacity,
+                                size_t* out_vertex_count, uint32_t* out_triangles,
+                                size_t triangle_capacity, size_t* out_triangle_count,
+                                double* out_tips, uint32_t legs, uint32_t resolution) {
+  return guarded("pam_example_creature", [&]() -> pam_status {
+    PAM_REQUIRE(out_vertex_count && out_triangle_count,
+                "out_vertex_count or out_triangle_count is NULL");
+    PAM_REQUIRE(legs <= 8, "legs must be at most 8");
+    PAM_REQUIRE(resolution >= 24 && resolution <= 2000, "resolution must be between 24 and 2000");
+    pam::CreatureOptions co;
+    co.legs = legs;
+    co.resolution = resolution;
+    fill_triangle_arrays(pam::make_creature(co), out_positions, position_capacity,
+                         out_vertex_count, out_triangles, triangle_capacity, out_triangle_count);
+    if (out_tips) {
+      const std::vector<Eigen::Vector3d> tips = pam::creature_tips(co);
+      for (size_t i = 0; i < tips.size(); ++i)
+        for (int c = 0; c < 3; ++c) out_tips[3 * i + std::size_t(c)] = tips[i][c];
+    }
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"

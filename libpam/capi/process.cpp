@@ -1,0 +1,155 @@
+// libpam/capi — the auxiliary methods of §5: polar subdivision,
+// simplification, refit and quad export (pam.h "Auxiliary methods", "Quad
+// export").
+#include "capi/boundary.h"
+
+#include "convert/triangle_topology.h"
+#include "io/mesh_files.h"
+#include "process/catmull_clark.h"
+#include "process/polar_subdivision.h"
+#include "process/pole_quadrangulation.h"
+#include "process/refit.h"
+#include "process/simplify.h"
+
+using namespace pam::capi;
+
+namespace {
+
+// The pole-quadrangulated, optionally Catmull-Clark-refined polygon mesh.
+pam::PolygonArrays quad_mesh(const pam_mesh* mesh, const pam_quad_options* options) {
+  const pam::Mesh& m = PAM_NEED_MESH().mesh;
+  const pam_quad_options o = read_options(options);
+  PAM_REQUIRE(o.catmull_clark_levels <= 4, "catmull_clark_levels must be between 0 and 4, got " +
+                                               std::to_string(o.catmull_clark_levels));
+  PAM_REQUIRE(!o.limit_positions || o.catmull_clark_levels >= 1,
+              "limit_positions needs catmull_clark_levels >= 1");
+  require_valid_pam(m, "quad export");
+  pam::PolygonArrays out = pam::quadrangulate_poles(m);
+  if (o.catmull_clark_levels >= 1) {
+    pam::CatmullClarkResult r = pam::catmull_clark(out, int(o.catmull_clark_levels));
+    out = std::move(r.mesh);
+    if (o.limit_positions) out.positions = std::move(r.limit);
+  }
+  return out;
+}
+
+}  // namespace
+
+extern "C" {
+
+pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels) {
+  return guarded("pam_mesh_subdivide_polar", [&]() -> pam_status {
+    pam_mesh& m = PAM_NEED_MESH();
+    PAM_REQUIRE(levels >= 1 && levels <= 6, "levels must be between 1 and 6");
+    require_valid_pam(m.mesh, "polar subdivision");
+    pam::Mesh result = pam::polar_subdivide(m.mesh);
+    for (uint32_t i = 1; i < levels; ++i) result = pam::polar_subdivide(result);
+    m.journal.replace(m.mesh, std::move(result), "polar subdivision");
+    return PAM_OK;
+  });
+}
+
+void pam_simplify_options_init(pam_simplify_options* o) {
+  if (!o) return;
+  *o = pam_simplify_options{sizeof(pam_simplify_options), 0, UINT32_MAX, 1, 1};
+}
+
+pam_status pam_mesh_simplify(uint32_t* out_removed, pam_mesh* mesh,
+                             const pam_simplify_options* options) {
+  return guarded("pam_mesh_simplify", [&]() -> pam_status {
+    pam_mesh& m = PAM_NEED_MESH();
+    const pam_simplify_options o = read_options(options);
+    require_valid_pam(m.mesh, "simplification");
+    // On a copy, so the mesh is untouched unless everything succeeds.
+    pam::Mesh work = m.mesh;
+    pam::SimplifyOptions so;
+    so.target_faces = o.target_faces;
+    so.max_removals = o.max_removals;
+    so.regions = o.regions != 0;
+    so.coregions = o.coregions != 0;
+    const pam::SimplifyResult r = pam::simplify(work, nullptr, so);
+    if (out_removed) *out_removed = r.regions_removed + r.coregions_removed;
+    m.journal.replace(m.mesh, std::move(work), "simplify");
+    return PAM_OK;
+  });
+}
+
+void pam_refit_options_init(pam_refit_options* o) {
+  if (!o) return;
+  const pam::RefitOptions d;
+  *o = pam_refit_options{sizeof(pam_refit_options), d.iterations, d.step, d.keep_poles ? 1 : 0,
+                         d.fit_rounds};
+}
+
+pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex_count,
+                          const uint32_t* triangles, size_t triangle_count,
+                          const pam_refit_options* options) {
+  return guarded("pam_mesh_refit", [&]() -> pam_status {
+    pam_mesh& m = PAM_NEED_MESH();
+    const pam_refit_options o = read_options(options);
+    PAM_REQUIRE(o.iterations <= 10000, "iterations must be at most 10000");
+    PAM_REQUIRE(o.fit_rounds <= 10000, "fit_rounds must be at most 10000");
+    PAM_REQUIRE(o.step > 0 && o.step <= 1, "step must be in (0, 1]");
+    std::shared_ptr<const pam::TriangleMesh> source;
+    pam::TriangleMesh given;
+    if (vertex_count == 0 && triangle_count == 0) {
+      // No source given (an empty one is never valid): the kept one, which
+      // was checked when it was kept.
+      PAM_REQUIRE(m.source, "no source mesh kept; pass one or call pam_mesh_set_source");
+      source = m.source;
+    } else {
+      given = triangle_input(positions, vertex_count, triangles, triangle_count);
+      pam::analyse_triangles(given);  // closed, manifold, finite: named errors before any change
+    }
+    require_valid_pam(m.mesh, "refitting");
+    pam::Mesh work = m.mesh;
+    pam::refit(work, source ? *source : given,
+               {o.iterations, o.step, o.keep_poles != 0, o.fit_rounds});
+    std::vector<std::uint32_t> ids(m.mesh.n_vertices());
+    for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    m.journal.record_move(m.mesh, "refit", std::move(ids));
+    for (std::uint32_t i = 0; i < m.mesh.n_vertices(); ++i)
+      m.mesh.set_point(pam::VH(int(i)), work.point(pam::VH(int(i))));
+    return PAM_OK;
+  });
+}
+
+void pam_quad_options_init(pam_quad_options* o) {
+  if (!o) return;
+  *o = pam_quad_options{sizeof(pam_quad_options), 1, 0};
+}
+
+pam_status pam_mesh_get_quad_mesh(double* out_positions, size_t vertex_capacity,
+                                  uint32_t* out_sizes, size_t face_capacity,
+                                  uint32_t* out_indices, size_t index_capacity,
+                                  size_t* out_vertex_count, size_t* out_face_count,
+                                  size_t* out_index_count, const pam_mesh* mesh,
+                                  const pam_quad_options* options) {
+  return guarded("pam_mesh_get_quad_mesh", [&]() -> pam_status {
+    PAM_REQUIRE(out_vertex_count && out_face_count && out_index_count,
+                "a count out-pointer is NULL");
+    const pam::PolygonArrays q = quad_mesh(mesh, options);
+    const std::size_t nv = q.positions.size() / 3;
+    *out_vertex_count = nv;
+    *out_face_count = q.sizes.size();
+    *out_index_count = q.indices.size();
+    check_buffers({{out_positions, vertex_capacity, nv, "positions"},
+                   {out_sizes, face_capacity, q.sizes.size(), "sizes"},
+                   {out_indices, index_capacity, q.indices.size(), "indices"}});
+    if (out_positions) std::copy(q.positions.begin(), q.positions.end(), out_positions);
+    if (out_sizes) std::copy(q.sizes.begin(), q.sizes.end(), out_sizes);
+    if (out_indices) std::copy(q.indices.begin(), q.indices.end(), out_indices);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_mesh_export_quads(const pam_mesh* mesh, const char* path,
+                                 const pam_quad_options* options) {
+  return guarded("pam_mesh_export_quads", [&]() -> pam_status {
+    PAM_REQUIRE(path, "path is NULL");
+    pam::save_polygons(quad_mesh(mesh, options), path);
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"
