@@ -112,7 +112,9 @@ configure_file(libpam/capi/pamesh-build.pc.in ${CMAKE_BINARY_DIR}/pkgconfig/pame
 
 # --- command-line tool ------------------------------------------------------
 if(PAMESH_BUILD_CLI)
-  add_executable(pamesh_cli cli/main.cpp)
+  # One file per command plus the shared option parser, progress and file helpers.
+  file(GLOB PAMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  add_executable(pamesh_cli ${PAMESH_CLI_SOURCES})
   target_link_libraries(pamesh_cli PRIVATE pamesh)
   target_compile_options(pamesh_cli PRIVATE ${PAMESH_WARNINGS})
   set_target_properties(pamesh_cli PROPERTIES OUTPUT_NAME pamesh

@@ -70,6 +70,80 @@ run 0 help && {
   expect "[--fit-rounds N] [--move-poles]"
 }
 
+# --- every command's help, generated from its option table -------------------------
+# option_entry HELP OPTION: OPTION's entry in a command's --help (its lines
+# joined by spaces); empty if the help does not list it.
+option_entry() {
+  awk -v opt="$2" '
+    started && /^                        / { sub(/^ +/, ""); entry = entry " " $0; next }
+    started { exit }
+    index($0, "  " opt " ") == 1 || $0 == "  " opt { started = 1; entry = $0 }
+    END { print entry }' <<<"$1"
+}
+# help_default HELP OPTION: the default OPTION's entry states (empty if none).
+help_default() { option_entry "$1" "$2" | sed -nE 's/.*default: ([^)]*)\)$/\1/p'; }
+
+# Each command's options: with a default the help must state, and without.
+declare -A with_default=(
+  [convert]="--legs --resolution --slices --edge --samples --field --uniform-levels --no-adaptive
+             --no-fit --no-report --progress --quiet"
+  [info]="--seed"
+  [rig]="--root --angle --collapses"
+  [quads]="--levels --limit"
+  [subdivide]="--levels"
+  [simplify]="--faces --removals --no-regions --no-coregions"
+  [refit]="--iterations --step --fit-rounds --move-poles"
+  [demo]=""
+)
+declare -A without_default=(
+  [convert]="--constraint --axis --skeleton --gltf"
+  [subdivide]="--gltf" [simplify]="--gltf" [refit]="--gltf"
+)
+declare -A help_text
+for cmd in convert info rig quads subdivide simplify refit demo; do
+  run 0 "$cmd" --help || continue
+  help_text[$cmd]=$out
+  expect "usage: pamesh $cmd"
+  expect "-h, --help"
+  listed=0
+  for opt in ${with_default[$cmd]} ${without_default[$cmd]:-}; do
+    listed=$((listed + 1))
+    [[ -n "$(option_entry "$out" "$opt")" ]] || fail "pamesh $cmd --help does not list $opt:"$'\n'"$out"
+  done
+  for opt in ${with_default[$cmd]}; do
+    [[ -n "$(help_default "$out" "$opt")" ]] ||
+      fail "pamesh $cmd --help states no default for $opt: '$(option_entry "$out" "$opt")'"
+  done
+  # Nothing listed that the test does not know (a new option needs its checks).
+  n=$(grep -cE '^  --[a-z]' <<<"$out" || true)
+  [[ $n -eq $listed ]] || fail "pamesh $cmd --help lists $n options, expected $listed:"$'\n'"$out"
+  # The same help through `pamesh help CMD`, with -h, and before a bad option.
+  run 0 help "$cmd" && [[ "$out" == "${help_text[$cmd]}" ]] || fail "pamesh help $cmd differs from --help"
+  run 0 "$cmd" -h && [[ "$out" == "${help_text[$cmd]}" ]] || fail "pamesh $cmd -h differs from --help"
+  run 0 "$cmd" --no-such-option --help
+  # An unknown option: exit 2, naming the option and the command.
+  run 2 "$cmd" --no-such-option && expect "$cmd: unknown option '--no-such-option'"
+done
+# The overview lists every command with its summary.
+run 0 --help && for cmd in convert info rig quads subdivide simplify refit demo; do
+  grep -qE "^  $cmd +[a-z]" <<<"$out" || fail "pamesh --help has no summary line for $cmd"
+done
+run 2 help frobnicate && expect "unknown command 'frobnicate'"
+# Values the help shows are the library's: numbers parse back as numbers.
+for pair in "rig --angle" "rig --collapses" "refit --iterations" "refit --step" "refit --fit-rounds" \
+  "quads --levels" "convert --slices"; do
+  read -r cmd opt <<<"$pair"
+  d=$(help_default "${help_text[$cmd]:-}" "$opt")
+  [[ "$d" =~ ^[0-9]+(\.[0-9]+)?$ ]] || fail "pamesh $cmd --help: $opt's default '$d' is not a number"
+done
+slices_default=$(help_default "${help_text[convert]:-}" --slices)
+# Flags: off by default (each flag changes a library default).
+for pair in "convert --uniform-levels" "convert --no-fit" "quads --limit" "refit --move-poles" \
+  "simplify --no-regions"; do
+  read -r cmd opt <<<"$pair"
+  [[ "$(help_default "${help_text[$cmd]:-}" "$opt")" == off ]] || fail "pamesh $cmd --help: $opt is not off by default"
+done
+
 # --- demo -------------------------------------------------------------------------
 demo_out=""
 if run 0 demo "$demo"; then
@@ -113,9 +187,11 @@ if grep -q '^f [0-9]* [0-9]* [0-9]* [0-9]*' "$demo/creature_input.obj"; then
   fail "creature_input.obj has a face with more than three corners"
 fi
 # ... written exactly (%.17g): converting the file again with the demo's
-# settings gives the same PAM as the demo.
+# settings (the library's defaults, which `convert --help` shows) gives the
+# same PAM as the demo.
 if [[ -n "$demo_out" ]] &&
-  run 0 convert "$demo/creature_input.obj" "$outdir/creature_again.obj" --slices 100 --no-report; then
+  run 0 convert "$demo/creature_input.obj" "$outdir/creature_again.obj" --slices "$slices_default" \
+    --no-report; then
   for key in "triangles in:" "levels:" "faces out:" "poles:" "regions:" "skeleton nodes:"; do
     want=$(grep -m1 -F -- "  $key" <<<"$demo_out" || true)
     got=$(grep -m1 -F -- "  $key" <<<"$out" || true)
@@ -260,7 +336,7 @@ run 2 convert creature "$conv/x.obj" --field spherical && expect "spherical"
 run 2 convert creature "$conv/x.obj" --slices 1 && expect "--slices"
 run 2 convert creature "$conv/x.obj" --slices ten && expect "ten"
 run 2 convert creature "$conv/x.obj" --edge -1 && expect "--edge"
-run 2 convert creature "$conv/x.obj" --slices && expect "needs a number"
+run 2 convert creature "$conv/x.obj" --slices && expect "convert: --slices needs a value"
 run 2 convert creature "$conv/x.obj" --legs 9 && expect "legs"
 run 2 convert creature "$conv/x.obj" --resolution 4 && expect "resolution"
 run 2 convert "$demo/creature_input.obj" "$conv/x.obj" --legs 3 && expect "creature"
@@ -461,8 +537,10 @@ if [[ -s "$pam_in" && -s "$source_mesh" ]]; then
     src_v=$(grep -c '^v ' "$source_mesh")
     src_f=$(grep -c '^f ' "$source_mesh")
     expect "refitted $pam_in to $source_mesh ($src_v vertices, $src_f triangles)"
-    expect_value iterations 5
-    expect_value "fit rounds" 4
+    # The defaults the help shows are the ones the library used.
+    expect_value iterations "$(help_default "${help_text[refit]:-}" --iterations)"
+    expect_value step "$(help_default "${help_text[refit]:-}" --step)"
+    expect_value "fit rounds" "$(help_default "${help_text[refit]:-}" --fit-rounds)"
     expect_value poles kept
     moved=$(count "vertices moved")
     [[ -n "$moved" && $moved -gt $((v0 / 2)) && $moved -le $((v0 - 6)) ]] ||
