@@ -201,7 +201,7 @@ class Convert final : public Command {
         creature_ ? pam_convert_run(&raw, &report, arrays.positions.data(), arrays.vertex_count(),
                                     arrays.triangles.data(), arrays.triangle_count(), &options_)
                   : pam_convert_file(&raw, &report, input.c_str(), &options_);
-    progress.finish();
+    progress.finish(st == PAM_OK);
     MeshPtr mesh(raw);
     if (st != PAM_OK) {
       print_error(creature_ ? std::string("cannot convert the built-in creature")

@@ -51,7 +51,9 @@ void ConvertProgress::update(pam_convert_stage stage, double fraction) {
   const int percent = int(std::lround(std::clamp(fraction, 0.0, 1.0) * 100));
   if (s == stage_ && percent == percent_) return;  // redraw only what changed
   if (s != stage_) {
-    if (mode_ == ProgressMode::Lines && stage_ >= 0) print_stage_line();
+    // The library moves on only once a stage is done, whatever fraction it
+    // last reported (some stages report coarsely).
+    if (mode_ == ProgressMode::Lines && stage_ >= 0) print_stage_line(/*done=*/true);
     if (s < stage_) ++refit_;
     stage_ = s;
     stage_start_ = std::chrono::steady_clock::now();
@@ -76,18 +78,18 @@ void ConvertProgress::draw_bar() {
 }
 
 // One line per stage, when it ends: how far it got and how long it took.
-void ConvertProgress::print_stage_line() {
+void ConvertProgress::print_stage_line(bool done) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stage_start_).count();
   char refit[24] = "";
   if (refit_ > 0) std::snprintf(refit, sizeof refit, "  (refit %d)", refit_);
-  std::fprintf(stderr, "converting %d/%d %-8s %3d%%  %.3f s%s\n", stage_ + 1, kStageCount,
-               stage_name(stage_), percent_, seconds, refit);
+  std::fprintf(stderr, "converting %d/%d %-8s %3d%%  %.3f s%s%s\n", stage_ + 1, kStageCount,
+               stage_name(stage_), done ? 100 : percent_, seconds, refit, done ? "" : "  stopped");
   std::fflush(stderr);
 }
 
-void ConvertProgress::finish() {
-  if (mode_ == ProgressMode::Lines && stage_ >= 0) print_stage_line();
+void ConvertProgress::finish(bool completed) {
+  if (mode_ == ProgressMode::Lines && stage_ >= 0) print_stage_line(completed);
   if (mode_ == ProgressMode::Bar && drawn_) {
     std::fputc('\n', stderr);
     std::fflush(stderr);

@@ -23,15 +23,16 @@ class ConvertProgress {
   // must outlive the conversion call.
   void attach(pam_convert_options& options);
 
-  // Ends the output after the conversion returned, failed or not: the bar's
-  // line is closed, the last stage's line printed. Idempotent.
-  void finish();
+  // Ends the output after the conversion returned: the bar's line is
+  // closed, the last stage's line printed (at 100 % when `completed`, else
+  // as far as it got, marked "stopped"). Idempotent.
+  void finish(bool completed);
 
  private:
   static int callback(pam_convert_stage stage, double fraction, void* user);
   void update(pam_convert_stage stage, double fraction);
   void draw_bar();
-  void print_stage_line();
+  void print_stage_line(bool done);
 
   ProgressMode mode_;
   int stage_ = -1;      // the stage shown (-1 before the first callback)

@@ -284,7 +284,8 @@ if run 0 convert creature "$conv/creature.obj" --resolution 32 --slices 40 \
   expect_value "RMS distance" "[0-9.]+ % of the bounding-box diagonal"
   expect_value "field time" "[0-9.]+ s"
   expect_value "conversion time" "[0-9.]+ s"
-  # The progress bar: stage names and percentages, ending at 100 %.
+  # The progress (plain lines here, stderr being a pipe): stage names and
+  # percentages, ending at 100 %.
   expect "field"
   expect "100%"
   [[ -s "$conv/skeleton.obj" ]] && grep -q '^l ' "$conv/skeleton.obj" ||
@@ -303,6 +304,78 @@ if run 0 convert creature "$conv/quiet.off" --resolution 24 --slices 30 --no-rep
   [[ -z "$out" ]] || fail "convert --quiet printed:"$'\n'"$out"
   run 0 info "$conv/quiet.off" && expect "valid PAM"
 fi
+# Progress. Here stderr is a pipe, not a terminal: `auto` writes plain
+# lines, one per stage (the stage, its percentage, its time), and no '\r'
+# frame; `bar` forces the bar, `none` prints none.
+small=(--resolution 24 --slices 30 --no-report)
+if run 0 convert creature "$conv/lines.obj" "${small[@]}"; then
+  [[ "$out" != *$'\r'* ]] || fail "convert wrote '\\r' progress frames to a pipe:"$'\n'"$out"
+  for stage in "1/6 field" "2/6 embed" "3/6 front" "4/6 dual" "5/6 validate"; do
+    grep -qE "^converting $stage +100%  [0-9.]+ s" <<<"$out" ||
+      fail "no progress line for stage $stage:"$'\n'"$out"
+  done
+  run 0 convert creature "$conv/lines2.obj" "${small[@]}" --progress=lines &&
+    [[ "$out" != *$'\r'* ]] && grep -q '^converting 1/6 field' <<<"$out" ||
+    fail "convert --progress=lines:"$'\n'"$out"
+fi
+if run 0 convert creature "$conv/bar.obj" "${small[@]}" --progress bar; then
+  [[ "$out" == *$'\r'"converting 1/6 field"* ]] || fail "convert --progress bar drew no bar:"$'\n'"$out"
+fi
+if run 0 convert creature "$conv/none.obj" "${small[@]}" --progress=none; then
+  if grep -qF "converting" <<<"$out"; then fail "convert --progress=none printed progress:"$'\n'"$out"; fi
+  expect "quality report:"
+fi
+run 2 convert creature "$conv/x.obj" --progress=sometimes && expect "'sometimes' is not auto, bar, lines or none"
+# On a terminal (a pseudo-terminal through script(1), where available) auto draws the bar.
+if command -v script >/dev/null && script -qec true /dev/null >/dev/null 2>&1; then
+  tty_out=$(script -qec "$(printf '%q ' "$exe" convert creature "$conv/tty.obj" "${small[@]}")" /dev/null 2>&1 || true)
+  [[ "$tty_out" == *$'\r'"converting 1/6 field"* ]] || fail "convert on a terminal drew no bar:"$'\n'"$tty_out"
+else
+  echo "check_cli: note: script(1) unavailable, the terminal progress bar was not checked" >&2
+fi
+
+# An output that cannot be written is found before any work: exit 1 at once,
+# naming the file, with no progress line (nothing was built or converted)
+# and no file left behind (the check creates nothing and truncates nothing).
+unwritable() {
+  expect "convert: cannot write '$1'"
+  if grep -qF "converting" <<<"$out"; then fail "convert worked before refusing '$1':"$'\n'"$out"; fi
+}
+run 1 convert creature "$conv/no-such-dir/x.obj" --progress=lines && {
+  unwritable "$conv/no-such-dir/x.obj"
+  expect "No such file or directory"
+}
+touch "$conv/plain_file"
+run 1 convert creature "$conv/x.obj" --progress=lines --skeleton "$conv/plain_file/skeleton.obj" &&
+  unwritable "$conv/plain_file/skeleton.obj"
+mkdir -p "$conv/folder.glb"
+run 1 convert creature "$conv/x.obj" --progress=lines --gltf "$conv/folder.glb" && {
+  unwritable "$conv/folder.glb"
+  expect "is a directory"
+}
+# An existing output is neither truncated nor replaced when another output fails the check.
+printf 'keep me\n' >"$conv/existing.obj"
+run 1 convert creature "$conv/existing.obj" --progress=lines --gltf "$conv/no-such-dir/x.glb" &&
+  unwritable "$conv/no-such-dir/x.glb"
+[[ "$(cat "$conv/existing.obj")" == "keep me" ]] || fail "the write check changed an existing output"
+[[ ! -e "$conv/x.obj" ]] || fail "a refused conversion wrote $conv/x.obj"
+if compgen -G "$conv/.pamesh-write-check*" >/dev/null; then fail "the write check left a probe file"; fi
+# A read-only folder (root may write anywhere, so only as another user).
+if [[ $(id -u) -ne 0 ]]; then
+  mkdir -p "$conv/read_only"
+  chmod 555 "$conv/read_only"
+  run 1 convert creature "$conv/read_only/x.obj" --progress=lines && {
+    unwritable "$conv/read_only/x.obj"
+    expect "Permission denied"
+  }
+  chmod 755 "$conv/read_only"
+else
+  echo "check_cli: note: running as root, the read-only folder case was not checked" >&2
+fi
+# The other commands check their outputs the same way, before reading the input.
+run 1 subdivide "$outdir/does-not-exist.obj" "$conv/no-such-dir/x.obj" &&
+  expect "subdivide: cannot write '$conv/no-such-dir/x.obj'"
+
 # A coordinate field and the options that change the slicing.
 if run 0 convert creature "$conv/axis.ply" --resolution 32 --slices 30 --field axis --axis 1,0,0 \
   --uniform-levels --no-adaptive --no-fit --no-report; then
