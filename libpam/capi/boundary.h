@@ -7,15 +7,14 @@
 
 #include "pam.h"
 
-#include "convert/convert_error.h"
-#include "convert/scalar_field.h"
+#include "mesh/errors.h"
+#include "mesh/triangle_mesh.h"
 #include "io/mesh_files.h"
 #include "journal/journal.h"
 #include "mesh/build_mesh.h"
 #include "mesh/mesh.h"
 #include "mesh/validate.h"
-#include "rig/animation_skeleton.h"
-#include "rig/skin_weights.h"
+#include "rig/rig.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,14 +38,9 @@ struct pam_mesh {
   std::shared_ptr<const pam::TriangleMesh> source;
 };
 
-// The rig of §5, self-contained: the hierarchy S, the animation skeleton A,
-// the weights and the rest positions they were made for (copied, so the
-// mesh may change or go away).
+// The rig of §5 (pam::Rig holds everything; the handle only owns it).
 struct pam_rig {
-  pam::JointHierarchy hierarchy;
-  pam::AnimationSkeleton skeleton;
-  pam::SkinWeights weights;
-  std::vector<double> rest;  // 3 per vertex
+  pam::Rig rig;
 };
 
 namespace pam::capi {
@@ -98,6 +92,8 @@ pam_status guarded(const char* fn, F&& body) noexcept {
     return fail(PAM_ERR_AMBIGUOUS_LABELLING, named(e.what()));
   } catch (const pam::NonFiniteError& e) {
     return fail(PAM_ERR_NON_FINITE, named(e.what()));
+  } catch (const pam::OutOfRangeError& e) {
+    return fail(PAM_ERR_OUT_OF_RANGE, named(e.what()));
   } catch (const pam::IoError& e) {
     return fail(PAM_ERR_IO, named(e.what()));
   } catch (const std::invalid_argument& e) {

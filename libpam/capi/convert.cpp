@@ -3,12 +3,9 @@
 // "Triangle mesh -> PAM conversion").
 #include "capi/boundary.h"
 
-#include "convert/auto_constraints.h"
-#include "convert/convert_mesh.h"
-#include "convert/triangle_topology.h"
+#include "convert/conversion.h"
 #include "examples/implicit_creature.h"
 
-#include <chrono>
 
 using namespace pam::capi;
 
@@ -27,73 +24,42 @@ void copy_field(const Eigen::VectorXd& f, double* out) {
   std::copy(f.data(), f.data() + f.size(), out);
 }
 
-// The field the options ask for (checks the mesh first, so bad input is
-// named as such rather than as a field problem).
-Eigen::VectorXd convert_field(const pam::TriangleMesh& t, const pam::TriangleTopology& topo,
-                              const pam_convert_options& o) {
+// The C options as libpam's field choice. The arrays are the caller's: the
+// choice only lives as long as the call.
+pam::FieldChoice field_choice(const pam_convert_options& o, std::size_t vertex_count) {
+  pam::FieldChoice c;
   switch (enum_value(o.field)) {
-    case PAM_FIELD_AUTOMATIC: {
-      pam::AutoConstraintOptions ao;
-      if (o.persistence > 0) ao.persistence = o.persistence;
-      return pam::harmonic_field(t, pam::automatic_constraints(pam::find_protrusions(t, topo, ao)));
-    }
-    case PAM_FIELD_HARMONIC: {
-      if (o.constraint_count > 0 && (!o.constraint_vertices || !o.constraint_values))
-        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument, "constraint arrays are NULL");
-      pam::FieldConstraints c;
-      for (size_t i = 0; i < o.constraint_count; ++i) {
-        if (!std::isfinite(o.constraint_values[i]))
-          throw pam::ConvertError(pam::ConvertErrorKind::NonFinite,
-                                  "constraint_values[" + std::to_string(i) + "] is not finite");
-        c.vertices.emplace_back(o.constraint_vertices[i], o.constraint_values[i]);
-      }
-      return pam::harmonic_field(t, c);
-    }
+    case PAM_FIELD_AUTOMATIC:
+      c.kind = pam::FieldKind::Automatic;
+      if (o.persistence > 0) c.automatic.persistence = o.persistence;
+      return c;
+    case PAM_FIELD_HARMONIC:
+      c.kind = pam::FieldKind::Harmonic;
+      PAM_REQUIRE(o.constraint_count == 0 || (o.constraint_vertices && o.constraint_values),
+                  "constraint arrays are NULL");
+      check_finite(o.constraint_values, o.constraint_count, "constraint_values");
+      for (std::size_t i = 0; i < o.constraint_count; ++i)
+        c.constraints.vertices.emplace_back(o.constraint_vertices[i], o.constraint_values[i]);
+      return c;
     case PAM_FIELD_COORDINATE:
-      return pam::coordinate_field(t, Eigen::Vector3d(o.axis[0], o.axis[1], o.axis[2]));
-    case PAM_FIELD_GIVEN: {
-      if (!o.field_values)
-        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
-                                "field_values is NULL for PAM_FIELD_GIVEN");
-      if (o.field_value_count != 0 && o.field_value_count != std::size_t(t.positions.rows()))
-        throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
-                                "field_value_count is " + std::to_string(o.field_value_count) +
-                                    " for " + std::to_string(t.positions.rows()) + " vertices");
-      Eigen::VectorXd f(t.positions.rows());
-      for (Eigen::Index v = 0; v < f.size(); ++v) f[v] = o.field_values[v];
-      return f;
-    }
+      c.kind = pam::FieldKind::Coordinate;
+      c.axis = Eigen::Vector3d(o.axis[0], o.axis[1], o.axis[2]);
+      return c;
+    case PAM_FIELD_GIVEN:
+      c.kind = pam::FieldKind::Given;
+      PAM_REQUIRE(o.field_values, "field_values is NULL for PAM_FIELD_GIVEN");
+      PAM_REQUIRE(o.field_value_count == 0 || o.field_value_count == vertex_count,
+                  "field_value_count is " + std::to_string(o.field_value_count) + " for " +
+                      std::to_string(vertex_count) + " vertices");
+      // field_value_count 0 trusts the caller to pass one value per vertex.
+      c.values = {o.field_values, vertex_count};
+      return c;
   }
-  throw pam::ConvertError(pam::ConvertErrorKind::InvalidArgument,
-                          "options->field is " + std::to_string(enum_value(o.field)) +
-                              ", not a pam_field_kind");
+  raise(PAM_ERR_INVALID_ARGUMENT,
+        "options->field is " + std::to_string(enum_value(o.field)) + ", not a pam_field_kind");
 }
 
-// Converts `source` and keeps it with the result (pam_mesh_set_source).
-pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
-                          std::shared_ptr<const pam::TriangleMesh> source,
-                          const pam_convert_options& o) {
-  const pam::TriangleMesh& t = *source;
-  if (report)
-    PAM_REQUIRE(report->struct_size >= sizeof(pam_convert_report),
-                "report->struct_size is smaller than pam_convert_report");
-  PAM_REQUIRE(o.slices >= 2 && o.slices <= 100000, "slices must be between 2 and 100000");
-  PAM_REQUIRE(std::isfinite(o.target_edge) && o.target_edge >= 0,
-              "target_edge must be finite and >= 0");
-  PAM_REQUIRE(std::isfinite(o.fit_tolerance) && o.fit_tolerance >= 0,
-              "fit_tolerance must be finite and >= 0");
-  PAM_REQUIRE(o.fit_rounds <= 64, "fit_rounds must be at most 64");
-  auto cancel = [&](pam::ConvertStage stage, double fraction) {
-    return !o.progress ||
-           o.progress(pam_convert_stage(int(stage)), fraction, o.progress_user) == 0;
-  };
-  if (!cancel(pam::ConvertStage::Field, 0)) raise(PAM_ERR_CANCELLED, "cancelled");
-  const auto t0 = std::chrono::steady_clock::now();
-  const pam::TriangleTopology topo = pam::analyse_triangles(t);
-  const Eigen::VectorXd f = convert_field(t, topo, o);
-  const double field_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!cancel(pam::ConvertStage::Field, 1)) raise(PAM_ERR_CANCELLED, "cancelled");
+pam::ConvertOptions convert_options(const pam_convert_options& o) {
   pam::ConvertOptions co;
   co.slices = o.slices;
   co.target_edge = o.target_edge;
@@ -103,18 +69,33 @@ pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
   co.fit_tolerance = o.fit_tolerance;
   co.fit_rounds = o.fit_rounds;
   co.report_distance = o.report_distance != 0;
-  if (o.progress) co.progress = cancel;
-  pam::ConvertResult r = pam::convert_to_pam(t, topo, f, co);
+  if (o.progress)
+    co.progress = [progress = o.progress, user = o.progress_user](pam::ConvertStage stage,
+                                                                  double fraction) {
+      return progress(pam_convert_stage(int(stage)), fraction, user) == 0;
+    };
+  return co;
+}
+
+// Converts `source` and keeps it with the result (pam_mesh_set_source).
+pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
+                          std::shared_ptr<const pam::TriangleMesh> source,
+                          const pam_convert_options& o) {
+  if (report)
+    PAM_REQUIRE(report->struct_size >= sizeof(pam_convert_report),
+                "report->struct_size is smaller than pam_convert_report");
+  const std::size_t nv = std::size_t(source->positions.rows());
+  pam::Conversion c = pam::run_conversion(*source, field_choice(o, nv), convert_options(o));
   if (report) {
-    const pam::ConvertReport& x = r.report;
+    const pam::ConvertReport& x = c.result.report;
     const size_t size = report->struct_size;
     *report = pam_convert_report{size,         x.triangles_in,    x.components,   x.genus,
                                  x.levels,     x.inserted_levels, x.faces,        x.quads,
                                  x.triangles,  x.poles,           x.regions,      x.skeleton_nodes,
-                                 x.diagonal,   x.max_distance,    x.rms_distance, field_seconds,
+                                 x.diagonal,   x.max_distance,    x.rms_distance, c.field_seconds,
                                  x.seconds};
   }
-  return make_handle(out, std::move(r.pam), std::move(source));
+  return make_handle(out, std::move(c.result.pam), std::move(source));
 }
 
 }  // namespace
@@ -217,7 +198,8 @@ pam_status pam_convert_field(double* out, size_t capacity, size_t* out_count,
       return PAM_OK;
     }
     field_buffer(out, capacity, out_count, vertex_count);
-    copy_field(convert_field(t, pam::analyse_triangles(t), o), out);
+    copy_field(pam::conversion_field(t, pam::analyse_triangles(t), field_choice(o, vertex_count)),
+               out);
     return PAM_OK;
   });
 }

@@ -5,6 +5,7 @@
 #include "convert/triangle_topology.h"
 #include "io/gltf_export.h"
 #include "io/mesh_files.h"
+#include "ops/load_step.h"
 
 using namespace pam::capi;
 
@@ -20,9 +21,10 @@ pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const char* p
     pam_mesh& m = PAM_NEED_MESH();
     PAM_REQUIRE(path, "path is NULL");
     const pam::LabelOptions lo = to_label_options(options);
-    pam::Mesh loaded = with_violation(violation, [&] { return pam::load_mesh(path, lo); });
-    m.journal.replace(m.mesh, std::move(loaded), std::string("load ") + path);
-    return PAM_OK;
+    return with_violation(violation, [&] {
+      pam::load_step(m.mesh, &m.journal, path, lo);
+      return PAM_OK;
+    });
   });
 }
 
@@ -56,20 +58,21 @@ pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
   return guarded("pam_mesh_export_gltf", [&]() -> pam_status {
     const pam::Mesh& m = PAM_NEED_MESH().mesh;
     PAM_REQUIRE(path, "path is NULL");
+    // The skin is translated here, before anything is written, so the
+    // messages name the C arguments rather than the exporter's arrays.
     const pam_gltf_options o = read_options(options);
     PAM_REQUIRE(o.binary >= -1 && o.binary <= 1, "options->binary must be -1, 0 or 1");
     pam::GltfOptions go;
     go.region_colors = o.region_colors != 0;
     go.binary = o.binary;
     pam::GltfSkin skin;
-    if (const pam_rig* rig = o.rig) {
-      // Checked here, before anything is written, so the message names
-      // the arguments rather than the exporter's arrays.
-      const std::size_t nv = m.n_vertices(), rv = rig->weights.joints.size();
+    if (o.rig) {
+      const pam::Rig* rig = &o.rig->rig;
+      const std::size_t nv = m.n_vertices(), rv = rig->vertex_count();
       PAM_REQUIRE(rv == nv, "options->rig was made for " + std::to_string(rv) +
                                 " vertices, but the mesh has " + std::to_string(nv) +
                                 "; make the rig from this mesh (pam_rig_create)");
-      const std::size_t nj = rig->skeleton.joint_node.size();
+      const std::size_t nj = rig->joint_count();
       PAM_REQUIRE(nj <= 65535, "options->rig has " + std::to_string(nj) +
                                    " joints; glTF's JOINTS_0 holds at most 65535");
       for (std::uint32_t node : rig->skeleton.joint_node)

@@ -8,13 +8,16 @@
 #include "ops/contract_coregion.h"
 #include "ops/contract_region.h"
 #include "ops/incise.h"
+#include "ops/move_vertices.h"
 #include "ops/refine_coregion.h"
 #include "ops/refine_region.h"
 #include "ops/remove_feature.h"
 #include "ops/split_component.h"
 #include "ops/stitch.h"
 
+#include <array>
 #include <optional>
+#include <span>
 
 using namespace pam::capi;
 
@@ -58,23 +61,11 @@ pam_status pam_mesh_set_positions(pam_mesh* mesh, const uint32_t* ids, size_t co
     const std::size_t nv = m.mesh.n_vertices();
     PAM_REQUIRE(ids || count == nv, "ids is NULL, so count must be the vertex count " +
                                         std::to_string(nv) + ", got " + std::to_string(count));
-    // Check everything before touching the mesh (transaction).
-    for (std::size_t i = 0; i < count; ++i) {
-      if (ids && ids[i] >= nv)
-        raise(PAM_ERR_OUT_OF_RANGE, "ids[" + std::to_string(i) + "] = " + std::to_string(ids[i]) +
-                                        " out of range (" + std::to_string(nv) + " vertices)");
-      for (std::size_t c = 0; c < 3; ++c)
-        if (!std::isfinite(positions[3 * i + c]))
-          raise(PAM_ERR_NON_FINITE, "positions[" + std::to_string(3 * i + c) + "] (vertex " +
-                                        std::to_string(ids ? ids[i] : i) + ") is not finite");
-    }
-    if (count == 0) return PAM_OK;
-    std::vector<std::uint32_t> id_list;
-    if (ids) id_list.assign(ids, ids + count);
-    m.journal.record_move(m.mesh, "set positions", std::move(id_list));
-    for (std::size_t i = 0; i < count; ++i)
-      m.mesh.set_point(pam::VH(int(ids ? ids[i] : i)),
-                       OpenMesh::Vec3d(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]));
+    if (count == 0) return PAM_OK;  // (an empty id list would mean "all" to the op)
+    pam::set_positions(m.mesh, &m.journal,
+                       ids ? std::span<const std::uint32_t>(ids, count)
+                           : std::span<const std::uint32_t>(),
+                       {positions, 3 * count});
     return PAM_OK;
   });
 }
@@ -83,26 +74,9 @@ pam_status pam_mesh_transform(pam_mesh* mesh, const double matrix[16]) {
   return guarded("pam_mesh_transform", [&]() -> pam_status {
     pam_mesh& m = PAM_NEED_MESH();
     PAM_REQUIRE(matrix, "matrix is NULL");
-    check_finite(matrix, 16, "matrix");
-    PAM_REQUIRE(matrix[12] == 0 && matrix[13] == 0 && matrix[14] == 0 && matrix[15] == 1,
-                "the last row of an affine matrix must be 0 0 0 1");
-    const double* A = matrix;
-    const double det = A[0] * (A[5] * A[10] - A[6] * A[9]) - A[1] * (A[4] * A[10] - A[6] * A[8]) +
-                       A[2] * (A[4] * A[9] - A[5] * A[8]);
-    PAM_REQUIRE(std::abs(det) > 1e-300 && std::isfinite(det), "the linear part is singular");
-    const std::size_t nv = m.mesh.n_vertices();
-    // Check the result is finite before recording anything.
-    std::vector<OpenMesh::Vec3d> next(nv);
-    const auto* p = m.mesh.poly().points();
-    for (std::size_t i = 0; i < nv; ++i) {
-      for (int r = 0; r < 3; ++r)
-        next[i][r] =
-            A[4 * r] * p[i][0] + A[4 * r + 1] * p[i][1] + A[4 * r + 2] * p[i][2] + A[4 * r + 3];
-      if (!std::isfinite(next[i][0]) || !std::isfinite(next[i][1]) || !std::isfinite(next[i][2]))
-        raise(PAM_ERR_NON_FINITE, "the transform overflows at vertex " + std::to_string(i));
-    }
-    m.journal.record_move(m.mesh, "transform", {});
-    for (std::size_t i = 0; i < nv; ++i) m.mesh.set_point(pam::VH(int(i)), next[i]);
+    std::array<double, 16> a;
+    std::copy(matrix, matrix + 16, a.begin());
+    pam::transform(m.mesh, &m.journal, a);
     return PAM_OK;
   });
 }

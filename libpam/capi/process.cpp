@@ -5,32 +5,21 @@
 
 #include "convert/triangle_topology.h"
 #include "io/mesh_files.h"
-#include "process/catmull_clark.h"
-#include "process/polar_subdivision.h"
-#include "process/pole_quadrangulation.h"
-#include "process/refit.h"
-#include "process/simplify.h"
+#include "process/quad_export.h"
+#include "process/steps.h"
 
 using namespace pam::capi;
 
 namespace {
 
-// The pole-quadrangulated, optionally Catmull-Clark-refined polygon mesh.
-pam::PolygonArrays quad_mesh(const pam_mesh* mesh, const pam_quad_options* options) {
+// The quad mesh the options ask for (checked), of a closed, valid PAM.
+pam::PolygonArrays quads_of(const pam_mesh* mesh, const pam_quad_options* options) {
   const pam::Mesh& m = PAM_NEED_MESH().mesh;
   const pam_quad_options o = read_options(options);
-  PAM_REQUIRE(o.catmull_clark_levels <= 4, "catmull_clark_levels must be between 0 and 4, got " +
-                                               std::to_string(o.catmull_clark_levels));
-  PAM_REQUIRE(!o.limit_positions || o.catmull_clark_levels >= 1,
-              "limit_positions needs catmull_clark_levels >= 1");
+  const pam::QuadOptions qo{o.catmull_clark_levels, o.limit_positions != 0};
+  pam::check_quad_options(qo);  // first, so a bad option is named even on an invalid mesh
   require_valid_pam(m, "quad export");
-  pam::PolygonArrays out = pam::quadrangulate_poles(m);
-  if (o.catmull_clark_levels >= 1) {
-    pam::CatmullClarkResult r = pam::catmull_clark(out, int(o.catmull_clark_levels));
-    out = std::move(r.mesh);
-    if (o.limit_positions) out.positions = std::move(r.limit);
-  }
-  return out;
+  return pam::quad_mesh(m, qo);
 }
 
 }  // namespace
@@ -40,11 +29,9 @@ extern "C" {
 pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels) {
   return guarded("pam_mesh_subdivide_polar", [&]() -> pam_status {
     pam_mesh& m = PAM_NEED_MESH();
-    PAM_REQUIRE(levels >= 1 && levels <= 6, "levels must be between 1 and 6");
+    pam::check_polar_levels(levels);
     require_valid_pam(m.mesh, "polar subdivision");
-    pam::Mesh result = pam::polar_subdivide(m.mesh);
-    for (uint32_t i = 1; i < levels; ++i) result = pam::polar_subdivide(result);
-    m.journal.replace(m.mesh, std::move(result), "polar subdivision");
+    pam::polar_subdivide_step(m.mesh, &m.journal, levels);
     return PAM_OK;
   });
 }
@@ -60,16 +47,13 @@ pam_status pam_mesh_simplify(uint32_t* out_removed, pam_mesh* mesh,
     pam_mesh& m = PAM_NEED_MESH();
     const pam_simplify_options o = read_options(options);
     require_valid_pam(m.mesh, "simplification");
-    // On a copy, so the mesh is untouched unless everything succeeds.
-    pam::Mesh work = m.mesh;
     pam::SimplifyOptions so;
     so.target_faces = o.target_faces;
     so.max_removals = o.max_removals;
     so.regions = o.regions != 0;
     so.coregions = o.coregions != 0;
-    const pam::SimplifyResult r = pam::simplify(work, nullptr, so);
+    const pam::SimplifyResult r = pam::simplify_step(m.mesh, &m.journal, so);
     if (out_removed) *out_removed = r.regions_removed + r.coregions_removed;
-    m.journal.replace(m.mesh, std::move(work), "simplify");
     return PAM_OK;
   });
 }
@@ -87,9 +71,8 @@ pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex
   return guarded("pam_mesh_refit", [&]() -> pam_status {
     pam_mesh& m = PAM_NEED_MESH();
     const pam_refit_options o = read_options(options);
-    PAM_REQUIRE(o.iterations <= 10000, "iterations must be at most 10000");
-    PAM_REQUIRE(o.fit_rounds <= 10000, "fit_rounds must be at most 10000");
-    PAM_REQUIRE(o.step > 0 && o.step <= 1, "step must be in (0, 1]");
+    const pam::RefitOptions ro{o.iterations, o.step, o.keep_poles != 0, o.fit_rounds};
+    pam::check_refit_options(ro);  // options first: named before the meshes are looked at
     std::shared_ptr<const pam::TriangleMesh> source;
     pam::TriangleMesh given;
     if (vertex_count == 0 && triangle_count == 0) {
@@ -102,14 +85,7 @@ pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex
       pam::analyse_triangles(given);  // closed, manifold, finite: named errors before any change
     }
     require_valid_pam(m.mesh, "refitting");
-    pam::Mesh work = m.mesh;
-    pam::refit(work, source ? *source : given,
-               {o.iterations, o.step, o.keep_poles != 0, o.fit_rounds});
-    std::vector<std::uint32_t> ids(m.mesh.n_vertices());
-    for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
-    m.journal.record_move(m.mesh, "refit", std::move(ids));
-    for (std::uint32_t i = 0; i < m.mesh.n_vertices(); ++i)
-      m.mesh.set_point(pam::VH(int(i)), work.point(pam::VH(int(i))));
+    pam::refit_step(m.mesh, &m.journal, source ? *source : given, ro);
     return PAM_OK;
   });
 }
@@ -128,7 +104,7 @@ pam_status pam_mesh_get_quad_mesh(double* out_positions, size_t vertex_capacity,
   return guarded("pam_mesh_get_quad_mesh", [&]() -> pam_status {
     PAM_REQUIRE(out_vertex_count && out_face_count && out_index_count,
                 "a count out-pointer is NULL");
-    const pam::PolygonArrays q = quad_mesh(mesh, options);
+    const pam::PolygonArrays q = quads_of(mesh, options);
     const std::size_t nv = q.positions.size() / 3;
     *out_vertex_count = nv;
     *out_face_count = q.sizes.size();
@@ -147,7 +123,7 @@ pam_status pam_mesh_export_quads(const pam_mesh* mesh, const char* path,
                                  const pam_quad_options* options) {
   return guarded("pam_mesh_export_quads", [&]() -> pam_status {
     PAM_REQUIRE(path, "path is NULL");
-    pam::save_polygons(quad_mesh(mesh, options), path);
+    pam::save_polygons(quads_of(mesh, options), path);
     return PAM_OK;
   });
 }

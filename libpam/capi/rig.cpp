@@ -1,8 +1,6 @@
 // libpam/capi — the rig of §5: animation skeleton, skin weights and posing
-// (pam.h "Rig").
+// (pam.h "Rig"). pam::Rig (libpam/rig/rig.h) does the work.
 #include "capi/boundary.h"
-
-#include "rig/pose_skin.h"
 
 using namespace pam::capi;
 
@@ -10,7 +8,9 @@ extern "C" {
 
 void pam_rig_options_init(pam_rig_options* o) {
   if (!o) return;
-  *o = pam_rig_options{sizeof(pam_rig_options), PAM_RIG_ROOT_CENTRE, 164.0, 2};
+  const pam::RigOptions d;
+  *o = pam_rig_options{sizeof(pam_rig_options), d.root_vertex, d.straight_angle_degrees,
+                       d.branch_collapses};
 }
 
 pam_status pam_rig_create(pam_rig** out, const pam_mesh* mesh, const pam_rig_options* options) {
@@ -18,23 +18,11 @@ pam_status pam_rig_create(pam_rig** out, const pam_mesh* mesh, const pam_rig_opt
     PAM_REQUIRE(out, "out is NULL");
     const pam::Mesh& m = PAM_NEED_MESH().mesh;
     const pam_rig_options o = read_options(options);
-    PAM_REQUIRE(std::isfinite(o.straight_angle_degrees) && o.straight_angle_degrees > 0 &&
-                    o.straight_angle_degrees <= 180,
-                "straight_angle_degrees must be in (0, 180], got " +
-                    std::to_string(o.straight_angle_degrees));
-    if (o.root_vertex != PAM_RIG_ROOT_CENTRE && o.root_vertex >= m.n_vertices())
-      raise(PAM_ERR_OUT_OF_RANGE, "root_vertex " + std::to_string(o.root_vertex) +
-                                      " out of range (" + std::to_string(m.n_vertices()) +
-                                      " vertices; PAM_RIG_ROOT_CENTRE for the skeleton's centre)");
+    static_assert(PAM_RIG_ROOT_CENTRE == pam::kRigCentreRoot);
+    const pam::RigOptions ro{o.root_vertex, o.straight_angle_degrees, o.branch_collapses};
+    pam::check_rig_options(m, ro);  // first, so a bad option is named even on an invalid mesh
     require_valid_pam(m, "a rig");
-    auto rig = std::make_unique<pam_rig>();
-    const std::uint32_t root =
-        o.root_vertex == PAM_RIG_ROOT_CENTRE ? pam::skeleton_centre_vertex(m) : o.root_vertex;
-    rig->hierarchy = pam::joint_hierarchy(m, root);
-    rig->skeleton =
-        pam::animation_skeleton(rig->hierarchy, o.straight_angle_degrees, o.branch_collapses);
-    rig->weights = pam::skin_weights(m, rig->hierarchy, rig->skeleton);
-    rig->rest = pam::flat_positions(m);
+    auto rig = std::make_unique<pam_rig>(pam_rig{pam::make_rig(m, ro)});
     *out = rig.release();
     return PAM_OK;
   });
@@ -42,14 +30,14 @@ pam_status pam_rig_create(pam_rig** out, const pam_mesh* mesh, const pam_rig_opt
 
 void pam_rig_destroy(pam_rig* rig) { delete rig; }
 
-#define PAM_NEED_RIG() ::pam::capi::need(rig, "rig")
+#define PAM_NEED_RIG() ::pam::capi::need(rig, "rig").rig
 
 pam_status pam_rig_get_counts(uint32_t* out_joint_count, uint32_t* out_vertex_count,
                               const pam_rig* rig) {
   return guarded("pam_rig_get_counts", [&]() -> pam_status {
-    const pam_rig& r = PAM_NEED_RIG();
-    if (out_joint_count) *out_joint_count = std::uint32_t(r.skeleton.joint_node.size());
-    if (out_vertex_count) *out_vertex_count = std::uint32_t(r.weights.joints.size());
+    const pam::Rig& r = PAM_NEED_RIG();
+    if (out_joint_count) *out_joint_count = std::uint32_t(r.joint_count());
+    if (out_vertex_count) *out_vertex_count = std::uint32_t(r.vertex_count());
     return PAM_OK;
   });
 }
@@ -57,9 +45,9 @@ pam_status pam_rig_get_counts(uint32_t* out_joint_count, uint32_t* out_vertex_co
 pam_status pam_rig_get_joints(double* out_positions, int32_t* out_parents, uint32_t* out_nodes,
                               size_t capacity, const pam_rig* rig) {
   return guarded("pam_rig_get_joints", [&]() -> pam_status {
-    const pam_rig& r = PAM_NEED_RIG();
+    const pam::Rig& r = PAM_NEED_RIG();
     const pam::AnimationSkeleton& A = r.skeleton;
-    const std::size_t nj = A.joint_node.size();
+    const std::size_t nj = r.joint_count();
     check_buffers({{out_positions, capacity, nj, "positions"},
                    {out_parents, capacity, nj, "parents"},
                    {out_nodes, capacity, nj, "nodes"}});
@@ -94,12 +82,13 @@ pam_status pam_rig_pose(double* out_positions, size_t capacity, const pam_rig* r
                         const double* rotations, size_t joint_count) {
   return guarded("pam_rig_pose", [&]() -> pam_status {
     PAM_REQUIRE(out_positions, "out_positions is NULL");
-    const pam_rig& r = PAM_NEED_RIG();
+    const pam::Rig& r = PAM_NEED_RIG();
     PAM_REQUIRE(rotations, "rotations is NULL");
-    const std::size_t nj = r.skeleton.joint_node.size(), nv = r.weights.joints.size();
+    const std::size_t nj = r.joint_count(), nv = r.vertex_count();
     PAM_REQUIRE(joint_count == nj, "joint_count is " + std::to_string(joint_count) +
                                        ", the rig has " + std::to_string(nj) + " joints");
     check_buffers({{out_positions, capacity, nv, "positions"}});
+    // The quaternions as C passes them (w, x, y, z): finite and not zero.
     std::vector<Eigen::Quaterniond> q(nj);
     for (std::size_t j = 0; j < nj; ++j) {
       const double* rj = rotations + 4 * j;
@@ -110,21 +99,13 @@ pam_status pam_rig_pose(double* out_positions, size_t capacity, const pam_rig* r
                                         std::to_string(j) + ") is not finite");
         scale = std::max(scale, std::abs(rj[c]));
       }
-      PAM_REQUIRE(scale > 0, "the rotation of joint " + std::to_string(j) + " is the zero quaternion");
-      // Scaled first so that the norm neither underflows nor overflows.
-      q[j] = Eigen::Quaterniond(rj[0] / scale, rj[1] / scale, rj[2] / scale, rj[3] / scale)
-                 .normalized();
+      PAM_REQUIRE(scale > 0,
+                  "the rotation of joint " + std::to_string(j) + " is the zero quaternion");
+      // Scaled first so that normalising neither underflows nor overflows.
+      q[j] = Eigen::Quaterniond(rj[0] / scale, rj[1] / scale, rj[2] / scale, rj[3] / scale);
     }
-    const std::vector<Eigen::Isometry3d> T = pam::joint_transforms(r.hierarchy, r.skeleton, q);
-    const pam::SkinWeights& w = r.weights;
-    // pose_vertices' blend, over the rest positions the rig keeps.
-    for (std::size_t v = 0; v < nv; ++v) {
-      const Eigen::Vector3d x(r.rest[3 * v], r.rest[3 * v + 1], r.rest[3 * v + 2]);
-      Eigen::Vector3d y = Eigen::Vector3d::Zero();
-      for (std::size_t k = 0; k < 4; ++k)
-        if (w.weights[v][k] > 0) y += w.weights[v][k] * (T[w.joints[v][k]] * x);
-      for (int c = 0; c < 3; ++c) out_positions[3 * v + std::size_t(c)] = y[c];
-    }
+    const std::vector<double> posed = pam::pose_rig(r, q);
+    std::copy(posed.begin(), posed.end(), out_positions);
     return PAM_OK;
   });
 }

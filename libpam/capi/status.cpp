@@ -10,8 +10,11 @@ const char* pam_version(void) { return "0.1.0"; }
 int pam_version_number(void) { return PAM_VERSION_NUMBER; }
 const char* pam_last_error_message(void) { return t_error.c_str(); }
 
+// Both name functions read the integer the caller passed: a C caller may
+// pass any int, and loading a value outside a C++ enum's range as that enum
+// is undefined behaviour (UBSan: "load of value ... is not a valid value").
 const char* pam_status_name(pam_status status) {
-  switch (status) {
+  switch (enum_value(status)) {
     case PAM_OK: return "PAM_OK";
     case PAM_ERR_INVALID_ARGUMENT: return "PAM_ERR_INVALID_ARGUMENT";
     case PAM_ERR_OUT_OF_RANGE: return "PAM_ERR_OUT_OF_RANGE";
@@ -32,7 +35,10 @@ const char* pam_status_name(pam_status status) {
   return "PAM_STATUS_UNKNOWN";
 }
 
-const char* pam_rule_name(pam_rule rule) { return pam::rule_name(pam::Rule(int(rule))); }
+const char* pam_rule_name(pam_rule rule) {
+  // pam::Rule's underlying type is int, so every int is a valid value of it.
+  return pam::rule_name(pam::Rule(enum_value(rule)));
+}
 
 void pam_violation_init(pam_violation* v) {
   if (!v) return;

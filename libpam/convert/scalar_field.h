@@ -9,6 +9,7 @@
 
 #include "convert/multigrid_solve.h"
 #include "mesh/build_mesh.h"
+#include "mesh/triangle_mesh.h"
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -19,11 +20,7 @@
 
 namespace pam {
 
-// A closed triangle mesh as arrays (the conversion's input).
-struct TriangleMesh {
-  Eigen::MatrixX3d positions;  // n x 3
-  Eigen::MatrixX3i triangles;  // m x 3, counter-clockwise from outside
-};
+// TriangleMesh (the conversion's input): see mesh/triangle_mesh.h.
 
 // Thrown for unusable fields or constraints (PAM_ERR_INVALID_ARGUMENT).
 struct FieldError : std::invalid_argument {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mesh/build_mesh.h"
+#include "mesh/errors.h"
 #include "mesh/label.h"
 #include "mesh/mesh.h"
 
@@ -12,10 +13,8 @@
 
 namespace pam {
 
-// Missing/unreadable/unwritable file or unsupported extension (PAM_ERR_IO).
-struct IoError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// IoError (missing/unreadable/unwritable file, unsupported extension): see
+// mesh/errors.h.
 
 // Read a polygon mesh (.obj, .ply, .off; extension case-insensitive) as
 // arrays, faces and vertices in file order. Every face is kept as written

@@ -2,6 +2,7 @@
 // checks of Definition 1 (iii) on raw input, then labelling (§3).
 #pragma once
 
+#include "mesh/errors.h"
 #include "mesh/label.h"
 #include "mesh/mesh.h"
 #include "mesh/violation.h"
@@ -21,21 +22,7 @@ struct PolygonArrays {
   std::vector<std::uint32_t> indices;
 };
 
-// Thrown for input that is not a PAM; carries the violation (ids are input ids).
-struct NotPamError : std::runtime_error {
-  Violation violation;
-  bool mesh_level;  // true: not a closed manifold tri/quad mesh (PAM_ERR_INVALID_MESH)
-  NotPamError(Violation v, bool mesh_level_)
-      : std::runtime_error(v.message), violation(std::move(v)), mesh_level(mesh_level_) {}
-};
-// Thrown when labelling has several solutions (PAM_ERR_AMBIGUOUS_LABELLING).
-struct AmbiguousLabellingError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-// Thrown for NaN/inf input coordinates (PAM_ERR_NON_FINITE).
-struct NonFiniteError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// NotPamError, AmbiguousLabellingError, NonFiniteError: see mesh/errors.h.
 
 // Check that polygon arrays describe a closed, consistently oriented,
 // manifold mesh of triangles and quads with disc-like vertex stars and no

@@ -7,9 +7,23 @@
 #include "mesh/mesh.h"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace pam {
+
+// RigOptions::root_vertex for the centre of the line skeleton
+// (skeleton_centre_vertex).
+inline constexpr std::uint32_t kRigCentreRoot = std::numeric_limits<std::uint32_t>::max();
+
+// The defaults of the rig: the one place they are written (pam.h's
+// pam_rig_options_init, the bindings and the CLI read them from here).
+struct RigOptions {
+  std::uint32_t root_vertex = kRigCentreRoot;  // a vertex of the root's node
+  double straight_angle_degrees = 164.0;       // §5: joints straighter than this collapse
+  std::uint32_t branch_collapses = 2;          // §5: collapses allowed at a branching joint
+};
+
 
 struct JointHierarchy {
   std::vector<std::int32_t> parent;      // per skeleton node; -1 for the root
@@ -48,7 +62,8 @@ struct AnimationSkeleton {
 // along a chain (§5: "for joints with more children, we allow a fixed number
 // of collapses", which pulls branch points off the surface). Throws
 // std::invalid_argument for an angle outside (0, 180]. O(nodes).
-AnimationSkeleton animation_skeleton(const JointHierarchy& S, double straight_angle_degrees = 164.0,
-                                     std::uint32_t branch_collapses = 2);
+AnimationSkeleton animation_skeleton(
+    const JointHierarchy& S, double straight_angle_degrees = RigOptions{}.straight_angle_degrees,
+    std::uint32_t branch_collapses = RigOptions{}.branch_collapses);
 
 }  // namespace pam

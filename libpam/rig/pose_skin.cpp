@@ -22,10 +22,16 @@ std::vector<Eigen::Isometry3d> joint_transforms(const JointHierarchy& S, const A
 }
 
 std::vector<double> pose_vertices(const Mesh& pam, const SkinWeights& w, const std::vector<Eigen::Isometry3d>& T) {
-  std::vector<double> out(3 * pam.n_vertices());
-  for (std::size_t v = 0; v < pam.n_vertices(); ++v) {
-    const auto& p = pam.point(VH(int(v)));
-    const Eigen::Vector3d x(p[0], p[1], p[2]);
+  return pose_positions(flat_positions(pam), w, T);
+}
+
+std::vector<double> pose_positions(const std::vector<double>& rest, const SkinWeights& w,
+                                   const std::vector<Eigen::Isometry3d>& T) {
+  if (rest.size() != 3 * w.joints.size())
+    throw std::invalid_argument("one weight record per rest position is needed");
+  std::vector<double> out(rest.size());
+  for (std::size_t v = 0; v < w.joints.size(); ++v) {
+    const Eigen::Vector3d x(rest[3 * v], rest[3 * v + 1], rest[3 * v + 2]);
     Eigen::Vector3d y = Eigen::Vector3d::Zero();
     for (int k = 0; k < 4; ++k)
       if (w.weights[v][std::size_t(k)] > 0) y += w.weights[v][std::size_t(k)] * (T.at(w.joints[v][std::size_t(k)]) * x);

@@ -21,4 +21,9 @@ std::vector<Eigen::Isometry3d> joint_transforms(const JointHierarchy& S, const A
 std::vector<double> pose_vertices(const Mesh& pam, const SkinWeights& weights,
                                   const std::vector<Eigen::Isometry3d>& transforms);
 
+// The same blend over given rest positions (3 per vertex, one weight record
+// each), as a Rig keeps them. O(V).
+std::vector<double> pose_positions(const std::vector<double>& rest, const SkinWeights& weights,
+                                   const std::vector<Eigen::Isometry3d>& transforms);
+
 }  // namespace pam

@@ -4,6 +4,8 @@
  */
 #include "check.h"
 
+#include <limits.h>
+
 #include <stdio.h>
 #include <string.h>
 
@@ -120,6 +122,24 @@ void test_status_and_rule_names(void) {
             CHECK(strcmp(got, rules[k].name) != 0, "pam_rule_name(%d) = \"%s\" names a real rule",
                   unknown_rules[i], got);
     }
+}
+
+/* Issue #10, defect 4a: the name functions take any int a C caller passes
+ * (C enums are ints), including the extremes, without loading it as the
+ * C++ enum (undefined behaviour outside its range, reported by UBSan). */
+void test_names_of_any_int(void) {
+    const int values[] = {INT_MIN, INT_MIN + 1, -1000, -129, 128, 1000, INT_MAX - 1, INT_MAX};
+    for (size_t i = 0; i < sizeof values / sizeof values[0]; ++i) {
+        const char* s = pam_status_name((pam_status)values[i]);
+        CHECK(s != NULL && strcmp(s, "PAM_STATUS_UNKNOWN") == 0, "pam_status_name(%d) = %s", values[i],
+              s ? s : "NULL");
+        const char* r = pam_rule_name((pam_rule)values[i]);
+        CHECK(r != NULL && strcmp(r, "PAM_RULE_UNKNOWN") == 0, "pam_rule_name(%d) = %s", values[i],
+              r ? r : "NULL");
+    }
+    CHECK(strcmp(pam_status_name(PAM_ERR_INTERNAL), "PAM_ERR_INTERNAL") == 0, "PAM_ERR_INTERNAL's name");
+    CHECK(strcmp(pam_rule_name(PAM_RULE_UNLABELLED_EDGE), "PAM_RULE_UNLABELLED_EDGE") == 0,
+          "PAM_RULE_UNLABELLED_EDGE's name");
 }
 
 void test_options_init(void) {

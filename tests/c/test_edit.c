@@ -157,3 +157,45 @@ void test_transform(void) {
     state_free(&s0);
     pam_mesh_destroy(m);
 }
+
+/* Issue #10, defect 6a: invertibility must not depend on the matrix's scale.
+ * A uniform scale by 1e200 (determinant 1e600, which overflows) or by
+ * 1e-101 (determinant 1e-303) is as invertible as the identity, and so is
+ * a per-axis scale that spans 300 orders of magnitude; a rank-deficient
+ * matrix stays singular whatever its scale. */
+void test_transform_any_scale(void) {
+    pam_capsule_options o;
+    pam_capsule_options_init(&o);
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_capsule(&m, &o))) return;
+    mesh_state s0;
+    state_capture(&s0, m);
+    const size_t V = s0.vertex_count;
+    const double scales[][3] = {{1e200, 1e200, 1e200}, {1e-101, 1e-101, 1e-101},
+                                {1e150, 1.0, 1e-150}};
+    for (size_t k = 0; k < sizeof scales / sizeof scales[0]; ++k) {
+        const double* d = scales[k];
+        const double A[16] = {d[0], 0, 0, 0, 0, d[1], 0, 0, 0, 0, d[2], 0, 0, 0, 0, 1};
+        if (!CHECK_OK(pam_mesh_transform(m, A))) continue;
+        mesh_state s1;
+        state_capture(&s1, m);
+        size_t wrong = 0;
+        for (size_t v = 0; v < V; ++v)
+            for (int c = 0; c < 3; ++c) {
+                const double want = d[c] * s0.positions[3 * v + c];
+                wrong += fabs(s1.positions[3 * v + c] - want) > 1e-15 * fabs(want);
+            }
+        CHECK(wrong == 0, "scale %g %g %g: %zu coordinates off", d[0], d[1], d[2], wrong);
+        state_free(&s1);
+        CHECK_OK(pam_journal_undo(m));
+        CHECK(state_matches(&s0, m), "undo of a scale by %g is not bit-identical", d[0]);
+    }
+    const double big = 1e200, tiny = 1e-101;
+    const double singular_big[16] = {big, 2 * big, 3 * big, 0, 2 * big, 4 * big, 6 * big, 0,
+                                     0, 0, big, 0, 0, 0, 0, 1};
+    const double singular_tiny[16] = {tiny, 0, 0, 0, 0, tiny, tiny, 0, 0, tiny, tiny, 0, 0, 0, 0, 1};
+    CHECK_REJECTED_UNCHANGED(pam_mesh_transform(m, singular_big), PAM_ERR_INVALID_ARGUMENT, &s0, m);
+    CHECK_REJECTED_UNCHANGED(pam_mesh_transform(m, singular_tiny), PAM_ERR_INVALID_ARGUMENT, &s0, m);
+    state_free(&s0);
+    pam_mesh_destroy(m);
+}

@@ -1,0 +1,56 @@
+// libpam/convert — one conversion from start to end (§4): the choice of the
+// scalar field (automatic, harmonic from constraints, a coordinate, or given
+// values), its timing, and the slicing into a PAM. The C ABI translates its
+// options into these and calls run_conversion.
+#pragma once
+
+#include "convert/auto_constraints.h"
+#include "convert/convert_mesh.h"
+#include "convert/scalar_field.h"
+#include "convert/triangle_topology.h"
+
+#include <Eigen/Core>
+
+#include <span>
+
+namespace pam {
+
+enum class FieldKind {
+  Automatic,   // harmonic, constraints from the protrusions (tips 1, one root 0 per part)
+  Harmonic,    // harmonic from `constraints`
+  Coordinate,  // <x, axis>
+  Given,       // `values`, one per vertex
+};
+
+// Which field drives a conversion; the defaults are the library's.
+struct FieldChoice {
+  FieldKind kind = FieldKind::Automatic;
+  AutoConstraintOptions automatic;       // FieldKind::Automatic
+  FieldConstraints constraints;          // FieldKind::Harmonic
+  Eigen::Vector3d axis{0.0, 1.0, 0.0};   // FieldKind::Coordinate
+  std::span<const double> values;        // FieldKind::Given: one per vertex
+};
+
+// The field `choice` asks for on `mesh` (analysed as `topology`). Throws
+// ConvertError: InvalidArgument (a given field of the wrong length,
+// constraints the harmonic solve refuses), NonFinite (a given value); and
+// FieldError for an unusable field. Cost: a sparse solve, O(n log n) for
+// the automatic constraints.
+Eigen::VectorXd conversion_field(const TriangleMesh& mesh, const TriangleTopology& topology,
+                                 const FieldChoice& choice);
+
+struct Conversion {
+  ConvertResult result;
+  double field_seconds = 0;  // wall-clock time of the analysis and the field
+};
+
+// Check `options`, analyse `mesh`, compute the field, and convert. The
+// progress callback (if any) also sees the field stage (0 before, 1 after).
+// Throws ConvertError (InvalidArgument for options out of range: slices
+// outside 2..100000, a negative or non-finite target_edge or fit_tolerance,
+// more than 64 fit rounds; Cancelled; the conversion's errors). Cost
+// O(m log m + output).
+Conversion run_conversion(const TriangleMesh& mesh, const FieldChoice& field,
+                          const ConvertOptions& options);
+
+}  // namespace pam
