@@ -69,6 +69,12 @@ target_link_libraries(pamesh_core PUBLIC Eigen3::Eigen OpenMeshCore TinyGLTF::Ti
 get_target_property(_om_inc OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(pamesh_core SYSTEM PUBLIC ${_om_inc})
 target_compile_definitions(pamesh_core PUBLIC _USE_MATH_DEFINES PAMESH_BUILDING)
+# Test builds (the sanitizer suite) check the undo journal's accounting
+# invariant after every journal operation.
+option(PAMESH_JOURNAL_CHECKS "Check the journal's accounting after every operation" OFF)
+if(PAMESH_JOURNAL_CHECKS)
+  target_compile_definitions(pamesh_core PUBLIC PAMESH_JOURNAL_CHECKS)
+endif()
 target_compile_options(pamesh_core PRIVATE ${PAMESH_WARNINGS})
 
 # --- the shared library with the C ABI -------------------------------------

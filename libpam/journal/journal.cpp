@@ -50,24 +50,40 @@ void GroupStep::undo(Mesh& mesh) {
 void GroupStep::redo(Mesh& mesh) {
   for (auto& s : steps_) s->redo(mesh);
 }
-void GroupStep::add(std::unique_ptr<Step> step) {
-  bytes_ += step->bytes();
-  steps_.push_back(std::move(step));
+std::size_t GroupStep::bytes() const {
+  std::size_t total = sizeof(GroupStep) + name().capacity();
+  for (const auto& s : steps_) total += s->bytes();
+  return total;
+}
+
+void Journal::checked() const {
+#ifdef PAMESH_JOURNAL_CHECKS
+  check_invariants();
+#endif
 }
 
 void Journal::record(std::unique_ptr<Step> step) {
+  const std::size_t size = step->bytes();
   if (!open_.empty()) {
-    open_.back()->add(std::move(step));
+    // An open group's steps count at once, so the budget sees them and the
+    // group's size at its end is what was added while it was open.
+    open_.back().group->add(std::move(step));
+    open_.back().bytes += size;
+    bytes_ += size;
+    enforce_budget();
+    checked();
     return;
   }
-  push_done(std::move(step));
+  bytes_ += size;
+  push_done({std::move(step), size});
+  checked();
 }
 
-void Journal::push_done(std::unique_ptr<Step> step) {
-  for (auto& r : redo_) bytes_ -= r->bytes();
+void Journal::push_done(Entry entry) {
+  // entry.bytes is already in bytes_.
+  for (const Entry& r : redo_) bytes_ -= r.bytes;
   redo_.clear();
-  bytes_ += step->bytes();
-  undo_.push_back(std::move(step));
+  undo_.push_back(std::move(entry));
   enforce_budget();
 }
 
@@ -80,62 +96,91 @@ void Journal::replace(Mesh& mesh, Mesh replacement, std::string name) {
   record(std::make_unique<SnapshotStep>(std::move(name), std::move(replacement)));
 }
 
+void Journal::recount(Entry& entry) {
+  // A snapshot holds the other mesh after a swap: its size changes here and
+  // only here, so the total follows it exactly.
+  const std::size_t now = entry.step->bytes();
+  bytes_ = bytes_ - entry.bytes + now;
+  entry.bytes = now;
+}
+
 bool Journal::undo(Mesh& mesh) {
   if (!open_.empty()) throw std::logic_error("cannot undo while a journal group is open");
   if (undo_.empty()) return false;
-  std::unique_ptr<Step> s = std::move(undo_.back());
+  Entry e = std::move(undo_.back());
   undo_.pop_back();
-  s->undo(mesh);
-  redo_.push_back(std::move(s));
+  e.step->undo(mesh);
+  recount(e);
+  redo_.push_back(std::move(e));
+  enforce_budget();
+  checked();
   return true;
 }
 
 bool Journal::redo(Mesh& mesh) {
   if (!open_.empty()) throw std::logic_error("cannot redo while a journal group is open");
   if (redo_.empty()) return false;
-  std::unique_ptr<Step> s = std::move(redo_.back());
+  Entry e = std::move(redo_.back());
   redo_.pop_back();
-  s->redo(mesh);
-  undo_.push_back(std::move(s));
+  e.step->redo(mesh);
+  recount(e);
+  undo_.push_back(std::move(e));
+  enforce_budget();
+  checked();
   return true;
 }
 
 void Journal::begin_group(std::string name) {
-  open_.push_back(std::make_unique<GroupStep>(std::move(name)));
+  auto group = std::make_unique<GroupStep>(std::move(name));
+  const std::size_t size = group->bytes();
+  open_.push_back({std::move(group), size});
+  bytes_ += size;
+  enforce_budget();
+  checked();
 }
 
 void Journal::end_group() {
   if (open_.empty()) throw std::logic_error("end_group without a matching begin_group");
-  std::unique_ptr<GroupStep> g = std::move(open_.back());
+  OpenGroup g = std::move(open_.back());
   open_.pop_back();
-  if (g->empty()) return;
-  record(std::move(g));
+  if (g.group->empty()) {
+    bytes_ -= g.bytes;
+  } else if (!open_.empty()) {
+    // Nested: the inner group joins the outer one, already counted.
+    open_.back().group->add(std::move(g.group));
+    open_.back().bytes += g.bytes;
+  } else {
+    push_done({std::move(g.group), g.bytes});
+  }
+  checked();
 }
 
 void Journal::absorb(Journal&& other, std::string name) {
+  if (!other.open_.empty()) throw std::logic_error("cannot absorb a journal with an open group");
   if (other.undo_.empty()) return;
   auto group = std::make_unique<GroupStep>(std::move(name));
-  for (auto& step : other.undo_) group->add(std::move(step));
-  other.undo_.clear();
-  other.redo_.clear();
-  other.bytes_ = 0;
+  for (Entry& e : other.undo_) group->add(std::move(e.step));
+  other.clear();
   record(std::move(group));
 }
 
 void Journal::set_budget(std::size_t bytes) {
   budget_ = bytes;
   enforce_budget();
+  checked();
 }
 
 void Journal::enforce_budget() {
-  // Drop undo history oldest-first, then redo history farthest-first.
-  while (bytes_ > budget_ && !undo_.empty()) {
-    bytes_ -= undo_.front()->bytes();
+  // Oldest undo steps first, then the redo steps farthest from the present
+  // (the front of redo_). The most recent undo step, the next redo step and
+  // open groups stay: what the user just did or undid is never lost.
+  while (bytes_ > budget_ && undo_.size() > 1) {
+    bytes_ -= undo_.front().bytes;
     undo_.pop_front();
   }
-  while (bytes_ > budget_ && !redo_.empty()) {
-    bytes_ -= redo_.front()->bytes();
-    redo_.erase(redo_.begin());
+  while (bytes_ > budget_ && redo_.size() > 1) {
+    bytes_ -= redo_.front().bytes;
+    redo_.pop_front();
   }
 }
 
@@ -144,6 +189,27 @@ void Journal::clear() {
   undo_.clear();
   redo_.clear();
   bytes_ = 0;
+  checked();
+}
+
+void Journal::check_invariants() const {
+  auto fail = [](const std::string& what) { throw std::logic_error("journal invariant: " + what); };
+  std::size_t sum = 0;
+  auto add = [&](const char* where, std::size_t i, const Step& step, std::size_t counted) {
+    if (step.bytes() != counted)
+      fail(std::string(where) + " step " + std::to_string(i) + " (" + step.name() + ") counted " +
+           std::to_string(counted) + " bytes but holds " + std::to_string(step.bytes()));
+    sum += counted;
+  };
+  for (std::size_t i = 0; i < undo_.size(); ++i) add("undo", i, *undo_[i].step, undo_[i].bytes);
+  for (std::size_t i = 0; i < redo_.size(); ++i) add("redo", i, *redo_[i].step, redo_[i].bytes);
+  for (std::size_t i = 0; i < open_.size(); ++i) add("open group", i, *open_[i].group, open_[i].bytes);
+  if (sum != bytes_)
+    fail("total " + std::to_string(bytes_) + " bytes but the steps add up to " + std::to_string(sum));
+  // Over budget only by what may not be dropped: the newest undo step, the
+  // next redo step and the open groups.
+  if (bytes_ > budget_ && redo_.size() > 1) fail("over budget with redo steps left to drop");
+  if (bytes_ > budget_ && undo_.size() > 1) fail("over budget with old undo steps left to drop");
 }
 
 }  // namespace pam

@@ -2,6 +2,12 @@
 // budget. Steps that only move vertices store ids and old positions; whole-mesh
 // steps store the previous mesh; topology operations add their own Step
 // subclass recording what they removed and created (O(touched)).
+//
+// Accounting is exact by construction: the journal keeps, beside each step,
+// the size it counted for it, and its total is always the sum of those
+// counted sizes (open groups included). A step whose size changes when it is
+// undone or redone (a snapshot swaps a larger mesh for a smaller one) is
+// re-counted right then, so a dropped step always subtracts what was added.
 #pragma once
 
 #include "mesh/mesh.h"
@@ -23,6 +29,8 @@ class Step {
   virtual ~Step() = default;
   virtual void undo(Mesh& mesh) = 0;
   virtual void redo(Mesh& mesh) = 0;
+  // Memory held now. May change only in undo() and redo() (the journal
+  // re-counts the step after each).
   virtual std::size_t bytes() const = 0;
   const std::string& name() const { return name_; }
 
@@ -65,13 +73,14 @@ class GroupStep final : public Step {
   explicit GroupStep(std::string name) : Step(std::move(name)) {}
   void undo(Mesh& mesh) override;
   void redo(Mesh& mesh) override;
-  std::size_t bytes() const override { return bytes_; }
-  void add(std::unique_ptr<Step> step);
+  // The sum over the steps it holds (their sizes may change on undo/redo).
+  // Cost O(steps).
+  std::size_t bytes() const override;
+  void add(std::unique_ptr<Step> step) { steps_.push_back(std::move(step)); }
   bool empty() const { return steps_.empty(); }
 
  private:
   std::vector<std::unique_ptr<Step>> steps_;
-  std::size_t bytes_ = sizeof(GroupStep);
 };
 
 class Journal {
@@ -113,20 +122,48 @@ class Journal {
     }
   }
 
+  // The budget drops the oldest undo steps, then the redo steps farthest from
+  // the present, until bytes() <= budget() — but never the most recent undo
+  // step, the next redo step nor an open group: the last change can always be
+  // undone (and the last undo redone), so bytes() may exceed the budget by
+  // those. Applied after every record, undo, redo and end of group.
+  // Cost O(dropped).
   void set_budget(std::size_t bytes);
   std::size_t budget() const { return budget_; }
+  // Memory held by every step, open groups included (exact: see the header).
   std::size_t bytes() const { return bytes_; }
   std::size_t undo_count() const { return undo_.size(); }
   std::size_t redo_count() const { return redo_.size(); }
-  const std::string* undo_name() const { return undo_.empty() ? nullptr : &undo_.back()->name(); }
+  const std::string* undo_name() const {
+    return undo_.empty() ? nullptr : &undo_.back().step->name();
+  }
   void clear();
 
+  // Checks the accounting invariant: bytes() is the sum of the counted sizes,
+  // each counted size is the step's current bytes(), and the budget holds as
+  // documented at set_budget. Throws std::logic_error naming what is off.
+  // Cost O(steps). Runs after every journal operation when the library is
+  // built with PAMESH_JOURNAL_CHECKS (the sanitizer build); tests call it too.
+  void check_invariants() const;
+
  private:
-  void push_done(std::unique_ptr<Step> step);
+  // A step and the size the journal counted for it.
+  struct Entry {
+    std::unique_ptr<Step> step;
+    std::size_t bytes;
+  };
+  // An open group and what it holds so far (counted in bytes_ while open).
+  struct OpenGroup {
+    std::unique_ptr<GroupStep> group;
+    std::size_t bytes;
+  };
+  void push_done(Entry entry);
   void enforce_budget();
-  std::deque<std::unique_ptr<Step>> undo_;
-  std::vector<std::unique_ptr<Step>> redo_;
-  std::vector<std::unique_ptr<GroupStep>> open_;
+  void recount(Entry& entry);
+  void checked() const;
+  std::deque<Entry> undo_;
+  std::deque<Entry> redo_;  // back() is the next redo
+  std::vector<OpenGroup> open_;
   std::size_t bytes_ = 0;
   std::size_t budget_ = kDefaultBudget;
 };

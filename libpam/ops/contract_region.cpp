@@ -39,6 +39,10 @@ void check_merged_star(const PolyMesh& m, VH v) {
                               s(to) + " (not a manifold PAM)");
     seen.push_back(to);
     const FH f = m.face_handle(h);
+    // On an open PAM (a branch before it is attached) a boundary half-edge
+    // has no face: nothing to check there, and walking it would read before
+    // the face array.
+    if (!f.is_valid()) continue;
     int corners[5], n = 0;
     for (VH c : m.fv_range(f)) {
       if (n == 4 || std::find(corners, corners + n, c.idx()) != corners + n)

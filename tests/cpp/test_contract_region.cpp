@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 using namespace pam;
@@ -83,4 +84,38 @@ TEST(OpsContractRegion, RandomRefineContractSequencesUndoExactly) {
       make_junction(2, 3), 99, [](Mesh& m, Journal* j, FH f) { refine_region(m, j, f, 0.5); },
       [](Mesh& m, Journal* j, FH f) { contract_region(m, j, f); }, true);
   EXPECT_GT(contractions, 20);
+}
+
+// Open PAMs (branches before they are attached) have boundary half-edges with
+// no face; the merged-star check once walked them and read before the face
+// array (found by AddressSanitizer). Every face of every open branch now
+// contracts to a valid open PAM or is refused with the mesh unchanged.
+TEST(OpsContractRegion, OpenBranchesContractOrRefuseWithoutTouchingBoundaryFaces) {
+  int contracted = 0, refused = 0;
+  for (std::uint32_t loops : {2u, 3u, 5u}) {
+    for (std::uint32_t spines : {4u, 5u, 8u}) {
+      const Mesh original = make_branch(loops, spines);
+      for (FH f : original.poly().faces()) {
+        Mesh m = original;
+        const Kernel before = kernel_of(m);
+        Journal j;
+        SCOPED_TRACE("branch " + std::to_string(loops) + "x" + std::to_string(spines) + " face " +
+                     std::to_string(f.idx()));
+        try {
+          contract_region(m, &j, f);
+        } catch (const std::domain_error&) {
+          ++refused;
+          EXPECT_TRUE(kernel_of(m) == before);
+          continue;
+        }
+        ++contracted;
+        const Violation v = validate(m, {.allow_rib_boundaries = true});
+        EXPECT_FALSE(v) << v.message;
+        ASSERT_TRUE(j.undo(m));
+        EXPECT_TRUE(kernel_of(m) == before);
+      }
+    }
+  }
+  EXPECT_GT(contracted, 20);
+  std::printf("open branches: %d contracted, %d refused\n", contracted, refused);
 }

@@ -110,11 +110,16 @@ TEST(Journal, BudgetDropsOldestSteps) {
   j.set_budget(3 * one + one / 2);
   EXPECT_EQ(j.undo_count(), 3u);
   EXPECT_LE(j.bytes(), j.budget());
+  // The newest step is never dropped: the last change stays undoable.
   j.set_budget(0);
-  EXPECT_EQ(j.undo_count(), 0u);
-  EXPECT_EQ(j.bytes(), 0u);
-  j.record_move(m, "dropped", {});
-  EXPECT_EQ(j.undo_count(), 0u);
+  EXPECT_EQ(j.undo_count(), 1u);
+  EXPECT_EQ(j.bytes(), one);
+  j.record_move(m, "newest", {});
+  EXPECT_EQ(j.undo_count(), 1u);
+  EXPECT_EQ(*j.undo_name(), "newest");
+  j.check_invariants();
+  EXPECT_TRUE(j.undo(m));
+  EXPECT_FALSE(j.undo(m));
 }
 
 TEST(Journal, SnapshotRestoresIdsAndLabels) {
