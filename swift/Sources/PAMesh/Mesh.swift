@@ -805,7 +805,8 @@ public final class Mesh {
     }
 
     /// Sets the journal's memory budget in bytes; the oldest steps are
-    /// dropped until it fits. 0 disables undo. The default is 256 MiB.
+    /// dropped until it fits. 0 disables undo. A new mesh has the library's
+    /// default budget (see pam.h; `journalInfo.budgetBytes` reads it).
     public func setJournalBudget(_ bytes: Int) throws {
         guard bytes >= 0 else { throw invalidArgument("setJournalBudget: negative budget \(bytes)") }
         try check(pam_journal_set_budget(handle, bytes))
