@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace pam {
@@ -132,8 +133,15 @@ TriangleMesh extract_component(const TriangleMesh& mesh, const TriangleTopology&
 }
 
 TriangleMesh fan_triangulation(const PolygonArrays& a) {
+  // A face below three corners has no fan; refusing it keeps `k - 2` (on an
+  // unsigned k) from wrapping into a request for billions of triangles.
   std::size_t tris = 0;
-  for (std::uint32_t k : a.sizes) tris += k - 2;
+  for (std::size_t f = 0; f < a.sizes.size(); ++f) {
+    if (a.sizes[f] < 3)
+      throw std::invalid_argument("fan_triangulation: face " + s(long(f)) + " has " +
+                                  s(a.sizes[f]) + " corners (fewer than 3)");
+    tris += a.sizes[f] - 2;
+  }
   TriangleMesh t;
   const Eigen::Index nv = Eigen::Index(a.positions.size() / 3);
   t.positions.resize(nv, 3);

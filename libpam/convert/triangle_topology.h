@@ -36,7 +36,8 @@ TriangleMesh extract_component(const TriangleMesh& mesh, const TriangleTopology&
 
 // Polygon arrays split into triangles, each face as a fan from its first
 // corner (a quad along its 0-2 diagonal); positions copied. Preconditions:
-// consistent arrays with indices in range. O(corners).
+// consistent arrays with indices in range. Throws std::invalid_argument
+// naming the first face with fewer than 3 corners. O(corners).
 TriangleMesh fan_triangulation(const PolygonArrays& polygons);
 
 // A triangle mesh from polygon arrays (as read from OBJ/PLY/OFF). Throws

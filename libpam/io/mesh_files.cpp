@@ -18,6 +18,7 @@
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -62,6 +63,10 @@ Format format_of(const std::string& path, const char* verb) {
 std::string read_whole_file(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
+  // status() reports a missing file as an error too; anything else (a name
+  // too long, a component that is not a folder, no permission to search) is
+  // the system's reason, not "no such file".
+  if (ec && ec != std::errc::no_such_file_or_directory) fail_read(path, ec.message());
   if (ec || !fs::exists(st)) fail_read(path, "no such file");
   if (fs::is_directory(st)) fail_read(path, "is a directory");
   errno = 0;
@@ -216,7 +221,11 @@ PolygonArrays parse_obj(const std::string& path, std::string_view text) {
         out.indices.push_back(static_cast<std::uint32_t>(resolved));
         ++size;
       }
-      if (size == 0) fail_line(path, line_no, "a face without vertices");
+      // A one- or two-corner face is no polygon: refuse it here, where the
+      // line is known, rather than hand it to code that fans faces into
+      // size - 2 triangles.
+      if (size < 3)
+        fail_line(path, line_no, "a face with " + std::to_string(size) + " corners (fewer than 3)");
       out.sizes.push_back(size);
     }
   }
@@ -296,8 +305,11 @@ PolygonArrays parse_off(const std::string& path, std::string_view text) {
                           std::to_string(f));
     Tokens toks(line);
     long long k = 0;
-    if (!toks.next(t) || !parse_int(t, k) || k < 1)
+    if (!toks.next(t) || !parse_int(t, k) || k < 0)
       fail_line(path, lines.number(), "bad face size " + quoted(t));
+    if (k < 3)
+      fail_line(path, lines.number(),
+                "a face with " + std::to_string(k) + " corners (fewer than 3)");
     for (long long c = 0; c < k; ++c) {
       long long i = 0;
       if (!toks.next(t)) fail_line(path, lines.number(), "a face has fewer indices than its size");
@@ -522,12 +534,15 @@ PolygonArrays parse_ply(const std::string& path, std::string_view text) {
           continue;
         }
         const double count = body.read(p.count_type, e, item);
-        if (!(count >= 0) || count != static_cast<double>(static_cast<std::uint64_t>(count)))
+        // Range and integrality are checked on the double: converting a
+        // float count such as 1e30 to an integer first is undefined.
+        if (!(count >= 0 && count <= static_cast<double>(kMaxIndex)) || count != std::floor(count))
           fail_read(path, "bad list length in element '" + e.name + "' " + std::to_string(item));
         const auto n = static_cast<std::uint64_t>(count);
         const bool keep = is_face && static_cast<int>(i) == face_list;
-        if (keep && n == 0)
-          fail_read(path, "face " + std::to_string(item) + " has no vertices");
+        if (keep && n < 3)
+          fail_read(path, "face " + std::to_string(item) + " has " + std::to_string(n) +
+                              " corners (fewer than 3)");
         for (std::uint64_t c = 0; c < n; ++c) {
           const double v = body.read(p.type, e, item);
           if (!keep) continue;

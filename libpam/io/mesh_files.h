@@ -17,9 +17,10 @@ namespace pam {
 // mesh/errors.h.
 
 // Read a polygon mesh (.obj, .ply, .off; extension case-insensitive) as
-// arrays, faces and vertices in file order. Every face is kept as written
-// (any degree, repeated or non-manifold corners included) so that
-// check_polygons can name what is wrong with file ids. PLY may be ASCII or
+// arrays, faces and vertices in file order. Every face of 3 or more corners
+// is kept as written (any degree, repeated or non-manifold corners included)
+// so that check_polygons can name what is wrong with file ids; a face of
+// fewer than 3 corners is a format error (naming the line, or the PLY face). PLY may be ASCII or
 // binary; OFF must be ASCII. Throws IoError for a missing, unreadable or
 // malformed file (naming the path and, for text, the line) or an unknown
 // extension. Cost O(file size).
