@@ -28,7 +28,7 @@
  *  - Handles are plain pointers, not owned by Python: as in C, a destroyed
  *    handle must not be used again. pamesh.Mesh is the safe owner.
  *
- *  - Conversion (pam_convert_run, pam_convert_file, pam_convert_field):
+ *  - Conversion (pam_convert_run, pam_convert_run_file, pam_field_compute):
  *    pam_convert_options is a proxy whose scalar members are set as usual
  *    (axis as a sequence of 3 numbers). Its pointer members are Python
  *    attributes the proxy keeps a reference to: constraint_vertices (uint32)
@@ -38,13 +38,13 @@
  *    cancels (PAM_ERR_CANCELLED). An exception raised by progress cancels
  *    the call too, and the wrapper raises it instead of returning a status.
  *    Ctrl-C during a conversion cancels it and raises KeyboardInterrupt.
- *    pam_convert_file refuses field_values (the call cannot bound them by
+ *    pam_convert_run_file refuses field_values (the call cannot bound them by
  *    the file's vertex count). A pam_convert_report whose struct_size is 0
  *    gets the size this module was built with.
- *  - pam_read_triangles(out_positions, out_triangles, path): float64 and
+ *  - pam_triangles_read(out_positions, out_triangles, path): float64 and
  *    uint32 rows of 3 (or None to query); returns [status, vertices,
  *    triangles].
- *  - pam_example_creature(out_positions, out_triangles, out_tips, legs,
+ *  - pam_example_create_creature(out_positions, out_triangles, out_tips, legs,
  *    resolution): positions float64 and triangles uint32 in rows of 3 (or
  *    None); out_tips (None or float64) must hold legs + 2 rows of 3.
  *
@@ -70,7 +70,7 @@
  * several Python threads are serialised, which is what the
  * one-handle-one-thread rule of pam.h requires. The exceptions are the calls
  * that touch no existing handle and may run long — the conversion calls,
- * pam_field_harmonic and pam_example_creature: they release the GIL, so
+ * pam_field_compute_harmonic and pam_example_create_creature: they release the GIL, so
  * other Python threads run meanwhile, and the progress trampoline takes it
  * back (PyGILState_Ensure) to call into Python. pam_mesh_subdivide_polar
  * can run long at high levels too, but it edits a handle, so it keeps the
@@ -81,11 +81,11 @@
 /* GIL released only where listed (see above). */
 %nothread;
 %thread pam_convert_run;
-%thread pam_convert_file;
-%thread pam_convert_field;
-%thread pam_convert_auto_constraints;
-%thread pam_field_harmonic;
-%thread pam_example_creature;
+%thread pam_convert_run_file;
+%thread pam_field_compute;
+%thread pam_field_find_constraints;
+%thread pam_field_compute_harmonic;
+%thread pam_example_create_creature;
 
 %{
 #include <stdint.h>
@@ -221,15 +221,15 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_skeleton_get_spine_chain__out_vertices 1
 #define PAMESH_ROWS_pam_mesh_get_edges__out_vertices 2
 #define PAMESH_ROWS_pam_skeleton_get_nodes__out_positions 3
-#define PAMESH_ROWS_pam_field_harmonic__out_values 1
-#define PAMESH_ROWS_pam_field_coordinate__out_values 1
-#define PAMESH_ROWS_pam_convert_field__out_values 1
-#define PAMESH_ROWS_pam_convert_auto_constraints__out_vertices 1
-#define PAMESH_ROWS_pam_convert_auto_constraints__out_values 1
-#define PAMESH_ROWS_pam_example_creature__out_positions 3
-#define PAMESH_ROWS_pam_example_creature__out_triangles 3
-#define PAMESH_ROWS_pam_read_triangles__out_positions 3
-#define PAMESH_ROWS_pam_read_triangles__out_triangles 3
+#define PAMESH_ROWS_pam_field_compute_harmonic__out_values 1
+#define PAMESH_ROWS_pam_field_compute_coordinate__out_values 1
+#define PAMESH_ROWS_pam_field_compute__out_values 1
+#define PAMESH_ROWS_pam_field_find_constraints__out_vertices 1
+#define PAMESH_ROWS_pam_field_find_constraints__out_values 1
+#define PAMESH_ROWS_pam_example_create_creature__out_positions 3
+#define PAMESH_ROWS_pam_example_create_creature__out_triangles 3
+#define PAMESH_ROWS_pam_triangles_read__out_positions 3
+#define PAMESH_ROWS_pam_triangles_read__out_triangles 3
 #define PAMESH_ROWS_pam_mesh_get_source__out_positions 3
 #define PAMESH_ROWS_pam_mesh_get_source__out_triangles 3
 #define PAMESH_ROWS_pam_rig_get_joints__out_positions 3
@@ -550,7 +550,7 @@ PAMESH_OUT_BUFFER(char, PAMESH_UNSIGNED)
 PAMESH_OUT_ROWS(uint32_t, PAMESH_UNSIGNED, out_vertices)
 PAMESH_OUT_ROWS(double, PAMESH_FLOAT, out_positions)
 
-/* pam_convert_auto_constraints: vertices and values share one capacity. */
+/* pam_field_find_constraints: vertices and values share one capacity. */
 %apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_values, size_t capacity) };
 %typemap(check) (uint32_t* out_vertices, double* out_values, size_t capacity) {
     if ($1 != NULL && ($2 == NULL || rows$argnum < $3)) $3 = rows$argnum;
@@ -726,7 +726,7 @@ PAMESH_IN_BUFFER_REVERSED(double, PAMESH_FLOAT, 3, positions, count)
 /* Triangle meshes: triangles as uint32 rows of 3, their count from the buffer. */
 PAMESH_IN_BUFFER(uint32_t, PAMESH_UNSIGNED, 3, triangles, triangle_count)
 
-/* pam_field_harmonic(..., constraint_vertices, constraint_values, count):
+/* pam_field_compute_harmonic(..., constraint_vertices, constraint_values, count):
  * Python passes the two arrays (uint32 and float64, equally long); the
  * count is their length. */
 %typemap(in) const uint32_t* constraint_vertices (Py_buffer view, size_t rows = 0) {
@@ -749,7 +749,7 @@ PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 1, constraint_values, constraint_count)
     }
 }
 
-/* The axis of pam_field_coordinate: exactly 3 float64 (or None). */
+/* The axis of pam_field_compute_coordinate: exactly 3 float64 (or None). */
 %typemap(in) const double axis[3] (Py_buffer view, size_t rows = 0) {
     if (pamesh_get_buffer($input, &view, PAMESH_FLOAT, sizeof(double), 0, 3, "axis", &rows) < 0)
         SWIG_fail;
@@ -766,7 +766,7 @@ PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 1, constraint_values, constraint_count)
     pamesh_release_buffer(&view$argnum);
 }
 
-/* pam_example_creature's buffers: rows of 3, capacities in vertices and
+/* pam_example_create_creature's buffers: rows of 3, capacities in vertices and
  * triangles. */
 %apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_positions, size_t position_capacity) };
 %apply (uint32_t* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) {
@@ -825,15 +825,25 @@ PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 1, constraint_values, constraint_count)
 %typemap(check) (const char* path, const pam_convert_options* options) {
     if ($2->field == PAM_FIELD_GIVEN && $2->field_values != NULL) {
         PyErr_SetString(PyExc_ValueError,
-                        "pam_convert_file cannot check field_values against the file's vertex count; "
+                        "pam_convert_run_file cannot check field_values against the file's vertex count; "
                         "read the mesh and call pam_convert_run");
         SWIG_fail;
     }
 }
 
-/* Reports: a struct_size of 0 means the size this module was built with. */
+/* Output structs: a struct_size of 0 (a proxy Python made) means the size
+ * this module was built with; the C ABI itself requires struct_size. */
 %typemap(check) pam_convert_report* report {
     if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_convert_report);
+}
+%typemap(check) pam_counts* out {
+    if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_counts);
+}
+%typemap(check) pam_journal_info* out {
+    if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_journal_info);
+}
+%typemap(check) pam_violation* violation {
+    if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_violation);
 }
 
 /* ------------------------------------------------------------------ */

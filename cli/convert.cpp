@@ -200,7 +200,7 @@ class Convert final : public Command {
     const pam_status st =
         creature_ ? pam_convert_run(&raw, &report, arrays.positions.data(), arrays.vertex_count(),
                                     arrays.triangles.data(), arrays.triangle_count(), &options_)
-                  : pam_convert_file(&raw, &report, input.c_str(), &options_);
+                  : pam_convert_run_file(&raw, &report, input.c_str(), &options_);
     progress.finish(st == PAM_OK);
     MeshPtr mesh(raw);
     if (st != PAM_OK) {

@@ -54,12 +54,12 @@ class AtomicFile {
 
 pam_status make_creature(TriangleArrays& t, std::uint32_t legs, std::uint32_t resolution) {
   std::size_t nv = 0, nt = 0;
-  pam_status st = pam_example_creature(nullptr, 0, &nv, nullptr, 0, &nt, nullptr, legs, resolution);
+  pam_status st = pam_example_create_creature(nullptr, 0, &nv, nullptr, 0, &nt, nullptr, legs, resolution);
   if (st != PAM_OK) return st;
   t.positions.resize(3 * nv);
   t.triangles.resize(3 * nt);
   // Capacities count vertices and triangles, like every array call.
-  st = pam_example_creature(t.positions.data(), nv, &nv, t.triangles.data(), nt, &nt, nullptr, legs,
+  st = pam_example_create_creature(t.positions.data(), nv, &nv, t.triangles.data(), nt, &nt, nullptr, legs,
                             resolution);
   if (st == PAM_OK && (3 * nv != t.positions.size() || 3 * nt != t.triangles.size())) {
     // The example is deterministic; a changed count would be a library bug.
@@ -89,11 +89,11 @@ MeshPtr load_pam(const std::string& command, const std::string& file) {
 
 bool read_triangle_mesh(const std::string& command, const std::string& path, TriangleArrays& t) {
   std::size_t nv = 0, nt = 0;
-  pam_status st = pam_read_triangles(nullptr, 0, &nv, nullptr, 0, &nt, path.c_str());
+  pam_status st = pam_triangles_read(nullptr, 0, &nv, nullptr, 0, &nt, path.c_str());
   if (st == PAM_OK) {
     t.positions.resize(3 * nv);
     t.triangles.resize(3 * nt);
-    st = pam_read_triangles(t.positions.data(), nv, &nv, t.triangles.data(), nt, &nt, path.c_str());
+    st = pam_triangles_read(t.positions.data(), nv, &nv, t.triangles.data(), nt, &nt, path.c_str());
   }
   if (st != PAM_OK) {
     // The library's message names the file.

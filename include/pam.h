@@ -28,8 +28,22 @@
  *  - Mutating calls are transactions: they succeed completely, or fail and
  *    leave the mesh (positions, connectivity, labels, ids, journal) exactly
  *    as it was. Each successful mutating call appends one undo journal step.
- *  - Options structs carry struct_size; initialise them with the matching
- *    pam_*_options_init() so later versions can append fields.
+ *  - Structs are versioned by their first field, struct_size, and grow only
+ *    by appending fields. One rule for every options (input) struct:
+ *    initialise it with the matching pam_*_options_init(), which sets
+ *    struct_size = sizeof and the library's defaults; the library starts
+ *    from its own defaults and reads min(struct_size, its sizeof) bytes of
+ *    yours, so a client built against an older pam.h keeps working (fields
+ *    it does not know take their defaults) and one built against a newer
+ *    pam.h works too (fields this library does not know are ignored). NULL
+ *    options mean all defaults. A struct_size below the struct's size in
+ *    pamesh 0.1 is PAM_ERR_INVALID_ARGUMENT, naming the struct. Output
+ *    structs (pam_counts, pam_journal_info, pam_convert_report,
+ *    pam_violation) follow the same rule: set struct_size = sizeof first
+ *    (0 is refused); the library writes min(struct_size, its sizeof) bytes
+ *    and stores that count in struct_size.
+ *  - Defaults are defined once, in the library; the values the comments
+ *    below give are what pam_*_options_init() reports at run time.
  */
 #ifndef PAMESH_PAM_H
 #define PAMESH_PAM_H
@@ -301,8 +315,8 @@ typedef struct pam_counts {
     size_t skeleton_nodes, skeleton_arcs;
 } pam_counts;
 
-/* Fill *out (set out->struct_size = sizeof(pam_counts) first, or call with a
- * zero-initialised struct: 0 means the current size). Cost O(1) when the
+/* Fill *out (set out->struct_size = sizeof(pam_counts) first; see the
+ * struct rule above). Cost O(1) when the
  * derived structure is cached, O(n) after a topology change. */
 PAM_API pam_status pam_mesh_get_counts(pam_counts* out, const pam_mesh* mesh);
 
@@ -602,7 +616,7 @@ PAM_API pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, u
  * naming the problem (bad index, a zero-length edge, no constraints, one
  * value only, a vertex given two values, a connected part without a
  * constraint), PAM_ERR_NON_FINITE (positions or values). */
-PAM_API pam_status pam_field_harmonic(double* out_values, size_t capacity, size_t* out_count,
+PAM_API pam_status pam_field_compute_harmonic(double* out_values, size_t capacity, size_t* out_count,
                                       const double* positions, size_t vertex_count,
                                       const uint32_t* triangles, size_t triangle_count,
                                       const uint32_t* constraint_vertices,
@@ -610,7 +624,7 @@ PAM_API pam_status pam_field_harmonic(double* out_values, size_t capacity, size_
 
 /* The coordinate field f(v) = <x_v, axis / |axis|> (axis double[3], finite,
  * non-zero). Writes vertex_count values (query with NULL). */
-PAM_API pam_status pam_field_coordinate(double* out_values, size_t capacity, size_t* out_count,
+PAM_API pam_status pam_field_compute_coordinate(double* out_values, size_t capacity, size_t* out_count,
                                         const double* positions, size_t vertex_count,
                                         const double axis[3]);
 
@@ -662,7 +676,7 @@ typedef struct pam_convert_options {
     pam_progress_fn progress;    /* may be NULL */
     void* progress_user;
     size_t field_value_count;    /* PAM_FIELD_GIVEN: the length of field_values; 0 trusts it to hold
-                                    vertex_count values (pam_convert_file requires it) */
+                                    vertex_count values (pam_convert_run_file requires it) */
 } pam_convert_options;
 PAM_API void pam_convert_options_init(pam_convert_options* options);
 
@@ -695,13 +709,13 @@ PAM_API pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, c
 
 /* As pam_convert_run, reading the triangle mesh from an OBJ, PLY or OFF
  * file (PAM_ERR_IO if unreadable; faces must be triangles). */
-PAM_API pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const char* path,
+PAM_API pam_status pam_convert_run_file(pam_mesh** out, pam_convert_report* report, const char* path,
                                     const pam_convert_options* options);
 
 /* The per-vertex field pam_convert_run would use with these options
  * (vertex_count values; query with NULL), so callers can inspect it or edit
  * it and pass it back as PAM_FIELD_GIVEN. Errors as pam_convert_run. */
-PAM_API pam_status pam_convert_field(double* out_values, size_t capacity, size_t* out_count,
+PAM_API pam_status pam_field_compute(double* out_values, size_t capacity, size_t* out_count,
                                      const double* positions, size_t vertex_count,
                                      const uint32_t* triangles, size_t triangle_count,
                                      const pam_convert_options* options);
@@ -710,7 +724,7 @@ PAM_API pam_status pam_convert_field(double* out_values, size_t capacity, size_t
  * part's root, 1 for protrusion tips) written to out_vertices/out_values
  * (either may be NULL; query with both NULL). persistence <= 0 means the
  * default. Errors as pam_convert_run. O(n log n). */
-PAM_API pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* out_values, size_t capacity,
+PAM_API pam_status pam_field_find_constraints(uint32_t* out_vertices, double* out_values, size_t capacity,
                                                 size_t* out_count, const double* positions,
                                                 size_t vertex_count, const uint32_t* triangles,
                                                 size_t triangle_count, double persistence);
@@ -723,7 +737,7 @@ PAM_API pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* 
  * triangles); query the counts with NULL buffers. Its tips (head,
  * tail, feet; 3 doubles each, legs + 2) go to out_tips if not NULL.
  * PAM_ERR_INVALID_ARGUMENT for options out of range. Cost O(resolution^3). */
-PAM_API pam_status pam_example_creature(double* out_positions, size_t position_capacity,
+PAM_API pam_status pam_example_create_creature(double* out_positions, size_t position_capacity,
                                         size_t* out_vertex_count, uint32_t* out_triangles,
                                         size_t triangle_capacity, size_t* out_triangle_count,
                                         double* out_tips, uint32_t legs, uint32_t resolution);
@@ -768,8 +782,8 @@ typedef struct pam_refit_options {
     double step;         /* fraction of the way to the neighbours' mean per iteration, (0, 1]; default 0.5 */
     int keep_poles;      /* poles are neither moved nor projected; default 1 */
     uint32_t fit_rounds; /* least-squares fit along the normals after the relaxation (0..10000; 0: the
-                            paper's on-surface refit); default 4. A struct_size that ends before
-                            this field (an older caller) means the default */
+                            paper's on-surface refit); default 4. Its 0.1 struct_size may end
+                            before this field (then the default applies) */
 } pam_refit_options;
 PAM_API void pam_refit_options_init(pam_refit_options* options);
 
@@ -805,7 +819,7 @@ PAM_API pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_
  * PAM_ERR_INVALID_ARGUMENT (NULL path or counts), PAM_ERR_IO (missing,
  * unreadable or malformed file, unknown extension, no faces),
  * PAM_ERR_BUFFER_TOO_SMALL (nothing written). Cost O(file size). */
-PAM_API pam_status pam_read_triangles(double* out_positions, size_t vertex_capacity, size_t* out_vertex_count,
+PAM_API pam_status pam_triangles_read(double* out_positions, size_t vertex_capacity, size_t* out_vertex_count,
                                       uint32_t* out_triangles, size_t triangle_capacity,
                                       size_t* out_triangle_count, const char* path);
 
@@ -885,7 +899,7 @@ PAM_API pam_status pam_journal_get_undo_name(char* out_name, size_t capacity,
 
 /* A PAM may keep the triangle mesh it was made from, so that it can be
  * refitted to it after any edit (pam_mesh_refit with no source given).
- * pam_convert_run and pam_convert_file keep their input; pam_mesh_clone
+ * pam_convert_run and pam_convert_run_file keep their input; pam_mesh_clone
  * shares it with the copy; pam_mesh_split_component's piece has none. The
  * source is not part of the mesh's state as the journal sees it: undo and
  * redo leave it as it is, and it survives every edit, including those

@@ -96,15 +96,16 @@ pam::LabelOptions to_label_options(const pam_label_options* options) {
 
 void fill_violation(pam_violation* out, const pam::Violation& v) {
   if (!out) return;
-  out->struct_size = sizeof(pam_violation);
-  out->rule = pam_rule(int(v.rule));
-  out->element = pam_element(int(v.element));
-  out->ids[0] = v.ids[0];
-  out->ids[1] = v.ids[1];
-  std::snprintf(out->message, sizeof(out->message), "%s", v.message.c_str());
+  pam_violation r{};
+  r.rule = pam_rule(int(v.rule));
+  r.element = pam_element(int(v.element));
+  r.ids[0] = v.ids[0];
+  r.ids[1] = v.ids[1];
+  std::snprintf(r.message, sizeof(r.message), "%s", v.message.c_str());
+  write_output(out, r);
 }
 
-void check_violation_size(const pam_violation*) {}
+void check_violation_size(const pam_violation* out) { check_output(out, "violation"); }
 
 Eigen::MatrixX3d position_input(const double* positions, std::size_t vertex_count) {
   PAM_REQUIRE(positions || vertex_count == 0, "positions is NULL");

@@ -161,6 +161,42 @@ PAM_OPTIONS_TRAITS(pam_simplify_options, sizeof(pam_simplify_options))
 PAM_OPTIONS_TRAITS(pam_refit_options, offsetof(pam_refit_options, fit_rounds))
 #undef PAM_OPTIONS_TRAITS
 
+// Output structs follow the same rule: the caller's struct_size (at least
+// the first released size) says how much of the struct it has; the library
+// writes min(struct_size, sizeof) bytes and stores that count in struct_size.
+template <class T>
+struct OutputTraits;
+#define PAM_OUTPUT_TRAITS(T, first_size)                   \
+  template <>                                              \
+  struct OutputTraits<T> {                                 \
+    static constexpr std::size_t v0_1_size = (first_size); \
+    static constexpr const char* type_name = #T;           \
+  };
+PAM_OUTPUT_TRAITS(pam_counts, sizeof(pam_counts))
+PAM_OUTPUT_TRAITS(pam_journal_info, sizeof(pam_journal_info))
+PAM_OUTPUT_TRAITS(pam_convert_report, sizeof(pam_convert_report))
+PAM_OUTPUT_TRAITS(pam_violation, sizeof(pam_violation))
+#undef PAM_OUTPUT_TRAITS
+
+// PAM_ERR_INVALID_ARGUMENT, naming `name`, unless out is NULL or its
+// struct_size covers the first released size. Called before any work.
+template <class T>
+void check_output(const T* out, const char* name) {
+  if (out && out->struct_size < OutputTraits<T>::v0_1_size)
+    raise(PAM_ERR_INVALID_ARGUMENT,
+          std::string(name) + "->struct_size is " + std::to_string(out->struct_size) + ", below " +
+              std::to_string(OutputTraits<T>::v0_1_size) + " (" + OutputTraits<T>::type_name +
+              " of pamesh 0.1); set it to sizeof(" + OutputTraits<T>::type_name + ")");
+}
+
+// Writes `value` into the checked *out by the output rule.
+template <class T>
+void write_output(T* out, T value) {
+  const std::size_t n = std::min(out->struct_size, sizeof(T));
+  value.struct_size = n;
+  std::memcpy(static_cast<void*>(out), &value, n);
+}
+
 // An enum field as the integer the caller stored: loading a value outside the
 // enum's range as the enum type is undefined behaviour in C++.
 template <class E>

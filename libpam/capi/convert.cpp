@@ -81,19 +81,16 @@ pam::ConvertOptions convert_options(const pam_convert_options& o) {
 pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
                           std::shared_ptr<const pam::TriangleMesh> source,
                           const pam_convert_options& o) {
-  if (report)
-    PAM_REQUIRE(report->struct_size >= sizeof(pam_convert_report),
-                "report->struct_size is smaller than pam_convert_report");
+  check_output(report, "report");
   const std::size_t nv = std::size_t(source->positions.rows());
   pam::Conversion c = pam::run_conversion(*source, field_choice(o, nv), convert_options(o));
   if (report) {
     const pam::ConvertReport& x = c.result.report;
-    const size_t size = report->struct_size;
-    *report = pam_convert_report{size,         x.triangles_in,    x.components,   x.genus,
+    write_output(report, pam_convert_report{0, x.triangles_in,    x.components,   x.genus,
                                  x.levels,     x.inserted_levels, x.faces,        x.quads,
                                  x.triangles,  x.poles,           x.regions,      x.skeleton_nodes,
                                  x.diagonal,   x.max_distance,    x.rms_distance, c.field_seconds,
-                                 x.seconds};
+                                 x.seconds});
   }
   return make_handle(out, std::move(c.result.pam), std::move(source));
 }
@@ -102,12 +99,12 @@ pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
 
 extern "C" {
 
-pam_status pam_field_harmonic(double* out, size_t capacity, size_t* out_count,
+pam_status pam_field_compute_harmonic(double* out, size_t capacity, size_t* out_count,
                               const double* positions, size_t vertex_count,
                               const uint32_t* triangles, size_t triangle_count,
                               const uint32_t* constraint_vertices, const double* constraint_values,
                               size_t constraint_count) {
-  return guarded("pam_field_harmonic", [&]() -> pam_status {
+  return guarded("pam_field_compute_harmonic", [&]() -> pam_status {
     PAM_REQUIRE(out_count, "out_count is NULL");
     PAM_REQUIRE(positions || vertex_count == 0, "positions is NULL");
     PAM_REQUIRE(triangles || triangle_count == 0, "triangles is NULL");
@@ -125,10 +122,10 @@ pam_status pam_field_harmonic(double* out, size_t capacity, size_t* out_count,
   });
 }
 
-pam_status pam_field_coordinate(double* out, size_t capacity, size_t* out_count,
+pam_status pam_field_compute_coordinate(double* out, size_t capacity, size_t* out_count,
                                 const double* positions, size_t vertex_count,
                                 const double axis[3]) {
-  return guarded("pam_field_coordinate", [&]() -> pam_status {
+  return guarded("pam_field_compute_coordinate", [&]() -> pam_status {
     PAM_REQUIRE(out_count, "out_count is NULL");
     PAM_REQUIRE(positions || vertex_count == 0, "positions is NULL");
     PAM_REQUIRE(axis, "axis is NULL");
@@ -169,9 +166,9 @@ pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, const dou
   });
 }
 
-pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const char* path,
+pam_status pam_convert_run_file(pam_mesh** out, pam_convert_report* report, const char* path,
                             const pam_convert_options* options) {
-  return guarded("pam_convert_file", [&]() -> pam_status {
+  return guarded("pam_convert_run_file", [&]() -> pam_status {
     PAM_REQUIRE(out, "out is NULL");
     PAM_REQUIRE(path, "path is NULL");
     const pam_convert_options o = read_options(options);
@@ -184,11 +181,11 @@ pam_status pam_convert_file(pam_mesh** out, pam_convert_report* report, const ch
   });
 }
 
-pam_status pam_convert_field(double* out, size_t capacity, size_t* out_count,
+pam_status pam_field_compute(double* out, size_t capacity, size_t* out_count,
                              const double* positions, size_t vertex_count,
                              const uint32_t* triangles, size_t triangle_count,
                              const pam_convert_options* options) {
-  return guarded("pam_convert_field", [&]() -> pam_status {
+  return guarded("pam_field_compute", [&]() -> pam_status {
     PAM_REQUIRE(out_count, "out_count is NULL");
     const pam_convert_options o = read_options(options);
     const pam::TriangleMesh t = triangle_input(positions, vertex_count, triangles, triangle_count);
@@ -204,12 +201,12 @@ pam_status pam_convert_field(double* out, size_t capacity, size_t* out_count,
   });
 }
 
-pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* out_values,
+pam_status pam_field_find_constraints(uint32_t* out_vertices, double* out_values,
                                         size_t capacity, size_t* out_count,
                                         const double* positions, size_t vertex_count,
                                         const uint32_t* triangles, size_t triangle_count,
                                         double persistence) {
-  return guarded("pam_convert_auto_constraints", [&]() -> pam_status {
+  return guarded("pam_field_find_constraints", [&]() -> pam_status {
     PAM_REQUIRE(out_count, "out_count is NULL");
     PAM_REQUIRE(std::isfinite(persistence), "persistence is not finite");
     const pam::TriangleMesh t = triangle_input(positions, vertex_count, triangles, triangle_count);
@@ -228,11 +225,11 @@ pam_status pam_convert_auto_constraints(uint32_t* out_vertices, double* out_valu
   });
 }
 
-pam_status pam_example_creature(double* out_positions, size_t position_capacity,
+pam_status pam_example_create_creature(double* out_positions, size_t position_capacity,
                                 size_t* out_vertex_count, uint32_t* out_triangles,
                                 size_t triangle_capacity, size_t* out_triangle_count,
                                 double* out_tips, uint32_t legs, uint32_t resolution) {
-  return guarded("pam_example_creature", [&]() -> pam_status {
+  return guarded("pam_example_create_creature", [&]() -> pam_status {
     PAM_REQUIRE(out_vertex_count && out_triangle_count,
                 "out_vertex_count or out_triangle_count is NULL");
     PAM_REQUIRE(legs <= 8, "legs must be at most 8");

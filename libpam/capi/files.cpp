@@ -28,11 +28,11 @@ pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const char* p
   });
 }
 
-pam_status pam_read_triangles(double* out_positions, size_t vertex_capacity,
+pam_status pam_triangles_read(double* out_positions, size_t vertex_capacity,
                               size_t* out_vertex_count, uint32_t* out_triangles,
                               size_t triangle_capacity, size_t* out_triangle_count,
                               const char* path) {
-  return guarded("pam_read_triangles", [&]() -> pam_status {
+  return guarded("pam_triangles_read", [&]() -> pam_status {
     PAM_REQUIRE(path, "path is NULL");
     PAM_REQUIRE(out_vertex_count && out_triangle_count,
                 "out_vertex_count or out_triangle_count is NULL");

@@ -51,11 +51,9 @@ pam_status pam_journal_get_info(pam_journal_info* out, const pam_mesh* mesh) {
   return guarded("pam_journal_get_info", [&]() -> pam_status {
     PAM_REQUIRE(out, "out is NULL");
     const pam::Journal& j = PAM_NEED_MESH().journal;
-    const std::size_t size = out->struct_size == 0 ? sizeof(pam_journal_info) : out->struct_size;
-    PAM_REQUIRE(size >= sizeof(pam_journal_info),
-                "out->struct_size is smaller than pam_journal_info");
-    *out = {sizeof(pam_journal_info), j.undo_count(), j.redo_count(), j.bytes(), j.budget(),
-            j.group_depth()};
+    check_output(out, "out");
+    write_output(out, pam_journal_info{0, j.undo_count(), j.redo_count(), j.bytes(), j.budget(),
+                                       j.group_depth()});
     return PAM_OK;
   });
 }

@@ -118,11 +118,9 @@ pam_status pam_mesh_get_counts(pam_counts* out, const pam_mesh* mesh) {
   return guarded("pam_mesh_get_counts", [&]() -> pam_status {
     PAM_REQUIRE(out, "out is NULL");
     const pam::Mesh& m = PAM_NEED_MESH().mesh;
-    const std::size_t size = out->struct_size == 0 ? sizeof(pam_counts) : out->struct_size;
-    PAM_REQUIRE(size >= sizeof(pam_counts), "out->struct_size is smaller than pam_counts");
+    check_output(out, "out");
     const pam::Structure& st = m.structure();
     pam_counts c{};
-    c.struct_size = sizeof(pam_counts);
     c.vertices = m.n_vertices();
     c.edges = m.n_edges();
     c.faces = m.n_faces();
@@ -136,7 +134,7 @@ pam_status pam_mesh_get_counts(pam_counts* out, const pam_mesh* mesh) {
     c.rib_loops = st.rib_loop_count;
     c.skeleton_nodes = st.skeleton.node_count();
     c.skeleton_arcs = st.skeleton.arcs.size();
-    *out = c;
+    write_output(out, c);
     return PAM_OK;
   });
 }

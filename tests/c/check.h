@@ -144,7 +144,7 @@ size_t poly_face_offset(const poly* p, size_t face);
 void poly_free(poly* p);
 pam_status poly_create(pam_mesh** out, pam_violation* violation, const poly* p,
                        const pam_label_options* options);
-/* The built-in creature as a conversion/refit source (pam_example_creature,
+/* The built-in creature as a conversion/refit source (pam_example_create_creature,
  * 4 legs, resolution 32); free with source_free. */
 typedef struct source {
     double* positions;
@@ -224,6 +224,10 @@ void test_validate(void);
 void test_set_positions(void);
 void test_transform(void);
 void test_transform_any_scale(void);
+void test_versioning_fixtures(void);
+void test_versioning_validate_and_process(void);
+void test_versioning_refit_and_convert(void);
+void test_versioning_outputs(void);
 void test_journal_errors(void);
 void test_journal_groups_and_info(void);
 void test_journal_budget(void);

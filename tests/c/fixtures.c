@@ -700,10 +700,10 @@ uint32_t loop_at(const loops* L, size_t i, size_t k) { return L->vertices[L->sta
 source creature_source(void) {
     source s;
     memset(&s, 0, sizeof s);
-    CHECK_OK(pam_example_creature(NULL, 0, &s.vertex_count, NULL, 0, &s.triangle_count, NULL, 4, 32));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &s.vertex_count, NULL, 0, &s.triangle_count, NULL, 4, 32));
     s.positions = (double*)test_calloc(3 * s.vertex_count, sizeof(double));
     s.triangles = (uint32_t*)test_calloc(3 * s.triangle_count, sizeof(uint32_t));
-    CHECK_OK(pam_example_creature(s.positions, s.vertex_count, &s.vertex_count, s.triangles, s.triangle_count,
+    CHECK_OK(pam_example_create_creature(s.positions, s.vertex_count, &s.vertex_count, s.triangles, s.triangle_count,
                                   &s.triangle_count, NULL, 4, 32));
     return s;
 }

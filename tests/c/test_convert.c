@@ -1,8 +1,8 @@
 /*
  * tests/c — triangle mesh -> PAM conversion (§4) through the C ABI:
- * pam_convert_options_init, pam_example_creature, pam_convert_run with each
- * kind of field, pam_convert_field, pam_convert_auto_constraints,
- * pam_convert_file, the progress callback and cancelling, and the rejection
+ * pam_convert_options_init, pam_example_create_creature, pam_convert_run with each
+ * kind of field, pam_field_compute, pam_field_find_constraints,
+ * pam_convert_run_file, the progress callback and cancelling, and the rejection
  * of bad input (status, message, and *out left alone).
  *
  * The input is the built-in creature at a coarse grid (resolution 32, about
@@ -46,11 +46,11 @@ static tri_mesh creature_spare(uint32_t legs, uint32_t resolution, size_t spare_
     tri_mesh t;
     memset(&t, 0, sizeof t);
     size_t nv = 0, nt = 0;
-    CHECK_OK(pam_example_creature(NULL, 0, &nv, NULL, 0, &nt, NULL, legs, resolution));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &nv, NULL, 0, &nt, NULL, legs, resolution));
     t.positions = (double*)test_calloc(3 * (nv + spare_vertices), sizeof(double));
     t.triangles = (uint32_t*)test_calloc(3 * (nt + spare_triangles), sizeof(uint32_t));
     size_t nv2 = 0, nt2 = 0;
-    CHECK_OK(pam_example_creature(t.positions, 3 * nv, &nv2, t.triangles, 3 * nt, &nt2, t.tips, legs,
+    CHECK_OK(pam_example_create_creature(t.positions, 3 * nv, &nv2, t.triangles, 3 * nt, &nt2, t.tips, legs,
                                   resolution));
     CHECK(nv2 == nv && nt2 == nt, "counts changed between query and fill: %zu/%zu then %zu/%zu", nv, nt,
           nv2, nt2);
@@ -195,7 +195,7 @@ void test_convert_options_init(void) {
 
 void test_example_creature(void) {
     size_t nv = 0, nt = 0;
-    CHECK_OK(pam_example_creature(NULL, 0, &nv, NULL, 0, &nt, NULL, kLegs, kResolution));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &nv, NULL, 0, &nt, NULL, kLegs, kResolution));
     CHECK(nv > 1000 && nt > 2000, "a tiny creature: %zu vertices, %zu triangles", nv, nt);
     /* Closed, genus 0: V - E + F = 2 with E = 3F/2. */
     CHECK_EQ((long long)nt, 2 * ((long long)nv - 2));
@@ -211,7 +211,7 @@ void test_example_creature(void) {
     double tips[3 * (kLegs + 3)];
     fill_sentinel(tips, sizeof tips);
     size_t a = 0, b = 0;
-    CHECK_OK(pam_example_creature(NULL, 0, &a, NULL, 0, &b, tips, kLegs, kResolution));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &a, NULL, 0, &b, tips, kLegs, kResolution));
     CHECK(!is_sentinel(tips, 3 * (kLegs + 2) * sizeof(double)), "the tips were not written");
     CHECK(is_sentinel(tips + 3 * (kLegs + 2), 3 * sizeof(double)), "more than legs + 2 tips written");
     const double diagonal = bbox_diagonal(&t);
@@ -229,7 +229,7 @@ void test_example_creature(void) {
     tri_free(&u);
     /* Finer grids give more triangles (about 40 r^2). */
     size_t nv2 = 0, nt2 = 0;
-    CHECK_OK(pam_example_creature(NULL, 0, &nv2, NULL, 0, &nt2, NULL, kLegs, 2 * kResolution));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &nv2, NULL, 0, &nt2, NULL, kLegs, 2 * kResolution));
     CHECK(nt2 > 3 * nt, "resolution %d: %zu triangles, %d: %zu", kResolution, nt, 2 * kResolution, nt2);
 
     /* Buffers too small (too small however the capacity is counted): an
@@ -239,34 +239,34 @@ void test_example_creature(void) {
     fill_sentinel(pos, 3 * nv * sizeof(double));
     fill_sentinel(tri, 3 * nt * sizeof(uint32_t));
     a = b = 0;
-    CHECK_STATUS(pam_example_creature(pos, nv - 1, &a, tri, 3 * nt, &b, NULL, kLegs, kResolution),
+    CHECK_STATUS(pam_example_create_creature(pos, nv - 1, &a, tri, 3 * nt, &b, NULL, kLegs, kResolution),
                  PAM_ERR_BUFFER_TOO_SMALL);
     CHECK(a == nv && b == nt, "counts after a short buffer: %zu %zu", a, b);
-    CHECK_STATUS(pam_example_creature(pos, 3 * nv, &a, tri, nt - 1, &b, NULL, kLegs, kResolution),
+    CHECK_STATUS(pam_example_create_creature(pos, 3 * nv, &a, tri, nt - 1, &b, NULL, kLegs, kResolution),
                  PAM_ERR_BUFFER_TOO_SMALL);
     CHECK(is_sentinel(pos, 3 * nv * sizeof(double)) && is_sentinel(tri, 3 * nt * sizeof(uint32_t)),
           "a short buffer call wrote the buffers");
     /* Positions only, triangles only. */
-    CHECK_OK(pam_example_creature(pos, 3 * nv, &a, NULL, 0, &b, NULL, kLegs, kResolution));
+    CHECK_OK(pam_example_create_creature(pos, 3 * nv, &a, NULL, 0, &b, NULL, kLegs, kResolution));
     CHECK(memcmp(pos, t.positions, 3 * nv * sizeof(double)) == 0, "positions alone differ");
-    CHECK_OK(pam_example_creature(NULL, 0, &a, tri, 3 * nt, &b, NULL, kLegs, kResolution));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &a, tri, 3 * nt, &b, NULL, kLegs, kResolution));
     CHECK(memcmp(tri, t.triangles, 3 * nt * sizeof(uint32_t)) == 0, "triangles alone differ");
 
     /* Options out of range. */
-    CHECK_STATUS(pam_example_creature(NULL, 0, &a, NULL, 0, &b, NULL, 9, kResolution),
+    CHECK_STATUS(pam_example_create_creature(NULL, 0, &a, NULL, 0, &b, NULL, 9, kResolution),
                  PAM_ERR_INVALID_ARGUMENT);
     CHECK(strstr(pam_last_error_message(), "legs") != NULL, "%s", pam_last_error_message());
-    CHECK_STATUS(pam_example_creature(NULL, 0, &a, NULL, 0, &b, NULL, kLegs, 23), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_example_create_creature(NULL, 0, &a, NULL, 0, &b, NULL, kLegs, 23), PAM_ERR_INVALID_ARGUMENT);
     CHECK(strstr(pam_last_error_message(), "resolution") != NULL, "%s", pam_last_error_message());
-    CHECK_STATUS(pam_example_creature(NULL, 0, &a, NULL, 0, &b, NULL, kLegs, 2001), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_example_create_creature(NULL, 0, &a, NULL, 0, &b, NULL, kLegs, 2001), PAM_ERR_INVALID_ARGUMENT);
     CHECK(strstr(pam_last_error_message(), "resolution") != NULL, "%s", pam_last_error_message());
-    CHECK_STATUS(pam_example_creature(NULL, 0, NULL, NULL, 0, &b, NULL, kLegs, kResolution),
+    CHECK_STATUS(pam_example_create_creature(NULL, 0, NULL, NULL, 0, &b, NULL, kLegs, kResolution),
                  PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_example_creature(NULL, 0, &a, NULL, 0, NULL, NULL, kLegs, kResolution),
+    CHECK_STATUS(pam_example_create_creature(NULL, 0, &a, NULL, 0, NULL, NULL, kLegs, kResolution),
                  PAM_ERR_INVALID_ARGUMENT);
     /* The extremes of the range are accepted. */
-    CHECK_OK(pam_example_creature(NULL, 0, &a, NULL, 0, &b, NULL, 0, 24));
-    CHECK_OK(pam_example_creature(NULL, 0, &a, NULL, 0, &b, NULL, 8, 24));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &a, NULL, 0, &b, NULL, 0, 24));
+    CHECK_OK(pam_example_create_creature(NULL, 0, &a, NULL, 0, &b, NULL, 8, 24));
     free(pos);
     free(tri);
     tri_free(&t);
@@ -427,7 +427,7 @@ void test_convert_harmonic_constraints(void) {
      * maximum principle of the mean-value Laplacian's positive weights). */
     double* f = (double*)test_calloc(t.vertex_count, sizeof(double));
     size_t n = 0;
-    if (CHECK_OK(pam_convert_field(f, t.vertex_count, &n, t.positions, t.vertex_count, t.triangles,
+    if (CHECK_OK(pam_field_compute(f, t.vertex_count, &n, t.positions, t.vertex_count, t.triangles,
                                    t.triangle_count, &o))) {
         CHECK_EQ(n, t.vertex_count);
         CHECK(f[cv[0]] == 0.0 && f[cv[1]] == 1.0, "constraints %g %g", f[cv[0]], f[cv[1]]);
@@ -455,13 +455,13 @@ void test_convert_coordinate_field(void) {
         CHECK_EQ(r.poles, get_counts(m).poles);
     }
     pam_mesh_destroy(m);
-    /* The field is pam_field_coordinate's. */
+    /* The field is pam_field_compute_coordinate's. */
     double* f = (double*)test_calloc(t.vertex_count, sizeof(double));
     double* g = (double*)test_calloc(t.vertex_count, sizeof(double));
     size_t n = 0, k = 0;
-    if (CHECK_OK(pam_convert_field(f, t.vertex_count, &n, t.positions, t.vertex_count, t.triangles,
+    if (CHECK_OK(pam_field_compute(f, t.vertex_count, &n, t.positions, t.vertex_count, t.triangles,
                                    t.triangle_count, &o)) &&
-        CHECK_OK(pam_field_coordinate(g, t.vertex_count, &k, t.positions, t.vertex_count, o.axis)))
+        CHECK_OK(pam_field_compute_coordinate(g, t.vertex_count, &k, t.positions, t.vertex_count, o.axis)))
         CHECK(n == k && memcmp(f, g, n * sizeof(double)) == 0, "the coordinate fields differ");
     /* A zero axis is refused. */
     o.axis[0] = 0;
@@ -476,19 +476,19 @@ void test_convert_given_field(void) {
     tri_mesh t = creature(kLegs, kResolution);
     const pam_convert_options automatic = fast_options();
     size_t n = 0;
-    CHECK_OK(pam_convert_field(NULL, 0, &n, t.positions, t.vertex_count, t.triangles, t.triangle_count,
+    CHECK_OK(pam_field_compute(NULL, 0, &n, t.positions, t.vertex_count, t.triangles, t.triangle_count,
                                &automatic));
     CHECK_EQ(n, t.vertex_count);
     double* f = (double*)test_calloc(t.vertex_count, sizeof(double));
     fill_sentinel(f, t.vertex_count * sizeof(double));
-    CHECK_STATUS(pam_convert_field(f, t.vertex_count - 1, &n, t.positions, t.vertex_count, t.triangles,
+    CHECK_STATUS(pam_field_compute(f, t.vertex_count - 1, &n, t.positions, t.vertex_count, t.triangles,
                                    t.triangle_count, &automatic),
                  PAM_ERR_BUFFER_TOO_SMALL);
     CHECK(is_sentinel(f, t.vertex_count * sizeof(double)), "a short buffer was written");
-    CHECK_STATUS(pam_convert_field(f, t.vertex_count, NULL, t.positions, t.vertex_count, t.triangles,
+    CHECK_STATUS(pam_field_compute(f, t.vertex_count, NULL, t.positions, t.vertex_count, t.triangles,
                                    t.triangle_count, &automatic),
                  PAM_ERR_INVALID_ARGUMENT);
-    if (!CHECK_OK(pam_convert_field(f, t.vertex_count, &n, t.positions, t.vertex_count, t.triangles,
+    if (!CHECK_OK(pam_field_compute(f, t.vertex_count, &n, t.positions, t.vertex_count, t.triangles,
                                     t.triangle_count, &automatic))) {
         free(f);
         tri_free(&t);
@@ -498,7 +498,7 @@ void test_convert_given_field(void) {
     uint32_t cv[16];
     double cx[16];
     size_t nc = 0;
-    if (CHECK_OK(pam_convert_auto_constraints(cv, cx, 16, &nc, t.positions, t.vertex_count, t.triangles,
+    if (CHECK_OK(pam_field_find_constraints(cv, cx, 16, &nc, t.positions, t.vertex_count, t.triangles,
                                               t.triangle_count, 0)))
         for (size_t i = 0; i < nc; ++i)
             CHECK(f[cv[i]] == cx[i], "f[%u] = %g, constrained to %g", cv[i], f[cv[i]], cx[i]);
@@ -527,7 +527,7 @@ void test_convert_auto_constraints(void) {
         const uint32_t legs = legs_cases[k];
         tri_mesh t = creature(legs, kResolution);
         size_t n = 0;
-        CHECK_OK(pam_convert_auto_constraints(NULL, NULL, 0, &n, t.positions, t.vertex_count, t.triangles,
+        CHECK_OK(pam_field_find_constraints(NULL, NULL, 0, &n, t.positions, t.vertex_count, t.triangles,
                                               t.triangle_count, 0));
         /* One root (0) and one tip (1) per other protrusion: the head,
          * tail and feet are legs + 2 protrusions in all. */
@@ -540,11 +540,11 @@ void test_convert_auto_constraints(void) {
         }
         fill_sentinel(cv, sizeof cv);
         fill_sentinel(cx, sizeof cx);
-        CHECK_STATUS(pam_convert_auto_constraints(cv, cx, n - 1, &n, t.positions, t.vertex_count, t.triangles,
+        CHECK_STATUS(pam_field_find_constraints(cv, cx, n - 1, &n, t.positions, t.vertex_count, t.triangles,
                                                   t.triangle_count, 0),
                      PAM_ERR_BUFFER_TOO_SMALL);
         CHECK(is_sentinel(cv, sizeof cv) && is_sentinel(cx, sizeof cx), "a short buffer was written");
-        if (!CHECK_OK(pam_convert_auto_constraints(cv, cx, 16, &n, t.positions, t.vertex_count, t.triangles,
+        if (!CHECK_OK(pam_field_find_constraints(cv, cx, 16, &n, t.positions, t.vertex_count, t.triangles,
                                                    t.triangle_count, 0))) {
             tri_free(&t);
             continue;
@@ -578,17 +578,17 @@ void test_convert_auto_constraints(void) {
             CHECK(tip_hits[q] == 1, "legs %u: tip %zu has %zu constraints", legs, q, tip_hits[q]);
         /* Values only. */
         double values[16];
-        CHECK_OK(pam_convert_auto_constraints(NULL, values, 16, &n, t.positions, t.vertex_count, t.triangles,
+        CHECK_OK(pam_field_find_constraints(NULL, values, 16, &n, t.positions, t.vertex_count, t.triangles,
                                               t.triangle_count, 0));
         CHECK(memcmp(values, cx, n * sizeof(double)) == 0, "values alone differ");
         /* Errors. */
-        CHECK_STATUS(pam_convert_auto_constraints(cv, cx, 16, NULL, t.positions, t.vertex_count, t.triangles,
+        CHECK_STATUS(pam_field_find_constraints(cv, cx, 16, NULL, t.positions, t.vertex_count, t.triangles,
                                                   t.triangle_count, 0),
                      PAM_ERR_INVALID_ARGUMENT);
-        CHECK_STATUS(pam_convert_auto_constraints(cv, cx, 16, &n, t.positions, t.vertex_count, t.triangles,
+        CHECK_STATUS(pam_field_find_constraints(cv, cx, 16, &n, t.positions, t.vertex_count, t.triangles,
                                                   t.triangle_count, NAN),
                      PAM_ERR_INVALID_ARGUMENT);
-        CHECK_STATUS(pam_convert_auto_constraints(cv, cx, 16, &n, t.positions, t.vertex_count, t.triangles,
+        CHECK_STATUS(pam_field_find_constraints(cv, cx, 16, &n, t.positions, t.vertex_count, t.triangles,
                                                   t.triangle_count - 1, 0),
                      PAM_ERR_INVALID_MESH);
         tri_free(&t);
@@ -847,9 +847,9 @@ void test_convert_bad_input(void) {
     bad.fit_tolerance = NAN;
     CHECK_REJECTS(convert(&m, NULL, &t, &bad), m, PAM_ERR_INVALID_ARGUMENT, "fit_tolerance");
 
-    /* pam_convert_field reports the same problems. */
+    /* pam_field_compute reports the same problems. */
     size_t n = 0;
-    CHECK_STATUS(pam_convert_field(NULL, 0, &n, t.positions, nv, t.triangles, nt - 1, &o),
+    CHECK_STATUS(pam_field_compute(NULL, 0, &n, t.positions, nv, t.triangles, nt - 1, &o),
                  PAM_ERR_INVALID_MESH);
     CHECK(strstr(pam_last_error_message(), "open") != NULL, "%s", pam_last_error_message());
     tri_free(&t);
@@ -884,7 +884,7 @@ void test_convert_file(void) {
     pam_convert_report from_file = empty_report(), from_arrays = empty_report();
     pam_mesh *a = NULL, *b = NULL;
     /* The file holds the same mesh (%.17g), so the same PAM comes out. */
-    if (CHECK_OK(pam_convert_file(&a, &from_file, path, &o)) && CHECK_OK(convert(&b, &from_arrays, &t, &o))) {
+    if (CHECK_OK(pam_convert_run_file(&a, &from_file, path, &o)) && CHECK_OK(convert(&b, &from_arrays, &t, &o))) {
         CHECK_EQ(from_file.triangles_in, t.triangle_count);
         CHECK_EQ(from_file.faces, from_arrays.faces);
         CHECK_EQ(from_file.levels, from_arrays.levels);
@@ -899,11 +899,11 @@ void test_convert_file(void) {
     pam_mesh_destroy(a);
     pam_mesh_destroy(b);
     pam_mesh* m = MESH_SENTINEL;
-    CHECK_REJECTS(pam_convert_file(&m, NULL, open_path, &o), m, PAM_ERR_INVALID_MESH, "open");
+    CHECK_REJECTS(pam_convert_run_file(&m, NULL, open_path, &o), m, PAM_ERR_INVALID_MESH, "open");
     char missing[4096];
     output_path(missing, sizeof missing, "convert_no_such_file.obj");
-    CHECK_REJECTS(pam_convert_file(&m, NULL, missing, &o), m, PAM_ERR_IO, "convert_no_such_file.obj");
-    CHECK_REJECTS(pam_convert_file(&m, NULL, NULL, &o), m, PAM_ERR_INVALID_ARGUMENT, "path");
-    CHECK_REJECTS(pam_convert_file(NULL, NULL, path, &o), m, PAM_ERR_INVALID_ARGUMENT, "out");
+    CHECK_REJECTS(pam_convert_run_file(&m, NULL, missing, &o), m, PAM_ERR_IO, "convert_no_such_file.obj");
+    CHECK_REJECTS(pam_convert_run_file(&m, NULL, NULL, &o), m, PAM_ERR_INVALID_ARGUMENT, "path");
+    CHECK_REJECTS(pam_convert_run_file(NULL, NULL, path, &o), m, PAM_ERR_INVALID_ARGUMENT, "out");
     tri_free(&t);
 }

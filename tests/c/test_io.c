@@ -398,7 +398,7 @@ void test_gltf_export(void) {
     pam_mesh_destroy(m);
 }
 
-/* pam_read_triangles: a saved capsule (quads and fan triangles) comes back
+/* pam_triangles_read: a saved capsule (quads and fan triangles) comes back
  * as triangles, each quad as two, with the same positions; then the errors. */
 void test_read_triangles(void) {
     pam_capsule_options co;
@@ -410,20 +410,18 @@ void test_read_triangles(void) {
     char path[4096];
     output_path(path, sizeof path, "read_triangles.obj");
     CHECK_OK(pam_mesh_save(m, path));
-    pam_counts c;
-    memset(&c, 0, sizeof c);
-    CHECK_OK(pam_mesh_get_counts(&c, m));
+    const pam_counts c = get_counts(m);
     size_t nv = 0, nt = 0;
-    CHECK_OK(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, path));
+    CHECK_OK(pam_triangles_read(NULL, 0, &nv, NULL, 0, &nt, path));
     CHECK_EQ(nv, c.vertices);
     CHECK_EQ(nt, 2 * c.quads + c.triangles);
     double* p = (double*)test_calloc(3 * nv, sizeof(double));
     uint32_t* t = (uint32_t*)test_calloc(3 * nt, sizeof(uint32_t));
     /* One triangle short: nothing written. */
     t[0] = 12345;
-    CHECK_STATUS(pam_read_triangles(p, nv, &nv, t, nt - 1, &nt, path), PAM_ERR_BUFFER_TOO_SMALL);
+    CHECK_STATUS(pam_triangles_read(p, nv, &nv, t, nt - 1, &nt, path), PAM_ERR_BUFFER_TOO_SMALL);
     CHECK_EQ(t[0], 12345);
-    CHECK_OK(pam_read_triangles(p, nv, &nv, t, nt, &nt, path));
+    CHECK_OK(pam_triangles_read(p, nv, &nv, t, nt, &nt, path));
     double* q = (double*)test_calloc(3 * nv, sizeof(double));
     size_t n = 0;
     CHECK_OK(pam_mesh_get_positions(q, nv, &n, m));
@@ -433,11 +431,11 @@ void test_read_triangles(void) {
     CHECK_EQ(bad, 0);
     /* The triangles are a source pam_mesh_refit accepts (closed, consistent). */
     CHECK_OK(pam_mesh_refit(m, p, nv, t, nt, NULL));
-    CHECK_STATUS(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, "no-such-dir/none.obj"), PAM_ERR_IO);
+    CHECK_STATUS(pam_triangles_read(NULL, 0, &nv, NULL, 0, &nt, "no-such-dir/none.obj"), PAM_ERR_IO);
     CHECK(strstr(pam_last_error_message(), "none.obj") != NULL, "%s", pam_last_error_message());
-    CHECK_STATUS(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, "mesh.xyz"), PAM_ERR_IO);
-    CHECK_STATUS(pam_read_triangles(NULL, 0, &nv, NULL, 0, &nt, NULL), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_read_triangles(NULL, 0, NULL, NULL, 0, &nt, path), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_triangles_read(NULL, 0, &nv, NULL, 0, &nt, "mesh.xyz"), PAM_ERR_IO);
+    CHECK_STATUS(pam_triangles_read(NULL, 0, &nv, NULL, 0, &nt, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_triangles_read(NULL, 0, NULL, NULL, 0, &nt, path), PAM_ERR_INVALID_ARGUMENT);
     free(p);
     free(q);
     free(t);

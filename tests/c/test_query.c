@@ -101,17 +101,15 @@ void test_getter_buffers(void) {
     CHECK_EQ(c.vertices, 3 * 6 + 2);
     for (size_t i = 0; i < sizeof getters / sizeof getters[0]; ++i) check_getter(&getters[i], m, expected[i]);
 
-    /* Counts: struct_size 0 means the current size. */
+    /* Counts: struct_size must be set (0 is below every released size). */
     pam_counts zero, sized;
     memset(&zero, 0, sizeof zero);
     memset(&sized, 0, sizeof sized);
     sized.struct_size = sizeof sized;
-    CHECK_OK(pam_mesh_get_counts(&zero, m));
+    CHECK_STATUS(pam_mesh_get_counts(&zero, m), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_EQ(zero.vertices, 0);
     CHECK_OK(pam_mesh_get_counts(&sized, m));
-    CHECK(zero.vertices == sized.vertices && zero.faces == sized.faces &&
-              zero.skeleton_arcs == sized.skeleton_arcs && zero.coregions == sized.coregions,
-          "counts with struct_size 0 differ from counts with sizeof");
-    CHECK_EQ(zero.skeleton_arcs, 4);
+    CHECK_EQ(sized.skeleton_arcs, 4);
     pam_mesh_destroy(m);
 }
 

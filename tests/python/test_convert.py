@@ -166,7 +166,7 @@ def test_harmonic_constraints_fix_the_field_and_make_two_poles(creature):
     assert f.shape == (len(positions),) and f.dtype == np.float64
     assert f[head] == 1.0 and f[tail] == 0.0
     assert f.min() >= -1e-9 and f.max() <= 1 + 1e-9
-    # The same constraints as arrays, and through pam_field_harmonic.
+    # The same constraints as arrays, and through pam_field_compute_harmonic.
     as_arrays = pamesh.convert_field(positions, triangles, field=pamesh.FieldKind.HARMONIC,
                                      constraints=(np.array([head, tail]), [1.0, 0.0]))
     assert np.array_equal(as_arrays, f)
@@ -568,8 +568,8 @@ def test_capi_conversion_mirror(creature):
     report.struct_size = 0
     with pytest.raises(ValueError, match="3 values for"):
         capi.pam_convert_run(report, positions, triangles, options)
-    with pytest.raises(ValueError, match="pam_convert_file"):
-        capi.pam_convert_file(report, "x.obj", options)
+    with pytest.raises(ValueError, match="pam_convert_run_file"):
+        capi.pam_convert_run_file(report, "x.obj", options)
     options.field = capi.PAM_FIELD_HARMONIC
     options.field_values = None
     options.constraint_vertices = np.array([0, 1], dtype=np.uint32)
@@ -599,20 +599,20 @@ def test_capi_conversion_mirror(creature):
 
     # The creature's buffers: rows of 3, one short is too small; the tips
     # are checked against legs.
-    status, vertices, count = capi.pam_example_creature(None, None, None, 2, 24)
+    status, vertices, count = capi.pam_example_create_creature(None, None, None, 2, 24)
     assert status == capi.PAM_OK
     out_positions = np.full((vertices, 3), -7.0)
     out_triangles = np.zeros((count, 3), dtype=np.uint32)
     short_positions = np.full((vertices - 1, 3), -7.0)
     short_triangles = np.zeros((count - 1, 3), dtype=np.uint32)
-    status, _, _ = capi.pam_example_creature(short_positions, out_triangles, None, 2, 24)
+    status, _, _ = capi.pam_example_create_creature(short_positions, out_triangles, None, 2, 24)
     assert status == capi.PAM_ERR_BUFFER_TOO_SMALL
     assert np.all(short_positions == -7.0)  # nothing written
-    status, _, _ = capi.pam_example_creature(out_positions, short_triangles, None, 2, 24)
+    status, _, _ = capi.pam_example_create_creature(out_positions, short_triangles, None, 2, 24)
     assert status == capi.PAM_ERR_BUFFER_TOO_SMALL
-    assert capi.pam_example_creature(out_positions, out_triangles, None, 2, 24) == [capi.PAM_OK, vertices, count]
+    assert capi.pam_example_create_creature(out_positions, out_triangles, None, 2, 24) == [capi.PAM_OK, vertices, count]
     assert np.all(out_positions != -7.0) and int(out_triangles.max()) == vertices - 1
     with pytest.raises(ValueError, match="multiple of 3"):
-        capi.pam_example_creature(np.empty(3 * vertices + 1), None, None, 2, 24)
+        capi.pam_example_create_creature(np.empty(3 * vertices + 1), None, None, 2, 24)
     with pytest.raises(ValueError, match="legs \\+ 2 = 4"):
-        capi.pam_example_creature(None, None, np.empty((3, 3)), 2, 24)
+        capi.pam_example_create_creature(None, None, np.empty((3, 3)), 2, 24)

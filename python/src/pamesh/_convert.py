@@ -323,7 +323,7 @@ def convert_file(
         persistence=persistence, progress=progress,
     )
     report = _new_report()
-    status, handle = _c.pam_convert_file(report, _path(path), options)
+    status, handle = _c.pam_convert_run_file(report, _path(path), options)
     _check(status)
     return Mesh._adopt(handle), _report_dict(report)
 
@@ -347,7 +347,7 @@ def convert_field(
         persistence=persistence, vertex_count=positions.shape[0],
     )
     out = np.empty(positions.shape[0], dtype=np.float64)
-    status, count = _c.pam_convert_field(out, positions, triangles, options)
+    status, count = _c.pam_field_compute(out, positions, triangles, options)
     _check(status)
     return out[:count]
 
@@ -367,7 +367,7 @@ def auto_constraints(positions, triangles,
     while True:
         vertices = np.empty(capacity, dtype=np.uint32)
         values = np.empty(capacity, dtype=np.float64)
-        status, count = _c.pam_convert_auto_constraints(vertices, values, positions, triangles, persistence)
+        status, count = _c.pam_field_find_constraints(vertices, values, positions, triangles, persistence)
         if status == _c.PAM_ERR_BUFFER_TOO_SMALL and count > capacity:
             capacity = count
             continue
@@ -384,12 +384,12 @@ def example_creature(legs: int = 4, resolution: int = 64) -> Tuple[np.ndarray, n
     (legs + 2, 3) float64: head, tail, feet). InvalidArgumentError for
     options out of range. Cost O(resolution^3), paid twice (query, fill)."""
     legs, resolution = _u32(legs, "legs"), _u32(resolution, "resolution")
-    status, vertex_count, triangle_count = _c.pam_example_creature(None, None, None, legs, resolution)
+    status, vertex_count, triangle_count = _c.pam_example_create_creature(None, None, None, legs, resolution)
     _check(status)
     positions = np.empty((vertex_count, 3), dtype=np.float64)
     triangles = np.empty((triangle_count, 3), dtype=np.uint32)
     tips = np.empty((legs + 2, 3), dtype=np.float64)
-    status, vertex_count, triangle_count = _c.pam_example_creature(
+    status, vertex_count, triangle_count = _c.pam_example_create_creature(
         positions, triangles, tips, legs, resolution
     )
     _check(status)
@@ -404,11 +404,11 @@ def read_triangles(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
     IoError for a missing, unreadable or malformed file or an unknown
     extension. Cost O(file size), paid twice (query, fill)."""
     path = _path(path)
-    status, vertex_count, triangle_count = _c.pam_read_triangles(None, None, path)
+    status, vertex_count, triangle_count = _c.pam_triangles_read(None, None, path)
     _check(status)
     positions = np.empty((vertex_count, 3), dtype=np.float64)
     triangles = np.empty((triangle_count, 3), dtype=np.uint32)
-    status, vertex_count, triangle_count = _c.pam_read_triangles(positions, triangles, path)
+    status, vertex_count, triangle_count = _c.pam_triangles_read(positions, triangles, path)
     _check(status)
     return positions[:vertex_count], triangles[:triangle_count]
 
@@ -427,7 +427,7 @@ def field_harmonic(positions, triangles, constraints: Constraints) -> np.ndarray
     positions, triangles = _mesh_arrays(positions, triangles)
     vertices, values = _constraints(constraints)
     out = np.empty(positions.shape[0], dtype=np.float64)
-    status, count = _c.pam_field_harmonic(out, positions, triangles, vertices, values)
+    status, count = _c.pam_field_compute_harmonic(out, positions, triangles, vertices, values)
     _check(status)
     return out[:count]
 
@@ -438,6 +438,6 @@ def field_coordinate(positions, axis: Sequence[float]) -> np.ndarray:
     NaN or infinite input."""
     positions = _float_array(positions, "positions", 3)
     out = np.empty(positions.shape[0], dtype=np.float64)
-    status, count = _c.pam_field_coordinate(out, positions, _point3(axis, "axis"))
+    status, count = _c.pam_field_compute_coordinate(out, positions, _point3(axis, "axis"))
     _check(status)
     return out[:count]

@@ -1,6 +1,6 @@
 // Triangle mesh -> PAM conversion (§4) and the scalar fields that drive it:
-// pam_convert_run/file/field/auto_constraints, pam_example_creature,
-// pam_field_harmonic and pam_field_coordinate.
+// pam_convert_run, pam_convert_run_file, pam_field_compute, pam_field_find_constraints,
+// pam_example_create_creature, pam_field_compute_harmonic and pam_field_compute_coordinate.
 import CPAMesh
 
 /// The stages a conversion reports progress for, in order
@@ -274,7 +274,7 @@ extension Mesh {
         report.struct_size = MemoryLayout<pam_convert_report>.size
         var out: OpaquePointer?
         try withCOptions(options, vertexCount: nil, "convert(contentsOf:)") { o in
-            try check(pam_convert_file(&out, &report, path, o))
+            try check(pam_convert_run_file(&out, &report, path, o))
         }
         return (try adopt(out), ConvertReport(report))
     }
@@ -293,7 +293,7 @@ extension Mesh {
             try flat.withUnsafeBufferPointer { p in
                 try triangles.withUnsafeBufferPointer { t in
                     try values.withUnsafeMutableBufferPointer { out in
-                        try check(pam_convert_field(out.baseAddress, out.count, &count, p.baseAddress,
+                        try check(pam_field_compute(out.baseAddress, out.count, &count, p.baseAddress,
                                                     positions.count, t.baseAddress, t.count / 3, o))
                     }
                 }
@@ -317,7 +317,7 @@ extension Mesh {
             try triangles.withUnsafeBufferPointer { t in
                 try vertices.withUnsafeMutableBufferPointer { v in
                     try values.withUnsafeMutableBufferPointer { w in
-                        try check(pam_convert_auto_constraints(v.baseAddress, w.baseAddress, v.count, &count,
+                        try check(pam_field_find_constraints(v.baseAddress, w.baseAddress, v.count, &count,
                                                                p.baseAddress, positions.count, t.baseAddress,
                                                                t.count / 3, persistence))
                     }
@@ -339,7 +339,7 @@ extension Mesh {
         let l = try uint32(legs, "legs")
         let r = try uint32(resolution, "resolution")
         var vertexCount = 0, triangleCount = 0
-        try check(pam_example_creature(nil, 0, &vertexCount, nil, 0, &triangleCount, nil, l, r))
+        try check(pam_example_create_creature(nil, 0, &vertexCount, nil, 0, &triangleCount, nil, l, r))
         var positions = [Double](repeating: 0, count: 3 * vertexCount)
         var triangles = [UInt32](repeating: 0, count: 3 * triangleCount)
         var tips = [Double](repeating: 0, count: 3 * (Int(l) + 2))
@@ -347,7 +347,7 @@ extension Mesh {
         try positions.withUnsafeMutableBufferPointer { p in
             try triangles.withUnsafeMutableBufferPointer { t in
                 try tips.withUnsafeMutableBufferPointer { tip in
-                    try check(pam_example_creature(p.baseAddress, p.count / 3, &vertexCount, t.baseAddress,
+                    try check(pam_example_create_creature(p.baseAddress, p.count / 3, &vertexCount, t.baseAddress,
                                                    t.count / 3, &triangleCount, tip.baseAddress, l, r))
                 }
             }
@@ -381,7 +381,7 @@ extension Mesh {
                 try vertices.withUnsafeBufferPointer { v in
                     try values.withUnsafeBufferPointer { w in
                         try out.withUnsafeMutableBufferPointer { o in
-                            try check(pam_field_harmonic(o.baseAddress, o.count, &count, p.baseAddress,
+                            try check(pam_field_compute_harmonic(o.baseAddress, o.count, &count, p.baseAddress,
                                                          positions.count, t.baseAddress, t.count / 3,
                                                          v.baseAddress, w.baseAddress, v.count))
                         }
@@ -403,7 +403,7 @@ extension Mesh {
         try flat.withUnsafeBufferPointer { p in
             try a.withUnsafeBufferPointer { ap in
                 try out.withUnsafeMutableBufferPointer { o in
-                    try check(pam_field_coordinate(o.baseAddress, o.count, &count, p.baseAddress,
+                    try check(pam_field_compute_coordinate(o.baseAddress, o.count, &count, p.baseAddress,
                                                    positions.count, ap.baseAddress))
                 }
             }
