@@ -14,12 +14,23 @@ namespace pamesh::cli {
 
 namespace {
 
+// Whether `path` names something other than a regular file or a folder
+// (a device, a FIFO, /dev/stdout): written in place, never replaced.
+bool is_special(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  return !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+         !std::filesystem::is_directory(st);
+}
+
 // A text file written beside its target and renamed over it once complete
 // (the library's writers do the same), so a failure mid-way leaves any
-// previous file intact and never a truncated one.
+// previous file intact and never a truncated one. A special file (a
+// device, a FIFO) is written directly: renaming over it would replace it.
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {
+  explicit AtomicFile(std::string path)
+      : path_(std::move(path)), partial_(is_special(path_) ? path_ : path_ + ".partial") {
     file_ = std::fopen(partial_.c_str(), "w");
     if (!file_)
       std::fprintf(stderr, "pamesh: cannot write '%s': %s\n", path_.c_str(), std::strerror(errno));
@@ -28,7 +39,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile() {
     if (file_) std::fclose(file_);
-    if (!committed_) std::remove(partial_.c_str());
+    if (!committed_ && partial_ != path_) std::remove(partial_.c_str());
   }
   std::FILE* get() const { return file_; }
   // Closes and renames; prints and returns false on any write error.
@@ -36,7 +47,8 @@ class AtomicFile {
     const bool ok = !std::ferror(file_);
     const int closed = std::fclose(file_);
     file_ = nullptr;
-    if (!ok || closed != 0 || std::rename(partial_.c_str(), path_.c_str()) != 0) {
+    if (!ok || closed != 0 ||
+        (partial_ != path_ && std::rename(partial_.c_str(), path_.c_str()) != 0)) {
       std::fprintf(stderr, "pamesh: cannot write '%s': %s\n", path_.c_str(), std::strerror(errno));
       return false;
     }
@@ -54,13 +66,14 @@ class AtomicFile {
 
 pam_status make_creature(TriangleArrays& t, std::uint32_t legs, std::uint32_t resolution) {
   std::size_t nv = 0, nt = 0;
-  pam_status st = pam_example_create_creature(nullptr, 0, &nv, nullptr, 0, &nt, nullptr, legs, resolution);
+  pam_status st =
+      pam_example_create_creature(nullptr, 0, &nv, nullptr, 0, &nt, nullptr, legs, resolution);
   if (st != PAM_OK) return st;
   t.positions.resize(3 * nv);
   t.triangles.resize(3 * nt);
   // Capacities count vertices and triangles, like every array call.
-  st = pam_example_create_creature(t.positions.data(), nv, &nv, t.triangles.data(), nt, &nt, nullptr, legs,
-                            resolution);
+  st = pam_example_create_creature(t.positions.data(), nv, &nv, t.triangles.data(), nt, &nt,
+                                   nullptr, legs, resolution);
   if (st == PAM_OK && (3 * nv != t.positions.size() || 3 * nt != t.triangles.size())) {
     // The example is deterministic; a changed count would be a library bug.
     std::fprintf(stderr, "pamesh: the creature changed size between two identical calls\n");
@@ -122,6 +135,7 @@ bool check_writable(const std::string& command, const std::string& path) {
   };
   std::error_code ec;
   if (fs::is_directory(path, ec)) return refuse("it is a directory");
+  if (is_special(path)) return true;  // a device or FIFO: written in place, nothing to probe
   const fs::path parent = fs::path(path).parent_path();
   const std::string folder = parent.empty() ? std::string(".") : parent.string();
   // Creating a file is the only test that sees everything: permissions,

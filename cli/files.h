@@ -50,13 +50,15 @@ bool read_positions(const pam_mesh* mesh, std::vector<double>& out);
 // a directory and its folder exists and accepts a new file (found by
 // creating and removing an empty probe file there; the outputs themselves
 // are written beside the target and renamed over it, so an existing file
-// is replaced, never truncated first). Touches nothing else. On failure
+// is replaced, never truncated first; an existing device or FIFO passes,
+// being written in place). Touches nothing else. On failure
 // prints "pamesh: COMMAND: cannot write 'PATH': <reason>" and returns false.
 bool check_writable(const std::string& command, const std::string& path);
 
 // The triangle mesh as OBJ (1-based, %.17g so it reads back bit-identical),
 // with `comment` in its header. Written to `<path>.partial` and renamed, so
-// a failure leaves any previous file as it was. Prints and returns false on failure.
+// a failure leaves any previous file as it was (a device or FIFO is written
+// in place). Prints and returns false on failure.
 bool write_triangle_obj(const TriangleArrays& t, const std::string& path, const char* comment);
 
 // The line skeleton of §3 as OBJ: one `v` per node (its barycentre), one

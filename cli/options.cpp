@@ -270,7 +270,7 @@ std::string parse_arguments(const CommandSpec& spec, std::span<char* const> args
       has_inline = true;
     }
     const Option* o = find_option(spec, name);
-    if (!o) return "unknown option '" + name + "' (see 'pamesh " + spec.name + " --help')";
+    if (!o) return "unknown option '" + name + "'";
     std::vector<std::string> values;
     if (o->arity == 0) {
       if (has_inline) return name + " takes no value";

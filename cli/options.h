@@ -62,8 +62,11 @@ struct Option {
   std::function<std::string(std::span<const std::string> values)> store;
 };
 
-// Value kinds. Each reads `target` now for its default and writes it when
-// the option is given.
+// Value kinds. Each reads `target` now for its default and, when the option
+// is given, parses and range-checks the value and writes it to `target`
+// (which must outlive the Option); a bad value leaves `target` unchanged and
+// becomes a usage error naming the option, the value and what was expected
+// ("--levels: '7' is not a level count 1..6"). O(1) each.
 
 // A flag: giving it sets target = value. Its default is "on" when the
 // library's default already equals `value`, otherwise "off".

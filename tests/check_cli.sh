@@ -683,7 +683,8 @@ if [[ -s "$pam_in" && -s "$source_mesh" ]]; then
   run 1 simplify "$pyramid" "$ed/x.obj" && expect "PAM_RULE_FACE_DEGREE"
   run 1 refit "$outdir/does-not-exist.obj" "$source_mesh" "$ed/x.obj" && expect "PAM_ERR_IO"
   run 1 refit "$pam_in" "$outdir/does-not-exist.obj" "$ed/x.obj" && {
-    expect "the source mesh: pam_triangles_read: cannot read '$outdir/does-not-exist.obj'"
+    expect "refit: the source mesh: "
+    expect "cannot read '$outdir/does-not-exist.obj'"
     expect "no such file"
   }
   run 1 refit "$pam_in" "$outdir/mesh.unknown" "$ed/x.obj" && expect "unsupported extension '.unknown'"
