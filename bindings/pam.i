@@ -52,19 +52,25 @@
  *    rig is a plain pointer like a mesh handle (pamesh.Rig owns it).
  *    pam_rig_get_counts(rig) returns [status, joints, vertices].
  *    pam_rig_get_joints(out_positions, out_parents, out_nodes, rig) takes
- *    float64 rows of 3, int32 and uint32 buffers (or None) and passes the
- *    smallest row count as the capacity; pam_rig_get_weights(out_joints,
- *    out_weights, rig) takes uint32 and float64 rows of 4;
+ *    float64 rows of 3, int32 and uint32 buffers (or None), passes the
+ *    smallest row count as the capacity and returns [status, joints];
+ *    pam_rig_get_weights(out_joints, out_weights, rig) takes uint32 and
+ *    float64 rows of 4 and returns [status, vertices];
  *    pam_rig_pose(out_positions, rig, rotations) takes float64 rows of 3
- *    out and rows of 4 (w, x, y, z) in. pam_gltf_options.rig is set from a
+ *    out and rows of 4 (w, x, y, z) in and returns [status, vertices]. pam_gltf_options.rig is set from a
  *    rig pointer (or None); the proxy does not keep the rig alive, so keep
  *    a reference until the export has returned.
  *  - The kept source: pam_mesh_set_source(mesh, positions, triangles) with
  *    None, None to clear it; pam_mesh_get_source_counts(mesh) returns
  *    [status, vertices, triangles]; pam_mesh_get_source(out_positions,
- *    out_triangles, mesh) takes float64 and uint32 rows of 3 (or None).
- *  - pam_mesh_get_quad_mesh(out_positions, out_sizes, out_indices, mesh,
- *    options) returns [status, vertices, faces, indices].
+ *    out_triangles, mesh) takes float64 and uint32 rows of 3 (or None) and
+ *    returns [status, vertices, triangles].
+ *  - Quad meshes: pam_quad_mesh_create(mesh, options) returns [status,
+ *    quads] (free with pam_quad_mesh_destroy); pam_quad_mesh_get_counts(quads)
+ *    returns [status, vertices, faces, indices];
+ *    pam_quad_mesh_get_positions(out_positions, quads) returns [status,
+ *    vertices]; pam_quad_mesh_get_faces(out_sizes, out_indices, quads)
+ *    returns [status, faces, indices]; pam_quad_mesh_save(quads, path).
  *
  * Threads: the GIL is held during every call, so calls on one handle from
  * several Python threads are serialised, which is what the
@@ -238,9 +244,9 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_rig_get_weights__out_joints 4
 #define PAMESH_ROWS_pam_rig_get_weights__out_weights 4
 #define PAMESH_ROWS_pam_rig_pose__out_positions 3
-#define PAMESH_ROWS_pam_mesh_get_quad_mesh__out_positions 3
-#define PAMESH_ROWS_pam_mesh_get_quad_mesh__out_sizes 1
-#define PAMESH_ROWS_pam_mesh_get_quad_mesh__out_indices 1
+#define PAMESH_ROWS_pam_quad_mesh_get_positions__out_positions 3
+#define PAMESH_ROWS_pam_quad_mesh_get_faces__out_sizes 1
+#define PAMESH_ROWS_pam_quad_mesh_get_faces__out_indices 1
 
 /* --- conversion: options with Python-held arrays and a progress callback --- */
 
@@ -434,6 +440,16 @@ static void pamesh_convert_call_end(pamesh_convert_call* call) {
 }
 %apply pam_mesh** out { pam_mesh** out_piece };
 
+/* New quad meshes. The Python layer frees them with pam_quad_mesh_destroy. */
+%typemap(in, numinputs=0) pam_quad_mesh** out (pam_quad_mesh* handle = NULL) {
+    $1 = &handle;
+}
+%typemap(argout) pam_quad_mesh** out {
+    %append_output(handle$argnum != NULL
+                       ? SWIG_NewPointerObj(SWIG_as_voidptr(handle$argnum), $descriptor(pam_quad_mesh*), 0)
+                       : SWIG_Py_Void());
+}
+
 /* New rigs. The Python layer (pamesh.Rig) owns them and calls pam_rig_destroy. */
 %typemap(in, numinputs=0) pam_rig** out (pam_rig* handle = NULL) {
     $1 = &handle;
@@ -454,7 +470,7 @@ static void pamesh_convert_call_end(pamesh_convert_call* call) {
                                  size_t* out_index_count, size_t* out_length,
                                  size_t* out_new_vertex_count, size_t* out_loop_count,
                                  size_t* out_vertex_count, size_t* out_node_count,
-                                 size_t* out_triangle_count };
+                                 size_t* out_triangle_count, size_t* out_joint_count };
 
 %typemap(in, numinputs=0) uint32_t* PAMESH_OUT_ID (uint32_t value = 0) {
     $1 = &value;
@@ -463,8 +479,7 @@ static void pamesh_convert_call_end(pamesh_convert_call* call) {
     %append_output(PyLong_FromUnsignedLong((unsigned long)value$argnum));
 }
 %apply uint32_t* PAMESH_OUT_ID { uint32_t* out_edge, uint32_t* out_first_new_vertex,
-                                uint32_t* out_pole, uint32_t* out_loop, uint32_t* out_removed,
-                                uint32_t* out_joint_count, uint32_t* out_vertex_count };
+                                uint32_t* out_pole, uint32_t* out_loop, uint32_t* out_removed };
 
 %typemap(in, numinputs=0) pam_edge_kind* out (pam_edge_kind value = PAM_EDGE_RIB) {
     $1 = &value;
@@ -580,7 +595,7 @@ PAMESH_OUT_ROWS(int32_t, PAMESH_SIGNED, out_parents)
     $4 = cap == (size_t)-1 ? 0 : cap;
 }
 
-/* pam_mesh_get_source and pam_mesh_get_quad_mesh: positions with their own
+/* pam_mesh_get_source: positions with their own
  * capacity in vertices (the triangles, sizes and indices buffers reuse the
  * typemaps above). */
 %apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_positions, size_t vertex_capacity) };

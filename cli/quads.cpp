@@ -6,6 +6,7 @@
 #include "files.h"
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,18 +54,20 @@ class Quads final : public Command {
     const std::string& output = a.positional[1];
     MeshPtr mesh = load_pam("quads", file);
     if (!mesh) return kExitFailure;
+    // The quad mesh is computed once; its counts and sizes are read from it.
     std::size_t nv = 0, nf = 0, ni = 0;
-    pam_status st = pam_mesh_get_quad_mesh(nullptr, 0, nullptr, 0, nullptr, 0, &nv, &nf, &ni,
-                                           mesh.get(), &options_);
+    pam_quad_mesh* quads = nullptr;
+    pam_status st = pam_quad_mesh_create(&quads, mesh.get(), &options_);
+    const std::unique_ptr<pam_quad_mesh, decltype(&pam_quad_mesh_destroy)> owner(
+        quads, &pam_quad_mesh_destroy);
+    if (st == PAM_OK) st = pam_quad_mesh_get_counts(&nv, &nf, &ni, quads);
     std::vector<std::uint32_t> sizes(nf);
-    if (st == PAM_OK)
-      st = pam_mesh_get_quad_mesh(nullptr, 0, sizes.data(), nf, nullptr, 0, &nv, &nf, &ni,
-                                  mesh.get(), &options_);
+    if (st == PAM_OK) st = pam_quad_mesh_get_faces(sizes.data(), nf, nullptr, 0, &nf, &ni, quads);
     if (st != PAM_OK) {
       print_error("cannot quadrangulate " + file, st);
       return kExitFailure;
     }
-    if ((st = pam_mesh_export_quads(mesh.get(), output.c_str(), &options_)) != PAM_OK) {
+    if ((st = pam_quad_mesh_save(quads, output.c_str())) != PAM_OK) {
       print_error("cannot write " + output, st);
       return kExitFailure;
     }

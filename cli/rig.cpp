@@ -67,15 +67,16 @@ class Rig final : public Command {
       print_error("cannot build the rig of " + file, st);
       return kExitFailure;
     }
-    std::uint32_t joints = 0, vertices = 0;
+    std::size_t joints = 0, vertices = 0;
     if ((st = pam_rig_get_counts(&joints, &vertices, rig.get())) != PAM_OK) {
       print_error("cannot read the rig's counts", st);
       return kExitFailure;
     }
     std::vector<std::int32_t> parents(joints);
-    std::vector<double> positions(3 * std::size_t(joints));
-    if ((st = pam_rig_get_joints(positions.data(), parents.data(), nullptr, joints, rig.get())) !=
-        PAM_OK) {
+    std::vector<double> positions(3 * joints);
+    std::size_t filled = 0;
+    if ((st = pam_rig_get_joints(positions.data(), parents.data(), nullptr, joints, &filled,
+                                 rig.get())) != PAM_OK) {
       print_error("cannot read the rig's joints", st);
       return kExitFailure;
     }
@@ -90,8 +91,8 @@ class Rig final : public Command {
       print_error("cannot write " + output, st);
       return kExitFailure;
     }
-    std::printf("rig of %s (%u vertices)\n", file.c_str(), vertices);
-    std::printf("joints: %u\nleaves: %zu\n", joints, leaves);
+    std::printf("rig of %s (%zu vertices)\n", file.c_str(), vertices);
+    std::printf("joints: %zu\nleaves: %zu\n", joints, leaves);
     if (joints > 0)
       std::printf("root joint at (%.6g, %.6g, %.6g)\n", positions[0], positions[1], positions[2]);
     std::printf("wrote the skinned glTF to %s\n", output.c_str());

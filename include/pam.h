@@ -923,12 +923,14 @@ PAM_API pam_status pam_mesh_get_source_counts(size_t* out_vertex_count, size_t* 
                                               const pam_mesh* mesh);
 
 /* The kept source: positions (3 doubles per vertex, vertex_capacity in
- * vertices) and triangles (3 indices each, triangle_capacity in triangles);
- * either buffer may be NULL. PAM_ERR_BUFFER_TOO_SMALL (nothing written) when
- * a given buffer is smaller than pam_mesh_get_source_counts says; with no
- * source nothing is written. Cost O(n + m). */
+ * vertices) and triangles (3 indices each, triangle_capacity in triangles),
+ * as pam_triangles_read fills them; either buffer may be NULL (a query).
+ * *out_vertex_count and *out_triangle_count (not NULL) receive the counts
+ * (0, 0 with no source). PAM_ERR_BUFFER_TOO_SMALL (nothing written) when a
+ * given buffer is too small. Cost O(n + m). */
 PAM_API pam_status pam_mesh_get_source(double* out_positions, size_t vertex_capacity,
-                                       uint32_t* out_triangles, size_t triangle_capacity,
+                                       size_t* out_vertex_count, uint32_t* out_triangles,
+                                       size_t triangle_capacity, size_t* out_triangle_count,
                                        const pam_mesh* mesh);
 
 /* ------------------------------------------------------------------ */
@@ -969,36 +971,39 @@ PAM_API void pam_rig_destroy(pam_rig* rig);
 
 /* The number of joints of A and of vertices the rig was made for. Either
  * out-pointer may be NULL. O(1). */
-PAM_API pam_status pam_rig_get_counts(uint32_t* out_joint_count, uint32_t* out_vertex_count,
+PAM_API pam_status pam_rig_get_counts(size_t* out_joint_count, size_t* out_vertex_count,
                                       const pam_rig* rig);
 
 /* Per joint (capacity counts joints; each buffer may be NULL): its rest
  * position (3 doubles, the barycentre of its skeleton node), its parent
  * joint (-1 for a root; parents come first) and its skeleton node id (as
  * pam_skeleton_get_nodes numbers them in the mesh the rig was made from).
+ * *out_count (not NULL) receives the joint count; query with NULL buffers.
  * PAM_ERR_BUFFER_TOO_SMALL (nothing written) when a buffer is given and
  * capacity is below the joint count. O(joints). */
 PAM_API pam_status pam_rig_get_joints(double* out_positions, int32_t* out_parents, uint32_t* out_nodes,
-                                      size_t capacity, const pam_rig* rig);
+                                      size_t capacity, size_t* out_count, const pam_rig* rig);
 
 /* Skin weights per vertex (capacity counts vertices; either buffer may be
  * NULL): 4 joint ids and 4 weights, sorted by decreasing weight, summing to
- * 1; unused slots hold joint 0 with weight 0. PAM_ERR_BUFFER_TOO_SMALL as
+ * 1; unused slots hold joint 0 with weight 0. *out_count (not NULL)
+ * receives the vertex count. PAM_ERR_BUFFER_TOO_SMALL as
  * pam_rig_get_joints. O(V). */
 PAM_API pam_status pam_rig_get_weights(uint32_t* out_joints, double* out_weights, size_t capacity,
-                                       const pam_rig* rig);
+                                       size_t* out_count, const pam_rig* rig);
 
 /* Linear blend skinning of the rest positions (Figure 3 right): rotations
  * holds joint_count = the joint count quaternions (w, x, y, z), each the
  * joint's local rotation about its rest position, composed parent first;
  * vertex v goes to sum_k w_k T_{j_k} x_v. Quaternions are normalised;
  * (1, 0, 0, 0) everywhere gives the rest positions. Writes 3 doubles per
- * vertex (capacity in vertices). Errors: PAM_ERR_INVALID_ARGUMENT (NULL,
+ * vertex (capacity in vertices; *out_count, not NULL, receives the vertex
+ * count; a NULL buffer queries it). Errors: PAM_ERR_INVALID_ARGUMENT (NULL,
  * joint_count not the joint count, a zero quaternion),
  * PAM_ERR_NON_FINITE (a quaternion component), PAM_ERR_BUFFER_TOO_SMALL;
  * nothing is written then. O(V + joints). */
-PAM_API pam_status pam_rig_pose(double* out_positions, size_t capacity, const pam_rig* rig,
-                                const double* rotations, size_t joint_count);
+PAM_API pam_status pam_rig_pose(double* out_positions, size_t capacity, size_t* out_count,
+                                const pam_rig* rig, const double* rotations, size_t joint_count);
 
 /* ------------------------------------------------------------------ */
 /* Quad export (§5 "Pole Quadrangulation", Figure 10)                 */
@@ -1011,32 +1016,45 @@ typedef struct pam_quad_options {
 } pam_quad_options;
 PAM_API void pam_quad_options_init(pam_quad_options* options);
 
+/* A quad mesh made from a PAM, computed once and then read (the PAM is not
+ * referenced: it may change or go away). Added in 0.1. */
+typedef struct pam_quad_mesh pam_quad_mesh;
+
 /* The mesh for tools that dislike poles: every pole's fan of valence >= 5
  * rebuilt from quads around a short chain of new vertices (at most two
  * triangles per such pole remain; poles of valence 3 and 4 keep their fans;
  * original vertices keep their ids, new ones follow), then catmull_clark_levels
  * uniform Catmull-Clark levels, after which every face is a quad. The mesh
- * is not changed. Positions (3 doubles per vertex, vertex_capacity in
- * vertices), face sizes (face_capacity) and flat indices (index_capacity),
- * each buffer may be NULL; *out_vertex_count, *out_face_count and
- * *out_index_count (none may be NULL) receive the totals. Every call
- * computes the whole result, so the query costs as much as the fill.
- * Errors: PAM_ERR_INVALID_ARGUMENT (options: levels above 4, limit with 0
- * levels), PAM_ERR_NOT_PAM (an open or invalid PAM),
- * PAM_ERR_BUFFER_TOO_SMALL (nothing written). Cost O(4^levels * faces). */
-PAM_API pam_status pam_mesh_get_quad_mesh(double* out_positions, size_t vertex_capacity,
-                                          uint32_t* out_sizes, size_t face_capacity,
-                                          uint32_t* out_indices, size_t index_capacity,
-                                          size_t* out_vertex_count, size_t* out_face_count,
-                                          size_t* out_index_count, const pam_mesh* mesh,
-                                          const pam_quad_options* options);
+ * is not changed; *out receives the result (free it with
+ * pam_quad_mesh_destroy). options may be NULL. Errors:
+ * PAM_ERR_INVALID_ARGUMENT (NULL out or mesh, options: levels above 4,
+ * limit with 0 levels), PAM_ERR_NOT_PAM (an open or invalid PAM); *out is
+ * untouched then. Cost O(4^levels * faces), once. */
+PAM_API pam_status pam_quad_mesh_create(pam_quad_mesh** out, const pam_mesh* mesh,
+                                        const pam_quad_options* options);
 
-/* pam_mesh_get_quad_mesh written as OBJ, PLY or OFF (by extension), like
- * pam_mesh_save (through `<path>.partial`, so a failure leaves any previous
- * file intact). options may be NULL. Errors as pam_mesh_get_quad_mesh, and
- * PAM_ERR_IO (extension, unwritable path). */
-PAM_API pam_status pam_mesh_export_quads(const pam_mesh* mesh, const char* path,
-                                         const pam_quad_options* options);
+/* Free a quad mesh. NULL is a no-op. */
+PAM_API void pam_quad_mesh_destroy(pam_quad_mesh* quads);
+
+/* Its vertex, face and index counts; each out-pointer may be NULL. O(1). */
+PAM_API pam_status pam_quad_mesh_get_counts(size_t* out_vertex_count, size_t* out_face_count,
+                                            size_t* out_index_count, const pam_quad_mesh* quads);
+
+/* Its positions (3 doubles per vertex; capacity and *out_count in
+ * vertices), query-then-fill. O(vertices). */
+PAM_API pam_status pam_quad_mesh_get_positions(double* out_positions, size_t capacity,
+                                               size_t* out_count, const pam_quad_mesh* quads);
+
+/* Its faces as sizes and flat indices, as pam_mesh_get_faces. O(indices). */
+PAM_API pam_status pam_quad_mesh_get_faces(uint32_t* out_sizes, size_t face_capacity,
+                                           uint32_t* out_indices, size_t index_capacity,
+                                           size_t* out_face_count, size_t* out_index_count,
+                                           const pam_quad_mesh* quads);
+
+/* Write it as OBJ, PLY or OFF (by extension), like pam_mesh_save (through
+ * `<path>.partial`, so a failure leaves any previous file intact).
+ * PAM_ERR_IO (extension, unwritable path). O(indices). */
+PAM_API pam_status pam_quad_mesh_save(const pam_quad_mesh* quads, const char* path);
 
 #ifdef __cplusplus
 }

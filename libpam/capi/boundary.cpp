@@ -18,7 +18,8 @@ void fill_triangle_arrays(const pam::TriangleMesh& t, double* out_positions,
                  {out_triangles, triangle_capacity, nt, "triangles"}});
   if (out_positions)
     for (std::size_t v = 0; v < nv; ++v)
-      for (int c = 0; c < 3; ++c) out_positions[3 * v + std::size_t(c)] = t.positions(Eigen::Index(v), c);
+      for (int c = 0; c < 3; ++c)
+        out_positions[3 * v + std::size_t(c)] = t.positions(Eigen::Index(v), c);
   if (out_triangles)
     for (std::size_t i = 0; i < nt; ++i)
       for (int c = 0; c < 3; ++c)

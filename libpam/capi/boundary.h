@@ -43,6 +43,11 @@ struct pam_rig {
   pam::Rig rig;
 };
 
+// A quad mesh of §5 (pam_quad_mesh_create), computed once.
+struct pam_quad_mesh {
+  pam::PolygonArrays arrays;
+};
+
 namespace pam::capi {
 
 // The reason for the last failure on this thread (pam_last_error_message).
@@ -130,8 +135,8 @@ T read_options(const T* given, const char* name = "options") {
   if (!given) return o;
   if (given->struct_size < OptionsTraits<T>::v0_1_size)
     raise(PAM_ERR_INVALID_ARGUMENT,
-          std::string(name) + "->struct_size is " + std::to_string(given->struct_size) + ", below " +
-              std::to_string(OptionsTraits<T>::v0_1_size) + " (" + OptionsTraits<T>::type_name +
+          std::string(name) + "->struct_size is " + std::to_string(given->struct_size) +
+              ", below " + std::to_string(OptionsTraits<T>::v0_1_size) + " (" + OptionsTraits<T>::type_name +
               " of pamesh 0.1); initialise it with " + OptionsTraits<T>::init_name + "()");
   std::memcpy(static_cast<void*>(&o), given, std::min(given->struct_size, sizeof(T)));
   o.struct_size = sizeof(T);
@@ -152,7 +157,8 @@ PAM_OPTIONS_TRAITS(pam_torus_options, sizeof(pam_torus_options))
 PAM_OPTIONS_TRAITS(pam_junction_options, sizeof(pam_junction_options))
 // 0.1 was published with validate's check_positions, glTF's first two fields
 // and refit's first four; the fields after them were appended within 0.1.
-PAM_OPTIONS_TRAITS(pam_validate_options, offsetof(pam_validate_options, check_positions) + sizeof(int))
+PAM_OPTIONS_TRAITS(pam_validate_options,
+                   offsetof(pam_validate_options, check_positions) + sizeof(int))
 PAM_OPTIONS_TRAITS(pam_gltf_options, offsetof(pam_gltf_options, rig))
 PAM_OPTIONS_TRAITS(pam_convert_options, sizeof(pam_convert_options))
 PAM_OPTIONS_TRAITS(pam_rig_options, sizeof(pam_rig_options))

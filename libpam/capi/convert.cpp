@@ -141,18 +141,24 @@ pam_status pam_field_compute_coordinate(double* out, size_t capacity, size_t* ou
 
 void pam_convert_options_init(pam_convert_options* o) {
   if (!o) return;
+  // The defaults, written once in libpam's ConvertOptions and FieldChoice.
   *o = pam_convert_options{};
   o->struct_size = sizeof(*o);
   const pam::ConvertOptions d;
+  const pam::FieldChoice f;
   o->slices = d.slices;
-  o->adaptive_sampling = 1;
-  o->surface_spacing = 1;
+  o->target_edge = d.target_edge;
+  o->zero_level_samples = d.zero_level_samples;
+  o->adaptive_sampling = d.adaptive_sampling ? 1 : 0;
+  o->surface_spacing = d.spacing == pam::LevelSpacing::Surface ? 1 : 0;
   o->fit_tolerance = d.fit_tolerance;
   o->fit_rounds = d.fit_rounds;
-  o->report_distance = 1;
-  o->field = PAM_FIELD_AUTOMATIC;
-  o->axis[1] = 1;
-  o->persistence = pam::AutoConstraintOptions{}.persistence;
+  o->report_distance = d.report_distance ? 1 : 0;
+  static_assert(int(pam::FieldKind::Automatic) == PAM_FIELD_AUTOMATIC &&
+                int(pam::FieldKind::Given) == PAM_FIELD_GIVEN);
+  o->field = pam_field_kind(int(f.kind));
+  for (int c = 0; c < 3; ++c) o->axis[c] = f.axis[c];
+  o->persistence = f.automatic.persistence;
 }
 
 pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, const double* positions,

@@ -12,7 +12,8 @@ using namespace pam::capi;
 extern "C" {
 
 void pam_gltf_options_init(pam_gltf_options* o) {
-  if (o) *o = {sizeof(*o), 1, -1, nullptr};
+  const pam::GltfOptions d;  // the defaults, written once in libpam
+  if (o) *o = {sizeof(*o), d.region_colors ? 1 : 0, d.binary, nullptr};
 }
 
 pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const char* path,

@@ -11,23 +11,32 @@ using namespace pam::capi;
 
 extern "C" {
 
+// Every _options_init reads libpam's options structs: the defaults are
+// written once, there.
 void pam_label_options_init(pam_label_options* o) {
   if (!o) return;
-  o->struct_size = sizeof(*o);
-  o->seed_vertex_a = o->seed_vertex_b = -1;
-  o->seed_kind = PAM_EDGE_RIB;
+  const pam::LabelOptions d;
+  static_assert(int(pam::EdgeKind::Rib) == PAM_EDGE_RIB &&
+                int(pam::EdgeKind::Spine) == PAM_EDGE_SPINE);
+  *o = {sizeof(*o), d.seed_a, d.seed_b, pam_edge_kind(int(d.seed_kind))};
 }
 void pam_capsule_options_init(pam_capsule_options* o) {
-  if (o) *o = {sizeof(*o), 4, 8, 1.0, 4.0};
+  const pam::CapsuleOptions d;
+  if (o) *o = {sizeof(*o), d.rib_loops, d.spines, d.radius, d.length};
 }
 void pam_torus_options_init(pam_torus_options* o) {
-  if (o) *o = {sizeof(*o), 16, 8, 2.0, 0.5, 1};
+  const pam::TorusOptions d;
+  if (o)
+    *o = {sizeof(*o),    d.major_segments, d.minor_segments,
+          d.major_radius, d.minor_radius,  d.ribs_around_tube ? 1 : 0};
 }
 void pam_junction_options_init(pam_junction_options* o) {
-  if (o) *o = {sizeof(*o), 3, 3, 3.0, 0.6};
+  const pam::JunctionOptions d;
+  if (o) *o = {sizeof(*o), d.arc_vertices, d.loops_per_branch, d.branch_length, d.radius};
 }
 void pam_validate_options_init(pam_validate_options* o) {
-  if (o) *o = {sizeof(*o), 1, 0};
+  const pam::ValidateOptions d;
+  if (o) *o = {sizeof(*o), d.check_positions ? 1 : 0, d.allow_rib_boundaries ? 1 : 0};
 }
 
 // --- creation ---------------------------------------------------------------
@@ -301,14 +310,14 @@ pam_status pam_mesh_get_source_counts(size_t* out_vertex_count, size_t* out_tria
 }
 
 pam_status pam_mesh_get_source(double* out_positions, size_t vertex_capacity,
-                               uint32_t* out_triangles, size_t triangle_capacity,
+                               size_t* out_vertex_count, uint32_t* out_triangles,
+                               size_t triangle_capacity, size_t* out_triangle_count,
                                const pam_mesh* mesh) {
   return guarded("pam_mesh_get_source", [&]() -> pam_status {
     const pam::TriangleMesh* t = PAM_NEED_MESH().source.get();
-    if (!t) return PAM_OK;
-    std::size_t nv = 0, nt = 0;
-    fill_triangle_arrays(*t, out_positions, vertex_capacity, &nv, out_triangles,
-                         triangle_capacity, &nt);
+    static const pam::TriangleMesh none;  // no source: counts 0, 0
+    fill_triangle_arrays(t ? *t : none, out_positions, vertex_capacity, out_vertex_count,
+                         out_triangles, triangle_capacity, out_triangle_count);
     return PAM_OK;
   });
 }

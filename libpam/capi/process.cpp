@@ -38,7 +38,9 @@ pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels) {
 
 void pam_simplify_options_init(pam_simplify_options* o) {
   if (!o) return;
-  *o = pam_simplify_options{sizeof(pam_simplify_options), 0, UINT32_MAX, 1, 1};
+  const pam::SimplifyOptions d;  // the defaults, written once in libpam
+  *o = pam_simplify_options{sizeof(pam_simplify_options), d.target_faces, d.max_removals,
+                            d.regions ? 1 : 0, d.coregions ? 1 : 0};
 }
 
 pam_status pam_mesh_simplify(uint32_t* out_removed, pam_mesh* mesh,
@@ -71,7 +73,11 @@ pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex
   return guarded("pam_mesh_refit", [&]() -> pam_status {
     pam_mesh& m = PAM_NEED_MESH();
     const pam_refit_options o = read_options(options);
-    const pam::RefitOptions ro{o.iterations, o.step, o.keep_poles != 0, o.fit_rounds};
+    pam::RefitOptions ro;
+    ro.iterations = o.iterations;
+    ro.step = o.step;
+    ro.keep_poles = o.keep_poles != 0;
+    ro.fit_rounds = o.fit_rounds;
     pam::check_refit_options(ro);  // options first: named before the meshes are looked at
     std::shared_ptr<const pam::TriangleMesh> source;
     pam::TriangleMesh given;
@@ -92,38 +98,66 @@ pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex
 
 void pam_quad_options_init(pam_quad_options* o) {
   if (!o) return;
-  *o = pam_quad_options{sizeof(pam_quad_options), 1, 0};
+  const pam::QuadOptions d;  // the defaults, written once in libpam
+  *o = pam_quad_options{sizeof(pam_quad_options), d.catmull_clark_levels,
+                        d.limit_positions ? 1 : 0};
 }
 
-pam_status pam_mesh_get_quad_mesh(double* out_positions, size_t vertex_capacity,
-                                  uint32_t* out_sizes, size_t face_capacity,
-                                  uint32_t* out_indices, size_t index_capacity,
-                                  size_t* out_vertex_count, size_t* out_face_count,
-                                  size_t* out_index_count, const pam_mesh* mesh,
-                                  const pam_quad_options* options) {
-  return guarded("pam_mesh_get_quad_mesh", [&]() -> pam_status {
-    PAM_REQUIRE(out_vertex_count && out_face_count && out_index_count,
-                "a count out-pointer is NULL");
-    const pam::PolygonArrays q = quads_of(mesh, options);
-    const std::size_t nv = q.positions.size() / 3;
-    *out_vertex_count = nv;
-    *out_face_count = q.sizes.size();
-    *out_index_count = q.indices.size();
-    check_buffers({{out_positions, vertex_capacity, nv, "positions"},
-                   {out_sizes, face_capacity, q.sizes.size(), "sizes"},
+pam_status pam_quad_mesh_create(pam_quad_mesh** out, const pam_mesh* mesh,
+                                const pam_quad_options* options) {
+  return guarded("pam_quad_mesh_create", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    auto q = std::make_unique<pam_quad_mesh>(pam_quad_mesh{quads_of(mesh, options)});
+    *out = q.release();
+    return PAM_OK;
+  });
+}
+
+void pam_quad_mesh_destroy(pam_quad_mesh* quads) { delete quads; }
+
+#define PAM_NEED_QUADS() ::pam::capi::need(quads, "quads").arrays
+
+pam_status pam_quad_mesh_get_counts(size_t* out_vertex_count, size_t* out_face_count,
+                                    size_t* out_index_count, const pam_quad_mesh* quads) {
+  return guarded("pam_quad_mesh_get_counts", [&]() -> pam_status {
+    const pam::PolygonArrays& q = PAM_NEED_QUADS();
+    if (out_vertex_count) *out_vertex_count = q.positions.size() / 3;
+    if (out_face_count) *out_face_count = q.sizes.size();
+    if (out_index_count) *out_index_count = q.indices.size();
+    return PAM_OK;
+  });
+}
+
+pam_status pam_quad_mesh_get_positions(double* out_positions, size_t capacity, size_t* out_count,
+                                       const pam_quad_mesh* quads) {
+  return guarded("pam_quad_mesh_get_positions", [&]() -> pam_status {
+    const pam::PolygonArrays& q = PAM_NEED_QUADS();
+    return fill_buffer(out_positions, capacity, out_count, q.positions.size() / 3,
+                       [&](double* p) { std::copy(q.positions.begin(), q.positions.end(), p); });
+  });
+}
+
+pam_status pam_quad_mesh_get_faces(uint32_t* out_sizes, size_t face_capacity,
+                                   uint32_t* out_indices, size_t index_capacity,
+                                   size_t* out_face_count, size_t* out_index_count,
+                                   const pam_quad_mesh* quads) {
+  return guarded("pam_quad_mesh_get_faces", [&]() -> pam_status {
+    const pam::PolygonArrays& q = PAM_NEED_QUADS();
+    set_count(out_face_count, q.sizes.size(), "out_face_count");
+    set_count(out_index_count, q.indices.size(), "out_index_count");
+    check_buffers({{out_sizes, face_capacity, q.sizes.size(), "sizes"},
                    {out_indices, index_capacity, q.indices.size(), "indices"}});
-    if (out_positions) std::copy(q.positions.begin(), q.positions.end(), out_positions);
     if (out_sizes) std::copy(q.sizes.begin(), q.sizes.end(), out_sizes);
     if (out_indices) std::copy(q.indices.begin(), q.indices.end(), out_indices);
     return PAM_OK;
   });
 }
 
-pam_status pam_mesh_export_quads(const pam_mesh* mesh, const char* path,
-                                 const pam_quad_options* options) {
-  return guarded("pam_mesh_export_quads", [&]() -> pam_status {
+pam_status pam_quad_mesh_save(const pam_quad_mesh* quads, const char* path) {
+  return guarded("pam_quad_mesh_save", [&]() -> pam_status {
+    const pam::PolygonArrays& q = PAM_NEED_QUADS();
     PAM_REQUIRE(path, "path is NULL");
-    pam::save_polygons(quads_of(mesh, options), path);
+    pam::save_polygons(q, path);
     return PAM_OK;
   });
 }

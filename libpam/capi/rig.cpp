@@ -32,22 +32,23 @@ void pam_rig_destroy(pam_rig* rig) { delete rig; }
 
 #define PAM_NEED_RIG() ::pam::capi::need(rig, "rig").rig
 
-pam_status pam_rig_get_counts(uint32_t* out_joint_count, uint32_t* out_vertex_count,
+pam_status pam_rig_get_counts(size_t* out_joint_count, size_t* out_vertex_count,
                               const pam_rig* rig) {
   return guarded("pam_rig_get_counts", [&]() -> pam_status {
     const pam::Rig& r = PAM_NEED_RIG();
-    if (out_joint_count) *out_joint_count = std::uint32_t(r.joint_count());
-    if (out_vertex_count) *out_vertex_count = std::uint32_t(r.vertex_count());
+    if (out_joint_count) *out_joint_count = r.joint_count();
+    if (out_vertex_count) *out_vertex_count = r.vertex_count();
     return PAM_OK;
   });
 }
 
 pam_status pam_rig_get_joints(double* out_positions, int32_t* out_parents, uint32_t* out_nodes,
-                              size_t capacity, const pam_rig* rig) {
+                              size_t capacity, size_t* out_count, const pam_rig* rig) {
   return guarded("pam_rig_get_joints", [&]() -> pam_status {
     const pam::Rig& r = PAM_NEED_RIG();
     const pam::AnimationSkeleton& A = r.skeleton;
     const std::size_t nj = r.joint_count();
+    set_count(out_count, nj);
     check_buffers({{out_positions, capacity, nj, "positions"},
                    {out_parents, capacity, nj, "parents"},
                    {out_nodes, capacity, nj, "nodes"}});
@@ -63,10 +64,11 @@ pam_status pam_rig_get_joints(double* out_positions, int32_t* out_parents, uint3
 }
 
 pam_status pam_rig_get_weights(uint32_t* out_joints, double* out_weights, size_t capacity,
-                               const pam_rig* rig) {
+                               size_t* out_count, const pam_rig* rig) {
   return guarded("pam_rig_get_weights", [&]() -> pam_status {
     const pam::SkinWeights& w = PAM_NEED_RIG().weights;
     const std::size_t nv = w.joints.size();
+    set_count(out_count, nv);
     check_buffers(
         {{out_joints, capacity, nv, "joints"}, {out_weights, capacity, nv, "weights"}});
     for (std::size_t v = 0; v < nv; ++v)
@@ -78,16 +80,16 @@ pam_status pam_rig_get_weights(uint32_t* out_joints, double* out_weights, size_t
   });
 }
 
-pam_status pam_rig_pose(double* out_positions, size_t capacity, const pam_rig* rig,
-                        const double* rotations, size_t joint_count) {
+pam_status pam_rig_pose(double* out_positions, size_t capacity, size_t* out_count,
+                        const pam_rig* rig, const double* rotations, size_t joint_count) {
   return guarded("pam_rig_pose", [&]() -> pam_status {
-    PAM_REQUIRE(out_positions, "out_positions is NULL");
     const pam::Rig& r = PAM_NEED_RIG();
-    PAM_REQUIRE(rotations, "rotations is NULL");
     const std::size_t nj = r.joint_count(), nv = r.vertex_count();
+    set_count(out_count, nv);
+    if (!check_buffers({{out_positions, capacity, nv, "positions"}})) return PAM_OK;  // a query
+    PAM_REQUIRE(rotations, "rotations is NULL");
     PAM_REQUIRE(joint_count == nj, "joint_count is " + std::to_string(joint_count) +
                                        ", the rig has " + std::to_string(nj) + " joints");
-    check_buffers({{out_positions, capacity, nv, "positions"}});
     // The quaternions as C passes them (w, x, y, z): finite and not zero.
     std::vector<Eigen::Quaterniond> q(nj);
     for (std::size_t j = 0; j < nj; ++j) {

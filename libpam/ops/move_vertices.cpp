@@ -64,7 +64,8 @@ bool affine_invertible(const std::array<double, 16>& A) {
 
 void transform(Mesh& pam, Journal* journal, const std::array<double, 16>& A) {
   for (std::size_t i = 0; i < 16; ++i)
-    if (!std::isfinite(A[i])) throw NonFiniteError("matrix[" + std::to_string(i) + "] is not finite");
+    if (!std::isfinite(A[i]))
+      throw NonFiniteError("matrix[" + std::to_string(i) + "] is not finite");
   if (!(A[12] == 0 && A[13] == 0 && A[14] == 0 && A[15] == 1))
     throw std::invalid_argument("the last row of an affine matrix must be 0 0 0 1");
   if (!affine_invertible(A)) throw std::invalid_argument("the linear part is singular");

@@ -20,6 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The vertex count pam_rig_pose reports (checked where it matters). */
+static size_t pose_count;
+
 /* Everything a rig exposes, read through the C ABI. */
 typedef struct rig_data {
     uint32_t joints, vertices;
@@ -34,16 +37,22 @@ typedef struct rig_data {
 static rig_data read_rig(const pam_rig* rig) {
     rig_data d;
     memset(&d, 0, sizeof d);
-    CHECK_OK(pam_rig_get_counts(&d.joints, &d.vertices, rig));
+    size_t joints = 0, vertices = 0;
+    CHECK_OK(pam_rig_get_counts(&joints, &vertices, rig));
+    d.joints = (uint32_t)joints;
+    d.vertices = (uint32_t)vertices;
     d.positions = (double*)test_calloc(3 * (size_t)d.joints + 1, sizeof(double));
     d.parents = (int32_t*)test_calloc((size_t)d.joints + 1, sizeof(int32_t));
     d.nodes = (uint32_t*)test_calloc((size_t)d.joints + 1, sizeof(uint32_t));
     d.children = (uint32_t*)test_calloc((size_t)d.joints + 1, sizeof(uint32_t));
     d.weight_joints = (uint32_t*)test_calloc(4 * (size_t)d.vertices + 1, sizeof(uint32_t));
     d.weights = (double*)test_calloc(4 * (size_t)d.vertices + 1, sizeof(double));
-    CHECK_OK(pam_rig_get_joints(d.positions, d.parents, d.nodes, d.joints, rig));
-    CHECK_OK(pam_rig_get_weights(d.weight_joints, d.weights, d.vertices, rig));
-    for (uint32_t j = 0; j < d.joints; ++j)
+    size_t nj = 0, nw = 0;
+    CHECK_OK(pam_rig_get_joints(d.positions, d.parents, d.nodes, d.joints, &nj, rig));
+    CHECK_OK(pam_rig_get_weights(d.weight_joints, d.weights, d.vertices, &nw, rig));
+    CHECK_EQ(nj, d.joints);
+    CHECK_EQ(nw, d.vertices);
+    for (size_t j = 0; j < d.joints; ++j)
         if (d.parents[j] >= 0 && (uint32_t)d.parents[j] < d.joints) ++d.children[d.parents[j]];
     return d;
 }
@@ -142,17 +151,22 @@ void test_rig_creature(void) {
         CHECK_EQ(leaf_count(&d), legs + 2);
         check_rig_shape(&d, m, "centre root");
         /* Buffers: a NULL buffer set reads nothing, one too small writes nothing. */
-        CHECK_OK(pam_rig_get_joints(NULL, NULL, NULL, 0, rig));
-        CHECK_OK(pam_rig_get_weights(NULL, NULL, 0, rig));
+        size_t n = 0;
+        CHECK_OK(pam_rig_get_joints(NULL, NULL, NULL, 0, &n, rig));
+        CHECK_EQ(n, d.joints);
+        CHECK_OK(pam_rig_get_weights(NULL, NULL, 0, &n, rig));
+        CHECK_EQ(n, d.vertices);
+        CHECK_STATUS(pam_rig_get_joints(NULL, NULL, NULL, 0, NULL, rig), PAM_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(pam_rig_get_weights(NULL, NULL, 0, NULL, rig), PAM_ERR_INVALID_ARGUMENT);
         CHECK_OK(pam_rig_get_counts(NULL, NULL, rig));
         int32_t* small = (int32_t*)test_calloc(d.joints, sizeof(int32_t));
         fill_sentinel(small, d.joints * sizeof(int32_t));
-        CHECK_STATUS(pam_rig_get_joints(NULL, small, NULL, d.joints - 1, rig), PAM_ERR_BUFFER_TOO_SMALL);
+        CHECK_STATUS(pam_rig_get_joints(NULL, small, NULL, d.joints - 1, &n, rig), PAM_ERR_BUFFER_TOO_SMALL);
         CHECK(is_sentinel(small, d.joints * sizeof(int32_t)), "a too-small buffer was written");
         free(small);
         double* w = (double*)test_calloc(4 * (size_t)d.vertices, sizeof(double));
         fill_sentinel(w, 4 * (size_t)d.vertices * sizeof(double));
-        CHECK_STATUS(pam_rig_get_weights(NULL, w, d.vertices - 1, rig), PAM_ERR_BUFFER_TOO_SMALL);
+        CHECK_STATUS(pam_rig_get_weights(NULL, w, d.vertices - 1, &n, rig), PAM_ERR_BUFFER_TOO_SMALL);
         CHECK(is_sentinel(w, 4 * (size_t)d.vertices * sizeof(double)), "a too-small buffer was written");
         free(w);
         rig_data_free(&d);
@@ -178,10 +192,10 @@ void test_rig_creature(void) {
     rig = NULL;
     pam_rig* standard = NULL;
     if (CHECK_OK(pam_rig_create(&rig, m, &o)) && CHECK_OK(pam_rig_create(&standard, m, NULL))) {
-        uint32_t many = 0, few = 0;
+        size_t many = 0, few = 0;
         CHECK_OK(pam_rig_get_counts(&many, NULL, rig));
         CHECK_OK(pam_rig_get_counts(&few, NULL, standard));
-        CHECK(many > few, "179.9 degrees kept %u joints, 164 kept %u", many, few);
+        CHECK(many > few, "179.9 degrees kept %zu joints, the default kept %zu", many, few);
     }
     pam_rig_destroy(rig);
     pam_rig_destroy(standard);
@@ -205,9 +219,9 @@ void test_rig_pose(void) {
     pam_mesh_destroy(m);
     rig_data d = read_rig(rig);
     double* q = (double*)test_calloc(4 * (size_t)d.joints, sizeof(double));
-    for (uint32_t j = 0; j < d.joints; ++j) q[4 * j] = 1;
+    for (size_t j = 0; j < d.joints; ++j) q[4 * j] = 1;
     double* posed = (double*)test_calloc(3 * nv, sizeof(double));
-    CHECK_OK(pam_rig_pose(posed, nv, rig, q, d.joints));
+    CHECK_OK(pam_rig_pose(posed, nv, &pose_count, rig, q, d.joints));
     double worst = 0;
     for (size_t i = 0; i < 3 * nv; ++i) worst = fmax(worst, fabs(posed[i] - rest[i]));
     CHECK(worst <= 1e-9, "identity pose moved a vertex by %g", worst);
@@ -221,7 +235,7 @@ void test_rig_pose(void) {
     /* 0.8 rad about the x axis, given unnormalised (scaled by 3). */
     q[4 * limb] = 3 * cos(0.4);
     q[4 * limb + 1] = 3 * sin(0.4);
-    CHECK_OK(pam_rig_pose(posed, nv, rig, q, d.joints));
+    CHECK_OK(pam_rig_pose(posed, nv, &pose_count, rig, q, d.joints));
     /* Vertices weighted only to the limb turn rigidly about the limb joint. */
     const double* c0 = d.positions + 3 * (size_t)limb;
     const double cs = cos(0.8), sn = sin(0.8);
@@ -252,7 +266,7 @@ void test_rig_pose(void) {
     double* again = (double*)test_calloc(3 * nv, sizeof(double));
     q[4 * limb] = cos(0.4);
     q[4 * limb + 1] = sin(0.4);
-    CHECK_OK(pam_rig_pose(again, nv, rig, q, d.joints));
+    CHECK_OK(pam_rig_pose(again, nv, &pose_count, rig, q, d.joints));
     worst = 0;
     for (size_t i = 0; i < 3 * nv; ++i) worst = fmax(worst, fabs(posed[i] - again[i]));
     CHECK(worst <= 1e-12, "normalisation changed the pose by %g", worst);
@@ -400,36 +414,40 @@ void test_rig_errors_change_nothing(void) {
         pam_mesh_destroy(open);
     }
     /* Getters and pose. */
-    uint32_t joints = 0, vertices = 0;
+    size_t joints = 0, vertices = 0;
     CHECK_OK(pam_rig_get_counts(&joints, &vertices, rig));
     CHECK_STATUS(pam_rig_get_counts(&joints, &vertices, NULL), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_rig_get_joints(NULL, NULL, NULL, 0, NULL), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_rig_get_weights(NULL, NULL, 0, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_rig_get_joints(NULL, NULL, NULL, 0, &pose_count, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_rig_get_weights(NULL, NULL, 0, &pose_count, NULL), PAM_ERR_INVALID_ARGUMENT);
     double* q = (double*)test_calloc(4 * (size_t)joints + 4, sizeof(double));
-    for (uint32_t j = 0; j <= joints; ++j) q[4 * j] = 1;
+    for (size_t j = 0; j <= joints; ++j) q[4 * j] = 1;
     const size_t bytes = 3 * (size_t)vertices * sizeof(double);
     double* posed = (double*)test_calloc(3 * (size_t)vertices, sizeof(double));
     fill_sentinel(posed, bytes);
-    CHECK_STATUS(pam_rig_pose(posed, vertices, rig, q, joints - 1), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, &pose_count, rig, q, joints - 1), PAM_ERR_INVALID_ARGUMENT);
     CHECK(strstr(pam_last_error_message(), "joint") != NULL, "%s", pam_last_error_message());
-    CHECK_STATUS(pam_rig_pose(posed, vertices, rig, q, joints + 1), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_rig_pose(posed, vertices, NULL, q, joints), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_rig_pose(posed, vertices, rig, NULL, joints), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_rig_pose(NULL, vertices, rig, q, joints), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_rig_pose(posed, vertices - 1, rig, q, joints), PAM_ERR_BUFFER_TOO_SMALL);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, &pose_count, rig, q, joints + 1), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, &pose_count, NULL, q, joints), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, &pose_count, rig, NULL, joints), PAM_ERR_INVALID_ARGUMENT);
+    /* A NULL buffer queries the vertex count; a NULL count is refused. */
+    pose_count = 0;
+    CHECK_OK(pam_rig_pose(NULL, 0, &pose_count, rig, q, joints));
+    CHECK_EQ(pose_count, vertices);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, NULL, rig, q, joints), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_rig_pose(posed, vertices - 1, &pose_count, rig, q, joints), PAM_ERR_BUFFER_TOO_SMALL);
     q[4 * (joints - 1) + 2] = NAN;
-    CHECK_STATUS(pam_rig_pose(posed, vertices, rig, q, joints), PAM_ERR_NON_FINITE);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, &pose_count, rig, q, joints), PAM_ERR_NON_FINITE);
     CHECK(strstr(pam_last_error_message(), "rotations") != NULL, "%s", pam_last_error_message());
     q[4 * (joints - 1) + 2] = INFINITY;
-    CHECK_STATUS(pam_rig_pose(posed, vertices, rig, q, joints), PAM_ERR_NON_FINITE);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, &pose_count, rig, q, joints), PAM_ERR_NON_FINITE);
     q[4 * (joints - 1) + 2] = 0;
     q[4 * (joints - 1)] = 0;
-    CHECK_STATUS(pam_rig_pose(posed, vertices, rig, q, joints), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_rig_pose(posed, vertices, &pose_count, rig, q, joints), PAM_ERR_INVALID_ARGUMENT);
     CHECK(strstr(pam_last_error_message(), "zero quaternion") != NULL, "%s", pam_last_error_message());
     CHECK(is_sentinel(posed, bytes), "a rejected pose wrote positions");
     /* A tiny but non-zero quaternion is a rotation like any other. */
     q[4 * (joints - 1)] = 1e-200;
-    CHECK_OK(pam_rig_pose(posed, vertices, rig, q, joints));
+    CHECK_OK(pam_rig_pose(posed, vertices, &pose_count, rig, q, joints));
     CHECK(state_matches(&st, m), "rig calls changed the mesh");
     free(q);
     free(posed);
@@ -459,14 +477,18 @@ void test_source_kept_and_refit(void) {
     /* The kept source is the input, bit for bit. */
     double* p = (double*)test_calloc(3 * nv, sizeof(double));
     uint32_t* t = (uint32_t*)test_calloc(3 * nt, sizeof(uint32_t));
-    CHECK_OK(pam_mesh_get_source(p, nv, t, nt, m));
+    size_t gv = 0, gt = 0;
+    CHECK_OK(pam_mesh_get_source(p, nv, &gv, t, nt, &gt, m));
+    CHECK(gv == nv && gt == nt, "pam_mesh_get_source counts %zu, %zu", gv, gt);
     CHECK(memcmp(p, s.positions, 3 * nv * sizeof(double)) == 0, "kept positions differ from the input");
     CHECK(memcmp(t, s.triangles, 3 * nt * sizeof(uint32_t)) == 0, "kept triangles differ from the input");
     fill_sentinel(p, 3 * nv * sizeof(double));
-    CHECK_STATUS(pam_mesh_get_source(p, nv - 1, NULL, 0, m), PAM_ERR_BUFFER_TOO_SMALL);
-    CHECK_STATUS(pam_mesh_get_source(p, nv, t, nt - 1, m), PAM_ERR_BUFFER_TOO_SMALL);
+    CHECK_STATUS(pam_mesh_get_source(p, nv - 1, &gv, NULL, 0, &gt, m), PAM_ERR_BUFFER_TOO_SMALL);
+    CHECK_STATUS(pam_mesh_get_source(p, nv, &gv, t, nt - 1, &gt, m), PAM_ERR_BUFFER_TOO_SMALL);
     CHECK(is_sentinel(p, 3 * nv * sizeof(double)), "a too-small call wrote positions");
-    CHECK_OK(pam_mesh_get_source(NULL, 0, NULL, 0, m));
+    CHECK_OK(pam_mesh_get_source(NULL, 0, &gv, NULL, 0, &gt, m));
+    CHECK(gv == nv && gt == nt, "a query of the source counts %zu, %zu", gv, gt);
+    CHECK_STATUS(pam_mesh_get_source(NULL, 0, NULL, NULL, 0, &gt, m), PAM_ERR_INVALID_ARGUMENT);
     CHECK_OK(pam_mesh_get_source_counts(NULL, NULL, m));
     free(p);
     free(t);
@@ -534,7 +556,11 @@ void test_source_kept_and_refit(void) {
     CHECK_REJECTED_UNCHANGED(pam_mesh_refit(m, NULL, 0, NULL, 0, NULL), PAM_ERR_INVALID_ARGUMENT, &cleared, m);
     CHECK(strstr(pam_last_error_message(), "no source mesh kept; pass one or call pam_mesh_set_source") != NULL,
           "%s", pam_last_error_message());
-    CHECK_OK(pam_mesh_get_source(NULL, 0, NULL, 0, m));
+    {
+        size_t cv = 1, ct = 1;
+        CHECK_OK(pam_mesh_get_source(NULL, 0, &cv, NULL, 0, &ct, m));
+        CHECK(cv == 0 && ct == 0, "no source, but counts %zu, %zu", cv, ct);
+    }
     /* The clone still has its own reference to the source. */
     source_counts(twin, &tv, &tt);
     CHECK(tv == nv && tt == nt, "clearing one mesh's source cleared its clone's");
@@ -580,12 +606,17 @@ static quads get_quads(const pam_mesh* m, uint32_t levels, int limit) {
     pam_quad_options_init(&o);
     o.catmull_clark_levels = levels;
     o.limit_positions = limit;
-    CHECK_OK(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, &q.vertices, &q.faces, &q.indices, m, &o));
+    pam_quad_mesh* h = NULL;
+    if (!CHECK_OK(pam_quad_mesh_create(&h, m, &o))) return q;
+    CHECK_OK(pam_quad_mesh_get_counts(&q.vertices, &q.faces, &q.indices, h));
     q.positions = (double*)test_calloc(3 * q.vertices + 1, sizeof(double));
     q.sizes = (uint32_t*)test_calloc(q.faces + 1, sizeof(uint32_t));
     q.corners = (uint32_t*)test_calloc(q.indices + 1, sizeof(uint32_t));
-    CHECK_OK(pam_mesh_get_quad_mesh(q.positions, q.vertices, q.sizes, q.faces, q.corners, q.indices, &q.vertices,
-                                    &q.faces, &q.indices, m, &o));
+    size_t nv = 0, nf = 0, ni = 0;
+    CHECK_OK(pam_quad_mesh_get_positions(q.positions, q.vertices, &nv, h));
+    CHECK_OK(pam_quad_mesh_get_faces(q.sizes, q.faces, q.corners, q.indices, &nf, &ni, h));
+    CHECK(nv == q.vertices && nf == q.faces && ni == q.indices, "quad counts disagree");
+    pam_quad_mesh_destroy(h);
     return q;
 }
 
@@ -599,6 +630,15 @@ static void quads_free(quads* q) {
     free(q->positions);
     free(q->sizes);
     free(q->corners);
+}
+
+/* pam_quad_mesh_create + pam_quad_mesh_save. */
+static pam_status export_quads(const pam_mesh* m, const char* path, const pam_quad_options* o) {
+    pam_quad_mesh* h = NULL;
+    pam_status st = pam_quad_mesh_create(&h, m, o);
+    if (st == PAM_OK) st = pam_quad_mesh_save(h, path);
+    pam_quad_mesh_destroy(h);
+    return st;
 }
 
 /* Lines of a text file starting with `prefix`. */
@@ -652,23 +692,23 @@ void test_quad_export(void) {
             CHECK(0, "index %u of %zu vertices", q1.corners[i], q1.vertices);
             break;
         }
-    CHECK(state_matches(&st, m), "pam_mesh_get_quad_mesh changed the mesh");
+    CHECK(state_matches(&st, m), "pam_quad_mesh_create changed the mesh");
 
     /* Files: the faces the arrays have. */
     char path[4096];
     output_path(path, sizeof path, "creature_quads.obj");
     remove(path);
-    if (CHECK_OK(pam_mesh_export_quads(m, path, NULL))) {
+    if (CHECK_OK(export_quads(m, path, NULL))) {
         CHECK_EQ(count_lines(path, "f "), q1.faces);
         CHECK_EQ(count_lines(path, "v "), q1.vertices);
     }
     output_path(path, sizeof path, "creature_quads_l0.obj");
-    if (CHECK_OK(pam_mesh_export_quads(m, path, &(pam_quad_options){sizeof(pam_quad_options), 0, 0}))) {
+    if (CHECK_OK(export_quads(m, path, &(pam_quad_options){sizeof(pam_quad_options), 0, 0}))) {
         CHECK_EQ(count_lines(path, "f "), q0.faces);
     }
     output_path(path, sizeof path, "creature_quads.off");
     o.catmull_clark_levels = 2;
-    if (CHECK_OK(pam_mesh_export_quads(m, path, &o))) {
+    if (CHECK_OK(export_quads(m, path, &o))) {
         char header[128];
         snprintf(header, sizeof header, "%zu %zu %zu", q2.vertices, q2.faces, q2.indices / 2);
         CHECK_EQ(count_lines(path, header), 1);
@@ -676,7 +716,7 @@ void test_quad_export(void) {
     }
     output_path(path, sizeof path, "creature_quads.ply");
     o.catmull_clark_levels = 1;
-    if (CHECK_OK(pam_mesh_export_quads(m, path, &o))) {
+    if (CHECK_OK(export_quads(m, path, &o))) {
         char header[128];
         snprintf(header, sizeof header, "element face %zu", q1.faces);
         CHECK_EQ(count_lines(path, header), 1);
@@ -684,34 +724,44 @@ void test_quad_export(void) {
 
     /* Rejected calls. */
     size_t nv, nf, ni;
+    pam_quad_mesh* none = NULL;
     pam_quad_options_init(&o);
     o.catmull_clark_levels = 5;
-    CHECK_STATUS(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, &nv, &nf, &ni, m, &o), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_quad_mesh_create(&none, m, &o), PAM_ERR_INVALID_ARGUMENT);
     CHECK(strstr(pam_last_error_message(), "catmull_clark_levels") != NULL, "%s", pam_last_error_message());
     o.catmull_clark_levels = 0;
     o.limit_positions = 1;
-    CHECK_STATUS(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, &nv, &nf, &ni, m, &o), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_quad_mesh_create(&none, m, &o), PAM_ERR_INVALID_ARGUMENT);
     CHECK(strstr(pam_last_error_message(), "limit_positions") != NULL, "%s", pam_last_error_message());
     pam_quad_options_init(&o);
     o.struct_size = 0;
-    CHECK_STATUS(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, &nv, &nf, &ni, m, &o), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, NULL, &nf, &ni, m, NULL), PAM_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, &nv, &nf, &ni, NULL, NULL), PAM_ERR_INVALID_ARGUMENT);
-    uint32_t* small = (uint32_t*)test_calloc(q1.faces, sizeof(uint32_t));
-    fill_sentinel(small, q1.faces * sizeof(uint32_t));
-    CHECK_STATUS(pam_mesh_get_quad_mesh(NULL, 0, small, q1.faces - 1, NULL, 0, &nv, &nf, &ni, m, NULL),
-                 PAM_ERR_BUFFER_TOO_SMALL);
-    CHECK(is_sentinel(small, q1.faces * sizeof(uint32_t)), "a too-small buffer was written");
-    CHECK_EQ(nf, q1.faces);
-    free(small);
+    CHECK_STATUS(pam_quad_mesh_create(&none, m, &o), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_quad_mesh_create(NULL, m, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_quad_mesh_create(&none, NULL, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK(none == NULL, "a refused pam_quad_mesh_create wrote *out");
+    CHECK_STATUS(pam_quad_mesh_get_counts(&nv, &nf, &ni, NULL), PAM_ERR_INVALID_ARGUMENT);
+    pam_quad_mesh* h = NULL;
+    if (CHECK_OK(pam_quad_mesh_create(&h, m, NULL))) {
+        uint32_t* small = (uint32_t*)test_calloc(q1.faces, sizeof(uint32_t));
+        fill_sentinel(small, q1.faces * sizeof(uint32_t));
+        CHECK_STATUS(pam_quad_mesh_get_faces(small, q1.faces - 1, NULL, 0, &nf, &ni, h), PAM_ERR_BUFFER_TOO_SMALL);
+        CHECK(is_sentinel(small, q1.faces * sizeof(uint32_t)), "a too-small buffer was written");
+        CHECK_EQ(nf, q1.faces);
+        CHECK_STATUS(pam_quad_mesh_get_faces(NULL, 0, NULL, 0, NULL, &ni, h), PAM_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(pam_quad_mesh_get_positions(NULL, 0, NULL, h), PAM_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(pam_quad_mesh_save(h, NULL), PAM_ERR_INVALID_ARGUMENT);
+        free(small);
+    }
+    pam_quad_mesh_destroy(h);
+    pam_quad_mesh_destroy(NULL);
     output_path(path, sizeof path, "creature_quads.stl");
     remove(path);
-    CHECK_STATUS(pam_mesh_export_quads(m, path, NULL), PAM_ERR_IO);
+    CHECK_STATUS(export_quads(m, path, NULL), PAM_ERR_IO);
     CHECK(!file_exists(path), "a refused export wrote %s", path);
-    CHECK_STATUS(pam_mesh_export_quads(m, NULL, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(export_quads(m, NULL, NULL), PAM_ERR_INVALID_ARGUMENT);
     output_path(path, sizeof path, "creature_quads_bad.obj");
     remove(path);
-    CHECK_STATUS(pam_mesh_export_quads(m, path, &(pam_quad_options){sizeof(pam_quad_options), 9, 0}),
+    CHECK_STATUS(export_quads(m, path, &(pam_quad_options){sizeof(pam_quad_options), 9, 0}),
                  PAM_ERR_INVALID_ARGUMENT);
     CHECK(!file_exists(path), "a refused export wrote %s", path);
     /* An open PAM is refused. */
@@ -719,7 +769,7 @@ void test_quad_export(void) {
     if (open) {
         const uint32_t cut[3] = {cap_vertex(8, 1, 0), cap_vertex(8, 1, 1), cap_vertex(8, 1, 2)};
         CHECK_OK(pam_mesh_incise(NULL, open, cut, 3));
-        CHECK_STATUS(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, &nv, &nf, &ni, open, NULL), PAM_ERR_NOT_PAM);
+        CHECK_STATUS(pam_quad_mesh_create(&none, open, NULL), PAM_ERR_NOT_PAM);
         pam_mesh_destroy(open);
     }
     CHECK(state_matches(&st, m), "quad export changed the mesh");

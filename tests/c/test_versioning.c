@@ -147,10 +147,14 @@ void test_versioning_validate_and_process(void) {
         pam_quad_options_init(&q_now);
         q_now.catmull_clark_levels = 0;
         size_t counts[3][3];
+        memset(counts, 0, sizeof counts);
         const pam_quad_options* qs[3] = {&q_now, (const pam_quad_options*)(const void*)&q, &nq.known};
-        for (int i = 0; i < 3; ++i)
-            CHECK_OK(pam_mesh_get_quad_mesh(NULL, 0, NULL, 0, NULL, 0, &counts[i][0], &counts[i][1],
-                                            &counts[i][2], m, qs[i]));
+        for (int i = 0; i < 3; ++i) {
+            pam_quad_mesh* h = NULL;
+            if (CHECK_OK(pam_quad_mesh_create(&h, m, qs[i])))
+                CHECK_OK(pam_quad_mesh_get_counts(&counts[i][0], &counts[i][1], &counts[i][2], h));
+            pam_quad_mesh_destroy(h);
+        }
         for (int i = 1; i < 3; ++i)
             CHECK(memcmp(counts[0], counts[i], sizeof counts[0]) == 0, "quad counts differ for layout %d", i);
         /* The rig: the 0.1 layout with a straighter angle keeps more joints. */
@@ -159,7 +163,7 @@ void test_versioning_validate_and_process(void) {
         r.struct_size = sizeof r;
         pam_rig* rig = NULL;
         if (CHECK_OK(pam_rig_create(&rig, m, (const pam_rig_options*)(const void*)&r))) {
-            uint32_t joints = 0;
+            size_t joints = 0;
             CHECK_OK(pam_rig_get_counts(&joints, NULL, rig));
             CHECK(joints >= 1, "a rig without joints");
         }

@@ -146,7 +146,7 @@ def test_rig_errors(pam, tmp_path):
     assert "zero quaternion" in str(caught.value)
     # The mirror checks the count too.
     out = np.empty((rig.vertex_count, 3))
-    assert pamesh.capi.pam_rig_pose(out, rig._h, q[:-1].copy()) == pamesh.capi.PAM_ERR_INVALID_ARGUMENT
+    assert pamesh.capi.pam_rig_pose(out, rig._h, q[:-1].copy())[0] == pamesh.capi.PAM_ERR_INVALID_ARGUMENT
     # A rig of another mesh: refused, nothing written.
     with pamesh.capsule() as other, pamesh.Rig(other) as wrong:
         path = tmp_path / "wrong.glb"

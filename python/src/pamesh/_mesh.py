@@ -792,7 +792,7 @@ class Mesh(_OwnedHandle):
             return None
         positions = np.empty((vertices, 3), dtype=np.float64)
         corners = np.empty((triangles, 3), dtype=np.uint32)
-        _check(_c.pam_mesh_get_source(positions, corners, handle))
+        _check(_c.pam_mesh_get_source(positions, corners, handle)[0])
         return positions, corners
 
     @source.setter
@@ -852,22 +852,30 @@ class Mesh(_OwnedHandle):
         InvalidArgumentError (levels, limit with 0 levels) and NotPamError
         (an open or invalid PAM). levels and limit None are the library's
         defaults (pam_quad_options_init, see pam.h). Cost O(4^levels * faces)."""
-        options = self._quad_options(levels, limit)
-        handle = self._h
-        status, vertices, faces, indices = _c.pam_mesh_get_quad_mesh(None, None, None, handle, options)
+        status, quads = _c.pam_quad_mesh_create(self._h, self._quad_options(levels, limit))
         _check(status)
-        positions = np.empty((vertices, 3), dtype=np.float64)
-        sizes = np.empty(faces, dtype=np.uint32)
-        corners = np.empty(indices, dtype=np.uint32)
-        status, vertices, faces, indices = _c.pam_mesh_get_quad_mesh(positions, sizes, corners, handle, options)
-        _check(status)
+        try:  # computed once, then read
+            status, vertices, faces, indices = _c.pam_quad_mesh_get_counts(quads)
+            _check(status)
+            positions = np.empty((vertices, 3), dtype=np.float64)
+            sizes = np.empty(faces, dtype=np.uint32)
+            corners = np.empty(indices, dtype=np.uint32)
+            _check(_c.pam_quad_mesh_get_positions(positions, quads)[0])
+            _check(_c.pam_quad_mesh_get_faces(sizes, corners, quads)[0])
+        finally:
+            _c.pam_quad_mesh_destroy(quads)
         return positions, sizes, corners
 
     def export_quads(self, path: PathLike, levels: Optional[int] = None, limit: Optional[bool] = None) -> None:
         """Write quad_mesh(levels, limit) as OBJ, PLY or OFF (by extension);
         a failure leaves any previous file intact. Raises as quad_mesh, and
         PamIOError (extension, unwritable path)."""
-        _check(_c.pam_mesh_export_quads(self._h, _path(path), self._quad_options(levels, limit)))
+        status, quads = _c.pam_quad_mesh_create(self._h, self._quad_options(levels, limit))
+        _check(status)
+        try:
+            _check(_c.pam_quad_mesh_save(quads, _path(path)))
+        finally:
+            _c.pam_quad_mesh_destroy(quads)
 
     # --- files -----------------------------------------------------------------------
 

@@ -88,21 +88,21 @@ class Rig(_RigHandle):
     def joint_positions(self) -> np.ndarray:
         """Rest positions of the joints (skeleton node barycentres), (J, 3) float64."""
         out = np.empty((self.joint_count, 3), dtype=np.float64)
-        _check(_c.pam_rig_get_joints(out, None, None, self._h))
+        _check(_c.pam_rig_get_joints(out, None, None, self._h)[0])
         return out
 
     @property
     def parents(self) -> np.ndarray:
         """The parent joint of every joint, -1 for a root, (J,) int32; parents come first."""
         out = np.empty(self.joint_count, dtype=np.int32)
-        _check(_c.pam_rig_get_joints(None, out, None, self._h))
+        _check(_c.pam_rig_get_joints(None, out, None, self._h)[0])
         return out
 
     @property
     def nodes(self) -> np.ndarray:
         """The skeleton node of every joint (Mesh.skeleton_nodes numbering), (J,) uint32."""
         out = np.empty(self.joint_count, dtype=np.uint32)
-        _check(_c.pam_rig_get_joints(None, None, out, self._h))
+        _check(_c.pam_rig_get_joints(None, None, out, self._h)[0])
         return out
 
     @property
@@ -121,7 +121,7 @@ class Rig(_RigHandle):
         vertices = self.vertex_count
         joints = np.empty((vertices, 4), dtype=np.uint32)
         weights = np.empty((vertices, 4), dtype=np.float64)
-        _check(_c.pam_rig_get_weights(joints, weights, self._h))
+        _check(_c.pam_rig_get_weights(joints, weights, self._h)[0])
         return joints, weights
 
     # --- posing ------------------------------------------------------------------
@@ -144,7 +144,7 @@ class Rig(_RigHandle):
             raise ValueError(f"rotations must have shape ({joints}, 4), one quaternion per joint, not {array.shape}")
         array = np.ascontiguousarray(array, dtype=np.float64)
         out = np.empty((self.vertex_count, 3), dtype=np.float64)
-        _check(_c.pam_rig_pose(out, self._h, array))
+        _check(_c.pam_rig_pose(out, self._h, array)[0])
         return out
 
     def identity_rotations(self) -> np.ndarray:

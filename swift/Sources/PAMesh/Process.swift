@@ -1,7 +1,7 @@
 // Auxiliary methods (§5) on a mesh: simplification (pam_mesh_simplify),
 // refitting to a source triangle mesh (pam_mesh_refit), the kept source mesh
-// (pam_mesh_set_source/get_source) and quad export (pam_mesh_get_quad_mesh,
-// pam_mesh_export_quads).
+// (pam_mesh_set_source/get_source) and quad export (pam_quad_mesh_create,
+// _get_counts, _get_positions, _get_faces, _save, _destroy).
 import CPAMesh
 
 extension Mesh {
@@ -100,7 +100,9 @@ extension Mesh {
             var t = [UInt32](repeating: 0, count: 3 * triangles)
             try p.withUnsafeMutableBufferPointer { pb in
                 try t.withUnsafeMutableBufferPointer { tb in
-                    try check(pam_mesh_get_source(pb.baseAddress, vertices, tb.baseAddress, triangles, handle))
+                    var nv = 0, nt = 0
+                    try check(pam_mesh_get_source(pb.baseAddress, vertices, &nv, tb.baseAddress, triangles, &nt,
+                                                  handle))
                 }
             }
             return (unflatten(p), t)
@@ -155,16 +157,20 @@ extension Mesh {
     public func quadMesh(levels: Int? = nil, limit: Bool? = nil) throws
         -> (positions: [SIMD3<Double>], faces: [[UInt32]]) {
         var o = try Mesh.quadOptions(levels: levels, limit: limit)
+        var created: OpaquePointer?
+        try check(pam_quad_mesh_create(&created, handle, &o))
+        let quads = created
+        defer { pam_quad_mesh_destroy(quads) }  // computed once, then read
         var nv = 0, nf = 0, ni = 0
-        try check(pam_mesh_get_quad_mesh(nil, 0, nil, 0, nil, 0, &nv, &nf, &ni, handle, &o))
+        try check(pam_quad_mesh_get_counts(&nv, &nf, &ni, quads))
         var p = [Double](repeating: 0, count: 3 * nv)
         var sizes = [UInt32](repeating: 0, count: nf)
         var indices = [UInt32](repeating: 0, count: ni)
         try p.withUnsafeMutableBufferPointer { pb in
             try sizes.withUnsafeMutableBufferPointer { sb in
                 try indices.withUnsafeMutableBufferPointer { ib in
-                    try check(pam_mesh_get_quad_mesh(pb.baseAddress, nv, sb.baseAddress, nf, ib.baseAddress, ni,
-                                                     &nv, &nf, &ni, handle, &o))
+                    try check(pam_quad_mesh_get_positions(pb.baseAddress, nv, &nv, quads))
+                    try check(pam_quad_mesh_get_faces(sb.baseAddress, nf, ib.baseAddress, ni, &nf, &ni, quads))
                 }
             }
         }
@@ -183,6 +189,9 @@ extension Mesh {
     /// - Throws: as `quadMesh`, and `.io` (extension, unwritable path).
     public func exportQuads(to path: String, levels: Int? = nil, limit: Bool? = nil) throws {
         var o = try Mesh.quadOptions(levels: levels, limit: limit)
-        try check(pam_mesh_export_quads(handle, path, &o))
+        var created: OpaquePointer?
+        try check(pam_quad_mesh_create(&created, handle, &o))
+        defer { pam_quad_mesh_destroy(created) }
+        try check(pam_quad_mesh_save(created, path))
     }
 }

@@ -61,7 +61,7 @@ public final class Rig {
 
     private var counts: (joints: Int, vertices: Int) {
         get throws {
-            var joints: UInt32 = 0, vertices: UInt32 = 0
+            var joints = 0, vertices = 0
             try check(pam_rig_get_counts(&joints, &vertices, handle))
             return (Int(joints), Int(vertices))
         }
@@ -77,8 +77,9 @@ public final class Rig {
     public var jointPositions: [SIMD3<Double>] {
         get throws {
             let n = try jointCount
+            var count = 0  // the count the call reports (n)
             var flat = [Double](repeating: 0, count: 3 * n)
-            try flat.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints($0.baseAddress, nil, nil, n, handle)) }
+            try flat.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints($0.baseAddress, nil, nil, n, &count, handle)) }
             return unflatten(flat)
         }
     }
@@ -87,8 +88,9 @@ public final class Rig {
     public var parents: [Int] {
         get throws {
             let n = try jointCount
+            var count = 0  // the count the call reports (n)
             var out = [Int32](repeating: 0, count: n)
-            try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, $0.baseAddress, nil, n, handle)) }
+            try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, $0.baseAddress, nil, n, &count, handle)) }
             return out.map(Int.init)
         }
     }
@@ -98,8 +100,9 @@ public final class Rig {
     public var nodes: [UInt32] {
         get throws {
             let n = try jointCount
+            var count = 0  // the count the call reports (n)
             var out = [UInt32](repeating: 0, count: n)
-            try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, nil, $0.baseAddress, n, handle)) }
+            try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, nil, $0.baseAddress, n, &count, handle)) }
             return out
         }
     }
@@ -118,11 +121,12 @@ public final class Rig {
     public var weights: [SkinWeight] {
         get throws {
             let n = try vertexCount
+            var count = 0  // the count the call reports (n)
             var joints = [UInt32](repeating: 0, count: 4 * n)
             var weights = [Double](repeating: 0, count: 4 * n)
             try joints.withUnsafeMutableBufferPointer { j in
                 try weights.withUnsafeMutableBufferPointer { w in
-                    try check(pam_rig_get_weights(j.baseAddress, w.baseAddress, n, handle))
+                    try check(pam_rig_get_weights(j.baseAddress, w.baseAddress, n, &count, handle))
                 }
             }
             return (0..<n).map { v in
@@ -148,13 +152,14 @@ public final class Rig {
     /// - Complexity: O(V + joints).
     public func pose(_ rotations: [SIMD4<Double>]) throws -> [SIMD3<Double>] {
         let n = try vertexCount
+        var count = 0  // the count the call reports (n)
         var flat = [Double]()
         flat.reserveCapacity(4 * rotations.count)
         for q in rotations { for k in 0..<4 { flat.append(q[k]) } }
         var out = [Double](repeating: 0, count: 3 * n)
         try withNonNull(flat) { q in
             try out.withUnsafeMutableBufferPointer { o in
-                try withNonNullMutable(o) { try check(pam_rig_pose($0, n, handle, q, rotations.count)) }
+                try withNonNullMutable(o) { try check(pam_rig_pose($0, n, &count, handle, q, rotations.count)) }
             }
         }
         return unflatten(out)
