@@ -209,6 +209,14 @@ if(PAMESH_BUILD_TESTS)
   set_target_properties(pamesh_c_tests PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
   add_test(NAME c_abi COMMAND pamesh_c_tests ${CMAKE_BINARY_DIR}/c_test_output)
 
+  # One bad file per class (tests/bad_input), each with its status and message.
+  add_executable(pamesh_bad_input tests/bad_input/check_bad_input.c)
+  target_link_libraries(pamesh_bad_input PRIVATE pamesh)
+  target_compile_options(pamesh_bad_input PRIVATE -Wall -Wextra -Werror -pedantic)
+  set_target_properties(pamesh_bad_input PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  add_test(NAME bad_input COMMAND pamesh_bad_input ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_input
+    ${CMAKE_BINARY_DIR}/bad_input_output)
+
   if(BUILD_SHARED_LIBS)
     add_test(NAME exported_symbols
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_symbols.sh $<TARGET_FILE:pamesh>)

@@ -1014,8 +1014,8 @@ void test_open_close_random_sequence_undo_redo(void) {
         if (n + 4 >= MAX_STATES) break;
     }
     CHECK(by_kind[0] > 0 && by_kind[1] > 0 && by_kind[2] > 0,
-          "every operation must succeed at least once (%zu incise+cap, %zu removals, %zu cut+attach)", by_kind[0],
-          by_kind[1], by_kind[2]);
+          "every operation must succeed at least once (%zu incise+cap, %zu removals, %zu cut+attach; %zu refused)",
+          by_kind[0], by_kind[1], by_kind[2], refused);
     CHECK_EQ(journal_info(m).undo_steps, n);
     check_undo_redo_states(m, states, n, "random open/close sequence");
     for (size_t i = 0; i <= n; ++i) state_free(&states[i]);
