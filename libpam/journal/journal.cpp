@@ -173,12 +173,14 @@ void Journal::set_budget(std::size_t bytes) {
 void Journal::enforce_budget() {
   // Oldest undo steps first, then the redo steps farthest from the present
   // (the front of redo_). The most recent undo step, the next redo step and
-  // open groups stay: what the user just did or undid is never lost.
-  while (bytes_ > budget_ && undo_.size() > 1) {
+  // open groups stay: what the user just did or undid is never lost to the
+  // budget. Only a budget of 0, which asks for no undo at all, drops them.
+  const std::size_t keep = budget_ == 0 ? 0 : 1;
+  while (bytes_ > budget_ && undo_.size() > keep) {
     bytes_ -= undo_.front().bytes;
     undo_.pop_front();
   }
-  while (bytes_ > budget_ && redo_.size() > 1) {
+  while (bytes_ > budget_ && redo_.size() > keep) {
     bytes_ -= redo_.front().bytes;
     redo_.pop_front();
   }
@@ -208,8 +210,9 @@ void Journal::check_invariants() const {
     fail("total " + std::to_string(bytes_) + " bytes but the steps add up to " + std::to_string(sum));
   // Over budget only by what may not be dropped: the newest undo step, the
   // next redo step and the open groups.
-  if (bytes_ > budget_ && redo_.size() > 1) fail("over budget with redo steps left to drop");
-  if (bytes_ > budget_ && undo_.size() > 1) fail("over budget with old undo steps left to drop");
+  const std::size_t keep = budget_ == 0 ? 0 : 1;
+  if (bytes_ > budget_ && redo_.size() > keep) fail("over budget with redo steps left to drop");
+  if (bytes_ > budget_ && undo_.size() > keep) fail("over budget with old undo steps left to drop");
 }
 
 }  // namespace pam

@@ -126,8 +126,8 @@ class Journal {
   // the present, until bytes() <= budget() — but never the most recent undo
   // step, the next redo step nor an open group: the last change can always be
   // undone (and the last undo redone), so bytes() may exceed the budget by
-  // those. Applied after every record, undo, redo and end of group.
-  // Cost O(dropped).
+  // those. A budget of 0 disables undo: every finished step is dropped.
+  // Applied after every record, undo, redo and end of group. Cost O(dropped).
   void set_budget(std::size_t bytes);
   std::size_t budget() const { return budget_; }
   // Memory held by every step, open groups included (exact: see the header).

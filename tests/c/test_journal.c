@@ -235,15 +235,19 @@ void test_journal_budget(void) {
     for (size_t k = 0; k < kept; ++k) CHECK_OK(pam_journal_redo(m));
     CHECK(state_matches(&states[10], m), "redo under a budget");
 
-    /* A tiny budget drops every step, and keeps dropping new ones. */
+    /* A tiny budget drops every step but the newest: the last change can
+     * always be undone. */
     CHECK_OK(pam_journal_set_budget(m, 1));
     info = journal_info(m);
-    CHECK_EQ(info.undo_steps, 0);
+    CHECK_EQ(info.undo_steps, 1);
     CHECK_EQ(info.redo_steps, 0);
-    CHECK(info.bytes <= 1, "journal holds %zu bytes over a budget of 1", info.bytes);
+    CHECK(info.bytes == bytes[10] - bytes[9], "journal holds %zu bytes, one step is %zu", info.bytes,
+          bytes[10] - bytes[9]);
     CHECK_OK(move_random(m, 2));
-    CHECK_EQ(journal_info(m).undo_steps, 0);
+    CHECK_EQ(journal_info(m).undo_steps, 1);
+    CHECK_OK(pam_journal_undo(m));
     CHECK_STATUS(pam_journal_undo(m), PAM_ERR_NOTHING_TO_UNDO);
+    CHECK_EQ(journal_info(m).redo_steps, 1);
     /* 0 disables undo. */
     CHECK_OK(pam_journal_set_budget(m, 0));
     CHECK_OK(move_random(m, 2));

@@ -111,7 +111,7 @@ TEST(Journal, BudgetDropsOldestSteps) {
   EXPECT_EQ(j.undo_count(), 3u);
   EXPECT_LE(j.bytes(), j.budget());
   // The newest step is never dropped: the last change stays undoable.
-  j.set_budget(0);
+  j.set_budget(1);
   EXPECT_EQ(j.undo_count(), 1u);
   EXPECT_EQ(j.bytes(), one);
   j.record_move(m, "newest", {});
@@ -120,6 +120,14 @@ TEST(Journal, BudgetDropsOldestSteps) {
   j.check_invariants();
   EXPECT_TRUE(j.undo(m));
   EXPECT_FALSE(j.undo(m));
+  EXPECT_EQ(j.redo_count(), 1u);  // and the undone step can be redone
+  // A budget of 0 asks for no undo: nothing is kept.
+  j.set_budget(0);
+  EXPECT_EQ(j.redo_count(), 0u);
+  j.record_move(m, "dropped", {});
+  EXPECT_EQ(j.undo_count(), 0u);
+  EXPECT_EQ(j.bytes(), 0u);
+  j.check_invariants();
 }
 
 TEST(Journal, SnapshotRestoresIdsAndLabels) {
