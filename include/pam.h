@@ -879,9 +879,11 @@ typedef struct pam_journal_info {
 } pam_journal_info;
 PAM_API pam_status pam_journal_get_info(pam_journal_info* out, const pam_mesh* mesh);
 
-/* Set the memory budget; the oldest steps are dropped until the journal
- * fits (a newest step larger than the budget is dropped too; 0 disables
- * undo). Default 256 MiB. */
+/* Set the memory budget; the oldest undo steps, then the redo steps farthest
+ * from the present, are dropped until the journal fits. The newest undo step
+ * and the next redo step are never dropped (so the last change can always be
+ * undone, and bytes may exceed the budget by them); 0 disables undo: every
+ * step is dropped. Open groups count while open. Default 256 MiB. */
 PAM_API pam_status pam_journal_set_budget(pam_mesh* mesh, size_t bytes);
 
 /* Drop every step (undo and redo). Not allowed inside a group. */

@@ -56,9 +56,13 @@ void dijkstra(const Graph& g, std::uint32_t source, std::vector<double>& d) {
 
 }  // namespace
 
-Protrusions find_protrusions(const TriangleMesh& mesh, const TriangleTopology& topo, const AutoConstraintOptions& options) {
+Protrusions find_protrusions(const TriangleMesh& mesh, const TriangleTopology& topo, const AutoConstraintOptions& options,
+                             ProgressTicker* ticker) {
+  ProgressTicker none;
+  ProgressTicker& progress = ticker ? *ticker : none;
   const std::size_t nv = std::size_t(mesh.positions.rows());
   const Graph g = edge_graph(mesh, topo);
+  progress.poll();
   std::vector<std::uint32_t> part(nv);
   for (std::size_t t = 0; t < std::size_t(mesh.triangles.rows()); ++t)
     for (int c = 0; c < 3; ++c) part[std::size_t(mesh.triangles(Eigen::Index(t), c))] = topo.triangle_component[t];
@@ -71,10 +75,12 @@ Protrusions find_protrusions(const TriangleMesh& mesh, const TriangleTopology& t
   // array serves all parts in turn.
   for (std::uint32_t p = 0; p < topo.component_count; ++p) {
     dijkstra(g, std::uint32_t(seed[p]), d);
+    progress.poll();
     std::uint32_t root = std::uint32_t(seed[p]);
     for (std::size_t v = 0; v < nv; ++v)
       if (part[v] == p && d[v] > d[root]) root = std::uint32_t(v);
     dijkstra(g, root, d);
+    progress.poll();
     std::vector<std::uint32_t> order;
     for (std::size_t v = 0; v < nv; ++v)
       if (part[v] == p) order.push_back(std::uint32_t(v));

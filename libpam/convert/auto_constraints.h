@@ -14,6 +14,7 @@
 
 #include "convert/scalar_field.h"
 #include "convert/triangle_topology.h"
+#include "mesh/progress.h"
 
 #include <cstdint>
 #include <vector>
@@ -30,9 +31,10 @@ struct Protrusions {
 };
 
 // Find the protrusions of every connected part. Cost O(n log n)
-// (two Dijkstra runs on the edge graph per part).
+// (two Dijkstra runs on the edge graph per part). Polls `ticker` (if any)
+// between its steps.
 Protrusions find_protrusions(const TriangleMesh& mesh, const TriangleTopology& topology,
-                             const AutoConstraintOptions& options = {});
+                             const AutoConstraintOptions& options = {}, ProgressTicker* ticker = nullptr);
 
 // The constraints of the automatic mode: roots 0, tips 1.
 FieldConstraints automatic_constraints(const Protrusions& protrusions);

@@ -16,11 +16,16 @@ namespace {
 }  // namespace
 
 Eigen::VectorXd conversion_field(const TriangleMesh& t, const TriangleTopology& topo,
-                                 const FieldChoice& c) {
+                                 const FieldChoice& c, ProgressTicker* ticker) {
+  HarmonicFieldOptions solve;
+  solve.ticker = ticker;
   switch (c.kind) {
-    case FieldKind::Automatic:
-      return harmonic_field(t, automatic_constraints(find_protrusions(t, topo, c.automatic)));
-    case FieldKind::Harmonic: return harmonic_field(t, c.constraints);
+    case FieldKind::Automatic: {
+      const FieldConstraints constraints = automatic_constraints(find_protrusions(t, topo, c.automatic, ticker));
+      if (ticker) ticker->set(0.3);
+      return harmonic_field(t, constraints, solve);
+    }
+    case FieldKind::Harmonic: return harmonic_field(t, c.constraints, solve);
     case FieldKind::Coordinate: return coordinate_field(t, c.axis);
     case FieldKind::Given: {
       if (c.values.size() != std::size_t(t.positions.rows()))
@@ -42,16 +47,17 @@ Conversion run_conversion(const TriangleMesh& t, const FieldChoice& field,
   if (!(std::isfinite(o.fit_tolerance) && o.fit_tolerance >= 0))
     invalid("fit_tolerance must be finite and >= 0");
   if (o.fit_rounds > 64) invalid("fit_rounds must be at most 64");
-  const auto cancelled = [&](double fraction) {
-    return o.progress && !o.progress(ConvertStage::Field, fraction);
-  };
-  if (cancelled(0)) throw ConvertError(ConvertErrorKind::Cancelled, "cancelled");
+  // The field stage: analysis 0-0.1, constraints to 0.3, the solve to 1.
+  ProgressTicker ticker;
+  if (o.progress) ticker = ProgressTicker([&](double f) { return o.progress(ConvertStage::Field, f); });
+  ticker.report(0);
   const auto t0 = std::chrono::steady_clock::now();
-  const TriangleTopology topo = analyse_triangles(t);
-  const Eigen::VectorXd f = conversion_field(t, topo, field);
+  const TriangleTopology topo = analyse_triangles(t, &ticker);
+  ticker.set(0.1);
+  const Eigen::VectorXd f = conversion_field(t, topo, field, &ticker);
   Conversion c;
   c.field_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (cancelled(1)) throw ConvertError(ConvertErrorKind::Cancelled, "cancelled");
+  ticker.report(1);
   c.result = convert_to_pam(t, topo, f, o);
   return c;
 }

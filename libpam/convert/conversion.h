@@ -8,6 +8,7 @@
 #include "convert/convert_mesh.h"
 #include "convert/scalar_field.h"
 #include "convert/triangle_topology.h"
+#include "mesh/progress.h"
 
 #include <Eigen/Core>
 
@@ -35,9 +36,9 @@ struct FieldChoice {
 // ConvertError: InvalidArgument (a given field of the wrong length,
 // constraints the harmonic solve refuses), NonFinite (a given value); and
 // FieldError for an unusable field. Cost: a sparse solve, O(n log n) for
-// the automatic constraints.
+// the automatic constraints. Polls `ticker` (if any) through the solve.
 Eigen::VectorXd conversion_field(const TriangleMesh& mesh, const TriangleTopology& topology,
-                                 const FieldChoice& choice);
+                                 const FieldChoice& choice, ProgressTicker* ticker = nullptr);
 
 struct Conversion {
   ConvertResult result;
@@ -45,7 +46,9 @@ struct Conversion {
 };
 
 // Check `options`, analyse `mesh`, compute the field, and convert. The
-// progress callback (if any) also sees the field stage (0 before, 1 after).
+// progress callback (if any) also sees the field stage (fractions 0 to 1),
+// and is called at least every 20 ms of work throughout, so a cancel is
+// seen promptly however large the input.
 // Throws ConvertError (InvalidArgument for options out of range: slices
 // outside 2..100000, a negative or non-finite target_edge or fit_tolerance,
 // more than 64 fit rounds; Cancelled; the conversion's errors). Cost

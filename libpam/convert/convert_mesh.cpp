@@ -29,17 +29,26 @@ std::string num(double x) {
 // Reports to the caller's callback, never going back: the pipeline repeats
 // stages (refitting, one pass per part), the caller sees stages in order
 // and fractions that only grow.
+// Long steps between stages poll `ticker`, which repeats the last stage and
+// fraction at least every 20 ms, so a cancel is seen within that.
 struct Progress {
   const ConvertOptions& options;
   mutable int stage = -1;
   mutable double fraction = 0;
+  mutable ProgressTicker ticker;
+  explicit Progress(const ConvertOptions& o) : options(o) {
+    if (o.progress)
+      ticker = ProgressTicker(
+          [this](double) { return options.progress(ConvertStage(std::max(stage, 0)), fraction); });
+  }
+  Progress(const Progress&) = delete;
   void operator()(ConvertStage s, double f) const {
     f = std::clamp(f, 0.0, 1.0);
     if (int(s) > stage) stage = int(s), fraction = f;
     else fraction = std::max(fraction, int(s) == stage ? f : fraction);
-    if (options.progress && !options.progress(ConvertStage(stage), fraction))
-      throw ConvertError(ConvertErrorKind::Cancelled, "the conversion was cancelled");
+    ticker.report(fraction);
   }
+  ProgressTicker* poller() const { return &ticker; }
 };
 
 // Why a band cannot become one rib structure, or "" if it can.
@@ -149,7 +158,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     }
     const Front front = propagate_front(ls, fo);
     progress(ConvertStage::Dual, double(fit) / (options.fit_rounds + 1));
-    out.polygons = dual_mesh(mesh, input_index, front);
+    out.polygons = dual_mesh(mesh, input_index, front, progress.poller());
     if (!(options.fit_tolerance > 0) || fit >= options.fit_rounds) break;
     // Where the PAM strays from the input by more than the tolerance (a
     // feature between two slices, a fold cut by a band), slice finer: one
@@ -178,7 +187,9 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       for (std::size_t i = 0; i < keep.size(); ++i) kept.row(Eigen::Index(i)) = pam_tris.triangles.row(keep[i]);
       pam_tris.triangles = std::move(kept);
     }
+    progress.poller()->poll();
     const TriangleIndex pam_index(pam_tris);
+    progress.poller()->poll();
     std::set<double> insert;
     std::vector<std::pair<double, double>> split;
     auto split_interval = [&](std::size_t j) {  // interval below level j (j == size: above the last)
@@ -189,6 +200,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       split.emplace_back(j < 3 ? lo : ls.levels[j - 3], j + 2 >= ls.levels.size() ? hi : ls.levels[j + 2]);
     };
     for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+      if ((v & 255) == 0) progress.poller()->poll();
       if (!recheck(f[v])) continue;
       const Eigen::Vector3d p = mesh.positions.row(v).transpose();
       if ((pam_index.closest(p) - p).norm() > tol)
@@ -196,6 +208,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     }
     std::size_t face = 0, at = 0;
     for (std::size_t c = 0; c < front.count.size(); ++c) {
+      progress.poller()->poll();
       const bool check = recheck(ls.levels[ls.curve_level[c]]);
       for (std::uint32_t k = 0; k < front.count[c]; ++k, ++face) {
         const std::uint32_t sz = out.polygons.sizes[face];
@@ -251,7 +264,7 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& fi
 ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& topo, const Eigen::VectorXd& field,
                              const ConvertOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const Progress progress{options};
+  const Progress progress(options);
   if (options.slices < 2 || options.slices > 100000)
     throw ConvertError(ConvertErrorKind::InvalidArgument, "slices must be between 2 and 100000");
   if (!(options.target_edge >= 0) || !std::isfinite(options.target_edge))
@@ -300,7 +313,7 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& t
                            std::to_string(parts_out) + " parts, the input " + std::to_string(chi_in) + " in " +
                            std::to_string(topo.component_count));
   try {
-    result.pam = build_pam(all.positions, all.sizes, all.indices);
+    result.pam = build_pam(all.positions, all.sizes, all.indices, {}, false, progress.poller());
   } catch (const std::exception& e) {
     throw ConvertError(ConvertErrorKind::Failed, std::string("internal: the converted mesh is not a PAM: ") + e.what());
   }
@@ -312,7 +325,7 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& t
   rep.skeleton_nodes = std::uint32_t(st.skeleton.node_count());
   if (options.report_distance) {
     progress(ConvertStage::Report, 0);
-    const SurfaceDistance d = two_sided_distance(mesh, fan_triangulation(all));
+    const SurfaceDistance d = two_sided_distance(mesh, fan_triangulation(all), progress.poller());
     rep.max_distance = rep.diagonal > 0 ? d.max / rep.diagonal : 0;
     rep.rms_distance = rep.diagonal > 0 ? d.rms / rep.diagonal : 0;
   }

@@ -7,11 +7,15 @@
 
 namespace pam {
 
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr) {
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr,
+                        ProgressTicker* ticker) {
+  ProgressTicker none;
+  ProgressTicker& progress = ticker ? *ticker : none;
   PolygonArrays out;
   const std::size_t nr = fr.rib_pole.size();
   out.positions.resize(3 * nr);
   for (std::size_t r = 0; r < nr; ++r) {
+    if ((r & 255) == 0) progress.poll();
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     if (fr.rib_pole[r] >= 0) {
       p = mesh.positions.row(fr.rib_pole[r]).transpose();

@@ -8,6 +8,7 @@
 #include "convert/front_propagation.h"
 #include "convert/surface_distance.h"
 #include "mesh/build_mesh.h"
+#include "mesh/progress.h"
 
 namespace pam {
 
@@ -15,7 +16,8 @@ namespace pam {
 // its pre-dual face's samples, moved to the closest point of the input
 // surface (`surface` indexes `mesh`), so the PAM lies on the input; a pole sits on the
 // extremum of its disc. O(samples). Throws ConvertError(Failed) if a face
-// would be degenerate.
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& front);
+// would be degenerate. Polls `ticker` (if any) as it goes.
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& front,
+                        ProgressTicker* ticker = nullptr);
 
 }  // namespace pam

@@ -118,6 +118,7 @@ class Hierarchy {
       : sweeps_(std::max(1, options.smoothing_sweeps)) {
     ColMatrix current = A;
     for (;;) {
+      if (options.ticker) options.ticker->poll();
       Level level;
       level.A = current;
       level.inv_diag = current.diagonal().cwiseInverse();
@@ -134,8 +135,10 @@ class Hierarchy {
       std::vector<Index> agg;
       for (double strength = options.strength;; strength /= 2) {
         agg = aggregate(level.A, strength, count);
+        if (options.ticker) options.ticker->poll();
         if (3 * count <= n || strength <= options.strength / 16) break;  // at most five tries
       }
+      if (options.ticker) options.ticker->poll();
       if (10 * count >= 9 * n) {                      // no real coarsening: this level is the last
         if (n > 8 * options.coarse_unknowns) return;  // too big to factorise cheaply
         levels_.push_back(std::move(level));
@@ -157,22 +160,30 @@ class Hierarchy {
       // R = P_tent^T, needs 2-6 times the iterations).
       const double rho = spectral_radius(level.A, level.inv_diag);
       const double omega = rho > 0 ? 4.0 / (3.0 * rho) : 0.0;
+      if (options.ticker) options.ticker->poll();
       const ColMatrix smoothed = level.inv_diag.asDiagonal() * (current * tentative);
+      if (options.ticker) options.ticker->poll();
       ColMatrix P = tentative - omega * smoothed;
       P.prune(0.0);
+      if (options.ticker) options.ticker->poll();
       const ColMatrix tentative_t = tentative.transpose();
       const ColMatrix a_dinv = current * level.inv_diag.asDiagonal();
       const ColMatrix smoothed_t = tentative_t * a_dinv;
+      if (options.ticker) options.ticker->poll();
       ColMatrix R = tentative_t - omega * smoothed_t;
       R.prune(0.0);
+      if (options.ticker) options.ticker->poll();
       const ColMatrix ap = current * P;
+      if (options.ticker) options.ticker->poll();
       current = R * ap;
       current.prune(0.0);
       level.P = P;
       level.R = R;
       levels_.push_back(std::move(level));
     }
+    if (options.ticker) options.ticker->poll();
     coarse_.compute(current);
+    if (options.ticker) options.ticker->poll();
     if (coarse_.info() != Eigen::Success) return;
     for (const Level& l : levels_) {
       l.x.resize(l.A.rows());
@@ -251,6 +262,7 @@ class VCycle {
  public:
   const Hierarchy* hierarchy = nullptr;
   const Eigen::VectorXd* diag = nullptr;
+  ProgressTicker* ticker = nullptr;  // polled at every application
   mutable int applications = 0;
 
   template <typename M>
@@ -267,6 +279,7 @@ class VCycle {
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& y) const {
     ++applications;
+    if (ticker) ticker->poll();
     Eigen::VectorXd x;
     hierarchy->apply(diag->cwiseProduct(y), x);
     return x;
@@ -302,6 +315,7 @@ MultigridReport multigrid_solve(const ColMatrix& A, const Eigen::VectorXd& b, Ei
     report.converged = true;
     return report;
   }
+  if (options.ticker) options.ticker->poll();
   const Hierarchy hierarchy(A, options);
   report.levels = hierarchy.levels();
   report.coarse_unknowns = hierarchy.coarse_unknowns();
@@ -309,6 +323,7 @@ MultigridReport multigrid_solve(const ColMatrix& A, const Eigen::VectorXd& b, Ei
   Eigen::BiCGSTAB<RowMatrix, VCycle> solver;
   solver.preconditioner().hierarchy = &hierarchy;
   solver.preconditioner().diag = &diag;
+  solver.preconditioner().ticker = options.ticker;
   solver.compute(As);
   // BiCGSTAB stops on |r|_2 <= tol |b|_2 with its recursively updated r,
   // which drifts from the true residual near the rounding floor; the goal

@@ -20,6 +20,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "mesh/progress.h"
+
 namespace pam {
 
 struct MultigridOptions {
@@ -40,6 +42,9 @@ struct MultigridOptions {
   // Gauss-Seidel sweeps before (forward) and after (backward) the coarse
   // correction on every level.
   int smoothing_sweeps = 2;
+  // Polled during the setup and at every V-cycle (may be null); a cancel
+  // throws CancelledError out of multigrid_solve.
+  ProgressTicker* ticker = nullptr;
 };
 
 struct MultigridReport {
@@ -62,7 +67,8 @@ struct MultigridReport {
 // or badly conditioned system (a zero diagonal, a failed coarse
 // factorisation, a breakdown, stagnation, the budget exhausted): it returns
 // converged = false, and callers fall back to a direct solve. Throws
-// std::bad_alloc when memory runs out.
+// std::bad_alloc when memory runs out, and CancelledError when
+// options.ticker's callback cancels.
 MultigridReport multigrid_solve(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
                                 Eigen::VectorXd& x, const MultigridOptions& options = {});
 

@@ -18,11 +18,12 @@ std::string s(long long v) { return std::to_string(v); }
 
 }  // namespace
 
-Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh) {
+Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh, ProgressTicker* ticker) {
   const Eigen::Index n = mesh.positions.rows(), m = mesh.triangles.rows();
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(std::size_t(12 * m));
   for (Eigen::Index t = 0; t < m; ++t) {
+    if (ticker && (t & 1023) == 0) ticker->poll();
     for (int c = 0; c < 3; ++c) {
       const int i = mesh.triangles(t, c), j = mesh.triangles(t, (c + 1) % 3),
                 k = mesh.triangles(t, (c + 2) % 3);
@@ -43,6 +44,7 @@ Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh) {
     }
   }
   Eigen::SparseMatrix<double> L(n, n);
+  if (ticker) ticker->poll();
   L.setFromTriplets(triplets.begin(), triplets.end());
   return L;
 }
@@ -99,7 +101,11 @@ Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints&
         throw FieldError("the connected part of the mesh holding vertex " + s(v) +
                          " has no constraint; give each part at least one");
   }
-  const Eigen::SparseMatrix<double> L = mean_value_laplacian(mesh);
+  ProgressTicker none;
+  ProgressTicker& progress = options.ticker ? *options.ticker : none;
+  progress.poll();
+  const Eigen::SparseMatrix<double> L = mean_value_laplacian(mesh, options.ticker);
+  progress.poll();
   // Reduced system on the free vertices: L_ff f_f = -L_fc f_c.
   std::vector<Eigen::Index> index(std::size_t(n), -1);
   Eigen::Index nf = 0;
@@ -107,7 +113,8 @@ Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints&
     if (!fixed[std::size_t(v)]) index[std::size_t(v)] = nf++;
   std::vector<Eigen::Triplet<double>> t;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nf);
-  for (Eigen::Index col = 0; col < L.outerSize(); ++col)
+  for (Eigen::Index col = 0; col < L.outerSize(); ++col) {
+    if ((col & 1023) == 0) progress.poll();
     for (Eigen::SparseMatrix<double>::InnerIterator it(L, col); it; ++it) {
       const Eigen::Index r = index[std::size_t(it.row())];
       if (r < 0) continue;
@@ -115,12 +122,15 @@ Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints&
       if (c >= 0) t.emplace_back(r, c, it.value());
       else rhs[r] -= it.value() * value[it.col()];
     }
+  }
   Eigen::VectorXd f = value;
   rep.unknowns = nf;
   if (nf > 0) {
     Eigen::SparseMatrix<double> A(nf, nf);
+    progress.poll();
     A.setFromTriplets(t.begin(), t.end());
     std::vector<Eigen::Triplet<double>>().swap(t);  // the solvers need the memory more
+    progress.poll();
     Eigen::VectorXd x;
     bool solved = false;
     if (nf >= options.multigrid_min_unknowns) {
@@ -129,6 +139,7 @@ Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints&
       // field by the largest |constraint value|).
       MultigridOptions mg = options.multigrid;
       mg.tolerance *= std::max(std::abs(lo), std::abs(hi));
+      mg.ticker = options.ticker;
       rep.multigrid = multigrid_solve(A, rhs, x, mg);
       solved = rep.multigrid.converged && x.allFinite();
       rep.solver = solved ? HarmonicSolver::Multigrid : HarmonicSolver::SparseLU;
@@ -137,7 +148,9 @@ Eigen::VectorXd harmonic_field(const TriangleMesh& mesh, const FieldConstraints&
     if (!solved) {
       Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
       lu.analyzePattern(A);
+      progress.poll();
       lu.factorize(A);
+      progress.poll();
       if (lu.info() != Eigen::Success)
         throw FieldError(
             "the harmonic system is singular: a connected part of the mesh has no constraint");

@@ -9,6 +9,7 @@
 
 #include "convert/multigrid_solve.h"
 #include "mesh/build_mesh.h"
+#include "mesh/progress.h"
 #include "mesh/triangle_mesh.h"
 
 #include <Eigen/Core>
@@ -38,7 +39,8 @@ struct FieldConstraints {
 // positive): L(i,j) = w_ij = (tan(a/2) + tan(b/2)) / |x_j - x_i| with a, b
 // the angles at x_i beside edge ij. O(m). Throws FieldError for a
 // degenerate triangle (zero-length edge).
-Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh);
+// Polls `ticker` (if any) as it goes.
+Eigen::SparseMatrix<double> mean_value_laplacian(const TriangleMesh& mesh, ProgressTicker* ticker = nullptr);
 
 // Which solver produced a harmonic field.
 enum class HarmonicSolver { SparseLU, Multigrid };
@@ -56,6 +58,9 @@ struct HarmonicFieldOptions {
   // system of 2e4 unknowns or more we measured (1.5e-15 to 2.4e-14 for
   // fields in [0, 1]) and 2-4x above the floor.
   MultigridOptions multigrid = {.tolerance = 1e-15};
+  // Polled through the assembly and the solve (may be null); a cancel throws
+  // CancelledError.
+  ProgressTicker* ticker = nullptr;
 };
 
 struct HarmonicFieldReport {

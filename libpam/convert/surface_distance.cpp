@@ -182,19 +182,26 @@ Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle, 
   return best_point;
 }
 
-SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b) {
+SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b, ProgressTicker* ticker) {
+  ProgressTicker none;
+  ProgressTicker& progress = ticker ? *ticker : none;
   double max = 0, sum = 0;
   std::size_t count = 0;
   auto one_side = [&](const TriangleMesh& from, const TriangleMesh& to) {
     const TriangleIndex index(to);
+    progress.poll();
     auto measure = [&](const Eigen::Vector3d& p) {
       const double d = (index.closest(p) - p).norm();
       max = std::max(max, d);
       sum += d * d;
       ++count;
     };
-    for (Eigen::Index v = 0; v < from.positions.rows(); ++v) measure(from.positions.row(v).transpose());
+    for (Eigen::Index v = 0; v < from.positions.rows(); ++v) {
+      if ((v & 255) == 0) progress.poll();
+      measure(from.positions.row(v).transpose());
+    }
     for (Eigen::Index t = 0; t < from.triangles.rows(); ++t) {
+      if ((t & 255) == 0) progress.poll();
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
       for (int k = 0; k < 3; ++k) c += from.positions.row(from.triangles(t, k)).transpose();
       measure(c / 3);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "convert/scalar_field.h"
+#include "mesh/progress.h"
 
 #include <Eigen/Core>
 
@@ -43,7 +44,8 @@ struct SurfaceDistance {
 
 // Two-sided distance between two triangle meshes: every vertex and face
 // centroid of each measured to the other surface (closest point), max and
-// RMS over both sides. O((n + m) log(n + m)).
-SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b);
+// RMS over both sides. Polls `ticker` (if any) as it goes. O((n + m) log(n + m)).
+SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b,
+                                   ProgressTicker* ticker = nullptr);
 
 }  // namespace pam

@@ -23,7 +23,10 @@ std::string s(long long v) { return std::to_string(v); }
 
 }  // namespace
 
-TriangleTopology analyse_triangles(const TriangleMesh& mesh) {
+TriangleTopology analyse_triangles(const TriangleMesh& mesh, ProgressTicker* ticker) {
+  auto poll = [ticker] {
+    if (ticker) ticker->poll();
+  };
   const std::size_t nv = std::size_t(mesh.positions.rows()), nt = std::size_t(mesh.triangles.rows());
   if (nv == 0 || nt == 0) bad_mesh("the triangle mesh is empty", Rule::Empty);
   if (!mesh.positions.allFinite()) {
@@ -47,7 +50,9 @@ TriangleTopology analyse_triangles(const TriangleMesh& mesh) {
                            "triangle " + s(long(t)) + " uses vertex " + s(i) + ", out of range");
       indices[3 * t + c] = std::uint32_t(i);
     }
+  poll();
   if (Violation v = check_polygons(positions, sizes, indices)) bad_mesh(v.message, v.rule);
+  poll();
 
   // Zero-area faces have no normal and no level-set segment direction; a
   // relative threshold keeps the test independent of the model's scale.
@@ -66,7 +71,9 @@ TriangleTopology analyse_triangles(const TriangleMesh& mesh) {
       std::sort(k.begin(), k.end());
       keys[t] = {k[0], k[1], k[2], std::uint32_t(t)};
     }
+    poll();
     std::sort(keys.begin(), keys.end());
+    poll();
     for (std::size_t i = 1; i < nt; ++i)
       if (std::equal(keys[i].begin(), keys[i].begin() + 3, keys[i - 1].begin()))
         bad_mesh("triangles " + s(keys[i - 1][3]) + " and " + s(keys[i][3]) + " are duplicates (same vertices)",
@@ -83,7 +90,9 @@ TriangleTopology analyse_triangles(const TriangleMesh& mesh) {
     }
   std::vector<std::uint32_t> order(3 * nt);
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  poll();
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return key[x] < key[y]; });
+  poll();
   topo.corner_edge.resize(3 * nt);
   topo.edge_vertex.reserve(3 * nt);
   topo.edge_triangle.reserve(3 * nt);

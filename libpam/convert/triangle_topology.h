@@ -6,6 +6,7 @@
 #include "convert/convert_error.h"
 #include "convert/scalar_field.h"
 #include "mesh/build_mesh.h"
+#include "mesh/progress.h"
 
 #include <cstdint>
 #include <vector>
@@ -27,7 +28,8 @@ struct TriangleTopology {
 // InvalidMesh (with the rule) for an open boundary, a non-manifold edge or
 // vertex, inconsistent orientation, an unused vertex, a repeated corner, a
 // zero-area or duplicate face.
-TriangleTopology analyse_triangles(const TriangleMesh& mesh);
+// Polls `ticker` (if any) between its steps.
+TriangleTopology analyse_triangles(const TriangleMesh& mesh, ProgressTicker* ticker = nullptr);
 
 // The triangles of one connected part as a mesh of their own, with the map
 // from its vertex ids to the input's. O(m).

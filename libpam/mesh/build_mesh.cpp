@@ -134,7 +134,7 @@ Violation check_polygons(std::span<const double> positions, std::span<const std:
 }
 
 Mesh build_unlabelled(std::span<const double> positions, std::span<const std::uint32_t> sizes,
-                      std::span<const std::uint32_t> indices) {
+                      std::span<const std::uint32_t> indices, ProgressTicker* ticker) {
   Mesh mesh;
   PolyMesh& m = mesh.poly();
   const std::size_t nv = positions.size() / 3;
@@ -144,6 +144,7 @@ Mesh build_unlabelled(std::span<const double> positions, std::span<const std::ui
   std::vector<VH> corners;
   std::size_t at = 0;
   for (std::size_t f = 0; f < sizes.size(); ++f) {
+    if (ticker && (f & 1023) == 0) ticker->poll();
     corners.clear();
     for (std::uint32_t i = 0; i < sizes[f]; ++i) corners.emplace_back(int(indices[at + i]));
     at += sizes[f];
@@ -157,7 +158,11 @@ Mesh build_unlabelled(std::span<const double> positions, std::span<const std::ui
 }
 
 Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t> sizes,
-               std::span<const std::uint32_t> indices, const LabelOptions& options, bool open_pam) {
+               std::span<const std::uint32_t> indices, const LabelOptions& options, bool open_pam,
+               ProgressTicker* ticker) {
+  auto poll = [ticker] {
+    if (ticker) ticker->poll();
+  };
   if (positions.size() % 3 != 0)
     throw std::invalid_argument("positions must hold 3 coordinates per vertex, got " +
                                 std::to_string(positions.size()) + " values");
@@ -171,8 +176,11 @@ Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t>
   Violation v = check_polygons(positions, sizes, indices, open_pam);
   if (v.rule == Rule::NonFinitePosition) throw NonFiniteError(v.message);
   if (v) throw NotPamError(std::move(v), true);
-  Mesh mesh = build_unlabelled(positions, sizes, indices);
+  poll();
+  Mesh mesh = build_unlabelled(positions, sizes, indices, ticker);
+  poll();
   LabelResult r = label(mesh, options);
+  poll();
   switch (r.status) {
     case LabelResult::Status::Ok: break;
     case LabelResult::Status::NotPam: throw NotPamError(std::move(r.violation), false);

@@ -5,6 +5,7 @@
 #include "mesh/errors.h"
 #include "mesh/label.h"
 #include "mesh/mesh.h"
+#include "mesh/progress.h"
 #include "mesh/violation.h"
 
 #include <cstdint>
@@ -38,13 +39,15 @@ Violation check_polygons(std::span<const double> positions, std::span<const std:
 // sizes). Vertex and face ids equal input ids.
 // With open_pam, boundary loops of rib edges are accepted (§3.1: a PAM
 // feature to attach, or a model cut open).
+// `ticker` (may be null) is polled between the check, the build, the
+// labelling and the validation.
 Mesh build_pam(std::span<const double> positions, std::span<const std::uint32_t> sizes,
                std::span<const std::uint32_t> indices, const LabelOptions& options = {},
-               bool open_pam = false);
+               bool open_pam = false, ProgressTicker* ticker = nullptr);
 
 // Build the OpenMesh connectivity only (input must pass check_polygons); all
 // edges Unlabelled.
 Mesh build_unlabelled(std::span<const double> positions, std::span<const std::uint32_t> sizes,
-                      std::span<const std::uint32_t> indices);
+                      std::span<const std::uint32_t> indices, ProgressTicker* ticker = nullptr);
 
 }  // namespace pam

@@ -11,8 +11,11 @@
 
 namespace pam {
 
-Mesh polar_subdivide(const Mesh& pam) {
+Mesh polar_subdivide(const Mesh& pam, ProgressTicker* ticker) {
+  ProgressTicker none;
+  ProgressTicker& progress = ticker ? *ticker : none;
   if (Violation v = validate(pam)) throw std::invalid_argument("polar subdivision needs a valid PAM: " + v.message);
+  progress.set(0.1);
   const PolyMesh& m = pam.poly();
   const std::size_t nv = m.n_vertices(), ne = m.n_edges();
   // Linear refinement: original vertices, edge midpoints, then per face its
@@ -34,6 +37,7 @@ Mesh polar_subdivide(const Mesh& pam) {
     indices.insert(indices.end(), f);
   };
   for (FH f : m.faces()) {
+    if ((f.idx() & 255) == 0) progress.poll();
     HH hs[4];
     int n = 0;
     for (HH h : m.fh_range(f)) hs[n++] = h;
@@ -75,13 +79,16 @@ Mesh polar_subdivide(const Mesh& pam) {
   seed.seed_a = seed_a;
   seed.seed_b = seed_b;
   seed.seed_kind = EdgeKind::Rib;
-  Mesh out = build_pam(flat, sizes, indices, seed);
+  progress.set(0.3);
+  Mesh out = build_pam(flat, sizes, indices, seed, false, ticker);
+  progress.set(0.8);
 
   // Smoothing from the linear positions.
   PolyMesh& o = out.poly();
   const Structure& st = out.structure();
   std::vector<OpenMesh::Vec3d> q(p.size());
   for (VH v : o.vertices()) {
+    if ((v.idx() & 255) == 0) progress.poll();
     const OpenMesh::Vec3d x = p[std::size_t(v.idx())];
     OpenMesh::Vec3d others(0, 0, 0);
     for (FH f : o.vf_range(v))

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "mesh/mesh.h"
+#include "mesh/progress.h"
 
 namespace pam {
 
@@ -23,7 +24,8 @@ namespace pam {
 // labelled and validated PAM (ids: original vertices keep theirs, then one
 // vertex per original edge in edge order, then new face vertices). The
 // input is unchanged. Throws std::invalid_argument if the mesh is not a
-// labelled PAM (validate first). Cost O(n).
-Mesh polar_subdivide(const Mesh& pam);
+// labelled PAM (validate first). With a ticker, polls it through the work
+// (it throws CancelledError to cancel). Cost O(n).
+Mesh polar_subdivide(const Mesh& pam, ProgressTicker* ticker = nullptr);
 
 }  // namespace pam

@@ -4,6 +4,7 @@
 #include "convert/surface_distance.h"
 #include "convert/triangle_topology.h"
 #include "mesh/build_mesh.h"
+#include "mesh/progress.h"
 
 #include <Eigen/Geometry>
 
@@ -26,13 +27,15 @@ namespace {
 // equally.
 void normal_fit_round(std::vector<Eigen::Vector3d>& x, PolygonArrays& faces, const std::vector<bool>& fixed,
                       const TriangleMesh& source, const TriangleIndex& source_index,
-                      const std::vector<double>& reach, std::vector<int>& sample_hint, std::vector<int>& centre_hint) {
+                      const std::vector<double>& reach, std::vector<int>& sample_hint, std::vector<int>& centre_hint,
+                      ProgressTicker& ticker) {
   const std::size_t nv = x.size();
   faces.positions.resize(3 * nv);
   for (std::size_t v = 0; v < nv; ++v)
     for (int c = 0; c < 3; ++c) faces.positions[3 * v + std::size_t(c)] = x[v][c];
   const TriangleMesh pt = fan_triangulation(faces);
   const TriangleIndex pam_index(pt);
+  ticker.poll();
   auto corner = [&](Eigen::Index t, int k) { return x[std::size_t(pt.triangles(t, k))]; };
   std::vector<Eigen::Vector3d> normal(nv, Eigen::Vector3d::Zero());
   for (Eigen::Index t = 0; t < pt.triangles.rows(); ++t) {
@@ -65,10 +68,14 @@ void normal_fit_round(std::vector<Eigen::Vector3d>& x, PolygonArrays& faces, con
     const Eigen::Vector3d c = pam_index.closest(s, &hint, hint);
     pull(s, hint, c);
   };
-  for (Eigen::Index i = 0; i < ns; ++i) pull_from_source(source.positions.row(i), sample_hint[std::size_t(i)]);
+  for (Eigen::Index i = 0; i < ns; ++i) {
+    if ((i & 255) == 0) ticker.poll();
+    pull_from_source(source.positions.row(i), sample_hint[std::size_t(i)]);
+  }
   // PAM side: one sample per face, its centre, pulling all its corners alike.
   std::size_t at = 0;
   for (std::size_t f = 0; f < faces.sizes.size(); ++f) {
+    if ((f & 255) == 0) ticker.poll();
     const std::uint32_t n = faces.sizes[f];
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (std::uint32_t k = 0; k < n; ++k) c += x[faces.indices[at + k]];
@@ -91,7 +98,13 @@ void normal_fit_round(std::vector<Eigen::Vector3d>& x, PolygonArrays& faces, con
 void refit(Mesh& pam, const TriangleMesh& source, const RefitOptions& o) {
   if (o.iterations > 10000 || o.fit_rounds > 10000 || !(o.step > 0 && o.step <= 1))
     throw std::invalid_argument("refit: iterations and fit rounds must be at most 10000 and step in (0, 1]");
+  // Progress: the projection and each relaxation iteration and fit round
+  // count alike; loops poll every 256 vertices or samples.
+  ProgressTicker ticker(o.progress);
+  const double parts = 1.0 + o.iterations + o.fit_rounds;
+  ticker.report(0);
   const TriangleIndex index(source);
+  ticker.poll();
   PolyMesh& m = pam.poly();
   const std::size_t nv = m.n_vertices();
   std::vector<bool> fixed(nv, false);
@@ -100,12 +113,15 @@ void refit(Mesh& pam, const TriangleMesh& source, const RefitOptions& o) {
   std::vector<Eigen::Vector3d> x(nv), next(nv);
   std::vector<int> face(nv, -1);  // each vertex's source triangle: the next query's hint
   for (std::size_t v = 0; v < nv; ++v) {
+    if ((v & 255) == 0) ticker.poll();
     const auto& p = m.point(VH(int(v)));
     x[v] = Eigen::Vector3d(p[0], p[1], p[2]);
     if (!fixed[v]) x[v] = index.closest(x[v], &face[v]);
   }
   for (std::uint32_t it = 0; it < o.iterations; ++it) {
+    ticker.report((1.0 + it) / parts);
     for (std::size_t v = 0; v < nv; ++v) {
+      if ((v & 255) == 0) ticker.poll();
       if (fixed[v]) {
         next[v] = x[v];
         continue;
@@ -139,9 +155,12 @@ void refit(Mesh& pam, const TriangleMesh& source, const RefitOptions& o) {
       reach[b] = std::min(reach[b], half);
     }
     std::vector<int> sample_hint, centre_hint;
-    for (std::uint32_t round = 0; round < o.fit_rounds; ++round)
-      normal_fit_round(x, faces, fixed, source, index, reach, sample_hint, centre_hint);
+    for (std::uint32_t round = 0; round < o.fit_rounds; ++round) {
+      ticker.report((1.0 + o.iterations + round) / parts);
+      normal_fit_round(x, faces, fixed, source, index, reach, sample_hint, centre_hint, ticker);
+    }
   }
+  ticker.report(1);
   for (std::size_t v = 0; v < nv; ++v) pam.set_point(VH(int(v)), OpenMesh::Vec3d(x[v][0], x[v][1], x[v][2]));
 }
 

@@ -24,6 +24,8 @@
 #include "convert/scalar_field.h"
 #include "mesh/mesh.h"
 
+#include <functional>
+
 namespace pam {
 
 struct RefitOptions {
@@ -31,10 +33,15 @@ struct RefitOptions {
   double step = 0.5;     // fraction of the way to the neighbours' mean (0, 1]
   bool keep_poles = true;  // poles are neither smoothed nor projected
   std::uint32_t fit_rounds = 4;  // least-squares normal fit rounds after the relaxation (0: none)
+  // Called with a growing fraction in [0, 1] at least every 20 ms of work;
+  // return false to cancel (refit then throws CancelledError and leaves the
+  // PAM as it was). May be empty.
+  std::function<bool(double)> progress;
 };
 
 // Refit the positions of `pam` to `source` (a closed triangle mesh; the
-// caller checks it). Changes positions only. Throws std::invalid_argument
+// caller checks it). Changes positions only, all at the end. Throws
+// CancelledError when options.progress cancels, std::invalid_argument
 // for options out of range (iterations or fit_rounds above 10000, step
 // outside (0, 1]). Cost O(iterations * V log m + fit_rounds * (m log F +
 // F log m)) for m source and F PAM triangles.

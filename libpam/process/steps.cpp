@@ -1,7 +1,10 @@
 // libpam/process — the whole-mesh methods of §5 as journaled steps (steps.h).
 #include "process/steps.h"
 
+#include "mesh/progress.h"
 #include "process/polar_subdivision.h"
+
+#include <cmath>
 
 #include <numeric>
 #include <stdexcept>
@@ -27,10 +30,24 @@ void check_polar_levels(std::uint32_t levels) {
     throw std::invalid_argument("levels must be between 1 and " + std::to_string(kMaxPolarLevels));
 }
 
-void polar_subdivide_step(Mesh& pam, Journal* journal, std::uint32_t levels) {
+void polar_subdivide_step(Mesh& pam, Journal* journal, std::uint32_t levels,
+                          const std::function<bool(double)>& progress) {
   check_polar_levels(levels);
-  Mesh result = polar_subdivide(pam);
-  for (std::uint32_t i = 1; i < levels; ++i) result = polar_subdivide(result);
+  // Each level has about 4 times the faces of the one before: level i takes
+  // the share 4^i / sum of the whole.
+  ProgressTicker ticker(progress);
+  double total = 0, done = 0;
+  for (std::uint32_t i = 0; i < levels; ++i) total += std::ldexp(1.0, 2 * int(i));
+  ticker.report(0);
+  Mesh result;
+  for (std::uint32_t i = 0; i < levels; ++i) {
+    const double share = std::ldexp(1.0, 2 * int(i)) / total;
+    const auto range = ticker.sub_range(done, done + share);
+    result = polar_subdivide(i == 0 ? pam : result, &ticker);
+    ticker.restore_range(range);
+    done += share;
+  }
+  ticker.report(1);
   put(pam, journal, std::move(result), "polar subdivision");
 }
 

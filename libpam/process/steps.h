@@ -12,6 +12,7 @@
 #include "process/simplify.h"
 
 #include <cstdint>
+#include <functional>
 
 namespace pam {
 
@@ -23,8 +24,12 @@ inline constexpr std::uint32_t kMaxPolarLevels = 6;
 void check_polar_levels(std::uint32_t levels);
 
 // `levels` (1..kMaxPolarLevels) levels of polar subdivision (§5). Throws
-// std::invalid_argument for levels out of range. Cost O(result).
-void polar_subdivide_step(Mesh& pam, Journal* journal, std::uint32_t levels);
+// std::invalid_argument for levels out of range, CancelledError when
+// `progress` (called with a growing fraction at least every 20 ms of work;
+// may be empty) returns false — the PAM and journal are then unchanged.
+// Cost O(result).
+void polar_subdivide_step(Mesh& pam, Journal* journal, std::uint32_t levels,
+                          const std::function<bool(double)>& progress = {});
 
 // simplify() as one step instead of one per contraction. Cost as simplify.
 SimplifyResult simplify_step(Mesh& pam, Journal* journal, const SimplifyOptions& options);

@@ -600,7 +600,8 @@ void test_convert_auto_constraints(void) {
 typedef struct progress_log {
     const void* self;  /* progress_user must arrive unchanged */
     size_t calls;
-    size_t cancel_at;  /* return nonzero on this call (1-based); 0: never */
+    size_t cancel_at;  /* return nonzero on this call (1-based); 0: never; SIZE_MAX: the last (report, 1);
+                          SIZE_MAX - 1: the first call of the front stage */
     int first_stage, last_stage;
     double last_fraction;
     size_t stage_decreases, fraction_decreases, fraction_out_of_range, wrong_user;
@@ -622,6 +623,8 @@ static int record_progress(pam_convert_stage stage, double fraction, void* user)
     if (s >= 0 && s < 32) log->stages_seen |= 1u << s;
     log->last_stage = s;
     log->last_fraction = fraction;
+    if (log->cancel_at == SIZE_MAX) return stage == PAM_CONVERT_REPORT && fraction == 1.0;
+    if (log->cancel_at == SIZE_MAX - 1) return stage == PAM_CONVERT_FRONT;
     return log->cancel_at != 0 && log->calls == log->cancel_at;
 }
 
@@ -680,8 +683,11 @@ void test_convert_cancel(void) {
     const size_t total = log.calls;
     CHECK(total >= 3, "%zu progress calls", total);
     /* Cancel at the first call, the second, the middle and the very last:
-     * always PAM_ERR_CANCELLED and no mesh. */
-    const size_t at[4] = {1, 2, total / 2, total};
+     * always PAM_ERR_CANCELLED and no mesh. Long steps also call back every
+     * 20 ms or so, so the count varies with the machine's speed: the last
+     * calls are named by what they report (the front stage's first, the
+     * report stage at 1). */
+    const size_t at[4] = {1, 2, SIZE_MAX - 1, SIZE_MAX};
     for (int i = 0; i < 4; ++i) {
         new_log(&log, at[i]);
         m = NULL;
@@ -692,11 +698,18 @@ void test_convert_cancel(void) {
         CHECK_STATUS(st, PAM_ERR_CANCELLED);
         CHECK(strstr(message, "cancel") != NULL, "cancelled at call %zu: \"%s\"", at[i], message);
         CHECK(m == NULL, "cancelled at call %zu, *out was written", at[i]);
-        CHECK(log.calls == at[i], "cancelled at call %zu, the callback ran %zu times", at[i], log.calls);
+        if (at[i] < SIZE_MAX - 1)
+            CHECK(log.calls == at[i], "cancelled at call %zu, the callback ran %zu times", at[i], log.calls);
+        else if (at[i] == SIZE_MAX - 1)
+            CHECK(log.last_stage == PAM_CONVERT_FRONT, "cancelled in the front stage, the last call reported %d",
+                  log.last_stage);
+        else
+            CHECK(log.last_stage == PAM_CONVERT_REPORT && log.last_fraction == 1.0,
+                  "cancelled at the last call, which reported stage %d at %g", log.last_stage, log.last_fraction);
         if (st == PAM_OK) pam_mesh_destroy(m);
     }
     /* A non-NULL *out is left alone too. */
-    new_log(&log, total / 2);
+    new_log(&log, SIZE_MAX - 1);
     m = MESH_SENTINEL;
     CHECK_REJECTS(convert(&m, NULL, &t, &o), m, PAM_ERR_CANCELLED, "cancel");
     tri_free(&t);

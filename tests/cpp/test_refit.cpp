@@ -53,8 +53,11 @@ TEST(Refit, CloserToTheSourcePolesFixedConnectivityKept) {
     const Eigen::Vector3d x(p[0], p[1], p[2]);
     EXPECT_LT((index.closest(x) - x).norm(), 0.01 * diag);
   }
-  EXPECT_THROW(refit(pam, src, {10, 0.0, true}), std::invalid_argument);
-  EXPECT_THROW(refit(pam, src, {10, 0.5, true, 10001}), std::invalid_argument);
+  RefitOptions zero_step, too_many_rounds;
+  zero_step.step = 0.0;
+  too_many_rounds.fit_rounds = 10001;
+  EXPECT_THROW(refit(pam, src, zero_step), std::invalid_argument);
+  EXPECT_THROW(refit(pam, src, too_many_rounds), std::invalid_argument);
 }
 
 TEST(Refit, WithoutTheNormalFitEveryFreeVertexLiesOnTheSource) {

@@ -269,7 +269,9 @@ def test_progress_reports_every_stage_in_order(creature):
     assert all(isinstance(f, float) and 0.0 <= f <= 1.0 for _, f in calls)
     # Field first, validate and report last; embed/front/dual may repeat in
     # between (refits).
-    assert names[:2] == ["field", "field"] and "field" not in names[2:]
+    # (the field stage may repeat: long steps call back at least every 20 ms)
+    after_field = next(i for i, name in enumerate(names) if name != "field")
+    assert after_field >= 2 and "field" not in names[after_field:]
     last_dual = len(names) - 1 - names[::-1].index("dual")
     assert set(names[last_dual + 1:]) == {"validate", "report"}
 
