@@ -47,7 +47,7 @@ bool parse_u32(std::string_view s, std::uint32_t& out);
 bool parse_finite(std::string_view s, double& out);
 
 // `value` as the help and the reports print numbers: the shortest of %g
-// that reads back as the same double (0.5, 164, 0.012, 1e-06).
+// that reads back as the same double (0.25, 180, 1e-06, 0.1 as 0.1).
 std::string format_number(double value);
 
 // The file name's extension, lower case, with its dot ("" if none).
