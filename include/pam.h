@@ -646,6 +646,13 @@ typedef enum pam_convert_stage {
  * (the call then returns PAM_ERR_CANCELLED and creates nothing). */
 typedef int (*pam_progress_fn)(pam_convert_stage stage, double fraction, void* user);
 
+/* The progress callback of single-stage long calls (refit, polar
+ * subdivision): a fraction in [0, 1] that only grows; return nonzero to
+ * cancel (the call then returns PAM_ERR_CANCELLED and changes nothing). Like
+ * pam_progress_fn it is called at least every 20 ms of work or so, so a
+ * cancel takes effect within about that. */
+typedef int (*pam_fraction_fn)(double fraction, void* user);
+
 /* Which scalar field drives the conversion. */
 typedef enum pam_field_kind {
     PAM_FIELD_AUTOMATIC = 0,  /* harmonic, constraints found by pamesh (protrusion tips = 1, one root = 0) */
@@ -756,6 +763,19 @@ PAM_API pam_status pam_example_create_creature(double* out_positions, size_t pos
  * or invalid PAM); mesh unchanged. Cost O(result). */
 PAM_API pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels);
 
+typedef struct pam_subdivide_options {
+    size_t struct_size;
+    uint32_t levels;          /* 1..6; default 1 */
+    pam_fraction_fn progress; /* may be NULL */
+    void* progress_user;
+} pam_subdivide_options;
+PAM_API void pam_subdivide_options_init(pam_subdivide_options* options);
+
+/* pam_mesh_subdivide_polar with options (NULL: the defaults), which can report
+ * progress and be cancelled (PAM_ERR_CANCELLED, mesh and journal unchanged).
+ * Same effects, errors and cost. */
+PAM_API pam_status pam_mesh_subdivide_polar_with_options(pam_mesh* mesh, const pam_subdivide_options* options);
+
 typedef struct pam_simplify_options {
     size_t struct_size;
     uint32_t target_faces; /* stop at or below this many faces; 0: no face target (default) */
@@ -784,6 +804,8 @@ typedef struct pam_refit_options {
     uint32_t fit_rounds; /* least-squares fit along the normals after the relaxation (0..10000; 0: the
                             paper's on-surface refit); default 4. Its 0.1 struct_size may end
                             before this field (then the default applies) */
+    pam_fraction_fn progress; /* may be NULL; nonzero cancels (PAM_ERR_CANCELLED, nothing changed) */
+    void* progress_user;
 } pam_refit_options;
 PAM_API void pam_refit_options_init(pam_refit_options* options);
 

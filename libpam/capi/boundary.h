@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <functional>
 #include <initializer_list>
 #include <memory>
 #include <new>
@@ -115,6 +116,16 @@ pam_status guarded(const char* fn, F&& body) noexcept {
   }
 }
 
+// --- progress -----------------------------------------------------------------
+
+// A C fraction callback (may be NULL) as libpam's progress function: nonzero
+// from the caller cancels, which libpam turns into CancelledError
+// (PAM_ERR_CANCELLED).
+inline std::function<bool(double)> fraction_callback(pam_fraction_fn fn, void* user) {
+  if (!fn) return {};
+  return [fn, user](double fraction) { return fn(fraction, user) == 0; };
+}
+
 // --- options ------------------------------------------------------------------
 
 // The smallest struct_size each options struct accepts: the size of its first
@@ -165,6 +176,7 @@ PAM_OPTIONS_TRAITS(pam_rig_options, sizeof(pam_rig_options))
 PAM_OPTIONS_TRAITS(pam_quad_options, sizeof(pam_quad_options))
 PAM_OPTIONS_TRAITS(pam_simplify_options, sizeof(pam_simplify_options))
 PAM_OPTIONS_TRAITS(pam_refit_options, offsetof(pam_refit_options, fit_rounds))
+PAM_OPTIONS_TRAITS(pam_subdivide_options, sizeof(pam_subdivide_options))  // new in 0.2
 #undef PAM_OPTIONS_TRAITS
 
 // Output structs follow the same rule: the caller's struct_size (at least

@@ -36,6 +36,22 @@ pam_status pam_mesh_subdivide_polar(pam_mesh* mesh, uint32_t levels) {
   });
 }
 
+void pam_subdivide_options_init(pam_subdivide_options* o) {
+  if (!o) return;
+  *o = pam_subdivide_options{sizeof(pam_subdivide_options), pam::kDefaultPolarLevels, nullptr, nullptr};
+}
+
+pam_status pam_mesh_subdivide_polar_with_options(pam_mesh* mesh, const pam_subdivide_options* options) {
+  return guarded("pam_mesh_subdivide_polar_with_options", [&]() -> pam_status {
+    pam_mesh& m = PAM_NEED_MESH();
+    const pam_subdivide_options o = read_options(options);
+    pam::check_polar_levels(o.levels);
+    require_valid_pam(m.mesh, "polar subdivision");
+    pam::polar_subdivide_step(m.mesh, &m.journal, o.levels, fraction_callback(o.progress, o.progress_user));
+    return PAM_OK;
+  });
+}
+
 void pam_simplify_options_init(pam_simplify_options* o) {
   if (!o) return;
   const pam::SimplifyOptions d;  // the defaults, written once in libpam
@@ -64,7 +80,7 @@ void pam_refit_options_init(pam_refit_options* o) {
   if (!o) return;
   const pam::RefitOptions d;
   *o = pam_refit_options{sizeof(pam_refit_options), d.iterations, d.step, d.keep_poles ? 1 : 0,
-                         d.fit_rounds};
+                         d.fit_rounds, nullptr, nullptr};
 }
 
 pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex_count,
@@ -78,6 +94,7 @@ pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_t vertex
     ro.step = o.step;
     ro.keep_poles = o.keep_poles != 0;
     ro.fit_rounds = o.fit_rounds;
+    ro.progress = fraction_callback(o.progress, o.progress_user);
     pam::check_refit_options(ro);  // options first: named before the meshes are looked at
     std::shared_ptr<const pam::TriangleMesh> source;
     pam::TriangleMesh given;

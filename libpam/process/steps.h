@@ -19,6 +19,8 @@ namespace pam {
 // The most levels polar_subdivide_step accepts (each multiplies the faces by
 // about 4).
 inline constexpr std::uint32_t kMaxPolarLevels = 6;
+// The levels a call that names none takes.
+inline constexpr std::uint32_t kDefaultPolarLevels = 1;
 
 // std::invalid_argument unless 1 <= levels <= kMaxPolarLevels. O(1).
 void check_polar_levels(std::uint32_t levels);

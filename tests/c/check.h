@@ -307,5 +307,7 @@ void test_rig_gltf(void);
 void test_rig_errors_change_nothing(void);
 void test_source_kept_and_refit(void);
 void test_quad_export(void);
+void test_refit_progress_and_cancel(void);
+void test_subdivide_progress_and_cancel(void);
 
 #endif /* PAMESH_TESTS_C_CHECK_H */

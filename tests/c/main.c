@@ -238,6 +238,8 @@ static const test_case k_tests[] = {
     TEST(test_rig_errors_change_nothing),
     TEST(test_source_kept_and_refit),
     TEST(test_quad_export),
+    TEST(test_refit_progress_and_cancel),
+    TEST(test_subdivide_progress_and_cancel),
 };
 
 int main(int argc, char** argv) {
