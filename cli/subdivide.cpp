@@ -14,6 +14,7 @@ namespace {
 
 class Subdivide final : public Command {
  public:
+  Subdivide() { pam_subdivide_options_init(&options_); }
   CommandSpec spec() override {
     return {
         .name = "subdivide",
@@ -32,7 +33,7 @@ class Subdivide final : public Command {
                    .noun = "level count",
                    .min = 1,
                    .max = 6},
-                  levels_),
+                  options_.levels),
             path({.name = "--gltf",
                   .metavar = "FILE",
                   .help = "also export glTF 2.0 (.glb binary or .gltf text)",
@@ -48,14 +49,14 @@ class Subdivide final : public Command {
     MeshPtr mesh = load_pam("subdivide", file);
     Shape before, after;
     if (!mesh || !read_shape(mesh.get(), before)) return kExitFailure;
-    const pam_status st = pam_mesh_subdivide_polar(mesh.get(), levels_);
+    const pam_status st = pam_mesh_subdivide_polar_with_options(mesh.get(), &options_);
     if (st != PAM_OK) {
       print_error("cannot subdivide " + file, st);
       return kExitFailure;
     }
     if (!read_shape(mesh.get(), after)) return kExitFailure;
-    std::printf("subdivided %s (%u level%s of polar subdivision)\n", file.c_str(), levels_,
-                levels_ == 1 ? "" : "s");
+    std::printf("subdivided %s (%u level%s of polar subdivision)\n", file.c_str(), options_.levels,
+                options_.levels == 1 ? "" : "s");
     print_change("vertices", before.counts.vertices, after.counts.vertices);
     std::printf(
         "faces: %zu -> %zu (x%.2f)\n", before.counts.faces, after.counts.faces,
@@ -74,9 +75,7 @@ class Subdivide final : public Command {
   }
 
  private:
-  // pam_mesh_subdivide_polar takes the level count as an argument and has
-  // no options struct, so the tool's default of one level lives here.
-  std::uint32_t levels_ = 1;
+  pam_subdivide_options options_;  // the library's defaults until parsed
   std::string gltf_;
 };
 
