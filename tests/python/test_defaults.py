@@ -40,7 +40,6 @@ PLAIN_C_ARGUMENTS = {
     ("branch", "length"),
     ("Mesh.refine_region", "t"),
     ("Mesh.refine_coregion", "t"),
-    ("Mesh.subdivide_polar", "levels"),
     ("Mesh.attach_feature", "rotation"),
     ("Mesh.stitch_boundaries", "rotation"),
     ("example_creature", "legs"),
@@ -157,6 +156,16 @@ def test_refit_defaults_are_the_librarys(pam):
     given = pam.clone()
     given.refit(*pam.source)
     assert given.positions.tobytes() == implicit.positions.tobytes()
+
+
+def test_subdivide_defaults_are_the_librarys():
+    o = library_defaults("subdivide")
+    with pamesh.capsule() as implicit, pamesh.capsule() as explicit, pamesh.capsule() as other:
+        implicit.subdivide_polar()
+        explicit.subdivide_polar(levels=o.levels)
+        other.subdivide_polar(levels=o.levels + 1)
+        assert_same_state(snapshot(implicit), snapshot(explicit))
+        assert other.counts.faces > implicit.counts.faces
 
 
 def test_rig_defaults_are_the_librarys(pam):

@@ -208,7 +208,8 @@ def test_levels_outside_the_c_range_and_wrong_types():
         for levels in (-1, 2**32, 2**70):
             with pytest.raises(pamesh.InvalidArgumentError, match="levels must be between 1 and 6"):
                 mesh.subdivide_polar(levels)
-        for levels in (1.0, "1", None):
+        # (None is the library's default level count: see test_defaults.py.)
+        for levels in (1.0, "1"):
             with pytest.raises(TypeError):
                 mesh.subdivide_polar(levels)
         assert_same_state(snapshot(mesh), before, "rejected levels")

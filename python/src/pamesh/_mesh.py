@@ -698,7 +698,7 @@ class Mesh(_OwnedHandle):
 
     # --- auxiliary methods (§5) ---------------------------------------------------------
 
-    def subdivide_polar(self, levels: int = 1) -> None:
+    def subdivide_polar(self, levels: Optional[int] = None) -> None:
         """Polar subdivision, `levels` times (1 to 6): Catmull-Clark on the
         annular regions while every pole keeps its fan, its valence doubled.
         Each level splits a quad into four quads and a fan triangle into two
@@ -710,13 +710,19 @@ class Mesh(_OwnedHandle):
         follow, per level one per edge (in edge order), then one per face
         (in face order). Raises InvalidArgumentError for levels outside
         1..6 and NotPamError for an open or invalid PAM; the mesh and
-        journal are then unchanged. One journal step (a snapshot), so one
-        undo() restores the input bit for bit. Cost O(result)."""
-        levels = operator.index(levels)
-        if not 0 <= levels <= _U32_MAX:
-            # The library's own check names the range; C cannot hold these.
-            raise InvalidArgumentError(f"subdivide_polar: levels must be between 1 and 6, not {levels}")
-        _check(_c.pam_mesh_subdivide_polar(self._h, levels))
+        journal are then unchanged. levels None is the library's default
+        (pam_subdivide_options_init, see pam.h). One journal step (a
+        snapshot), so one undo() restores the input bit for bit. Cost
+        O(result)."""
+        options = _c.pam_subdivide_options()
+        _c.pam_subdivide_options_init(options)
+        if levels is not None:
+            levels = operator.index(levels)
+            if not 0 <= levels <= _U32_MAX:
+                # The library's own check names the range; C cannot hold these.
+                raise InvalidArgumentError(f"subdivide_polar: levels must be between 1 and 6, not {levels}")
+            options.levels = levels
+        _check(_c.pam_mesh_subdivide_polar_with_options(self._h, options))
 
     def simplify(self, target_faces: Optional[int] = None, max_removals: Optional[int] = None,
                  regions: Optional[bool] = None, coregions: Optional[bool] = None) -> int:

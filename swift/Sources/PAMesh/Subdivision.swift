@@ -1,5 +1,5 @@
 // Auxiliary methods (§5) on a mesh: polar subdivision
-// (pam_mesh_subdivide_polar).
+// (pam_mesh_subdivide_polar_with_options).
 import CPAMesh
 
 extension Mesh {
@@ -13,16 +13,23 @@ extension Mesh {
     /// Original vertices keep their ids (and move a little); the new ones
     /// follow, per level one per edge (in edge order), then one per face (in
     /// face order).
+    /// `levels` nil is the library's default (`pam_subdivide_options_init`,
+    /// see pam.h).
     /// - Throws: `.invalidArgument` for `levels` outside 1...6, `.notPAM` for
     ///   an open or invalid PAM; the mesh and journal are then unchanged.
     /// - Complexity: O(result); one journal step (a snapshot), so one
     ///   `undo()` restores the input bit for bit.
-    public func subdividePolar(levels: Int = 1) throws {
-        // Values a uint32_t cannot hold are refused here in the library's words;
-        // 0 and 7 and up reach the library's own check.
-        guard let n = UInt32(exactly: levels) else {
-            throw invalidArgument("subdividePolar: levels must be between 1 and 6, not \(levels)")
+    public func subdividePolar(levels: Int? = nil) throws {
+        var o = pam_subdivide_options()
+        pam_subdivide_options_init(&o)
+        if let levels {
+            // Values a uint32_t cannot hold are refused here in the library's words;
+            // 0 and 7 and up reach the library's own check.
+            guard let n = UInt32(exactly: levels) else {
+                throw invalidArgument("subdividePolar: levels must be between 1 and 6, not \(levels)")
+            }
+            o.levels = n
         }
-        try check(pam_mesh_subdivide_polar(handle, n))
+        try check(pam_mesh_subdivide_polar_with_options(handle, &o))
     }
 }

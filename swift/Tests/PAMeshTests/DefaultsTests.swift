@@ -57,6 +57,17 @@ final class DefaultsTests: XCTestCase {
         XCTAssertNotEqual(implicit == nil, try feature.validate(allowRibBoundaries: o.allow_rib_boundaries == 0) == nil)
     }
 
+    func testSubdivideDefaultsAreTheLibrarys() throws {
+        var o = pam_subdivide_options()
+        pam_subdivide_options_init(&o)
+        let implicit = try Mesh.capsule(), explicit = try Mesh.capsule(), other = try Mesh.capsule()
+        try implicit.subdividePolar()
+        try explicit.subdividePolar(levels: Int(o.levels))
+        try other.subdividePolar(levels: Int(o.levels) + 1)
+        XCTAssertEqual(try MeshState(implicit), try MeshState(explicit))
+        XCTAssertGreaterThan(try other.counts.faces, try implicit.counts.faces)
+    }
+
     func testSimplifyDefaultsAreTheLibrarys() throws {
         var o = pam_simplify_options()
         pam_simplify_options_init(&o)
