@@ -4,11 +4,10 @@
 //     (positions bit for bit, faces, edges and their labels) and the
 //     journal counters exactly as they were;
 //   - an accepted edit leaves a PAM that validates (open PAMs allowed: an
-//     incision opens one), the journal within its budget, and — outside a
-//     group — undo gives back the state before the call and redo the state
-//     after it, bit-identical (when the step was kept: with a small budget
-//     an undo may revert an older step, so then only undo-then-redo is
-//     checked).
+//     incision opens one), the journal within its budget (beyond it only
+//     by the newest undo and next redo step, which are never dropped), and
+//     — outside a group, with a budget above 0 — undo gives back the state
+//     before the call and redo the state after it, bit-identical.
 //
 // Input (little-endian, front to back): u8 fixture selector and two u8
 // parameters, then up to 48 operations of u8 opcode and operands read as
@@ -100,12 +99,13 @@ enum class Kind { Edit, Undo, Redo, Other };
 
 struct Runner {
   pam_mesh* m;
-  bool small_budget = false;
+  int last_op = -1;  // for the failure message
 
   // One operation; returns its status and what kind of call it was.
   pam_status step(Bytes& in, const State& st, Kind& kind) {
     const size_t nv = st.positions.size() / 3, nf = st.sizes.size();
     const std::uint8_t op = in.u8() % 18;
+    last_op = op;
     kind = Kind::Edit;
     switch (op) {
       case 0:
@@ -185,7 +185,6 @@ struct Runner {
       case 13: {
         kind = Kind::Other;
         const std::uint8_t r = in.u8();
-        small_budget = small_budget || r < 128;
         return pam_journal_set_budget(m, r < 128 ? size_t(r) * 512 : size_t(256) << 20);
       }
       case 14: {
@@ -218,10 +217,24 @@ void check_valid(const pam_mesh* m, const char* when) {
     fuzz_fail(std::string("not a PAM ") + when + ": " + pam_last_error_message());
 }
 
+// pam_journal_set_budget: the journal fits its budget, except that the
+// newest undo step and the next redo step are never dropped (0 drops all).
 void check_journal(const State& s, const char* when) {
-  if (s.journal.bytes > s.journal.budget_bytes)
-    fuzz_fail(std::string("journal holds ") + std::to_string(s.journal.bytes) +
-              " bytes over a budget of " + std::to_string(s.journal.budget_bytes) + " " + when);
+  const pam_journal_info& j = s.journal;
+  if (j.group_depth > 0) return;  // an open group's steps are one step to be
+  if (j.budget_bytes == 0 && (j.undo_steps || j.redo_steps))
+    fuzz_fail(std::string("a zero budget keeps steps ") + when);
+  if (j.bytes > j.budget_bytes && (j.undo_steps > 1 || j.redo_steps > 1))
+    fuzz_fail(std::string("journal holds ") + std::to_string(j.bytes) + " bytes in " +
+              std::to_string(j.undo_steps) + " undo and " + std::to_string(j.redo_steps) +
+              " redo steps over a budget of " + std::to_string(j.budget_bytes) + " " + when);
+}
+
+std::string journal_text(const State& s) {
+  const pam_journal_info& j = s.journal;
+  return std::to_string(j.undo_steps) + "/" + std::to_string(j.redo_steps) + "/" +
+         std::to_string(j.bytes) + "/" + std::to_string(j.budget_bytes) + "/" +
+         std::to_string(j.group_depth);
 }
 
 }  // namespace
@@ -234,11 +247,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Kind kind;
     const pam_status s = r.step(in, before, kind);
     State after = fuzz::state_of(r.m);
-    const std::string at = "after operation " + std::to_string(i) + " (" + pam_status_name(s) + ")";
+    const std::string at = "after operation " + std::to_string(i) + " (opcode " +
+                           std::to_string(r.last_op) + ", " + pam_status_name(s) + ": " +
+                           pam_last_error_message() + ")";
     if (s != PAM_OK) {
       if (!*pam_last_error_message()) fuzz_fail("an error without a message " + at);
       if (!after.same_mesh(before)) fuzz_fail("a refused call changed the mesh " + at);
-      if (!after.same_journal(before)) fuzz_fail("a refused call changed the journal " + at);
+      if (!after.same_journal(before))
+        fuzz_fail("a refused call changed the journal (undo/redo/bytes/budget/groups " +
+                  journal_text(before) + " -> " + journal_text(after) + ") " + at);
       continue;
     }
     check_journal(after, at.c_str());
@@ -250,23 +267,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool changed = !after.same_mesh(before) || !after.same_journal(before);
     if (kind == Kind::Edit && changed && after.journal.group_depth == 0 &&
         after.journal.undo_steps > 0) {
-      // Undo must give back the state before the call (when the call's step
-      // is the newest and nothing older was dropped), redo the state after.
+      // Undo must give back the state before the call, redo the state after.
       must(pam_journal_undo(r.m), ("undo " + at).c_str());
       const State undone = fuzz::state_of(r.m);
       check_valid(r.m, ("after undo " + at).c_str());
-      if (!r.small_budget && after.journal.undo_steps == before.journal.undo_steps + 1 &&
-          !undone.same_mesh(before))
+      // The newest step is never dropped by the budget, so it is this call's.
+      if (!undone.same_mesh(before))
         fuzz_fail("undo did not restore the state before the call " + at);
       must(pam_journal_redo(r.m), ("redo " + at).c_str());
       const State redone = fuzz::state_of(r.m);
       if (!redone.same_mesh(after)) fuzz_fail("undo then redo is not exact " + at);
-      if (!redone.same_journal(after))
+      // (While undone, a snapshot step may hold the larger mesh and the
+      // budget may then drop older steps; with the same steps kept, the
+      // counters must come back exactly.)
+      const bool same_steps = redone.journal.undo_steps == after.journal.undo_steps &&
+                              redone.journal.redo_steps == after.journal.redo_steps;
+      if (same_steps && !redone.same_journal(after))
         fuzz_fail("undo then redo changed the journal counters (" +
                   std::to_string(after.journal.bytes) + " -> " +
                   std::to_string(redone.journal.bytes) + " bytes) " + at);
     }
-    before = after;
+    // Undo then redo may have dropped old steps: go on from what is there.
+    before = fuzz::state_of(r.m);
   }
   pam_mesh_destroy(r.m);
   return 0;
