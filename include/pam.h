@@ -602,6 +602,51 @@ PAM_API pam_status pam_mesh_remove_feature(uint32_t* out_pole, pam_mesh* mesh, u
                                            uint32_t vertex_b);
 
 /* ------------------------------------------------------------------ */
+/* The undo journal                                                   */
+/* ------------------------------------------------------------------ */
+
+/* Undo the newest step. PAM_ERR_NOTHING_TO_UNDO when empty,
+ * PAM_ERR_GROUP_STATE inside an open group. Restores bit-identical state. */
+PAM_API pam_status pam_journal_undo(pam_mesh* mesh);
+
+/* Redo the newest undone step. Any new edit clears the redo list. */
+PAM_API pam_status pam_journal_redo(pam_mesh* mesh);
+
+/* Fold every step until the matching end_group into one step named `name`
+ * (may be NULL). Groups nest; only the outermost makes a step. */
+PAM_API pam_status pam_journal_begin_group(pam_mesh* mesh, const char* name);
+
+/* Close the innermost group. PAM_ERR_GROUP_STATE without an open group. An
+ * empty group leaves no step. */
+PAM_API pam_status pam_journal_end_group(pam_mesh* mesh);
+
+typedef struct pam_journal_info {
+    size_t struct_size;
+    size_t undo_steps;
+    size_t redo_steps;
+    size_t bytes;        /* memory held by all steps */
+    size_t budget_bytes; /* oldest steps are dropped beyond this */
+    size_t group_depth;  /* open groups */
+} pam_journal_info;
+PAM_API pam_status pam_journal_get_info(pam_journal_info* out, const pam_mesh* mesh);
+
+/* Set the memory budget; the oldest undo steps, then the redo steps farthest
+ * from the present, are dropped until the journal fits. The newest undo step
+ * and the next redo step are never dropped (so the last change can always be
+ * undone, and bytes may exceed the budget by them); 0 disables undo: every
+ * step is dropped. Open groups count while open. Default 256 MiB. */
+PAM_API pam_status pam_journal_set_budget(pam_mesh* mesh, size_t bytes);
+
+/* Drop every step (undo and redo). Not allowed inside a group. */
+PAM_API pam_status pam_journal_clear(pam_mesh* mesh);
+
+/* The name of the step undo would revert, as a NUL-terminated string in
+ * out_name (capacity bytes); *out_length receives strlen. Query with NULL.
+ * PAM_ERR_NOTHING_TO_UNDO when the journal is empty. */
+PAM_API pam_status pam_journal_get_undo_name(char* out_name, size_t capacity,
+                                             size_t* out_length, const pam_mesh* mesh);
+
+/* ------------------------------------------------------------------ */
 /* Scalar fields for conversion (§4)                                  */
 /* ------------------------------------------------------------------ */
 
@@ -827,6 +872,97 @@ PAM_API pam_status pam_mesh_refit(pam_mesh* mesh, const double* positions, size_
                                   const pam_refit_options* options);
 
 /* ------------------------------------------------------------------ */
+/* The kept source mesh (§5: refit after any edit)                    */
+/* ------------------------------------------------------------------ */
+
+/* A PAM may keep the triangle mesh it was made from, so that it can be
+ * refitted to it after any edit (pam_mesh_refit with no source given).
+ * pam_convert_run and pam_convert_run_file keep their input; pam_mesh_clone
+ * shares it with the copy; pam_mesh_split_component's piece has none. The
+ * source is not part of the mesh's state as the journal sees it: undo and
+ * redo leave it as it is, and it survives every edit, including those
+ * that change the connectivity (pam_mesh_subdivide_polar, pam_mesh_simplify,
+ * pam_mesh_load, ...). */
+
+/* Keep (a copy of) the closed triangle mesh positions double[3*vertex_count],
+ * triangles uint32_t[3*triangle_count] as the mesh's source, replacing any
+ * previous one; both counts 0 (positions and triangles may then be NULL)
+ * removes it. Checked like pam_mesh_refit's source. No journal step.
+ * Errors: PAM_ERR_INVALID_ARGUMENT (NULL mesh or arrays, bad index),
+ * PAM_ERR_INVALID_MESH (open, non-manifold, inconsistently oriented,
+ * degenerate, unused vertex), PAM_ERR_NON_FINITE; the kept source is then
+ * unchanged. Cost O(m log m). */
+PAM_API pam_status pam_mesh_set_source(pam_mesh* mesh, const double* positions, size_t vertex_count,
+                                       const uint32_t* triangles, size_t triangle_count);
+
+/* The kept source's vertex and triangle counts (0, 0 when there is none).
+ * Either out-pointer may be NULL. O(1). */
+PAM_API pam_status pam_mesh_get_source_counts(size_t* out_vertex_count, size_t* out_triangle_count,
+                                              const pam_mesh* mesh);
+
+/* The kept source: positions (3 doubles per vertex, vertex_capacity in
+ * vertices) and triangles (3 indices each, triangle_capacity in triangles),
+ * as pam_triangles_read fills them; either buffer may be NULL (a query).
+ * *out_vertex_count and *out_triangle_count (not NULL) receive the counts
+ * (0, 0 with no source). PAM_ERR_BUFFER_TOO_SMALL (nothing written) when a
+ * given buffer is too small. Cost O(n + m). */
+PAM_API pam_status pam_mesh_get_source(double* out_positions, size_t vertex_capacity,
+                                       size_t* out_vertex_count, uint32_t* out_triangles,
+                                       size_t triangle_capacity, size_t* out_triangle_count,
+                                       const pam_mesh* mesh);
+
+/* ------------------------------------------------------------------ */
+/* Quad export (§5 "Pole Quadrangulation", Figure 10)                 */
+/* ------------------------------------------------------------------ */
+
+typedef struct pam_quad_options {
+    size_t struct_size;
+    uint32_t catmull_clark_levels; /* 0..4; default 1 (from 1 on, no triangle is left) */
+    int limit_positions;           /* put the vertices on the limit surface (levels >= 1); default 0 */
+} pam_quad_options;
+PAM_API void pam_quad_options_init(pam_quad_options* options);
+
+/* A quad mesh made from a PAM, computed once and then read (the PAM is not
+ * referenced: it may change or go away). Added in 0.1. */
+typedef struct pam_quad_mesh pam_quad_mesh;
+
+/* The mesh for tools that dislike poles: every pole's fan of valence >= 5
+ * rebuilt from quads around a short chain of new vertices (at most two
+ * triangles per such pole remain; poles of valence 3 and 4 keep their fans;
+ * original vertices keep their ids, new ones follow), then catmull_clark_levels
+ * uniform Catmull-Clark levels, after which every face is a quad. The mesh
+ * is not changed; *out receives the result (free it with
+ * pam_quad_mesh_destroy). options may be NULL. Errors:
+ * PAM_ERR_INVALID_ARGUMENT (NULL out or mesh, options: levels above 4,
+ * limit with 0 levels), PAM_ERR_NOT_PAM (an open or invalid PAM); *out is
+ * untouched then. Cost O(4^levels * faces), once. */
+PAM_API pam_status pam_quad_mesh_create(pam_quad_mesh** out, const pam_mesh* mesh,
+                                        const pam_quad_options* options);
+
+/* Free a quad mesh. NULL is a no-op. */
+PAM_API void pam_quad_mesh_destroy(pam_quad_mesh* quads);
+
+/* Its vertex, face and index counts; each out-pointer may be NULL. O(1). */
+PAM_API pam_status pam_quad_mesh_get_counts(size_t* out_vertex_count, size_t* out_face_count,
+                                            size_t* out_index_count, const pam_quad_mesh* quads);
+
+/* Its positions (3 doubles per vertex; capacity and *out_count in
+ * vertices), query-then-fill. O(vertices). */
+PAM_API pam_status pam_quad_mesh_get_positions(double* out_positions, size_t capacity,
+                                               size_t* out_count, const pam_quad_mesh* quads);
+
+/* Its faces as sizes and flat indices, as pam_mesh_get_faces. O(indices). */
+PAM_API pam_status pam_quad_mesh_get_faces(uint32_t* out_sizes, size_t face_capacity,
+                                           uint32_t* out_indices, size_t index_capacity,
+                                           size_t* out_face_count, size_t* out_index_count,
+                                           const pam_quad_mesh* quads);
+
+/* Write it as OBJ, PLY or OFF (by extension), like pam_mesh_save (through
+ * `<path>.partial`, so a failure leaves any previous file intact).
+ * PAM_ERR_IO (extension, unwritable path). O(indices). */
+PAM_API pam_status pam_quad_mesh_save(const pam_quad_mesh* quads, const char* path);
+
+/* ------------------------------------------------------------------ */
 /* Files                                                              */
 /* ------------------------------------------------------------------ */
 
@@ -871,91 +1007,6 @@ PAM_API void pam_gltf_options_init(pam_gltf_options* options);
  * rig with another vertex count: nothing is written). */
 PAM_API pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
                                         const pam_gltf_options* options);
-
-/* ------------------------------------------------------------------ */
-/* The undo journal                                                   */
-/* ------------------------------------------------------------------ */
-
-/* Undo the newest step. PAM_ERR_NOTHING_TO_UNDO when empty,
- * PAM_ERR_GROUP_STATE inside an open group. Restores bit-identical state. */
-PAM_API pam_status pam_journal_undo(pam_mesh* mesh);
-
-/* Redo the newest undone step. Any new edit clears the redo list. */
-PAM_API pam_status pam_journal_redo(pam_mesh* mesh);
-
-/* Fold every step until the matching end_group into one step named `name`
- * (may be NULL). Groups nest; only the outermost makes a step. */
-PAM_API pam_status pam_journal_begin_group(pam_mesh* mesh, const char* name);
-
-/* Close the innermost group. PAM_ERR_GROUP_STATE without an open group. An
- * empty group leaves no step. */
-PAM_API pam_status pam_journal_end_group(pam_mesh* mesh);
-
-typedef struct pam_journal_info {
-    size_t struct_size;
-    size_t undo_steps;
-    size_t redo_steps;
-    size_t bytes;        /* memory held by all steps */
-    size_t budget_bytes; /* oldest steps are dropped beyond this */
-    size_t group_depth;  /* open groups */
-} pam_journal_info;
-PAM_API pam_status pam_journal_get_info(pam_journal_info* out, const pam_mesh* mesh);
-
-/* Set the memory budget; the oldest undo steps, then the redo steps farthest
- * from the present, are dropped until the journal fits. The newest undo step
- * and the next redo step are never dropped (so the last change can always be
- * undone, and bytes may exceed the budget by them); 0 disables undo: every
- * step is dropped. Open groups count while open. Default 256 MiB. */
-PAM_API pam_status pam_journal_set_budget(pam_mesh* mesh, size_t bytes);
-
-/* Drop every step (undo and redo). Not allowed inside a group. */
-PAM_API pam_status pam_journal_clear(pam_mesh* mesh);
-
-/* The name of the step undo would revert, as a NUL-terminated string in
- * out_name (capacity bytes); *out_length receives strlen. Query with NULL.
- * PAM_ERR_NOTHING_TO_UNDO when the journal is empty. */
-PAM_API pam_status pam_journal_get_undo_name(char* out_name, size_t capacity,
-                                             size_t* out_length, const pam_mesh* mesh);
-
-/* ------------------------------------------------------------------ */
-/* The kept source mesh (§5: refit after any edit)                    */
-/* ------------------------------------------------------------------ */
-
-/* A PAM may keep the triangle mesh it was made from, so that it can be
- * refitted to it after any edit (pam_mesh_refit with no source given).
- * pam_convert_run and pam_convert_run_file keep their input; pam_mesh_clone
- * shares it with the copy; pam_mesh_split_component's piece has none. The
- * source is not part of the mesh's state as the journal sees it: undo and
- * redo leave it as it is, and it survives every edit, including those
- * that change the connectivity (pam_mesh_subdivide_polar, pam_mesh_simplify,
- * pam_mesh_load, ...). */
-
-/* Keep (a copy of) the closed triangle mesh positions double[3*vertex_count],
- * triangles uint32_t[3*triangle_count] as the mesh's source, replacing any
- * previous one; both counts 0 (positions and triangles may then be NULL)
- * removes it. Checked like pam_mesh_refit's source. No journal step.
- * Errors: PAM_ERR_INVALID_ARGUMENT (NULL mesh or arrays, bad index),
- * PAM_ERR_INVALID_MESH (open, non-manifold, inconsistently oriented,
- * degenerate, unused vertex), PAM_ERR_NON_FINITE; the kept source is then
- * unchanged. Cost O(m log m). */
-PAM_API pam_status pam_mesh_set_source(pam_mesh* mesh, const double* positions, size_t vertex_count,
-                                       const uint32_t* triangles, size_t triangle_count);
-
-/* The kept source's vertex and triangle counts (0, 0 when there is none).
- * Either out-pointer may be NULL. O(1). */
-PAM_API pam_status pam_mesh_get_source_counts(size_t* out_vertex_count, size_t* out_triangle_count,
-                                              const pam_mesh* mesh);
-
-/* The kept source: positions (3 doubles per vertex, vertex_capacity in
- * vertices) and triangles (3 indices each, triangle_capacity in triangles),
- * as pam_triangles_read fills them; either buffer may be NULL (a query).
- * *out_vertex_count and *out_triangle_count (not NULL) receive the counts
- * (0, 0 with no source). PAM_ERR_BUFFER_TOO_SMALL (nothing written) when a
- * given buffer is too small. Cost O(n + m). */
-PAM_API pam_status pam_mesh_get_source(double* out_positions, size_t vertex_capacity,
-                                       size_t* out_vertex_count, uint32_t* out_triangles,
-                                       size_t triangle_capacity, size_t* out_triangle_count,
-                                       const pam_mesh* mesh);
 
 /* ------------------------------------------------------------------ */
 /* Rig: animation skeleton and skin weights (§5)                      */
@@ -1028,57 +1079,6 @@ PAM_API pam_status pam_rig_get_weights(uint32_t* out_joints, double* out_weights
  * nothing is written then. O(V + joints). */
 PAM_API pam_status pam_rig_pose(double* out_positions, size_t capacity, size_t* out_count,
                                 const pam_rig* rig, const double* rotations, size_t joint_count);
-
-/* ------------------------------------------------------------------ */
-/* Quad export (§5 "Pole Quadrangulation", Figure 10)                 */
-/* ------------------------------------------------------------------ */
-
-typedef struct pam_quad_options {
-    size_t struct_size;
-    uint32_t catmull_clark_levels; /* 0..4; default 1 (from 1 on, no triangle is left) */
-    int limit_positions;           /* put the vertices on the limit surface (levels >= 1); default 0 */
-} pam_quad_options;
-PAM_API void pam_quad_options_init(pam_quad_options* options);
-
-/* A quad mesh made from a PAM, computed once and then read (the PAM is not
- * referenced: it may change or go away). Added in 0.1. */
-typedef struct pam_quad_mesh pam_quad_mesh;
-
-/* The mesh for tools that dislike poles: every pole's fan of valence >= 5
- * rebuilt from quads around a short chain of new vertices (at most two
- * triangles per such pole remain; poles of valence 3 and 4 keep their fans;
- * original vertices keep their ids, new ones follow), then catmull_clark_levels
- * uniform Catmull-Clark levels, after which every face is a quad. The mesh
- * is not changed; *out receives the result (free it with
- * pam_quad_mesh_destroy). options may be NULL. Errors:
- * PAM_ERR_INVALID_ARGUMENT (NULL out or mesh, options: levels above 4,
- * limit with 0 levels), PAM_ERR_NOT_PAM (an open or invalid PAM); *out is
- * untouched then. Cost O(4^levels * faces), once. */
-PAM_API pam_status pam_quad_mesh_create(pam_quad_mesh** out, const pam_mesh* mesh,
-                                        const pam_quad_options* options);
-
-/* Free a quad mesh. NULL is a no-op. */
-PAM_API void pam_quad_mesh_destroy(pam_quad_mesh* quads);
-
-/* Its vertex, face and index counts; each out-pointer may be NULL. O(1). */
-PAM_API pam_status pam_quad_mesh_get_counts(size_t* out_vertex_count, size_t* out_face_count,
-                                            size_t* out_index_count, const pam_quad_mesh* quads);
-
-/* Its positions (3 doubles per vertex; capacity and *out_count in
- * vertices), query-then-fill. O(vertices). */
-PAM_API pam_status pam_quad_mesh_get_positions(double* out_positions, size_t capacity,
-                                               size_t* out_count, const pam_quad_mesh* quads);
-
-/* Its faces as sizes and flat indices, as pam_mesh_get_faces. O(indices). */
-PAM_API pam_status pam_quad_mesh_get_faces(uint32_t* out_sizes, size_t face_capacity,
-                                           uint32_t* out_indices, size_t index_capacity,
-                                           size_t* out_face_count, size_t* out_index_count,
-                                           const pam_quad_mesh* quads);
-
-/* Write it as OBJ, PLY or OFF (by extension), like pam_mesh_save (through
- * `<path>.partial`, so a failure leaves any previous file intact).
- * PAM_ERR_IO (extension, unwritable path). O(indices). */
-PAM_API pam_status pam_quad_mesh_save(const pam_quad_mesh* quads, const char* path);
 
 #ifdef __cplusplus
 }
