@@ -523,6 +523,10 @@ PolygonArrays parse_ply(const std::string& path, std::string_view text) {
     if (is_face && face_list < 0)
       fail_read(path, "element 'face' lacks a vertex_indices list");
     if (is_face && !have_vertices) fail_read(path, "element 'face' comes before element 'vertex'");
+    // An element without properties holds no bytes, whatever its count: do
+    // not walk a count of 10^16 items that read nothing (a tiny file would
+    // hang the reader; found by fuzzing).
+    if (e.properties.empty()) continue;
     for (std::uint64_t item = 0; item < e.count; ++item) {
       double point[3] = {0, 0, 0};
       for (std::size_t i = 0; i < e.properties.size(); ++i) {

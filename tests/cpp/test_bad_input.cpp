@@ -132,6 +132,19 @@ TEST(BadInput, PlyFloatListCountOutOfRangeIsRefused) {
   EXPECT_NE(msg.find("bad list length in element 'face' 0"), std::string::npos) << msg;
 }
 
+// Found by fuzzing: an element without properties and a huge count holds no
+// data; the reader used to walk its 10^16 empty items (before the fix this
+// test does not finish).
+TEST(BadInput, PlyElementWithoutPropertiesAndAHugeCountReadsAtOnce) {
+  TempFile f("empty_element.ply",
+             "ply\nformat ascii 1.0\nelement junk 32022222222222220\nelement vertex 3\n"
+             "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+             "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const PolygonArrays a = read_polygons(f.path());
+  EXPECT_EQ(a.positions.size(), 9u);
+  EXPECT_EQ(a.sizes.size(), 1u);
+}
+
 // Defect 6c: a 5,000-character path used to be reported as "no such file";
 // the system's reason (ENAMETOOLONG) is what the user must see, for reading
 // and for writing.
