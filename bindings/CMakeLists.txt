@@ -46,7 +46,8 @@ set_target_properties(pamesh_python PROPERTIES
 target_compile_options(pamesh_python PRIVATE -Wall -Wextra -Werror -Wno-unused-parameter)
 
 # --- the pure-Python files, copied next to the module ------------------------
-file(GLOB PAMESH_PY_SOURCES CONFIGURE_DEPENDS ${PAMESH_PY_SOURCE_DIR}/*.py)
+# py.typed marks the package as typed (PEP 561).
+file(GLOB PAMESH_PY_SOURCES CONFIGURE_DEPENDS ${PAMESH_PY_SOURCE_DIR}/*.py ${PAMESH_PY_SOURCE_DIR}/py.typed)
 set(_pamesh_py_copies)
 foreach(_source IN LISTS PAMESH_PY_SOURCES)
   get_filename_component(_name ${_source} NAME)

@@ -53,7 +53,7 @@ def assert_same_mesh(a, b):
 def test_example_creature_is_a_closed_triangle_mesh_with_its_tips():
     positions, triangles, tips = pamesh.example_creature(legs=3, resolution=24)
     assert positions.dtype == np.float64 and positions.ndim == 2 and positions.shape[1] == 3
-    assert triangles.dtype == np.uint32 and triangles.ndim == 2 and triangles.shape[1] == 3
+    assert triangles.dtype == np.int64 and triangles.ndim == 2 and triangles.shape[1] == 3
     assert tips.shape == (3 + 2, 3) and tips.dtype == np.float64
     assert len(triangles) > 1000 and int(triangles.max()) == len(positions) - 1
     # Closed and consistently oriented: every directed edge once, and its
@@ -240,7 +240,7 @@ def test_given_field_round_trip_reproduces_the_automatic_conversion(creature, au
 def test_auto_constraints_mark_one_root_and_the_other_tips(creature):
     positions, triangles, tips = creature
     vertices, values = pamesh.auto_constraints(positions, triangles)
-    assert vertices.dtype == np.uint32 and values.dtype == np.float64
+    assert vertices.dtype == np.int64 and values.dtype == np.float64
     assert len(vertices) == len(values) == LEGS + 2
     assert len(np.unique(vertices)) == len(vertices)
     assert np.count_nonzero(values == 0.0) == 1 and np.count_nonzero(values == 1.0) == LEGS + 1
@@ -557,6 +557,7 @@ def test_convert_file_reads_an_obj(tmp_path, creature, auto_result):
 
 def test_capi_conversion_mirror(creature):
     positions, triangles, _ = creature
+    triangles = triangles.astype(np.uint32)  # the C mirror takes pam.h's element type
     options = capi.pam_convert_options()
     capi.pam_convert_options_init(options)
     assert options.axis == (0.0, 1.0, 0.0)

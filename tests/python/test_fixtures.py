@@ -121,7 +121,7 @@ def test_derived_structure_is_consistent(name):
         edges, kinds = mesh.edges, mesh.edge_kinds
         assert sizes.shape == (c.faces,) and indices.shape == (int(sizes.sum()),)
         assert edges.shape == (c.edges, 2) and kinds.shape == (c.edges,)
-        assert (edges.dtype, kinds.dtype) == (np.uint32, np.uint8)
+        assert (edges.dtype, kinds.dtype) == (np.int64, np.uint8)
         assert np.count_nonzero(kinds == EdgeKind.RIB) == c.rib_edges
         assert np.count_nonzero(kinds == EdgeKind.SPINE) == c.spine_edges
         assert np.count_nonzero(sizes == 3) == c.triangles
@@ -129,7 +129,7 @@ def test_derived_structure_is_consistent(name):
 
         # Rib loops label exactly the rib edges.
         loops = mesh.edge_rib_loops
-        assert loops.dtype == np.int32 and loops.shape == (c.edges,)
+        assert loops.dtype == np.int64 and loops.shape == (c.edges,)
         assert np.array_equal(loops >= 0, kinds == EdgeKind.RIB)
         assert set(loops[loops >= 0].tolist()) == set(range(c.rib_loops))
 

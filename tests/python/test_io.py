@@ -122,7 +122,7 @@ def test_read_triangles_splits_quads_and_feeds_refit(tmp_path, extension):
     positions, triangles = pamesh.read_triangles(path)
     counts = m.counts
     assert positions.shape == (counts.vertices, 3) and positions.dtype == np.float64
-    assert triangles.shape == (2 * counts.quads + counts.triangles, 3) and triangles.dtype == np.uint32
+    assert triangles.shape == (2 * counts.quads + counts.triangles, 3) and triangles.dtype == np.int64
     np.testing.assert_array_equal(positions, m.positions)
     assert triangles.max() < counts.vertices
     m.refit(positions, triangles)  # a closed, consistently oriented source

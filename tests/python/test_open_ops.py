@@ -62,7 +62,7 @@ def test_branch_is_an_open_pam(rib_loops, spines):
         assert (c.vertices, c.faces, c.poles, c.rib_loops) == (
             rib_loops * spines + 1, rib_loops * spines, 1, rib_loops)
         loops = b.boundary_loops
-        assert len(loops) == 1 and loops[0].dtype == np.uint32
+        assert len(loops) == 1 and loops[0].dtype == np.int64
         assert sorted(loops[0].tolist()) == list(range(spines))
         p = b.positions
         assert np.allclose(p[:spines, 2], 0.0)
@@ -101,7 +101,7 @@ def test_incise_a_path_and_cap_it(n):
         states = [snapshot(m)]
         path = [loop_vertex(8, 1, j) for j in range(n + 1)]
         new = m.incise(path)
-        assert new.dtype == np.uint32
+        assert new.dtype == np.int64
         assert new.tolist() == list(range(before.vertices, before.vertices + n - 1))
         assert_open(m)
         opened = m.counts

@@ -93,7 +93,7 @@ def refine_region_and_check(mesh, face, t, euler):
 
     ids = mesh.refine_region(face, t)
 
-    assert isinstance(ids, np.ndarray) and ids.dtype == np.uint32 and ids.ndim == 1
+    assert isinstance(ids, np.ndarray) and ids.dtype == np.int64 and ids.ndim == 1
     assert np.array_equal(ids, np.arange(counts.vertices, counts.vertices + n))
     assert mesh.validate() is None
     after = mesh.counts
@@ -155,7 +155,7 @@ def refine_coregion_and_check(mesh, face, t, euler):
 
     ids = mesh.refine_coregion(face, t)
 
-    assert isinstance(ids, np.ndarray) and ids.dtype == np.uint32 and ids.ndim == 1
+    assert isinstance(ids, np.ndarray) and ids.dtype == np.int64 and ids.ndim == 1
     assert np.array_equal(ids, np.arange(counts.vertices, counts.vertices + r))
     assert mesh.validate() is None
     after = mesh.counts

@@ -9,7 +9,7 @@ from pam_helpers import FIXTURES, quad_torus
 
 
 def polygons_of(mesh):
-    return mesh.positions, [list(face) for face in mesh.faces]
+    return mesh.positions.copy(), [list(face) for face in mesh.faces]
 
 
 @pytest.mark.parametrize("name", ["capsule", "capsule 6x3", "junction", "junction 1x1"])

@@ -67,7 +67,7 @@ def test_capsule_loops_form_a_path():
         ends = 0
         for loop in range(4):
             adj = m.adjacent_loops(loop)
-            assert adj.dtype == np.uint32
+            assert adj.dtype == np.int64
             expected = [k for k in (loop - 1, loop + 1) if 0 <= k < 4]
             assert adj.tolist() == expected
             ends += len(adj) == 1
@@ -104,7 +104,7 @@ def test_branch_sides_of_a_capsule_loop(loop):
         north, south = m.branch_on_side(a, b), m.branch_on_side(b, a)
         assert isinstance(north, pamesh.Branch)
         for part in (*north, *south):
-            assert part.dtype == np.uint32
+            assert part.dtype == np.int64
             assert np.all(np.diff(part.astype(np.int64)) > 0)
         assert south.nodes.tolist() == list(range(loop)) + [R]
         assert north.nodes.tolist() == list(range(loop + 1, R)) + [R + 1]
@@ -172,7 +172,7 @@ def test_spine_chains_from_the_poles():
         for loop in range(R):
             for start, length in ((0, loop + 2), (north, R - loop + 1)):
                 chain = m.spine_chain(start, loop)
-                assert chain.dtype == np.uint32
+                assert chain.dtype == np.int64
                 assert len(chain) == length
                 assert chain[0] == start and nodes[chain[-1]] == loop
                 assert all(nodes[v] != loop for v in chain[:-1])

@@ -25,7 +25,7 @@ from pam_helpers import assert_same_state, snapshot
 def check_weights(rig):
     joints, weights = rig.weights
     assert joints.shape == weights.shape == (rig.vertex_count, 4)
-    assert joints.dtype == np.uint32 and weights.dtype == np.float64
+    assert joints.dtype == np.int64 and weights.dtype == np.float64
     assert np.all(weights >= 0)
     assert np.all(np.diff(weights, axis=1) <= 0), "weights are not sorted by decreasing weight"
     assert np.allclose(weights.sum(axis=1), 1, atol=1e-6, rtol=0)
@@ -37,7 +37,7 @@ def check_weights(rig):
 
 def check_tree(rig):
     parents = rig.parents
-    assert parents.dtype == np.int32 and parents.shape == (rig.joint_count,)
+    assert parents.dtype == np.int64 and parents.shape == (rig.joint_count,)
     assert parents[0] == -1
     assert np.all(parents[1:] >= 0) and np.all(parents[1:] < np.arange(1, rig.joint_count)), "parents come first"
     return parents

@@ -23,10 +23,15 @@ into a skinned glTF:
     >>> len(rig.leaves)
     6
 
-Arrays go in and out as numpy arrays (positions (n, 3) float64, ids
-uint32). Failures raise subclasses of pamesh.Error carrying the library's
-status code and message. The one-to-one mirror of the C API is
-pamesh.capi.
+Arrays go in and out as numpy arrays (positions (n, 3) float64, ids and
+counts int64, so they never promote to float; any integer dtype is taken on
+input). Array properties are read-only, so ``mesh.positions[0] += 1``
+raises instead of editing a copy; assign ``mesh.positions = p`` instead.
+Meshes pickle (through their arrays and labels), convert to and from
+trimesh (Mesh.to_trimesh, Mesh.from_trimesh, pamesh.convert(trimesh_mesh))
+and draw themselves (Mesh.render, and as a picture in a notebook).
+Failures raise subclasses of pamesh.Error carrying the library's status
+code and message. The one-to-one mirror of the C API is pamesh.capi.
 """
 
 from . import capi

@@ -24,6 +24,7 @@ from ._inputs import (
     PathLike,
     _flag,
     _float_array,
+    _ids,
     _index_array,
     _mesh_arrays,
     _path,
@@ -33,6 +34,7 @@ from ._inputs import (
     _values,
 )
 from ._mesh import Mesh
+from ._progress import stage_progress
 from ._types import ConvertStage, FieldKind
 
 #: The fields of the report dict, in the order of pam_convert_report.
@@ -69,7 +71,7 @@ _FIELD_NAMES = {
 
 
 Constraints = Union[None, Mapping[int, float], Tuple[Any, Any]]
-Progress = Optional[Callable[[str, float], Optional[bool]]]
+Progress = Union[None, bool, Callable[[str, float], Optional[bool]]]
 Field = Union[None, str, FieldKind]
 
 
@@ -77,7 +79,7 @@ Field = Union[None, str, FieldKind]
 
 
 def _constraints(constraints: Constraints) -> Tuple[np.ndarray, np.ndarray]:
-    """Vertex ids (uint32) and values (float64) from a dict {vertex: value}
+    """Vertex ids (uint32, for the C call) and values (float64) from a dict {vertex: value}
     or a pair (vertices, values); a loop constraint is one value given for
     every vertex of the loop."""
     if constraints is None:
@@ -128,7 +130,7 @@ def _progress_adapter(progress: Progress):
     """The mirror's progress(stage: int, fraction) around a callback taking
     the stage's name; a true result cancels, an exception cancels and is
     raised from the conversion call."""
-    if progress is None:
+    if progress is None or progress is False:
         return None
     if not callable(progress):
         raise TypeError(f"progress must be None or callable, not {type(progress).__name__}")
@@ -217,9 +219,25 @@ def _report_dict(report) -> Dict[str, Union[int, float]]:
 # --- conversion -------------------------------------------------------------------
 
 
+def _triangle_mesh(mesh) -> Tuple[Any, Any]:
+    """(positions, triangles) of what convert takes as one argument: a
+    trimesh.Trimesh (or anything with `vertices` and `faces`, e.g. the
+    result of Mesh.to_trimesh) or a (positions, triangles) pair."""
+    if isinstance(mesh, Mesh):
+        raise TypeError("convert takes a triangle mesh; this is already a pamesh.Mesh (a PAM)")
+    if hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
+        return mesh.vertices, mesh.faces
+    if isinstance(mesh, (tuple, list)) and len(mesh) == 2:
+        return mesh[0], mesh[1]
+    raise TypeError(
+        "convert takes (positions, triangles), a (positions, triangles) pair or a "
+        f"trimesh.Trimesh, not {type(mesh).__name__}"
+    )
+
+
 def convert(
     positions,
-    triangles,
+    triangles=None,
     *,
     slices: Optional[int] = None,
     target_edge: Optional[float] = None,
@@ -239,7 +257,10 @@ def convert(
     """Convert a closed triangle mesh into a labelled, validated PAM (§4).
 
     positions: (n, 3) real numbers; triangles: (m, 3) integer vertex
-    indices, counter-clockwise seen from outside. The result has the
+    indices (any integer dtype), counter-clockwise seen from outside.
+    Instead of the two arrays, one argument may be a trimesh.Trimesh (or
+    any object with `vertices` and `faces`) or a (positions, triangles)
+    pair: ``pamesh.convert(trimesh.load("bunny.obj"))``. The result has the
     input's genus and connected parts; its journal is empty.
 
     Options (pam_convert_options; each one None is the library's default,
@@ -260,9 +281,11 @@ def convert(
     "axis" (the coordinate along `axis`) or "given" (`field_values`, one
     per vertex, e.g. from convert_field).
 
-    progress: None or progress(stage_name, fraction) with fraction in
-    [0, 1] and stage names as in ConvertStage; a true result cancels
-    (CancelledError), an exception raised in it cancels and propagates.
+    progress: None; True for a progress bar on stderr (tqdm, one bar per
+    stage, see pamesh.progress_bar); or progress(stage_name, fraction)
+    with fraction in [0, 1] and stage names as in ConvertStage; a true
+    result cancels (CancelledError), an exception raised in it cancels and
+    propagates.
 
     Returns (mesh, report) where report is a dict of every
     pam_convert_report field (REPORT_FIELDS). Raises InvalidMeshError (open
@@ -273,16 +296,20 @@ def convert(
     critical point no level can separate); TypeError and ValueError for
     arrays of the wrong type or shape.
     """
+    if triangles is None:
+        positions, triangles = _triangle_mesh(positions)
     positions, triangles = _mesh_arrays(positions, triangles)
+    bar = stage_progress(progress)
     options = _options(
         slices=slices, target_edge=target_edge, zero_level_samples=zero_level_samples,
         adaptive_sampling=adaptive_sampling, surface_spacing=surface_spacing,
         fit_tolerance=fit_tolerance, fit_rounds=fit_rounds, report_distance=report_distance,
         field=field, constraints=constraints, axis=axis, field_values=field_values,
-        persistence=persistence, progress=progress, vertex_count=positions.shape[0],
+        persistence=persistence, progress=bar.callback, vertex_count=positions.shape[0],
     )
     report = _new_report()
-    status, handle = _c.pam_convert_run(report, positions, triangles, options)
+    with bar:
+        status, handle = _c.pam_convert_run(report, positions, triangles, options)
     _check(status)
     return Mesh._adopt(handle), _report_dict(report)
 
@@ -315,15 +342,17 @@ def convert_file(
             "convert_file cannot take field='given' (the values cannot be checked against the "
             "file's vertex count); read the mesh and call convert"
         )
+    bar = stage_progress(progress)
     options = _options(
         slices=slices, target_edge=target_edge, zero_level_samples=zero_level_samples,
         adaptive_sampling=adaptive_sampling, surface_spacing=surface_spacing,
         fit_tolerance=fit_tolerance, fit_rounds=fit_rounds, report_distance=report_distance,
         field=field, constraints=constraints, axis=axis, field_values=field_values,
-        persistence=persistence, progress=progress,
+        persistence=persistence, progress=bar.callback,
     )
     report = _new_report()
-    status, handle = _c.pam_convert_run_file(report, _path(path), options)
+    with bar:
+        status, handle = _c.pam_convert_run_file(report, _path(path), options)
     _check(status)
     return Mesh._adopt(handle), _report_dict(report)
 
@@ -354,7 +383,7 @@ def convert_field(
 
 def auto_constraints(positions, triangles,
                      persistence: Optional[float] = None) -> Tuple[np.ndarray, np.ndarray]:
-    """The constraints field="auto" uses: (vertices, values), a uint32 and a
+    """The constraints field="auto" uses: (vertices, values), an int64 and a
     float64 array of equal length, 0 at each part's root and 1 at each
     protrusion tip. persistence None or <= 0 means the library's default
     (that of convert). Errors as convert. O(n log n)."""
@@ -372,7 +401,7 @@ def auto_constraints(positions, triangles,
             capacity = count
             continue
         _check(status)
-        return vertices[:count].copy(), values[:count].copy()
+        return _ids(vertices[:count].copy()), values[:count].copy()
 
 
 def example_creature(legs: int = 4, resolution: int = 64) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -380,7 +409,7 @@ def example_creature(legs: int = 4, resolution: int = 64) -> Tuple[np.ndarray, n
     `legs` legs, 0..8) polygonised from an implicit surface at `resolution`
     grid cells along its length (24..2000).
 
-    Returns (positions (n, 3) float64, triangles (m, 3) uint32, tips
+    Returns (positions (n, 3) float64, triangles (m, 3) int64, tips
     (legs + 2, 3) float64: head, tail, feet). InvalidArgumentError for
     options out of range. Cost O(resolution^3), paid twice (query, fill)."""
     legs, resolution = _u32(legs, "legs"), _u32(resolution, "resolution")
@@ -393,15 +422,15 @@ def example_creature(legs: int = 4, resolution: int = 64) -> Tuple[np.ndarray, n
         positions, triangles, tips, legs, resolution
     )
     _check(status)
-    return positions[:vertex_count], triangles[:triangle_count], tips
+    return positions[:vertex_count], _ids(triangles[:triangle_count]), tips
 
 
 def read_triangles(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
     """Read a mesh file (OBJ, PLY or OFF, by extension) as a triangle mesh,
     every polygon split into a fan: (positions (n, 3) float64, triangles
-    (m, 3) uint32), ready for `convert`, `Mesh.refit` or `Mesh.set_source`.
+    (m, 3) int64), ready for `convert`, `Mesh.refit` or `Mesh.set_source`.
     The mesh is not checked here (those calls check it and name the problem).
-    IoError for a missing, unreadable or malformed file or an unknown
+    PamIOError for a missing, unreadable or malformed file or an unknown
     extension. Cost O(file size), paid twice (query, fill)."""
     path = _path(path)
     status, vertex_count, triangle_count = _c.pam_triangles_read(None, None, path)
@@ -410,7 +439,7 @@ def read_triangles(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
     triangles = np.empty((triangle_count, 3), dtype=np.uint32)
     status, vertex_count, triangle_count = _c.pam_triangles_read(positions, triangles, path)
     _check(status)
-    return positions[:vertex_count], triangles[:triangle_count]
+    return positions[:vertex_count], _ids(triangles[:triangle_count])
 
 
 # --- scalar fields ------------------------------------------------------------------

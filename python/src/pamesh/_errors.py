@@ -7,6 +7,7 @@ IndexError, OutOfMemoryError a MemoryError.
 
 from __future__ import annotations
 
+import re
 from typing import Dict, Optional, Type
 
 from . import capi as _c
@@ -153,10 +154,22 @@ def error_class(status: int) -> Type[Error]:
     return _BY_STATUS.get(int(status), Error)
 
 
+# The library's messages start with the C entry point ("pam_mesh_refine_region:
+# face 9 out of range"); a Python user called a method, which the traceback
+# names, so the prefix is dropped.
+_C_PREFIX = re.compile(r"^pam_[a-z0-9_]+: ")
+
+
+def _python_message(message: str) -> str:
+    """A library message without its leading C function name."""
+    return _C_PREFIX.sub("", message, count=1)
+
+
 def _from_status(status: int, violation: Optional[Violation] = None) -> Error:
-    """The exception for a failed call, with the library's message."""
+    """The exception for a failed call, with the library's message (without
+    the C function name it starts with)."""
     cls = error_class(status)
-    error = cls(_c.pam_last_error_message(), violation)
+    error = cls(_python_message(_c.pam_last_error_message()), violation)
     if cls is Error:
         # A code newer than this module: keep the number.
         error.status = int(status)

@@ -195,6 +195,27 @@ def _mesh_arrays(positions, triangles) -> Tuple[np.ndarray, np.ndarray]:
     return _float_array(positions, "positions", 3), _triangles(triangles)
 
 
+# --- outputs -----------------------------------------------------------------------
+
+
+def _ids(array: np.ndarray) -> np.ndarray:
+    """An id or count array as int64, the integer type that mixes with
+    Python ints and with other numpy integers without becoming float64
+    (uint32 + int64 gives float64 under numpy's promotion rules)."""
+    if array.dtype.kind in "iu" and array.dtype != np.int64 and array.dtype.itemsize >= 2:
+        return array.astype(np.int64)
+    return array
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    """What an array property returns: ids as int64 (see _ids), and read-only,
+    so that an in-place edit such as ``mesh.positions[0] += 1``, which could
+    never reach the mesh, raises instead of being silently lost."""
+    array = _ids(array)
+    array.flags.writeable = False
+    return array
+
+
 # --- option structs --------------------------------------------------------------
 
 

@@ -1,6 +1,13 @@
 """pamesh.Mesh: a PAM handle with numpy arrays in and out.
 
-Every array a Mesh returns is a fresh copy the caller owns. Inputs are
+Array properties (positions, face_sizes, poles, ...) return read-only
+arrays, so an in-place edit that could never reach the mesh raises
+(``mesh.positions[0] += 1``: ValueError, assignment destination is
+read-only); assign a whole array or call set_positions instead, or take
+``.copy()`` to edit freely. Ids and counts are int64 whatever the C type,
+so they mix with Python ints without turning into float64; any integer
+dtype is accepted on input. Arrays that methods compute (refine_region's
+new ids, quad_mesh, ...) are ordinary writeable arrays. Inputs are
 converted and checked by _inputs (shapes, element types, index ranges that
 C types cannot hold) so that bad input raises ValueError, TypeError or the
 matching pamesh error and never reaches C malformed. An option given as
@@ -10,12 +17,14 @@ None keeps the library's default (pam_<x>_options_init; see pam.h).
 from __future__ import annotations
 
 import operator
+import os
 from typing import List, Optional, Tuple
 
 import numpy as np
 
 from . import capi as _c
-from ._errors import Error, InvalidArgumentError, OutOfRangeError, _check
+from ._errors import AmbiguousLabellingError, Error, InvalidArgumentError, InvalidMeshError, NotPamError, OutOfRangeError, _check
+from . import _render, _trimesh
 from ._handle import _OwnedHandle, _RigHandle
 from ._inputs import (
     _U32_MAX,
@@ -25,6 +34,8 @@ from ._inputs import (
     _faces_arrays,
     _flag,
     _float_array,
+    _frozen,
+    _ids,
     _index_array,
     _label_options,
     _mesh_arrays,
@@ -61,10 +72,89 @@ class Mesh(_OwnedHandle):
     __slots__ = ("_handle", "__weakref__")
     _destroy = "pam_mesh_destroy"
 
-    def __init__(self) -> None:
-        raise TypeError(
-            "create meshes with Mesh.from_polygons, Mesh.load or a fixture such as pamesh.capsule()"
-        )
+    def __init__(self, positions=None, faces=None, seed: Seed = None) -> None:
+        """Mesh(positions, faces, seed=None) is Mesh.from_polygons(positions,
+        faces, seed); see there. Other constructors: Mesh.from_arrays,
+        Mesh.from_trimesh, Mesh.load, the fixtures (pamesh.capsule(), ...)
+        and pamesh.convert for triangle meshes that are not PAMs."""
+        self._handle = None
+        if positions is None or faces is None:
+            raise TypeError(
+                "Mesh(positions, faces) takes the vertices and faces of a PAM; other meshes come "
+                "from Mesh.load, Mesh.from_trimesh, a fixture such as pamesh.capsule(), or "
+                "pamesh.convert for a triangle mesh"
+            )
+        built = Mesh.from_polygons(positions, faces, seed=seed)
+        self._handle, built._handle = built._handle, None
+
+    # --- trimesh, pickling and pictures ------------------------------------------
+
+    @classmethod
+    def from_trimesh(cls, mesh, seed: Seed = None) -> "Mesh":
+        """The PAM a trimesh.Trimesh holds: quads are rebuilt from the
+        'pam_face' face attribute that to_trimesh writes (so
+        ``Mesh.from_trimesh(m.to_trimesh())`` has m's faces, ids and
+        labels); without it the triangles are taken as they are (a triangle
+        PAM such as the octahedron). An ordinary triangle mesh is not a PAM:
+        NotPamError says so, and pamesh.convert(mesh) makes one from it.
+        Raises as from_polygons; ValueError for a bad 'pam_face' attribute."""
+        positions, sizes, indices = _trimesh.polygons_of(mesh)
+        try:
+            return cls.from_arrays(positions, sizes, indices, seed=seed)
+        except (NotPamError, InvalidMeshError) as error:
+            if (sizes == 3).all():
+                error.message = (f"{error.message}; this triangle mesh is not a PAM: "
+                                 "pamesh.convert(mesh) converts it into one")
+                error.args = (error.message,)
+            raise
+
+    def to_trimesh(self):
+        """This mesh as a trimesh.Trimesh (process=False, so vertex ids are
+        kept): quads split into two triangles along the shorter diagonal,
+        faces in order; face_attributes 'pam_face' (the PAM face of each
+        triangle), 'pam_region' and 'pam_coregion'; vertex_attributes
+        'pam_skeleton_node'; metadata['pam'] with poles, region kinds and
+        the skeleton (nodes, node kinds, arcs). Needs trimesh. O(faces)."""
+        return _trimesh.to_trimesh(self)
+
+    def __reduce__(self):
+        # Pickled through its arrays: positions, faces, one seed edge with
+        # its kind (so the labelling is the same), every edge's kind to check
+        # it, and the kept source. The journal is not pickled.
+        sizes, indices = self._faces_both()
+        edges, kinds = self._edges_both()
+        seed = (int(edges[0, 0]), int(edges[0, 1]), int(kinds[0])) if edges.shape[0] else None
+        state = {
+            "positions": np.array(self.positions),
+            "face_sizes": sizes,
+            "face_indices": indices,
+            "seed": seed,
+            "edges": edges,
+            "edge_kinds": kinds,
+            "source": None if self.source is None else tuple(np.array(a) for a in self.source),
+        }
+        return (_unpickle_mesh, (state,))
+
+    def render(self, path: Optional[PathLike] = None, **options) -> bytes:
+        """A PNG picture of the mesh: faces coloured by region (polar caps
+        paler), rib loops and the line skeleton drawn, poles marked; headless
+        (matplotlib's Agg backend). Writes it to `path` when given and
+        returns the PNG bytes. Options: size=(width, height) in pixels
+        (default (800, 600)), view=(elevation, azimuth) in degrees, skeleton,
+        poles (bools, default True), ribs (draw rib edges over the faces,
+        default False), background (a colour), title.
+        Needs matplotlib. Cost O(faces log faces)."""
+        return _render.render_png(self, path, **options)
+
+    def _repr_png_(self) -> Optional[bytes]:
+        """The notebook picture (a small render); None when closed or when
+        matplotlib is missing, so the text repr is shown instead."""
+        if self._handle is None:
+            return None
+        try:
+            return self.render(size=(480, 360))
+        except ImportError:
+            return None
 
     @classmethod
     def _adopt(cls, handle) -> "Mesh":
@@ -120,11 +210,19 @@ class Mesh(_OwnedHandle):
         """Load an OBJ, PLY or OFF file (by extension) and label it.
 
         Raises PamIOError for a missing or unreadable file, otherwise as
-        from_polygons."""
+        from_polygons; a file that is not a PAM (an ordinary triangle mesh)
+        raises NotPamError whose message points to pamesh.convert_file."""
         options = _label_options(seed)
         violation = _new_violation()
         status, handle = _c.pam_mesh_create_from_file(violation, _path(path), options)
-        _check(status, _violation_of(violation))
+        try:
+            _check(status, _violation_of(violation))
+        except (NotPamError, InvalidMeshError, AmbiguousLabellingError) as error:
+            if status == _c.PAM_ERR_NOT_PAM or status == _c.PAM_ERR_AMBIGUOUS_LABELLING:
+                error.message = (f"{error.message}; '{os.fsdecode(path)}' is not a PAM — to turn a "
+                                 "closed triangle mesh into one, use pamesh.convert_file(path)")
+                error.args = (error.message,)
+            raise
         return cls._adopt(handle)
 
     @classmethod
@@ -235,7 +333,7 @@ class Mesh(_OwnedHandle):
         out = np.empty((count,) + row, dtype=dtype)
         status, count = function(out, handle)
         _check(status)
-        return out[:count]
+        return _frozen(out[:count])
 
     @property
     def counts(self) -> Counts:
@@ -247,8 +345,9 @@ class Mesh(_OwnedHandle):
 
     @property
     def positions(self) -> np.ndarray:
-        """Vertex positions, an (n, 3) float64 copy. Assigning an (n, 3)
-        array moves every vertex (one journal step)."""
+        """Vertex positions, an (n, 3) float64 read-only copy. Assigning an
+        (n, 3) array moves every vertex (one journal step); edit a
+        ``.copy()`` and assign it back."""
         return self._fetch(_c.pam_mesh_get_positions, np.float64, (3,))
 
     @positions.setter
@@ -269,25 +368,25 @@ class Mesh(_OwnedHandle):
 
     @property
     def face_sizes(self) -> np.ndarray:
-        """The corner count (3 or 4) of every face, uint32."""
+        """The corner count (3 or 4) of every face, int64 (read-only)."""
         handle = self._h
         status, faces, _ = _c.pam_mesh_get_faces(None, None, handle)
         _check(status)
         sizes = np.empty(faces, dtype=np.uint32)
         status, faces, _ = _c.pam_mesh_get_faces(sizes, None, handle)
         _check(status)
-        return sizes[:faces]
+        return _frozen(sizes[:faces])
 
     @property
     def face_indices(self) -> np.ndarray:
-        """The vertex indices of all faces, flat and in face order, uint32."""
+        """The vertex indices of all faces, flat and in face order, int64 (read-only)."""
         handle = self._h
         status, _, count = _c.pam_mesh_get_faces(None, None, handle)
         _check(status)
         indices = np.empty(count, dtype=np.uint32)
         status, _, count = _c.pam_mesh_get_faces(None, indices, handle)
         _check(status)
-        return indices[:count]
+        return _frozen(indices[:count])
 
     def _faces_both(self) -> Tuple[np.ndarray, np.ndarray]:
         handle = self._h
@@ -320,13 +419,13 @@ class Mesh(_OwnedHandle):
 
     @property
     def edges(self) -> np.ndarray:
-        """The end vertices of every edge, (m, 2) uint32."""
-        return self._edges_both()[0]
+        """The end vertices of every edge, (m, 2) int64."""
+        return _frozen(self._edges_both()[0])
 
     @property
     def edge_kinds(self) -> np.ndarray:
         """The kind of every edge (EdgeKind values), uint8."""
-        return self._edges_both()[1]
+        return _frozen(self._edges_both()[1])
 
     def edge_kind(self, edge: int) -> EdgeKind:
         """The kind of one edge; OutOfRangeError for a bad id."""
@@ -351,12 +450,12 @@ class Mesh(_OwnedHandle):
 
     @property
     def poles(self) -> np.ndarray:
-        """Pole vertex ids, ascending, uint32."""
+        """Pole vertex ids, ascending, int64."""
         return self._fetch(_c.pam_mesh_get_poles, np.uint32)
 
     @property
     def face_regions(self) -> np.ndarray:
-        """The region id of every face, uint32."""
+        """The region id of every face, int64."""
         return self._fetch(_c.pam_mesh_get_face_regions, np.uint32)
 
     @property
@@ -366,7 +465,7 @@ class Mesh(_OwnedHandle):
 
     @property
     def face_coregions(self) -> np.ndarray:
-        """The co-region id of every face (faces connected across ribs), uint32."""
+        """The co-region id of every face (faces connected across ribs), int64."""
         return self._fetch(_c.pam_mesh_get_face_coregions, np.uint32)
 
     @property
@@ -390,26 +489,26 @@ class Mesh(_OwnedHandle):
     def skeleton_nodes(self) -> np.ndarray:
         """Skeleton node positions (barycentres), (k, 3) float64: rib loops
         first (node i is rib loop i), then poles in ascending vertex order."""
-        return self._nodes_both()[0]
+        return _frozen(self._nodes_both()[0])
 
     @property
     def skeleton_node_kinds(self) -> np.ndarray:
         """The kind of every skeleton node (NodeKind values), uint8."""
-        return self._nodes_both()[1]
+        return _frozen(self._nodes_both()[1])
 
     @property
     def skeleton_arcs(self) -> np.ndarray:
-        """One arc per region joining its two nodes, smaller first, (a, 2) uint32."""
+        """One arc per region joining its two nodes, smaller first, (a, 2) int64."""
         return self._fetch(_c.pam_skeleton_get_arcs, np.uint32, (2,))
 
     @property
     def vertex_nodes(self) -> np.ndarray:
-        """The skeleton node of every vertex, uint32."""
+        """The skeleton node of every vertex, int64."""
         return self._fetch(_c.pam_skeleton_get_vertex_nodes, np.uint32)
 
     def adjacent_loops(self, loop: int) -> np.ndarray:
         """The rib loops joined to rib loop `loop` by a skeleton arc (poles
-        excluded), ascending, uint32. Loop i is skeleton node i. Raises
+        excluded), ascending, int64. Loop i is skeleton node i. Raises
         OutOfRangeError for an id that is not a rib loop. Cost O(arcs)."""
         loop = self._id(loop, "loop")
         return self._fetch(
@@ -420,7 +519,7 @@ class Mesh(_OwnedHandle):
         """The branch on one side of a rib loop: the skeleton nodes reached
         from the face of rib half-edge vertex_a -> vertex_b without crossing
         that edge's loop, with their faces and vertices (a Branch of three
-        ascending uint32 arrays; the loop itself is in none of them). The
+        ascending int64 arrays; the loop itself is in none of them). The
         opposite half-edge gives the other side.
 
         Raises OutOfRangeError (bad ids, vertices not adjacent) and
@@ -433,11 +532,11 @@ class Mesh(_OwnedHandle):
         out = [np.empty(n, dtype=np.uint32) for n in (nodes, faces, vertices)]
         status, nodes, faces, vertices = _c.pam_skeleton_get_branch(*out, handle, a, b)
         _check(status)
-        return Branch(out[0][:nodes], out[1][:faces], out[2][:vertices])
+        return Branch(_frozen(out[0][:nodes]), _frozen(out[1][:faces]), _frozen(out[2][:vertices]))
 
     def spine_chain(self, vertex: int, loop: int) -> np.ndarray:
         """The chain of spine edges from `vertex` to rib loop `loop` along
-        the skeleton's shortest path, as vertex ids (uint32): `vertex`
+        the skeleton's shortest path, as vertex ids (int64): `vertex`
         first, a vertex of the loop last; empty when `vertex` is on the
         loop. Raises OutOfRangeError for bad ids and NotPamError when no
         spine chain leads there (e.g. the loop is in another piece)."""
@@ -493,7 +592,7 @@ class Mesh(_OwnedHandle):
     def _refine(self, function, face, t) -> np.ndarray:
         status, first, count = function(self._h, self._id(face, "face"), _real(t, "t"))
         _check(status)
-        return np.arange(first, first + count, dtype=np.uint32)
+        return np.arange(first, first + count, dtype=np.int64)
 
     def refine_region(self, face: int, t: float = 0.5) -> np.ndarray:
         """Refine the region (polar fan or annular ring) containing `face`
@@ -503,7 +602,7 @@ class Mesh(_OwnedHandle):
         rib loop. The region becomes two; the skeleton gains a node.
 
         Returns the ids of the new vertices (one per face of the region), a
-        uint32 array; they are appended, so existing ids keep their numbers.
+        int64 array; they are appended, so existing ids keep their numbers.
         Raises OutOfRangeError for a bad face, InvalidArgumentError for t
         outside (0, 1) or NaN; the mesh is then unchanged. One journal step;
         cost O(region)."""
@@ -568,7 +667,7 @@ class Mesh(_OwnedHandle):
         whole rib loop: all n vertices are copied and two boundary loops of
         n edges remain (two pieces when the loop separates the model).
 
-        Returns the ids of the copies, a uint32 array; they are appended.
+        Returns the ids of the copies, an int64 array; they are appended.
         Raises InvalidArgumentError naming the bad vertex or edge (a spine,
         not adjacent, repeated, already on a boundary, fewer than two
         vertices) and OutOfRangeError for a bad id; the mesh is then
@@ -576,12 +675,12 @@ class Mesh(_OwnedHandle):
         path = _index_array(path, "path", negative=OutOfRangeError)
         status, first = _c.pam_mesh_incise(self._h, path)
         _check(status)
-        return np.arange(first, self._vertex_count, dtype=np.uint32)
+        return np.arange(first, self._vertex_count, dtype=np.int64)
 
     @property
     def boundary_loops(self) -> List[np.ndarray]:
         """The boundary loops of an open PAM (empty for a closed one): for
-        each loop its vertex ids in order, a uint32 array, walking with the
+        each loop its vertex ids in order, an int64 array, walking with the
         hole on the left; consecutive ids (cyclically) are boundary edges
         in the direction cap_boundary and attach_feature expect."""
         handle = self._h
@@ -592,7 +691,7 @@ class Mesh(_OwnedHandle):
         status, loops, total = _c.pam_mesh_get_boundary_loops(sizes, vertices, handle)
         _check(status)
         ends = np.cumsum(sizes[:loops], dtype=np.int64)
-        return [a.copy() for a in np.split(vertices[:total], ends[:-1])] if loops else []
+        return [_frozen(a.copy()) for a in np.split(vertices[:total], ends[:-1])] if loops else []
 
     def cap_boundary(self, vertex_a: int, vertex_b: int, position=None) -> int:
         """Close the boundary loop through boundary edge vertex_a -> vertex_b
@@ -787,7 +886,7 @@ class Mesh(_OwnedHandle):
     @property
     def source(self) -> Optional[Tuple[np.ndarray, np.ndarray]]:
         """The triangle mesh kept with the PAM for refit() without a source,
-        as (positions (n, 3) float64, triangles (m, 3) uint32), or None.
+        as (positions (n, 3) float64, triangles (m, 3) int64), or None.
         pamesh.convert keeps its input; clone() shares it; undo and redo do
         not change it. Assign (positions, triangles) or None to replace or
         remove it (see set_source)."""
@@ -799,7 +898,7 @@ class Mesh(_OwnedHandle):
         positions = np.empty((vertices, 3), dtype=np.float64)
         corners = np.empty((triangles, 3), dtype=np.uint32)
         _check(_c.pam_mesh_get_source(positions, corners, handle)[0])
-        return positions, corners
+        return _frozen(positions), _frozen(corners)
 
     @source.setter
     def source(self, value) -> None:
@@ -853,8 +952,8 @@ class Mesh(_OwnedHandle):
         (0 to 4) Catmull-Clark levels, after which no triangle is left; with
         `limit` (levels >= 1) the vertices lie on the limit surface.
 
-        Returns (positions (n, 3) float64, face sizes (f,) uint32, flat
-        indices uint32). This mesh is not changed. Raises
+        Returns (positions (n, 3) float64, face sizes (f,) int64, flat
+        indices int64). This mesh is not changed. Raises
         InvalidArgumentError (levels, limit with 0 levels) and NotPamError
         (an open or invalid PAM). levels and limit None are the library's
         defaults (pam_quad_options_init, see pam.h). Cost O(4^levels * faces)."""
@@ -870,7 +969,7 @@ class Mesh(_OwnedHandle):
             _check(_c.pam_quad_mesh_get_faces(sizes, corners, quads)[0])
         finally:
             _c.pam_quad_mesh_destroy(quads)
-        return positions, sizes, corners
+        return positions, _ids(sizes), _ids(corners)
 
     def export_quads(self, path: PathLike, levels: Optional[int] = None, limit: Optional[bool] = None) -> None:
         """Write quad_mesh(levels, limit) as OBJ, PLY or OFF (by extension);
@@ -1009,6 +1108,27 @@ class _Group:
             if exc_type is None:
                 raise
         return False
+
+
+def _unpickle_mesh(state) -> Mesh:
+    """Mesh.__reduce__'s inverse: rebuild and check the labelling."""
+    mesh = Mesh.from_arrays(state["positions"], state["face_sizes"], state["face_indices"],
+                            seed=state["seed"])
+    edges, kinds = mesh._edges_both()
+    if edges.shape[0] != state["edges"].shape[0]:
+        raise NotPamError("the unpickled mesh has another edge count than the pickled one")
+    def by_pair(e, k):
+        e = np.sort(np.asarray(e, dtype=np.int64), axis=1)
+        order = np.lexsort((e[:, 1], e[:, 0]))
+        return e[order], np.asarray(k)[order]
+    e1, k1 = by_pair(edges, kinds)
+    e2, k2 = by_pair(state["edges"], state["edge_kinds"])
+    if not (np.array_equal(e1, e2) and np.array_equal(k1, k2)):
+        raise NotPamError("the pickled rib/spine labels cannot be rebuilt from one seed edge "
+                          "(several ambiguous parts)")
+    if state["source"] is not None:
+        mesh.set_source(*state["source"])
+    return mesh
 
 
 # Module-level spellings of the constructors.

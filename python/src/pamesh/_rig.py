@@ -17,7 +17,7 @@ import numpy as np
 from . import capi as _c
 from ._errors import OutOfRangeError, _check
 from ._handle import _RigHandle
-from ._inputs import _U32_MAX, _real, _u32
+from ._inputs import _U32_MAX, _frozen, _real, _u32
 from ._mesh import Mesh
 
 
@@ -89,21 +89,21 @@ class Rig(_RigHandle):
         """Rest positions of the joints (skeleton node barycentres), (J, 3) float64."""
         out = np.empty((self.joint_count, 3), dtype=np.float64)
         _check(_c.pam_rig_get_joints(out, None, None, self._h)[0])
-        return out
+        return _frozen(out)
 
     @property
     def parents(self) -> np.ndarray:
-        """The parent joint of every joint, -1 for a root, (J,) int32; parents come first."""
+        """The parent joint of every joint, -1 for a root, (J,) int64 (read-only); parents come first."""
         out = np.empty(self.joint_count, dtype=np.int32)
         _check(_c.pam_rig_get_joints(None, out, None, self._h)[0])
-        return out
+        return _frozen(out)
 
     @property
     def nodes(self) -> np.ndarray:
-        """The skeleton node of every joint (Mesh.skeleton_nodes numbering), (J,) uint32."""
+        """The skeleton node of every joint (Mesh.skeleton_nodes numbering), (J,) int64 (read-only)."""
         out = np.empty(self.joint_count, dtype=np.uint32)
         _check(_c.pam_rig_get_joints(None, None, out, self._h)[0])
-        return out
+        return _frozen(out)
 
     @property
     def leaves(self) -> np.ndarray:
@@ -111,18 +111,18 @@ class Rig(_RigHandle):
         parents = self.parents
         has_child = np.zeros(parents.shape[0], dtype=bool)
         has_child[parents[parents >= 0]] = True
-        return np.flatnonzero(~has_child)
+        return _frozen(np.flatnonzero(~has_child))
 
     @property
     def weights(self) -> Tuple[np.ndarray, np.ndarray]:
-        """The skin weights: (joints (V, 4) uint32, weights (V, 4) float64),
+        """The skin weights: (joints (V, 4) int64, weights (V, 4) float64), read-only,
         each row sorted by decreasing weight and summing to 1; unused slots
         hold joint 0 with weight 0."""
         vertices = self.vertex_count
         joints = np.empty((vertices, 4), dtype=np.uint32)
         weights = np.empty((vertices, 4), dtype=np.float64)
         _check(_c.pam_rig_get_weights(joints, weights, self._h)[0])
-        return joints, weights
+        return _frozen(joints), _frozen(weights)
 
     # --- posing ------------------------------------------------------------------
 
