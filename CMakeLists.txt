@@ -178,6 +178,10 @@ if(PAMESH_BUILD_CLI)
   file(GLOB PAMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
   add_executable(pamesh_cli ${PAMESH_CLI_SOURCES})
   target_link_libraries(pamesh_cli PRIVATE pamesh)
+  # `pamesh render` draws with cairo (libcairo2-dev).
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(PAMESH_CAIRO REQUIRED IMPORTED_TARGET cairo)
+  target_link_libraries(pamesh_cli PRIVATE PkgConfig::PAMESH_CAIRO)
   target_compile_options(pamesh_cli PRIVATE ${PAMESH_WARNINGS})
   set_target_properties(pamesh_cli PROPERTIES OUTPUT_NAME pamesh
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin

@@ -18,6 +18,7 @@ std::unique_ptr<Command> make_quads_command();      // quad-only export (§5, Fi
 std::unique_ptr<Command> make_subdivide_command();  // polar subdivision (§5)
 std::unique_ptr<Command> make_simplify_command();   // region/co-region contraction (§5)
 std::unique_ptr<Command> make_refit_command();      // move a PAM onto a mesh (§5)
+std::unique_ptr<Command> make_render_command();     // a PNG picture of a PAM
 std::unique_ptr<Command> make_demo_command();       // the Figure 4 meshes and the creature
 
 using CommandFactory = std::unique_ptr<Command> (*)();

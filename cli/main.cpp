@@ -18,8 +18,9 @@ namespace pamesh::cli {
 
 std::span<const CommandFactory> command_table() {
   static constexpr CommandFactory kCommands[] = {
-      make_convert_command,   make_info_command,     make_rig_command,   make_quads_command,
-      make_subdivide_command, make_simplify_command, make_refit_command, make_demo_command,
+      make_convert_command, make_info_command,      make_rig_command,
+      make_quads_command,   make_subdivide_command, make_simplify_command,
+      make_refit_command,   make_render_command,    make_demo_command,
   };
   return kCommands;
 }

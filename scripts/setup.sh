@@ -9,8 +9,9 @@ BUILD="${PAMESH_BUILD_DIR:-$REPO/build}"
 
 DEB_PACKAGES=(cmake ninja-build g++ pkg-config binutils libeigen3-dev libopenmesh-dev libosd-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev swig libgtest-dev python3-numpy libpam0g
-  abigail-tools)
-PY_PACKAGES=(numpy pytest scikit-build-core pygltflib)
+  abigail-tools libcairo2-dev)
+PY_PACKAGES=(numpy pytest scikit-build-core pygltflib trimesh matplotlib tqdm nbclient nbformat
+  ipykernel)
 
 log() { printf '\033[1m[pamesh]\033[0m %s\n' "$*"; }
 

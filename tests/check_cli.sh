@@ -93,6 +93,7 @@ declare -A with_default=(
   [subdivide]="--levels"
   [simplify]="--faces --removals --no-regions --no-coregions"
   [refit]="--iterations --step --fit-rounds --move-poles"
+  [render]="--width --height --elevation --azimuth --no-skeleton --no-poles"
   [demo]=""
 )
 declare -A without_default=(
@@ -100,7 +101,7 @@ declare -A without_default=(
   [subdivide]="--gltf" [simplify]="--gltf" [refit]="--gltf"
 )
 declare -A help_text
-for cmd in convert info rig quads subdivide simplify refit demo; do
+for cmd in convert info rig quads subdivide simplify refit render demo; do
   run 0 "$cmd" --help || continue
   help_text[$cmd]=$out
   expect "usage: pamesh $cmd"
@@ -125,7 +126,7 @@ for cmd in convert info rig quads subdivide simplify refit demo; do
   run 2 "$cmd" --no-such-option && expect "$cmd: unknown option '--no-such-option'"
 done
 # The overview lists every command with its summary.
-run 0 --help && for cmd in convert info rig quads subdivide simplify refit demo; do
+run 0 --help && for cmd in convert info rig quads subdivide simplify refit render demo; do
   grep -qE "^  $cmd +[a-z]" <<<"$out" || fail "pamesh --help has no summary line for $cmd"
 done
 run 2 help frobnicate && expect "unknown command 'frobnicate'"
