@@ -39,7 +39,7 @@ configure_file(${PROJECT_SOURCE_DIR}/libpam/capi/pamesh.pc.in ${PROJECT_BINARY_D
 install(FILES ${PROJECT_BINARY_DIR}/pamesh.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # The build tree's pamesh.pc (not installed), for SwiftPM (swift/test.sh) and
-# local C builds: absolute paths into this build, an rpath to its lib/, and
+# local C builds: absolute paths into this build (no rpath: SwiftPM refuses it), and
 # both <pam.h> and <pamesh/pam.h>.
 set(PAMESH_BUILD_INCLUDEDIR ${PROJECT_SOURCE_DIR}/include)
 set(PAMESH_BUILD_GENERATED_INCLUDEDIR ${PROJECT_BINARY_DIR}/include)

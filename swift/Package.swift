@@ -1,16 +1,25 @@
-// swift-tools-version:5.9
+// swift-tools-version:6.0
 //
-// The Swift package over pamesh's C ABI (include/pam.h).
+// The Swift package over pamesh's C ABI (include/pam.h). Tools version 6.0:
+// the Swift 6 language mode, with complete concurrency checking.
 //
 // SwiftPM does not drive the CMake build, so CPAMesh is a system library: its
-// compiler and linker flags come from the pkg-config file `pamesh`. The CMake
-// build writes one for its build tree (<build>/pkgconfig/pamesh.pc) and the
-// install step writes one for the installed library; point PKG_CONFIG_PATH at
-// either (swift/test.sh does this for a build tree).
+// compiler and linker flags come from the pkg-config file `pamesh`, which
+// SwiftPM reads itself (no pkg-config program is needed). An install into a
+// standard prefix (/usr/local, /usr) is found without PKG_CONFIG_PATH; a
+// CMake build tree writes <build>/pkgconfig/pamesh.pc (swift/test.sh points
+// PKG_CONFIG_PATH at it). See README.md, "Depending on PAMesh".
+//
+// An app depends on this folder by path with the package name spelt out
+// (SwiftPM names a path dependency after its folder, `swift`, otherwise):
+//
+//     .package(name: "PAMesh", path: "../pamesh/swift"),
+//     ... .product(name: "PAMesh", package: "PAMesh")
 import PackageDescription
 
 let package = Package(
     name: "PAMesh",
+    platforms: [.macOS(.v13), .iOS(.v16)],
     products: [
         .library(name: "PAMesh", targets: ["PAMesh"]),
     ],

@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
-# Runs the Swift package's tests against a CMake build of libpamesh.
+# Runs the Swift package's tests and the demo app against a CMake build of
+# libpamesh.
 #
-#   swift/test.sh [BUILD_DIR]
+#   swift/test.sh [BUILD_DIR] [swift test arguments...]
 #
 # BUILD_DIR is the CMake build folder (absolute, or relative to the current
 # directory); it defaults to build/ at the repository root. The library must
-# be built there already (target `pamesh`). Extra arguments after BUILD_DIR go
-# to `swift test` (e.g. --filter JournalTests). Set SWIFT to choose the swift
-# executable. Exits with swift test's status.
+# be built there already (target `pamesh`). Set SWIFT to choose the swift
+# executable. Steps, each failing the script on an error or on any warning:
+#
+#  1. the package's tests (`swift test`, Swift 6 language mode with complete
+#     concurrency checking) with the build tree's pamesh.pc;
+#  2. the demo app, Examples/SculptDemo, a separate package depending on this
+#     one by path as an app does: built and run on its recorded session; the
+#     glTF it writes is checked;
+#
+# With swift test arguments (e.g. --filter JournalTests) only step 1 runs.
+# SwiftPM's scratch folders are BUILD_DIR/swiftpm and swiftpm-demo, so the
+# source tree stays clean. Exits non-zero on failure.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -37,9 +47,54 @@ if ! command -v "$swift" >/dev/null 2>&1; then
   exit 2
 fi
 
-# CPAMesh takes -I and -L from the build tree's pamesh.pc. SwiftPM drops
-# pkg-config's -Wl,-rpath (it warns "prohibited flag(s)"), so the run-time
-# search path for the test bundle is passed here.
+log() { printf '[swift/test.sh] %s\n' "$*"; }
+
+# Runs a build command, shows its output and fails on any warning (from the
+# compiler or from SwiftPM, e.g. a pkg-config flag it refuses).
+build_without_warnings() {
+  local what="$1"; shift
+  local out
+  out="$(mktemp)"
+  if ! "$@" >"$out" 2>&1; then
+    cat "$out"; rm -f "$out"
+    echo "test.sh: $what failed to build" >&2
+    return 1
+  fi
+  cat "$out"
+  if grep -q "warning:" "$out"; then
+    rm -f "$out"
+    echo "test.sh: $what built with warnings (see above); the package must build without any" >&2
+    return 1
+  fi
+  rm -f "$out"
+}
+
+# 1. The package's tests. CPAMesh takes -I and -L from the build tree's
+# pamesh.pc, which has no rpath (SwiftPM refuses -Wl,-rpath in a .pc), so the
+# run-time search path is passed here.
 export PKG_CONFIG_PATH="$pc${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
+rpath=(-Xlinker -rpath -Xlinker "$lib")
 cd "$here"
-exec "$swift" test -Xlinker -rpath -Xlinker "$lib" "$@"
+log "package tests"
+build_without_warnings "the package and its tests" \
+  "$swift" build --build-tests --scratch-path "$build/swiftpm" "${rpath[@]}"
+"$swift" test --skip-build --scratch-path "$build/swiftpm" "${rpath[@]}" "$@"
+if [ $# -gt 0 ]; then exit 0; fi
+
+# 2. The demo app on its recording.
+demo="$here/Examples/SculptDemo"
+out="$build/swift-demo-output"
+rm -rf "$out" && mkdir -p "$out"
+log "demo app (Examples/SculptDemo) against the shared library"
+build_without_warnings "the demo app" \
+  "$swift" build --package-path "$demo" --scratch-path "$build/swiftpm-demo" "${rpath[@]}"
+demo_bin="$("$swift" build --package-path "$demo" --scratch-path "$build/swiftpm-demo" "${rpath[@]}" --show-bin-path)/SculptDemo"
+check_glb() {
+  local file="$1"
+  [ -s "$file" ] || { echo "test.sh: $file was not written" >&2; return 1; }
+  [ "$(head -c 4 "$file")" = "glTF" ] || { echo "test.sh: $file is not a binary glTF" >&2; return 1; }
+}
+"$demo_bin" "$demo/Recordings/creature-session.json" "$out/creature-session.glb"
+check_glb "$out/creature-session.glb"
+
+log "all Swift checks passed"

@@ -2,17 +2,20 @@
 // pam_convert_run, pam_convert_run_file, pam_field_compute, pam_field_find_constraints,
 // pam_example_create_creature, pam_field_compute_harmonic and pam_field_compute_coordinate.
 import CPAMesh
+import Foundation
 
 /// The stages a conversion reports progress for, in order
 /// (`pam_convert_stage`). `embed`, `front` and `dual` repeat for each
 /// connected part and each refit round.
-public enum ConvertStage: Int, Sendable, CaseIterable {
+public enum ConvertStage: Int, Sendable, CaseIterable, CustomStringConvertible {
     case field = 0
     case embed = 1
     case front = 2
     case dual = 3
     case validate = 4
     case report = 5
+
+    public var description: String { ["field", "embed", "front", "dual", "validate", "report"][rawValue] }
 }
 
 /// The scalar field that drives a conversion (`pam_field_kind` with the data
@@ -24,22 +27,24 @@ public enum ScalarField: Sendable, Equatable {
     case automatic
     /// Harmonic, fixed to `values[i]` at `vertices[i]`; a loop constraint is
     /// one value given to every vertex of the loop.
-    case harmonic(vertices: [UInt32], values: [Double])
+    case harmonic(vertices: [Int], values: [Double])
     /// The coordinate along `axis` (finite, non-zero).
     case coordinate(axis: SIMD3<Double>)
     /// One finite value per vertex, e.g. from `Mesh.convertField` edited.
     case given([Double])
 
     /// Harmonic from a vertex -> value map (ordered by vertex id).
-    public static func harmonic(_ constraints: [UInt32: Double]) -> ScalarField {
+    public static func harmonic(_ constraints: [Int: Double]) -> ScalarField {
         let sorted = constraints.sorted { $0.key < $1.key }
         return .harmonic(vertices: sorted.map(\.key), values: sorted.map(\.value))
     }
 }
 
 /// How a triangle mesh is converted (`pam_convert_options`). The defaults
-/// are the library's (`pam_convert_options_init`).
-public struct ConvertOptions {
+/// are the library's (`pam_convert_options_init`). Progress and
+/// cancellation are not options: the `async` calls take a `progress`
+/// handler and stop when their task is cancelled.
+public struct ConvertOptions: Sendable, Equatable {
     /// Levels over each part's range of the field (2...100000).
     public var slices: Int
     /// > 0: the edge length along level curves; 0: square quads.
@@ -62,10 +67,6 @@ public struct ConvertOptions {
     /// `.automatic`: how far a tip must protrude, as a fraction of the
     /// longest geodesic distance.
     public var persistence: Double
-    /// Called with each stage and a fraction in [0, 1] on the converting
-    /// thread; returning true cancels the conversion (it then throws
-    /// `.cancelled` and creates nothing).
-    public var progress: ((ConvertStage, Double) -> Bool)?
 
     /// The library's defaults, so the Swift ones never drift from them.
     @usableFromInline static var cDefaults: pam_convert_options {
@@ -83,8 +84,7 @@ public struct ConvertOptions {
                 fitRounds: Int = Int(ConvertOptions.cDefaults.fit_rounds),
                 reportDistance: Bool = ConvertOptions.cDefaults.report_distance != 0,
                 field: ScalarField = .automatic,
-                persistence: Double = ConvertOptions.cDefaults.persistence,
-                progress: ((ConvertStage, Double) -> Bool)? = nil) {
+                persistence: Double = ConvertOptions.cDefaults.persistence) {
         self.slices = slices
         self.targetEdge = targetEdge
         self.zeroLevelSamples = zeroLevelSamples
@@ -95,12 +95,11 @@ public struct ConvertOptions {
         self.reportDistance = reportDistance
         self.field = field
         self.persistence = persistence
-        self.progress = progress
     }
 }
 
 /// What a conversion did (`pam_convert_report`).
-public struct ConvertReport: Hashable, Sendable {
+public struct ConvertReport: Hashable, Sendable, CustomStringConvertible {
     public var trianglesIn = 0, components = 0, genus = 0
     /// Levels used; of them, added at critical points or where the PAM strayed.
     public var levels = 0, insertedLevels = 0
@@ -114,6 +113,11 @@ public struct ConvertReport: Hashable, Sendable {
 
     public init() {}
 
+    public var description: String {
+        "\(trianglesIn) triangles -> \(faces) faces (\(quads) quads, \(triangles) triangles), \(poles) poles, "
+            + "\(regions) regions, \(levels) levels; distance max \(maxDistance), rms \(rmsDistance) of the diagonal"
+    }
+
     init(_ r: pam_convert_report) {
         trianglesIn = Int(r.triangles_in); components = Int(r.components); genus = Int(r.genus)
         levels = Int(r.levels); insertedLevels = Int(r.inserted_levels)
@@ -124,26 +128,11 @@ public struct ConvertReport: Hashable, Sendable {
     }
 }
 
-/// The closure behind `progress_user`: the C callback has no context but
-/// this pointer, so the closure travels boxed (Unmanaged, unretained: the
-/// box outlives the call through withExtendedLifetime).
-private final class ProgressBox {
-    let body: (ConvertStage, Double) -> Bool
-    init(_ body: @escaping (ConvertStage, Double) -> Bool) { self.body = body }
-}
-
-/// The pam_progress_fn for every conversion with a Swift closure. A stage
-/// newer than this package is not passed on (the conversion continues).
-private let progressTrampoline: pam_progress_fn = { stage, fraction, user in
-    guard let user, let known = ConvertStage(rawValue: Int(stage.rawValue)) else { return 0 }
-    let box = Unmanaged<ProgressBox>.fromOpaque(user).takeUnretainedValue()
-    return box.body(known, fraction) ? 1 : 0
-}
-
 /// Calls `body` with the C options for `options`, every pointer in them
 /// valid for the call. `vertexCount` bounds a given field (nil: unknown,
 /// as for a file, where a given field is refused).
 private func withCOptions<R>(_ options: ConvertOptions, vertexCount: Int?, _ what: String,
+                             progress hook: ProgressHook<pam_progress_fn>?,
                              _ body: (UnsafePointer<pam_convert_options>) throws -> R) throws -> R {
     var o = pam_convert_options()
     pam_convert_options_init(&o)
@@ -165,7 +154,7 @@ private func withCOptions<R>(_ options: ConvertOptions, vertexCount: Int?, _ wha
             throw invalidArgument("\(what): \(v.count) constraint vertices but \(w.count) values")
         }
         o.field = PAM_FIELD_HARMONIC
-        vertices = v
+        vertices = try cids(v, "constraint vertex")
         values = w
     case let .coordinate(axis):
         o.field = PAM_FIELD_COORDINATE
@@ -182,31 +171,28 @@ private func withCOptions<R>(_ options: ConvertOptions, vertexCount: Int?, _ wha
         o.field = PAM_FIELD_GIVEN
         given = f
     }
-    let box = options.progress.map(ProgressBox.init)
-    return try withExtendedLifetime(box) {
-        if let box {
-            o.progress = progressTrampoline
-            o.progress_user = Unmanaged.passUnretained(box).toOpaque()
-        }
-        return try vertices.withUnsafeBufferPointer { v in
-            try values.withUnsafeBufferPointer { w in
-                try given.withUnsafeBufferPointer { g in
-                    o.constraint_vertices = v.baseAddress
-                    o.constraint_values = w.baseAddress
-                    o.constraint_count = v.count
-                    o.field_values = g.baseAddress
-                    return try body(&o)
-                }
+    o.progress = hook?.callback
+    o.progress_user = hook?.user
+    return try vertices.withUnsafeBufferPointer { v in
+        try values.withUnsafeBufferPointer { w in
+            try given.withUnsafeBufferPointer { g in
+                o.constraint_vertices = v.baseAddress
+                o.constraint_values = w.baseAddress
+                o.constraint_count = v.count
+                o.field_values = g.baseAddress
+                o.field_value_count = g.count
+                return try body(&o)
             }
         }
     }
 }
 
-/// Flat triangle indices, checked to be whole triangles.
-private func checkTriangles(_ triangles: [UInt32], _ what: String) throws {
+/// Flat triangle indices, checked to be whole triangles, as the C API's ids.
+private func cTriangles(_ triangles: [Int], _ what: String) throws -> [UInt32] {
     guard triangles.count % 3 == 0 else {
         throw invalidArgument("\(what): \(triangles.count) triangle indices are not a multiple of 3")
     }
+    return try cids(triangles, "\(what): triangle vertex")
 }
 
 private func flatPositions(_ positions: [Double], _ what: String) throws {
@@ -219,43 +205,63 @@ extension Mesh {
     // MARK: - Triangle mesh -> PAM conversion (§4)
 
     /// Converts a closed triangle mesh into a new, labelled and validated PAM
-    /// with the input's genus and parts (its journal starts empty).
+    /// with the input's genus and parts (its journal starts empty; it keeps
+    /// the input as its source, see `source()`).
+    ///
+    /// The work runs on the calling task (call it from a background task to
+    /// keep the main actor free; the returned `Mesh` is `Sendable`), reports
+    /// every stage to `progress` and stops when the task is cancelled: the
+    /// library is asked to stop within about 20 ms of work, nothing is
+    /// created and `CancellationError` is thrown.
     ///
     /// - Parameters:
     ///   - positions: the vertices.
     ///   - triangles: three vertex ids per triangle, counter-clockwise seen
     ///     from outside.
+    ///   - progress: receives each stage with its fraction in [0, 1].
     /// - Returns: the PAM and what was done.
-    /// - Throws: `.invalidMesh` (open boundary, non-manifold edge or vertex,
-    ///   inconsistent orientation, degenerate or duplicate face, unused
-    ///   vertex), `.nonFinite`, `.invalidArgument` (array sizes, bad index,
-    ///   conflicting or missing constraints, a field constant on a part,
-    ///   options), `.cancelled`, `.conversionFailed` (a degenerate critical
-    ///   point no level can separate).
+    /// - Throws: `CancellationError`; `PAMError` with `.invalidMesh` (open
+    ///   boundary, non-manifold edge or vertex, inconsistent orientation,
+    ///   degenerate or duplicate face, unused vertex), `.nonFinite`,
+    ///   `.invalidArgument` (array sizes, bad index, conflicting or missing
+    ///   constraints, a field constant on a part, options),
+    ///   `.conversionFailed` (a degenerate critical point no level can
+    ///   separate).
     /// - Complexity: O(m log m + output) for m triangles.
-    public static func convert(positions: [SIMD3<Double>], triangles: [UInt32],
-                               options: ConvertOptions = ConvertOptions()) throws
+    public static func convert(positions: [SIMD3<Double>], triangles: [Int],
+                               options: ConvertOptions = ConvertOptions(),
+                               progress: ProgressHandler? = nil) async throws
         -> (mesh: Mesh, report: ConvertReport) {
-        try convert(positions: flatten(positions), triangles: triangles, options: options)
+        try convertFlat(flatten(positions), triangles: triangles, options: options, progress: progress)
     }
 
-    /// `convert(positions:triangles:options:)` with positions as x, y, z
-    /// triples in one array.
-    public static func convert(positions: [Double], triangles: [UInt32],
-                               options: ConvertOptions = ConvertOptions()) throws
+    /// `convert(positions:triangles:options:progress:)` with positions as
+    /// x, y, z triples in one array.
+    public static func convert(flatPositions positions: [Double], triangles: [Int],
+                               options: ConvertOptions = ConvertOptions(),
+                               progress: ProgressHandler? = nil) async throws
         -> (mesh: Mesh, report: ConvertReport) {
+        guard positions.count % 3 == 0 else {
+            throw invalidArgument("convert: \(positions.count) coordinates are not a multiple of 3")
+        }
+        return try convertFlat(positions, triangles: triangles, options: options, progress: progress)
+    }
+
+    private static func convertFlat(_ positions: [Double], triangles: [Int], options: ConvertOptions,
+                                    progress: ProgressHandler?) throws -> (mesh: Mesh, report: ConvertReport) {
         let what = "convert"
-        try flatPositions(positions, what)
-        try checkTriangles(triangles, what)
+        let t = try cTriangles(triangles, what)
         let vertexCount = positions.count / 3
         var report = pam_convert_report()
         report.struct_size = MemoryLayout<pam_convert_report>.size
         var out: OpaquePointer?
-        try withCOptions(options, vertexCount: vertexCount, what) { o in
-            try positions.withUnsafeBufferPointer { p in
-                try triangles.withUnsafeBufferPointer { t in
-                    try check(pam_convert_run(&out, &report, p.baseAddress, vertexCount,
-                                              t.baseAddress, t.count / 3, o))
+        try cancellable(progress, stages: true) { hook, _ in
+            try withCOptions(options, vertexCount: vertexCount, what, progress: hook) { o in
+                try positions.withUnsafeBufferPointer { p in
+                    try t.withUnsafeBufferPointer { tp in
+                        try check(pam_convert_run(&out, &report, p.baseAddress, vertexCount,
+                                                  tp.baseAddress, tp.count / 3, o))
+                    }
                 }
             }
         }
@@ -263,38 +269,44 @@ extension Mesh {
     }
 
     /// Converts the triangle mesh in an OBJ, PLY or OFF file (faces must be
-    /// triangles), as `convert(positions:triangles:options:)`.
+    /// triangles), as `convert(positions:triangles:options:progress:)`.
     /// - Throws: `.io` for a missing or unreadable file; `.invalidArgument`
     ///   for a `.given` field (its length cannot be checked against the
-    ///   file); otherwise as `convert(positions:triangles:options:)`.
-    public static func convert(contentsOf path: String,
-                               options: ConvertOptions = ConvertOptions()) throws
+    ///   file); otherwise as `convert(positions:triangles:options:progress:)`.
+    public static func convert(contentsOf url: URL, options: ConvertOptions = ConvertOptions(),
+                               progress: ProgressHandler? = nil) async throws
         -> (mesh: Mesh, report: ConvertReport) {
+        let path = try filePath(url)
         var report = pam_convert_report()
         report.struct_size = MemoryLayout<pam_convert_report>.size
         var out: OpaquePointer?
-        try withCOptions(options, vertexCount: nil, "convert(contentsOf:)") { o in
-            try check(pam_convert_run_file(&out, &report, path, o))
+        try cancellable(progress, stages: true) { hook, _ in
+            try withCOptions(options, vertexCount: nil, "convert(contentsOf:)", progress: hook) { o in
+                try check(pam_convert_run_file(&out, &report, path, o))
+            }
         }
         return (try adopt(out), ConvertReport(report))
     }
 
     /// The per-vertex field `convert` would use with `options.field` (and
     /// `persistence`), to inspect or edit and pass back as `.given`.
-    /// Errors as `convert`; costs a field solve.
-    public static func convertField(positions: [SIMD3<Double>], triangles: [UInt32],
-                                    options: ConvertOptions = ConvertOptions()) throws -> [Double] {
+    /// Errors, progress and cancellation as `convert`; costs a field solve.
+    public static func convertField(positions: [SIMD3<Double>], triangles: [Int],
+                                    options: ConvertOptions = ConvertOptions(),
+                                    progress: ProgressHandler? = nil) async throws -> [Double] {
         let what = "convertField"
-        try checkTriangles(triangles, what)
+        let t = try cTriangles(triangles, what)
         let flat = flatten(positions)
         var values = [Double](repeating: 0, count: positions.count)
         var count = 0
-        try withCOptions(options, vertexCount: positions.count, what) { o in
-            try flat.withUnsafeBufferPointer { p in
-                try triangles.withUnsafeBufferPointer { t in
-                    try values.withUnsafeMutableBufferPointer { out in
-                        try check(pam_field_compute(out.baseAddress, out.count, &count, p.baseAddress,
-                                                    positions.count, t.baseAddress, t.count / 3, o))
+        try cancellable(progress, stages: true) { hook, _ in
+            try withCOptions(options, vertexCount: positions.count, what, progress: hook) { o in
+                try flat.withUnsafeBufferPointer { p in
+                    try t.withUnsafeBufferPointer { tp in
+                        try values.withUnsafeMutableBufferPointer { out in
+                            try check(pam_field_compute(out.baseAddress, out.count, &count, p.baseAddress,
+                                                        positions.count, tp.baseAddress, tp.count / 3, o))
+                        }
                     }
                 }
             }
@@ -303,28 +315,30 @@ extension Mesh {
     }
 
     /// The constraints `.automatic` uses: one vertex per protrusion tip
-    /// (value 1) and one root per part (value 0). `persistence` <= 0 means
-    /// the library's default. Errors as `convert`. O(n log n).
-    public static func autoConstraints(positions: [SIMD3<Double>], triangles: [UInt32],
-                                       persistence: Double = 0) throws -> (vertices: [UInt32], values: [Double]) {
-        try checkTriangles(triangles, "autoConstraints")
+    /// (value 1) and one root per part (value 0). `persistence` nil is the
+    /// library's default. Errors as `convert`. O(n log n).
+    public static func autoConstraints(positions: [SIMD3<Double>], triangles: [Int],
+                                       persistence: Double? = nil) throws -> (vertices: [Int], values: [Double]) {
+        let t = try cTriangles(triangles, "autoConstraints")
         let flat = flatten(positions)
         // Each constraint names a distinct vertex, so n entries suffice.
         var vertices = [UInt32](repeating: 0, count: positions.count)
         var values = [Double](repeating: 0, count: positions.count)
         var count = 0
-        try flat.withUnsafeBufferPointer { p in
-            try triangles.withUnsafeBufferPointer { t in
+        // pam.h: persistence <= 0 means the library's default.
+        let p = persistence ?? 0
+        try flat.withUnsafeBufferPointer { pp in
+            try t.withUnsafeBufferPointer { tp in
                 try vertices.withUnsafeMutableBufferPointer { v in
                     try values.withUnsafeMutableBufferPointer { w in
                         try check(pam_field_find_constraints(v.baseAddress, w.baseAddress, v.count, &count,
-                                                               p.baseAddress, positions.count, t.baseAddress,
-                                                               t.count / 3, persistence))
+                                                             pp.baseAddress, positions.count, tp.baseAddress,
+                                                             tp.count / 3, p))
                     }
                 }
             }
         }
-        return (Array(vertices.prefix(count)), Array(values.prefix(count)))
+        return (ints(Array(vertices.prefix(count))), Array(values.prefix(count)))
     }
 
     /// The built-in example: a branching creature (body, head, tail and
@@ -335,7 +349,7 @@ extension Mesh {
     /// - Throws: `.invalidArgument` for options out of range.
     /// - Complexity: O(resolution³), paid twice (query, then fill).
     public static func exampleCreature(legs: Int = 4, resolution: Int = 64) throws
-        -> (positions: [SIMD3<Double>], triangles: [UInt32], tips: [SIMD3<Double>]) {
+        -> (positions: [SIMD3<Double>], triangles: [Int], tips: [SIMD3<Double>]) {
         let l = try uint32(legs, "legs")
         let r = try uint32(resolution, "resolution")
         var vertexCount = 0, triangleCount = 0
@@ -355,7 +369,7 @@ extension Mesh {
         guard 3 * vertexCount == positions.count, 3 * triangleCount == triangles.count else {
             throw PAMError(status: .internalError, message: "the creature changed between query and fill")
         }
-        return (unflatten(positions), triangles, unflatten(tips))
+        return (unflatten(positions), ints(triangles), unflatten(tips))
     }
 
     // MARK: - Scalar fields (§4)
@@ -366,10 +380,11 @@ extension Mesh {
     /// - Throws: `.invalidArgument` (bad index, a zero-length edge, no
     ///   constraints or one value only, a vertex given two values, a part
     ///   without a constraint, lengths that differ), `.nonFinite`.
-    public static func harmonicField(positions: [SIMD3<Double>], triangles: [UInt32],
-                                     vertices: [UInt32], values: [Double]) throws -> [Double] {
+    public static func harmonicField(positions: [SIMD3<Double>], triangles: [Int],
+                                     vertices constraintVertices: [Int], values: [Double]) throws -> [Double] {
         let what = "harmonicField"
-        try checkTriangles(triangles, what)
+        let triangles = try cTriangles(triangles, what)
+        let vertices = try cids(constraintVertices, "constraint vertex")
         guard vertices.count == values.count else {
             throw invalidArgument("\(what): \(vertices.count) constraint vertices but \(values.count) values")
         }

@@ -39,7 +39,7 @@ public enum PAMStatus: Int32, Sendable, CaseIterable, CustomStringConvertible {
 
 /// Mirrors `pam_rule`: the rule of Definition 1 (or a §3 consequence) that a
 /// mesh breaks.
-public enum PAMRule: Int32, Sendable, CaseIterable {
+public enum PAMRule: Int32, Sendable, CaseIterable, CustomStringConvertible {
     case none = 0
     case faceDegree = 1
     case degenerateFace = 2
@@ -56,15 +56,30 @@ public enum PAMRule: Int32, Sendable, CaseIterable {
     case empty = 13
     /// A rule newer than this package; `Violation.ruleCode` keeps the number.
     case unknown = -1
+
+    /// The C constant's name, e.g. "PAM_RULE_QUAD_NOT_IN_RING".
+    public var description: String {
+        String(cString: pam_rule_name(pam_rule(rawValue: numericCast(rawValue))))
+    }
 }
 
 /// Mirrors `pam_element`: what `Violation.ids` name.
-public enum PAMElement: Int32, Sendable, CaseIterable {
+public enum PAMElement: Int32, Sendable, CaseIterable, CustomStringConvertible {
     case none = 0
     case vertex = 1
     case edge = 2
     case face = 3
     case unknown = -1
+
+    public var description: String {
+        switch self {
+        case .none: return "none"
+        case .vertex: return "vertex"
+        case .edge: return "edge"
+        case .face: return "face"
+        case .unknown: return "unknown element"
+        }
+    }
 }
 
 /// The first broken rule that validation found (`pam_violation`).
@@ -75,10 +90,10 @@ public struct Violation: Equatable, Sendable, CustomStringConvertible {
     public var element: PAMElement
     /// One or two element ids (the C record's -1 placeholders are dropped).
     /// For meshes built from arrays they are input vertex/face indices.
-    public var ids: [Int64]
+    public var ids: [Int]
     public var message: String
 
-    public init(rule: PAMRule, ruleCode: Int32, element: PAMElement, ids: [Int64], message: String) {
+    public init(rule: PAMRule, ruleCode: Int32, element: PAMElement, ids: [Int], message: String) {
         self.rule = rule
         self.ruleCode = ruleCode
         self.element = element
@@ -93,7 +108,7 @@ public struct Violation: Equatable, Sendable, CustomStringConvertible {
         rule = PAMRule(rawValue: code) ?? .unknown
         ruleCode = code
         element = PAMElement(rawValue: Int32(truncatingIfNeeded: v.element.rawValue)) ?? .unknown
-        ids = [v.ids.0, v.ids.1].filter { $0 >= 0 }
+        ids = [v.ids.0, v.ids.1].filter { $0 >= 0 }.map { Int($0) }
         message = withUnsafeBytes(of: v.message) { raw in
             // The library NUL-terminates; stop at the buffer's end regardless.
             let bytes = raw.prefix { $0 != 0 }
@@ -113,7 +128,8 @@ public struct Violation: Equatable, Sendable, CustomStringConvertible {
 
 /// The error every fallible call throws: the status, the library's message
 /// for the failed call (`pam_last_error_message`) and, when a mesh broke a
-/// rule, the violation.
+/// rule, the violation. (The long `async` calls also throw
+/// `CancellationError` when their task is cancelled.)
 public struct PAMError: Error, Sendable, CustomStringConvertible {
     public var status: PAMStatus
     /// The raw `pam_status` number, meaningful even when `status` is `.unknown`.
@@ -163,6 +179,26 @@ func uint32(_ value: Int, _ name: String) throws -> UInt32 {
         throw invalidArgument("\(name) = \(value) is outside 0...\(UInt32.max)")
     }
     return v
+}
+
+/// An element id of the Swift surface (`Int`) as the C API's `uint32_t`.
+/// Negative ids and ids a `uint32_t` cannot hold are refused here with
+/// `.outOfRange`, as the library refuses ids past the end.
+func cid(_ id: Int, _ what: String) throws -> UInt32 {
+    guard let v = UInt32(exactly: id) else {
+        throw PAMError(status: .outOfRange, message: "\(what) \(id) is not an element id")
+    }
+    return v
+}
+
+/// `cid` for every id of a list.
+func cids(_ ids: [Int], _ what: String) throws -> [UInt32] {
+    try ids.map { try cid($0, what) }
+}
+
+/// Ids from the library as `Int`s.
+func ints(_ ids: [UInt32]) -> [Int] {
+    ids.map { Int($0) }
 }
 
 // Option defaults are defined once, in libpam: an argument left nil keeps

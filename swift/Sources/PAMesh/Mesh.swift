@@ -2,26 +2,43 @@
 // and the undo journal. Every call maps to one pam.h call (or a query-then-fill
 // pair) and throws PAMError when the library reports a failure.
 import CPAMesh
+import Foundation
 
 /// A Polar-Annular Mesh with its derived structure (regions, rib loops,
 /// skeleton) and its undo journal.
 ///
-/// A `Mesh` owns one library handle, freed when the object is released. Like
-/// the handle, one mesh may be used by one thread at a time; distinct meshes
-/// are independent. Element ids are the dense indices `0..<n` of the current
-/// mesh. Each successful edit appends one undo step; a failed edit changes
-/// nothing.
-public final class Mesh {
-    /// The `pam_mesh*`; never nil, owned by this object.
-    let handle: OpaquePointer
+/// A `Mesh` owns one library handle, freed when the object is released. It
+/// is `Sendable`: every call holds the mesh's own lock, so a mesh made on a
+/// background task can be handed to the main actor, and calls from several
+/// tasks on one mesh run one after another (distinct meshes run in
+/// parallel). Element ids are the dense indices `0..<n` of the current mesh,
+/// as `Int`. Each successful edit appends one undo step; a failed edit
+/// changes nothing.
+public final class Mesh: @unchecked Sendable {
+    /// The `pam_mesh*`; never nil, owned by this object. Reached only
+    /// through `withHandle`.
+    private let handle: OpaquePointer
+    /// Serialises every use of `handle`.
+    let lock = HandleLock()
 
     /// Adopts a handle the library just created (also used by the conversion calls).
     init(handle: OpaquePointer) {
         self.handle = handle
+        Mesh.instances.add(1)
+    }
+
+    /// How many `Mesh` objects (library handles) are alive: the tests' leak check.
+    static let instances = InstanceCounter()
+
+    /// Runs `body` with the `pam_mesh*` while holding this mesh's lock: the
+    /// one way code in this module reaches the handle.
+    func withHandle<R>(_ body: (OpaquePointer) throws -> R) rethrows -> R {
+        try lock.run { try body(handle) }
     }
 
     deinit {
         pam_mesh_destroy(handle)
+        Mesh.instances.add(-1)
     }
 
     /// The library version loaded at run time, e.g. "0.1.0".
@@ -51,7 +68,7 @@ public final class Mesh {
     ///   `violation` naming input indices, `.ambiguousLabelling` when a seed
     ///   is needed, `.nonFinite` for NaN/infinite coordinates.
     /// - Complexity: O(n log n) in the number of face corners.
-    public convenience init(positions: [SIMD3<Double>], faces: [[UInt32]], seed: LabelSeed? = nil) throws {
+    public convenience init(positions: [SIMD3<Double>], faces: [[Int]], seed: LabelSeed? = nil) throws {
         let flat = flatten(positions)
         var sizes = [UInt32]()
         sizes.reserveCapacity(faces.count)
@@ -59,7 +76,7 @@ public final class Mesh {
         indices.reserveCapacity(faces.count * 4)
         for face in faces {
             sizes.append(try uint32(face.count, "face size"))
-            indices.append(contentsOf: face)
+            for v in face { indices.append(try cid(v, "face vertex")) }
         }
         var options = LabelSeed.options(seed)
         var violation = pam_violation()
@@ -85,7 +102,8 @@ public final class Mesh {
     /// Loads an OBJ, PLY or OFF file (chosen by extension) and labels it.
     /// - Throws: `PAMError` with `.io` for a missing or unreadable file,
     ///   otherwise as `init(positions:faces:seed:)`.
-    public convenience init(contentsOf path: String, seed: LabelSeed? = nil) throws {
+    public convenience init(contentsOf url: URL, seed: LabelSeed? = nil) throws {
+        let path = try filePath(url)
         var options = LabelSeed.options(seed)
         var violation = pam_violation()
         pam_violation_init(&violation)
@@ -100,7 +118,9 @@ public final class Mesh {
 
     /// A deep copy of positions, connectivity and labels, with an empty journal.
     public func clone() throws -> Mesh {
-        Mesh(handle: try Mesh.create { pam_mesh_clone($0, handle) })
+        try withHandle { handle in
+            Mesh(handle: try Mesh.create { pam_mesh_clone($0, handle) })
+        }
     }
 
     /// The capsule of Figure 4b: `ribLoops` rib loops of `spines` vertices
@@ -185,25 +205,26 @@ public final class Mesh {
     /// a topology change.
     public var counts: Counts {
         get throws {
-            var c = pam_counts()
-            c.struct_size = MemoryLayout<pam_counts>.size
-            try check(pam_mesh_get_counts(&c, handle))
-            return Counts(c)
+            try withHandle { handle in
+                var c = pam_counts()
+                c.struct_size = MemoryLayout<pam_counts>.size
+                try check(pam_mesh_get_counts(&c, handle))
+                return Counts(c)
+            }
         }
     }
 
-    /// Vertex positions, indexed by vertex id. O(vertices).
-    public var positions: [SIMD3<Double>] {
-        get throws {
-            let flat = try fetch(width: 3, 0.0) { pam_mesh_get_positions($0, $1, $2, handle) }
-            return unflatten(flat)
+    /// A copy of the vertex positions, indexed by vertex id. O(vertices).
+    public func positions() throws -> [SIMD3<Double>] {
+        try withHandle { handle in
+            unflatten(try fetch(width: 3, 0.0) { pam_mesh_get_positions($0, $1, $2, handle) })
         }
     }
 
-    /// Faces as vertex-id lists (3 or 4 ids, counter-clockwise seen from
+    /// The faces as vertex-id lists (3 or 4 ids, counter-clockwise seen from
     /// outside), indexed by face id. O(faces).
-    public var faces: [[UInt32]] {
-        get throws {
+    public func faces() throws -> [[Int]] {
+        try withHandle { handle in
             var faceCount = 0
             var indexCount = 0
             try check(pam_mesh_get_faces(nil, 0, nil, 0, &faceCount, &indexCount, handle))
@@ -217,111 +238,119 @@ public final class Mesh {
                     }
                 }
             }
-            var result = [[UInt32]]()
-            result.reserveCapacity(faceCount)
-            var start = 0
-            for size in sizes {
-                let end = start + Int(size)
-                guard end <= indices.count else {
-                    throw PAMError(status: .internalError, message: "face sizes exceed the index list")
-                }
-                result.append(Array(indices[start..<end]))
-                start = end
-            }
-            return result
+            return try split(indices, sizes: sizes)
         }
     }
 
-    /// Edges by their end vertices, indexed by edge id.
-    public var edges: [Edge] {
-        get throws {
+    /// The edges by their end vertices, indexed by edge id. O(edges).
+    public func edges() throws -> [Edge] {
+        try withHandle { handle in
             let flat = try fetch(width: 2, UInt32(0)) { pam_mesh_get_edges($0, nil, $1, $2, handle) }
-            return stride(from: 0, to: flat.count, by: 2).map { Edge(flat[$0], flat[$0 + 1]) }
+            return stride(from: 0, to: flat.count, by: 2).map { Edge(Int(flat[$0]), Int(flat[$0 + 1])) }
         }
     }
 
-    /// The rib/spine label of every edge, indexed by edge id.
-    public var edgeKinds: [EdgeKind] {
-        get throws {
+    /// The rib/spine label of every edge, indexed by edge id. O(edges).
+    public func edgeKinds() throws -> [EdgeKind] {
+        try withHandle { handle in
             let raw = try fetch(width: 1, UInt8(0)) { pam_mesh_get_edges(nil, $0, $1, $2, handle) }
             return try raw.map { try decode(EdgeKind.self, $0) }
         }
     }
 
     /// The label of one edge. Throws `.outOfRange` for a bad id.
-    public func edgeKind(_ edge: UInt32) throws -> EdgeKind {
-        var kind = pam_edge_kind(rawValue: 0)
-        try check(pam_mesh_get_edge_kind(&kind, handle, edge))
-        return try decode(EdgeKind.self, UInt8(truncatingIfNeeded: kind.rawValue))
+    public func kind(ofEdge edge: Int) throws -> EdgeKind {
+        let e = try cid(edge, "edge")
+        return try withHandle { handle in
+            var kind = pam_edge_kind(rawValue: 0)
+            try check(pam_mesh_get_edge_kind(&kind, handle, e))
+            return try decode(EdgeKind.self, UInt8(truncatingIfNeeded: kind.rawValue))
+        }
     }
 
-    /// The id of the edge joining two vertices. Throws `.outOfRange` if an id
-    /// is bad or the vertices are not adjacent. O(valence).
-    public func findEdge(_ a: UInt32, _ b: UInt32) throws -> UInt32 {
-        var edge: UInt32 = 0
-        try check(pam_mesh_find_edge(&edge, handle, a, b))
-        return edge
+    /// The id of the edge joining two vertices, or nil when they are not
+    /// adjacent. Throws `.outOfRange` for a vertex id that does not exist.
+    /// O(valence).
+    public func edge(between a: Int, and b: Int) throws -> Int? {
+        let (ca, cb) = (try cid(a, "vertex"), try cid(b, "vertex"))
+        return try withHandle { handle in
+            let vertices = try counts.vertices
+            for (id, raw) in [(a, ca), (b, cb)] where Int(raw) >= vertices {
+                throw PAMError(status: .outOfRange, message: "vertex \(id) is not a vertex id (\(vertices) vertices)")
+            }
+            var edge: UInt32 = 0
+            let status = pam_mesh_find_edge(&edge, handle, ca, cb)
+            if Int32(truncatingIfNeeded: status.rawValue) == PAMStatus.outOfRange.rawValue { return nil }
+            try check(status)
+            return Int(edge)
+        }
     }
 
-    /// Pole vertex ids, ascending.
-    public var poles: [UInt32] {
-        get throws { try fetch(width: 1, UInt32(0)) { pam_mesh_get_poles($0, $1, $2, handle) } }
+    /// The pole vertex ids, ascending.
+    public func poles() throws -> [Int] {
+        try withHandle { handle in ints(try fetch(width: 1, UInt32(0)) { pam_mesh_get_poles($0, $1, $2, handle) }) }
     }
 
-    /// The region id of every face.
-    public var faceRegions: [UInt32] {
-        get throws { try fetch(width: 1, UInt32(0)) { pam_mesh_get_face_regions($0, $1, $2, handle) } }
+    /// The region id of every face. O(faces).
+    public func faceRegions() throws -> [Int] {
+        try withHandle { handle in
+            ints(try fetch(width: 1, UInt32(0)) { pam_mesh_get_face_regions($0, $1, $2, handle) })
+        }
     }
 
     /// The kind of every region, indexed by region id.
-    public var regionKinds: [RegionKind] {
-        get throws {
+    public func regionKinds() throws -> [RegionKind] {
+        try withHandle { handle in
             let raw = try fetch(width: 1, UInt8(0)) { pam_mesh_get_region_kinds($0, $1, $2, handle) }
             return try raw.map { try decode(RegionKind.self, $0) }
         }
     }
 
-    /// The co-region id of every face (faces connected across rib edges).
-    public var faceCoregions: [UInt32] {
-        get throws { try fetch(width: 1, UInt32(0)) { pam_mesh_get_face_coregions($0, $1, $2, handle) } }
+    /// The co-region id of every face (faces connected across rib edges). O(faces).
+    public func faceCoregions() throws -> [Int] {
+        try withHandle { handle in
+            ints(try fetch(width: 1, UInt32(0)) { pam_mesh_get_face_coregions($0, $1, $2, handle) })
+        }
     }
 
-    /// The rib loop of every edge; -1 for spine edges.
-    public var edgeRibLoops: [Int32] {
-        get throws { try fetch(width: 1, Int32(0)) { pam_mesh_get_edge_rib_loops($0, $1, $2, handle) } }
+    /// The rib loop of every edge; nil for spine edges. O(edges).
+    public func edgeRibLoops() throws -> [Int?] {
+        try withHandle { handle in
+            try fetch(width: 1, Int32(0)) { pam_mesh_get_edge_rib_loops($0, $1, $2, handle) }
+                .map { $0 < 0 ? nil : Int($0) }
+        }
     }
 
     // MARK: - The line skeleton
 
-    /// Skeleton node positions (barycentres of their vertices): rib loops
+    /// The skeleton node positions (barycentres of their vertices): rib loops
     /// first (node i is rib loop i), then poles in ascending vertex order.
-    public var skeletonNodes: [SIMD3<Double>] {
-        get throws {
-            let flat = try fetch(width: 3, 0.0) { pam_skeleton_get_nodes($0, nil, $1, $2, handle) }
-            return unflatten(flat)
+    public func skeletonNodes() throws -> [SIMD3<Double>] {
+        try withHandle { handle in
+            unflatten(try fetch(width: 3, 0.0) { pam_skeleton_get_nodes($0, nil, $1, $2, handle) })
         }
     }
 
     /// The kind of every skeleton node.
-    public var skeletonNodeKinds: [NodeKind] {
-        get throws {
+    public func skeletonNodeKinds() throws -> [NodeKind] {
+        try withHandle { handle in
             let raw = try fetch(width: 1, UInt8(0)) { pam_skeleton_get_nodes(nil, $0, $1, $2, handle) }
             return try raw.map { try decode(NodeKind.self, $0) }
         }
     }
 
-    /// Skeleton arcs, one per region (arc i is region i).
-    public var skeletonArcs: [SkeletonArc] {
-        get throws {
+    /// The skeleton arcs, one per region (arc i is region i).
+    public func skeletonArcs() throws -> [SkeletonArc] {
+        try withHandle { handle in
             let flat = try fetch(width: 2, UInt32(0)) { pam_skeleton_get_arcs($0, $1, $2, handle) }
-            return stride(from: 0, to: flat.count, by: 2).map { SkeletonArc(flat[$0], flat[$0 + 1]) }
+            return stride(from: 0, to: flat.count, by: 2).map { SkeletonArc(Int(flat[$0]), Int(flat[$0 + 1])) }
         }
     }
 
-    /// The skeleton node of every vertex.
-    public var vertexNodes: [UInt32] {
-        get throws {
-            try fetch(width: 1, UInt32(0)) { pam_skeleton_get_vertex_nodes($0, $1, $2, handle) }
+    /// The skeleton node of every vertex. O(vertices).
+    public func vertexNodes() throws -> [Int] {
+        try withHandle { handle in
+            ints(try fetch(width: 1, UInt32(0)) { pam_skeleton_get_vertex_nodes($0, $1, $2, handle) })
         }
     }
 
@@ -329,39 +358,45 @@ public final class Mesh {
     /// excluded), ascending. Loop i is skeleton node i.
     /// - Throws: `.outOfRange` for an id that is not a rib loop.
     /// - Complexity: O(arcs).
-    public func adjacentLoops(_ loop: UInt32) throws -> [UInt32] {
-        try fetch(width: 1, UInt32(0)) { pam_skeleton_get_adjacent_loops($0, $1, $2, handle, loop) }
+    public func loops(adjacentTo loop: Int) throws -> [Int] {
+        let l = try cid(loop, "rib loop")
+        return try withHandle { handle in
+            ints(try fetch(width: 1, UInt32(0)) { pam_skeleton_get_adjacent_loops($0, $1, $2, handle, l) })
+        }
     }
 
     /// The branch on one side of a rib loop: the skeleton nodes reached from
-    /// the face of rib half-edge `a -> b` without crossing that edge's loop,
-    /// with their faces and vertices (the loop itself excluded). The
-    /// opposite half-edge `b -> a` gives the other side.
+    /// the face of rib half-edge `from -> to` without crossing that edge's
+    /// loop, with their faces and vertices (the loop itself excluded). The
+    /// opposite half-edge `to -> from` gives the other side.
     /// - Throws: `.outOfRange` (bad ids, vertices not adjacent),
     ///   `.invalidArgument` (a spine edge, or a boundary half-edge, which has
     ///   no face).
     /// - Complexity: O(n).
-    public func branchOnSide(a: UInt32, b: UInt32) throws -> SkeletonBranch {
-        var nodes = 0, faces = 0, vertices = 0
-        try check(pam_skeleton_get_branch(nil, 0, nil, 0, nil, 0, &nodes, &faces, &vertices, handle, a, b))
-        var n = [UInt32](repeating: 0, count: nodes)
-        var f = [UInt32](repeating: 0, count: faces)
-        var v = [UInt32](repeating: 0, count: vertices)
-        let want = (nodes, faces, vertices)
-        // Empty arrays pass NULL with capacity 0: a pure query for that part.
-        try n.withUnsafeMutableBufferPointer { np in
-            try f.withUnsafeMutableBufferPointer { fp in
-                try v.withUnsafeMutableBufferPointer { vp in
-                    try check(pam_skeleton_get_branch(np.baseAddress, np.count, fp.baseAddress, fp.count,
-                                                      vp.baseAddress, vp.count, &nodes, &faces, &vertices,
-                                                      handle, a, b))
+    public func branch(from a: Int, to b: Int) throws -> SkeletonBranch {
+        let (ca, cb) = (try cid(a, "vertex"), try cid(b, "vertex"))
+        return try withHandle { handle in
+            var nodes = 0, faces = 0, vertices = 0
+            try check(pam_skeleton_get_branch(nil, 0, nil, 0, nil, 0, &nodes, &faces, &vertices, handle, ca, cb))
+            var n = [UInt32](repeating: 0, count: nodes)
+            var f = [UInt32](repeating: 0, count: faces)
+            var v = [UInt32](repeating: 0, count: vertices)
+            let want = (nodes, faces, vertices)
+            // Empty arrays pass NULL with capacity 0: a pure query for that part.
+            try n.withUnsafeMutableBufferPointer { np in
+                try f.withUnsafeMutableBufferPointer { fp in
+                    try v.withUnsafeMutableBufferPointer { vp in
+                        try check(pam_skeleton_get_branch(np.baseAddress, np.count, fp.baseAddress, fp.count,
+                                                          vp.baseAddress, vp.count, &nodes, &faces, &vertices,
+                                                          handle, ca, cb))
+                    }
                 }
             }
+            guard want == (nodes, faces, vertices) else {
+                throw PAMError(status: .internalError, message: "branch counts changed between query and fill")
+            }
+            return SkeletonBranch(nodes: ints(n), faces: ints(f), vertices: ints(v))
         }
-        guard want == (nodes, faces, vertices) else {
-            throw PAMError(status: .internalError, message: "branch counts changed between query and fill")
-        }
-        return SkeletonBranch(nodes: n, faces: f, vertices: v)
     }
 
     /// The chain of spine edges from `vertex` to rib loop `loop` along the
@@ -369,19 +404,24 @@ public final class Mesh {
     /// the loop last; empty when `vertex` is on the loop.
     /// - Throws: `.outOfRange` for bad ids, `.notPAM` when no spine chain
     ///   leads there (e.g. the loop is in another piece).
-    public func spineChain(from vertex: UInt32, toLoop loop: UInt32) throws -> [UInt32] {
-        try fetch(width: 1, UInt32(0)) { pam_skeleton_get_spine_chain($0, $1, $2, handle, vertex, loop) }
+    public func spineChain(from vertex: Int, toLoop loop: Int) throws -> [Int] {
+        let (v, l) = (try cid(vertex, "vertex"), try cid(loop, "rib loop"))
+        return try withHandle { handle in
+            ints(try fetch(width: 1, UInt32(0)) { pam_skeleton_get_spine_chain($0, $1, $2, handle, v, l) })
+        }
     }
 
-    /// The rib loop whose barycentre (`skeletonNodes[loop]`) is nearest `point`.
+    /// The rib loop whose barycentre (`skeletonNodes()[loop]`) is nearest `point`.
     /// - Throws: `.nonFinite` for a NaN or infinite coordinate, `.notPAM`
     ///   when the mesh has no rib loop.
     /// - Complexity: O(vertices).
-    public func nearestLoop(to point: SIMD3<Double>) throws -> UInt32 {
-        var loop: UInt32 = 0
-        let p = [point.x, point.y, point.z]
-        try p.withUnsafeBufferPointer { try check(pam_skeleton_find_nearest_loop(&loop, handle, $0.baseAddress)) }
-        return loop
+    public func nearestLoop(to point: SIMD3<Double>) throws -> Int {
+        try withHandle { handle in
+            var loop: UInt32 = 0
+            let p = [point.x, point.y, point.z]
+            try p.withUnsafeBufferPointer { try check(pam_skeleton_find_nearest_loop(&loop, handle, $0.baseAddress)) }
+            return Int(loop)
+        }
     }
 
     // MARK: - Validation
@@ -389,7 +429,7 @@ public final class Mesh {
     /// Checks every rule of Definition 1 and its §3 consequences.
     /// - Parameters:
     ///   - checkPositions: NaN/infinite coordinates count as violations.
-    ///   - allowRibBoundaries: accept an open PAM (after `incise(path:)`, or
+    ///   - allowRibBoundaries: accept an open PAM (after `incise(along:)`, or
     ///     a `branch`): boundary loops of rib edges and nothing else open.
     ///     Without it an open mesh reports `.openBoundary`.
     ///   Either left nil is the library's default (`pam_validate_options_init`,
@@ -398,26 +438,27 @@ public final class Mesh {
     /// - Throws: `PAMError` only when the check itself fails.
     /// - Complexity: O(n).
     public func validate(checkPositions: Bool? = nil, allowRibBoundaries: Bool? = nil) throws -> Violation? {
-        var options = pam_validate_options()
-        pam_validate_options_init(&options)
-        options.check_positions = flag(checkPositions, default: options.check_positions)
-        options.allow_rib_boundaries = flag(allowRibBoundaries, default: options.allow_rib_boundaries)
-        var v = pam_violation()
-        pam_violation_init(&v)
-        let status = pam_mesh_validate(&v, handle, &options)
-        let code = Int32(truncatingIfNeeded: status.rawValue)
-        if code == PAMStatus.ok.rawValue { return nil }
-        if code == PAMStatus.notPAM.rawValue {
-            // The record always names a rule on NOT_PAM; fall back to the
-            // message so a violation is never lost.
-            let message = String(cString: pam_last_error_message())
-            return Violation(v) ?? Violation(rule: .unknown, ruleCode: -1, element: .none, ids: [],
-                                             message: message)
+        try withHandle { handle in
+            var options = pam_validate_options()
+            pam_validate_options_init(&options)
+            options.check_positions = flag(checkPositions, default: options.check_positions)
+            options.allow_rib_boundaries = flag(allowRibBoundaries, default: options.allow_rib_boundaries)
+            var v = pam_violation()
+            pam_violation_init(&v)
+            let status = pam_mesh_validate(&v, handle, &options)
+            let code = Int32(truncatingIfNeeded: status.rawValue)
+            if code == PAMStatus.ok.rawValue { return nil }
+            if code == PAMStatus.notPAM.rawValue {
+                // The record always names a rule on NOT_PAM; fall back to the
+                // message so a violation is never lost.
+                let message = String(cString: pam_last_error_message())
+                return Violation(v) ?? Violation(rule: .unknown, ruleCode: -1, element: .none, ids: [],
+                                                 message: message)
+            }
+            try check(status)
+            return nil
         }
-        try check(status)
-        return nil
     }
-
     // MARK: - Editing (journaled)
 
     /// Moves every vertex: `positions[i]` becomes vertex i's position.
@@ -427,49 +468,47 @@ public final class Mesh {
     /// - Complexity: O(vertices); one journal step.
     public func setPositions(_ positions: [SIMD3<Double>]) throws {
         let flat = flatten(positions)
-        try withNonNull(flat) { p in
-            try check(pam_mesh_set_positions(handle, nil, positions.count, p))
-        }
-    }
-
-    /// Moves the vertices `ids[k]` to `positions[k]`.
-    /// - Throws: `.invalidArgument` when the arrays' lengths differ,
-    ///   `.outOfRange` for a bad id, `.nonFinite` for NaN/infinite
-    ///   coordinates; the mesh is then unchanged.
-    /// - Complexity: O(ids.count); one journal step.
-    public func setPositions(ids: [UInt32], _ positions: [SIMD3<Double>]) throws {
-        guard ids.count == positions.count else {
-            throw invalidArgument("setPositions: \(ids.count) ids but \(positions.count) positions")
-        }
-        let flat = flatten(positions)
-        try withNonNull(ids) { i in
+        try withHandle { handle in
             try withNonNull(flat) { p in
-                try check(pam_mesh_set_positions(handle, i, ids.count, p))
+                try check(pam_mesh_set_positions(handle, nil, positions.count, p))
             }
         }
     }
 
-    /// Applies the affine map p' = A p + t given as a row-major 4×4 matrix
-    /// (16 numbers) whose last row is 0 0 0 1, with A invertible.
-    /// - Throws: `.invalidArgument` for a wrong size, last row or singular A;
-    ///   the mesh is then unchanged.
-    /// - Complexity: O(vertices); one journal step.
-    public func transform(_ matrix: [Double]) throws {
-        guard matrix.count == 16 else {
-            throw invalidArgument("transform: the matrix has \(matrix.count) entries, not 16")
+    /// Moves vertex `vertices[k]` to `positions[k]` for every k.
+    /// - Throws: `.invalidArgument` when the arrays' lengths differ,
+    ///   `.outOfRange` for a bad id, `.nonFinite` for NaN/infinite
+    ///   coordinates; the mesh is then unchanged.
+    /// - Complexity: O(vertices.count); one journal step.
+    public func setPositions(_ positions: [SIMD3<Double>], ofVertices vertices: [Int]) throws {
+        guard vertices.count == positions.count else {
+            throw invalidArgument("setPositions: \(vertices.count) vertices but \(positions.count) positions")
         }
-        try matrix.withUnsafeBufferPointer { m in
-            try check(pam_mesh_transform(handle, m.baseAddress!))
+        let ids = try cids(vertices, "vertex")
+        let flat = flatten(positions)
+        try withHandle { handle in
+            try withNonNull(ids) { i in
+                try withNonNull(flat) { p in
+                    try check(pam_mesh_set_positions(handle, i, ids.count, p))
+                }
+            }
         }
     }
 
-    /// `transform(_:)` with the matrix given as its four rows.
-    public func transform(rows r0: SIMD4<Double>, _ r1: SIMD4<Double>,
-                          _ r2: SIMD4<Double>, _ r3: SIMD4<Double>) throws {
-        var m = [Double]()
-        m.reserveCapacity(16)
-        for r in [r0, r1, r2, r3] { m.append(contentsOf: [r.x, r.y, r.z, r.w]) }
-        try transform(m)
+    /// Applies the affine map p' = A p + t: `matrix` maps points as
+    /// `matrix * SIMD4(p, 1)`, so its last row must be 0 0 0 1 and A
+    /// invertible.
+    /// - Throws: `.invalidArgument` for a last row other than 0 0 0 1 or a
+    ///   singular A, `.nonFinite` for NaN or infinite entries; the mesh is
+    ///   then unchanged.
+    /// - Complexity: O(vertices); one journal step.
+    public func transform(by matrix: simd_double4x4) throws {
+        let entries = matrix.rowMajor
+        try withHandle { handle in
+            try entries.withUnsafeBufferPointer { m in
+                try check(pam_mesh_transform(handle, m.baseAddress!))
+            }
+        }
     }
 
     // MARK: - Primitive operations (§3.1, journaled)
@@ -487,8 +526,9 @@ public final class Mesh {
     ///   outside (0, 1) or NaN; the mesh and journal are then unchanged.
     /// - Complexity: O(region), independent of the mesh size; one journal step.
     @discardableResult
-    public func refineRegion(face: UInt32, t: Double = 0.5) throws -> [UInt32] {
-        try refine { pam_mesh_refine_region($0, $1, handle, face, t) }
+    public func refineRegion(containing face: Int, at t: Double = 0.5) throws -> [Int] {
+        let f = try cid(face, "face")
+        return try withHandle { handle in try refine { pam_mesh_refine_region($0, $1, handle, f, t) } }
     }
 
     /// Refines the co-region containing `face` (Figure 5b): every rib edge of
@@ -497,16 +537,17 @@ public final class Mesh {
     /// spine edges (a fan triangle by a spine to its pole). The co-region
     /// becomes two; the skeleton's nodes and arcs are unchanged.
     /// - Returns: the ids of the new vertices, one per rib of the co-region,
-    ///   appended as for `refineRegion(face:t:)`.
-    /// - Throws: as `refineRegion(face:t:)`.
+    ///   appended as for `refineRegion(containing:at:)`.
+    /// - Throws: as `refineRegion(containing:at:)`.
     /// - Complexity: O(co-region); one journal step.
     @discardableResult
-    public func refineCoregion(face: UInt32, t: Double = 0.5) throws -> [UInt32] {
-        try refine { pam_mesh_refine_coregion($0, $1, handle, face, t) }
+    public func refineCoregion(containing face: Int, at t: Double = 0.5) throws -> [Int] {
+        let f = try cid(face, "face")
+        return try withHandle { handle in try refine { pam_mesh_refine_coregion($0, $1, handle, f, t) } }
     }
 
     /// Contracts the region containing `face`, the inverse of
-    /// `refineRegion(face:t:)`: every spine edge of an annular region
+    /// `refineRegion(containing:at:)`: every spine edge of an annular region
     /// collapses to its midpoint, merging its two rib loops; a polar region's
     /// loop merges into its pole (moved halfway to the loop's barycentre) and
     /// the ring beyond becomes the fan. The region's n faces and n vertices
@@ -518,26 +559,28 @@ public final class Mesh {
     ///   reason, when the result would not be a PAM (e.g. a fan with no ring
     ///   of quads beyond it). The mesh and journal are then unchanged.
     /// - Complexity: O(region); one journal step.
-    public func contractRegion(face: UInt32) throws {
-        try check(pam_mesh_contract_region(handle, face))
+    public func contractRegion(containing face: Int) throws {
+        let f = try cid(face, "face")
+        try withHandle { handle in try check(pam_mesh_contract_region(handle, f)) }
     }
 
     /// Contracts the co-region containing `face`, the inverse of
-    /// `refineCoregion(face:t:)`: every rib edge of it collapses to its
-    /// midpoint, so the spines on its two sides merge and the poles at its
-    /// ends lose one spine. Its faces and one vertex per rib go; the
-    /// skeleton keeps its nodes and arcs. Renumbers as `contractRegion(face:)`.
+    /// `refineCoregion(containing:at:)`: every rib edge of it collapses to
+    /// its midpoint, so the spines on its two sides merge and the poles at
+    /// its ends lose one spine. Its faces and one vertex per rib go; the
+    /// skeleton keeps its nodes and arcs. Renumbers as `contractRegion(containing:)`.
     /// - Throws: `.outOfRange` for a bad face; `.notPAM` when a rib loop would
     ///   drop below three vertices, a pole below three spines, or a double
     ///   edge would form. The mesh and journal are then unchanged.
     /// - Complexity: O(co-region); one journal step.
-    public func contractCoregion(face: UInt32) throws {
-        try check(pam_mesh_contract_coregion(handle, face))
+    public func contractCoregion(containing face: Int) throws {
+        let f = try cid(face, "face")
+        try withHandle { handle in try check(pam_mesh_contract_coregion(handle, f)) }
     }
 
     /// Runs a refinement and turns its (first, count) result into the ids.
     private func refine(_ call: (UnsafeMutablePointer<UInt32>, UnsafeMutablePointer<Int>) -> pam_status) throws
-        -> [UInt32] {
+        -> [Int] {
         var first: UInt32 = 0
         var count = 0
         try check(call(&first, &count))
@@ -545,7 +588,7 @@ public final class Mesh {
             throw PAMError(status: .internalError,
                            message: "the library returned new vertices [\(first), +\(count)) beyond the id range")
         }
-        return (0..<count).map { first + UInt32($0) }
+        return Array(Int(first)..<(Int(first) + count))
     }
 
     // MARK: - Opening and closing (§3.1, Figure 5c; journaled)
@@ -556,8 +599,8 @@ public final class Mesh {
     /// path's vertices; those to the right get copies of the n − 1 interior
     /// vertices. The result is an open PAM with one more boundary loop, of
     /// 2n rib edges: check it with `validate(allowRibBoundaries: true)`,
-    /// close it with `capBoundary(a:b:position:)` or
-    /// `attachFeature(a:b:feature:rotation:)`. A closed path
+    /// close it with `capBoundary(from:to:pole:)` or
+    /// `attach(_:from:to:rotation:)`. A closed path
     /// (`path.last == path.first`, n ≥ 3) cuts a whole rib loop: all n
     /// vertices are copied and two boundary loops of n edges remain (two
     /// pieces when the loop separates the model).
@@ -568,24 +611,27 @@ public final class Mesh {
     ///   unchanged.
     /// - Complexity: O(path); one journal step.
     @discardableResult
-    public func incise(path: [UInt32]) throws -> [UInt32] {
-        var first: UInt32 = 0
-        try withNonNull(path) { p in try check(pam_mesh_incise(&first, handle, p, path.count)) }
-        var vertices = 0
-        try check(pam_mesh_get_positions(nil, 0, &vertices, handle))
-        guard UInt64(first) <= UInt64(vertices), vertices <= Int(UInt32.max) + 1 else {
-            throw PAMError(status: .internalError,
-                           message: "the library returned new vertices from \(first) of \(vertices)")
+    public func incise(along path: [Int]) throws -> [Int] {
+        let ids = try cids(path, "vertex")
+        return try withHandle { handle in
+            var first: UInt32 = 0
+            try withNonNull(ids) { p in try check(pam_mesh_incise(&first, handle, p, ids.count)) }
+            var vertices = 0
+            try check(pam_mesh_get_positions(nil, 0, &vertices, handle))
+            guard UInt64(first) <= UInt64(vertices), vertices <= Int(UInt32.max) + 1 else {
+                throw PAMError(status: .internalError,
+                               message: "the library returned new vertices from \(first) of \(vertices)")
+            }
+            return Array(Int(first)..<vertices)
         }
-        return (Int(first)..<vertices).map { UInt32($0) }
     }
 
     /// The boundary loops of an open PAM (empty for a closed one): for each
     /// loop its vertex ids in order, walking with the hole on the left;
     /// consecutive ids (cyclically) are boundary edges in the direction
-    /// `capBoundary` and `attachFeature` expect.
-    public var boundaryLoops: [[UInt32]] {
-        get throws {
+    /// `capBoundary` and `attach` expect.
+    public func boundaryLoops() throws -> [[Int]] {
+        try withHandle { handle in
             var loops = 0, total = 0
             try check(pam_mesh_get_boundary_loops(nil, 0, nil, 0, &loops, &total, handle))
             if loops == 0 { return [] }
@@ -598,24 +644,16 @@ public final class Mesh {
                                                           &loops, &total, handle))
                 }
             }
-            guard loops == wantLoops, total == wantTotal,
-                  sizes.reduce(0, { $0 + Int($1) }) == total else {
+            guard loops == wantLoops, total == wantTotal else {
                 throw PAMError(status: .internalError, message: "boundary loop counts changed between query and fill")
             }
-            var result = [[UInt32]]()
-            result.reserveCapacity(loops)
-            var at = 0
-            for size in sizes {
-                result.append(Array(vertices[at..<(at + Int(size))]))
-                at += Int(size)
-            }
-            return result
+            return try split(vertices, sizes: sizes)
         }
     }
 
-    /// Closes the boundary loop through boundary edge `a -> b` (in the
-    /// loop's order, as `boundaryLoops` lists it) with a polar region: a new
-    /// pole joined to every loop vertex by a spine, at `position` or, with
+    /// Closes the boundary loop through boundary edge `from -> to` (in the
+    /// loop's order, as `boundaryLoops()` lists it) with a polar region: a
+    /// new pole joined to every loop vertex by a spine, at `pole` or, with
     /// nil, at the loop's centroid.
     /// - Returns: the new pole's id (appended).
     /// - Throws: `.invalidArgument` (not a boundary edge in that direction, a
@@ -623,72 +661,95 @@ public final class Mesh {
     ///   `.nonFinite` (NaN/infinite position); the mesh is then unchanged.
     /// - Complexity: O(loop); one journal step.
     @discardableResult
-    public func capBoundary(a: UInt32, b: UInt32, position: SIMD3<Double>? = nil) throws -> UInt32 {
-        var pole: UInt32 = 0
-        if let position {
-            let p = [position.x, position.y, position.z]
-            try p.withUnsafeBufferPointer { try check(pam_mesh_cap_boundary(&pole, handle, a, b, $0.baseAddress)) }
-        } else {
-            try check(pam_mesh_cap_boundary(&pole, handle, a, b, nil))
+    public func capBoundary(from a: Int, to b: Int, pole position: SIMD3<Double>? = nil) throws -> Int {
+        let (ca, cb) = (try cid(a, "vertex"), try cid(b, "vertex"))
+        return try withHandle { handle in
+            var pole: UInt32 = 0
+            if let position {
+                let p = [position.x, position.y, position.z]
+                try p.withUnsafeBufferPointer { try check(pam_mesh_cap_boundary(&pole, handle, ca, cb, $0.baseAddress)) }
+            } else {
+                try check(pam_mesh_cap_boundary(&pole, handle, ca, cb, nil))
+            }
+            return Int(pole)
         }
-        return pole
     }
 
-    /// Closes the boundary loop through boundary edge `a -> b` (in loop
+    /// Closes the boundary loop through boundary edge `from -> to` (in loop
     /// order) with a copy of `feature`, an open PAM with exactly one boundary
     /// loop of rib edges (e.g. `Mesh.branch`); `feature` is not modified.
-    /// Feature loop vertex i (in its `boundaryLoops` order) meets target loop
-    /// vertex (rotation − i) mod n. When the rib counts differ, the copy's
-    /// co-regions reaching its loop are refined or contracted until they
-    /// match. Feature positions are used as given; new ids are appended.
+    /// Feature loop vertex i (in its `boundaryLoops()` order) meets target
+    /// loop vertex (rotation − i) mod n. When the rib counts differ, the
+    /// copy's co-regions reaching its loop are refined or contracted until
+    /// they match. Feature positions are used as given; new ids are appended.
     /// - Throws: `.invalidArgument` naming the problem (not a boundary edge,
     ///   a feature that is not an open PAM with one loop, the mesh itself as
     ///   feature), `.outOfRange` (bad id); mesh and journal are then unchanged.
     /// - Complexity: O(feature + loop); one journal step.
-    public func attachFeature(a: UInt32, b: UInt32, feature: Mesh, rotation: Int32 = 0) throws {
-        try check(pam_mesh_attach_feature(handle, a, b, feature.handle, rotation))
+    public func attach(_ feature: Mesh, from a: Int, to b: Int, rotation: Int = 0) throws {
+        let (ca, cb) = (try cid(a, "vertex"), try cid(b, "vertex"))
+        guard let r = Int32(exactly: rotation) else { throw invalidArgument("attach: rotation \(rotation) is too large") }
+        try withBothLocked(lock, feature.lock) {
+            try withHandle { handle in
+                try feature.withHandle { featureHandle in
+                    try check(pam_mesh_attach_feature(handle, ca, cb, featureHandle, r))
+                }
+            }
+        }
     }
 
     /// Removes a feature (§3.1): cuts at the rib loop through rib edge
-    /// `a -> b`, deletes the side the face of that half-edge lies on, and caps
-    /// the kept side with a new pole at the loop's centroid. At a junction
-    /// the branch is cut along its ring and the hole stitched shut, so the
-    /// other branches join and no pole is made. The kept side keeps its ids
-    /// except where deleted slots are refilled by moving last elements.
-    /// - Returns: the new pole's id, or `UInt32.max` when the hole was
-    ///   stitched at a junction.
+    /// `from -> to`, deletes the side the face of that half-edge lies on, and
+    /// caps the kept side with a new pole at the loop's centroid. At a
+    /// junction the branch is cut along its ring and the hole stitched shut,
+    /// so the other branches join and no pole is made. The kept side keeps
+    /// its ids except where deleted slots are refilled by moving last elements.
+    /// - Returns: the new pole's id, or nil when the hole was stitched at a
+    ///   junction.
     /// - Throws: `.invalidArgument` (not an interior rib edge), `.outOfRange`
     ///   (bad id), `.notPAM` (the cut does not separate the model, as on a
     ///   torus, or a junction hole with arcs of unequal length); the mesh is
     ///   then unchanged.
     /// - Complexity: O(removed side + loop); one journal step.
     @discardableResult
-    public func removeFeature(a: UInt32, b: UInt32) throws -> UInt32 {
-        var pole: UInt32 = 0
-        try check(pam_mesh_remove_feature(&pole, handle, a, b))
-        return pole
+    public func removeFeature(from a: Int, to b: Int) throws -> Int? {
+        let (ca, cb) = (try cid(a, "vertex"), try cid(b, "vertex"))
+        return try withHandle { handle in
+            var pole: UInt32 = 0
+            try check(pam_mesh_remove_feature(&pole, handle, ca, cb))
+            // pam.h: UINT32_MAX when no pole was made.
+            return pole == UInt32.max ? nil : Int(pole)
+        }
     }
 
     /// Stitches two boundary loops of this mesh (§3.1): the loop through
-    /// boundary edge `a1 -> b1` and the loop through `a2 -> b2` (each in its
-    /// `boundaryLoops` order) must differ, have equal lengths and only rib
-    /// edges. Vertex i of the first loop (counting from `a1`) meets vertex
-    /// (rotation − i) mod n of the second (counting from `a2`); merged pairs
-    /// move to their midpoints and keep the first loop's ids. The second
-    /// loop's vertices and edges are removed and ids renumbered by moving
-    /// the last elements into the freed slots.
+    /// boundary edge `from -> to` and the loop through `otherFrom ->
+    /// otherTo` (each in its `boundaryLoops()` order) must differ, have
+    /// equal lengths and only rib edges. Vertex i of the first loop
+    /// (counting from `from`) meets vertex (rotation − i) mod n of the second
+    /// (counting from `otherFrom`); merged pairs move to their midpoints and
+    /// keep the first loop's ids. The second loop's vertices and edges are
+    /// removed and ids renumbered by moving the last elements into the
+    /// freed slots.
     /// - Throws: `.invalidArgument` (not boundary edges in loop order, the
     ///   same loop, different lengths, spines), `.outOfRange` (bad id),
     ///   `.notPAM` (the stitch would make a double edge or pinch a vertex);
     ///   the mesh and journal are then unchanged.
     /// - Complexity: O(loop); one journal step.
-    public func stitchBoundaries(a1: UInt32, b1: UInt32, a2: UInt32, b2: UInt32, rotation: Int32 = 0) throws {
-        try check(pam_mesh_stitch_boundaries(handle, a1, b1, a2, b2, rotation))
+    public func stitchBoundary(from a1: Int, to b1: Int, toBoundaryFrom a2: Int, to b2: Int,
+                               rotation: Int = 0) throws {
+        let ids = try cids([a1, b1, a2, b2], "vertex")
+        guard let r = Int32(exactly: rotation) else {
+            throw invalidArgument("stitchBoundary: rotation \(rotation) is too large")
+        }
+        try withHandle { handle in
+            try check(pam_mesh_stitch_boundaries(handle, ids[0], ids[1], ids[2], ids[3], r))
+        }
     }
 
     /// Takes the connected piece containing `face` out of this mesh and
     /// returns it as a new mesh (labels kept; it may be an open PAM; its
-    /// journal is empty). After `incise(path:)` along a whole rib loop that
+    /// journal is empty). After `incise(along:)` along a whole rib loop that
     /// separates the model, either piece can be kept this way. The piece is
     /// deleted here, ids renumbered by moving the last elements into the
     /// freed slots; `undo()` puts it back (the returned mesh stays
@@ -696,26 +757,31 @@ public final class Mesh {
     /// - Throws: `.outOfRange` (bad face), `.invalidArgument` (the piece is
     ///   the whole mesh); nothing changes then.
     /// - Complexity: O(piece); one journal step.
-    public func splitComponent(face: UInt32) throws -> Mesh {
-        Mesh(handle: try Mesh.create { pam_mesh_split_component($0, handle, face) })
+    public func splitComponent(containing face: Int) throws -> Mesh {
+        let f = try cid(face, "face")
+        return try withHandle { handle in Mesh(handle: try Mesh.create { pam_mesh_split_component($0, handle, f) }) }
     }
 
     /// Replaces the mesh by the contents of an OBJ/PLY/OFF file. Ids are
     /// renumbered. On failure the mesh is unchanged. One journal step.
-    public func load(contentsOf path: String, seed: LabelSeed? = nil) throws {
-        var options = LabelSeed.options(seed)
-        var violation = pam_violation()
-        pam_violation_init(&violation)
-        let status = pam_mesh_load(handle, &violation, path, &options)
-        try check(status, violation: violation)
+    public func load(contentsOf url: URL, seed: LabelSeed? = nil) throws {
+        let path = try filePath(url)
+        try withHandle { handle in
+            var options = LabelSeed.options(seed)
+            var violation = pam_violation()
+            pam_violation_init(&violation)
+            let status = pam_mesh_load(handle, &violation, path, &options)
+            try check(status, violation: violation)
+        }
     }
 
     // MARK: - Files
 
     /// Saves as OBJ, PLY or OFF (by extension), keeping triangles and quads;
     /// labels are recomputed on load. Throws `.io` on failure.
-    public func save(to path: String) throws {
-        try check(pam_mesh_save(handle, path))
+    public func save(to url: URL) throws {
+        let path = try filePath(url)
+        try withHandle { handle in try check(pam_mesh_save(handle, path)) }
     }
 
     /// Exports glTF 2.0 (triangulated, with normals).
@@ -729,31 +795,41 @@ public final class Mesh {
     ///     vertex count.
     /// - Throws: `.io` on failure, `.invalidArgument` for a rig made for
     ///   another vertex count (nothing is written).
-    public func exportGLTF(to path: String, regionColors: Bool? = nil, binary: Bool? = nil,
+    public func exportGLTF(to url: URL, regionColors: Bool? = nil, binary: Bool? = nil,
                            rig: Rig? = nil) throws {
+        let path = try filePath(url)
         var options = pam_gltf_options()
         pam_gltf_options_init(&options)
         options.region_colors = flag(regionColors, default: options.region_colors)
         options.binary = flag(binary, default: options.binary)
-        try withExtendedLifetime(rig) {
-            options.rig = rig?.handle
-            try check(pam_mesh_export_gltf(handle, path, &options))
+        try withHandle { handle in
+            if let rig {
+                try rig.withHandle { rigHandle in
+                    options.rig = rigHandle
+                    try check(pam_mesh_export_gltf(handle, path, &options))
+                }
+            } else {
+                try check(pam_mesh_export_gltf(handle, path, &options))
+            }
         }
     }
-
     // MARK: - The undo journal
 
     /// Undoes the newest step, restoring bit-identical state.
     /// Throws `.nothingToUndo` when the journal is empty, `.groupState`
     /// inside an open group.
     public func undo() throws {
-        try check(pam_journal_undo(handle))
+        try withHandle { handle in
+            try check(pam_journal_undo(handle))
+        }
     }
 
     /// Redoes the newest undone step. Throws `.nothingToRedo` when there is
     /// none; any new edit clears the redo list.
     public func redo() throws {
-        try check(pam_journal_redo(handle))
+        try withHandle { handle in
+            try check(pam_journal_redo(handle))
+        }
     }
 
     /// Opens a group: every step until the matching `endGroup()` folds into
@@ -761,17 +837,21 @@ public final class Mesh {
     /// For gestures that span several events; prefer `group(_:_:)` when the
     /// edits run in one scope.
     public func beginGroup(_ name: String? = nil) throws {
-        if let name {
-            try check(pam_journal_begin_group(handle, name))
-        } else {
-            try check(pam_journal_begin_group(handle, nil))
+        try withHandle { handle in
+            if let name {
+                try check(pam_journal_begin_group(handle, name))
+            } else {
+                try check(pam_journal_begin_group(handle, nil))
+            }
         }
     }
 
     /// Closes the innermost group. Throws `.groupState` without an open
     /// group. An empty group leaves no step.
     public func endGroup() throws {
-        try check(pam_journal_end_group(handle))
+        try withHandle { handle in
+            try check(pam_journal_end_group(handle))
+        }
     }
 
     /// Runs `body` inside a journal group, so its edits undo as one step.
@@ -780,27 +860,34 @@ public final class Mesh {
     /// - Throws: what `body` throws (it wins over a failure to close the
     ///   group), or the `PAMError` of opening or closing the group.
     ///   (Not `rethrows`: opening and closing can fail on their own.)
+    ///
+    /// The mesh's lock is held for the whole of `body`, so no other task's
+    /// edit can fall into the group.
     public func group<T>(_ name: String? = nil, _ body: () throws -> T) throws -> T {
-        try beginGroup(name)
-        let result: T
-        do {
-            result = try body()
-        } catch {
-            try? endGroup()
-            throw error
+        try lock.run {
+            try beginGroup(name)
+            let result: T
+            do {
+                result = try body()
+            } catch {
+                try? endGroup()
+                throw error
+            }
+            try endGroup()
+            return result
         }
-        try endGroup()
-        return result
     }
 
     /// The journal's step counts, size and budget.
     public var journalInfo: JournalInfo {
         get throws {
-            var info = pam_journal_info()
-            info.struct_size = MemoryLayout<pam_journal_info>.size
-            try check(pam_journal_get_info(&info, handle))
-            return JournalInfo(undoSteps: info.undo_steps, redoSteps: info.redo_steps, bytes: info.bytes,
-                               budgetBytes: info.budget_bytes, groupDepth: info.group_depth)
+            try withHandle { handle in
+                var info = pam_journal_info()
+                info.struct_size = MemoryLayout<pam_journal_info>.size
+                try check(pam_journal_get_info(&info, handle))
+                return JournalInfo(undoSteps: info.undo_steps, redoSteps: info.redo_steps, bytes: info.bytes,
+                                   budgetBytes: info.budget_bytes, groupDepth: info.group_depth)
+            }
         }
     }
 
@@ -808,28 +895,34 @@ public final class Mesh {
     /// dropped until it fits. 0 disables undo. A new mesh has the library's
     /// default budget (see pam.h; `journalInfo.budgetBytes` reads it).
     public func setJournalBudget(_ bytes: Int) throws {
-        guard bytes >= 0 else { throw invalidArgument("setJournalBudget: negative budget \(bytes)") }
-        try check(pam_journal_set_budget(handle, bytes))
+        try withHandle { handle in
+            guard bytes >= 0 else { throw invalidArgument("setJournalBudget: negative budget \(bytes)") }
+            try check(pam_journal_set_budget(handle, bytes))
+        }
     }
 
     /// Drops every undo and redo step. Throws `.groupState` inside a group.
     public func clearJournal() throws {
-        try check(pam_journal_clear(handle))
+        try withHandle { handle in
+            try check(pam_journal_clear(handle))
+        }
     }
 
     /// The name of the step `undo()` would revert ("" for an unnamed step),
     /// or nil when there is nothing to undo.
     public var undoName: String? {
         get throws {
-            var length = 0
-            let status = pam_journal_get_undo_name(nil, 0, &length, handle)
-            if Int32(truncatingIfNeeded: status.rawValue) == PAMStatus.nothingToUndo.rawValue { return nil }
-            try check(status)
-            var buffer = [CChar](repeating: 0, count: length + 1)
-            try buffer.withUnsafeMutableBufferPointer { b in
-                try check(pam_journal_get_undo_name(b.baseAddress, b.count, &length, handle))
+            try withHandle { handle in
+                var length = 0
+                let status = pam_journal_get_undo_name(nil, 0, &length, handle)
+                if Int32(truncatingIfNeeded: status.rawValue) == PAMStatus.nothingToUndo.rawValue { return nil }
+                try check(status)
+                var buffer = [CChar](repeating: 0, count: length + 1)
+                try buffer.withUnsafeMutableBufferPointer { b in
+                    try check(pam_journal_get_undo_name(b.baseAddress, b.count, &length, handle))
+                }
+                return String(decoding: buffer.prefix(length).map { UInt8(bitPattern: $0) }, as: UTF8.self)
             }
-            return String(decoding: buffer.prefix(length).map { UInt8(bitPattern: $0) }, as: UTF8.self)
         }
     }
 }
@@ -852,6 +945,30 @@ func fetch<T>(width: Int, _ zero: T,
         throw PAMError(status: .internalError, message: "the element count changed between query and fill")
     }
     return buffer
+}
+
+/// Splits a flat id list into lists of the given sizes.
+func split(_ flat: [UInt32], sizes: [UInt32]) throws -> [[Int]] {
+    var result = [[Int]]()
+    result.reserveCapacity(sizes.count)
+    var start = 0
+    for size in sizes {
+        let end = start + Int(size)
+        guard end <= flat.count else {
+            throw PAMError(status: .internalError, message: "list sizes exceed the id list")
+        }
+        result.append(flat[start..<end].map { Int($0) })
+        start = end
+    }
+    return result
+}
+
+/// The file-system path of a file URL, for the C calls.
+func filePath(_ url: URL) throws -> String {
+    guard url.isFileURL else {
+        throw PAMError(status: .io, message: "\(url) is not a file URL")
+    }
+    return url.path
 }
 
 /// SIMD3<Double> is padded to four lanes, so positions cross as packed triples.

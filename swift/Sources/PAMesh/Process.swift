@@ -3,6 +3,7 @@
 // (pam_mesh_set_source/get_source) and quad export (pam_quad_mesh_create,
 // _get_counts, _get_positions, _get_faces, _save, _destroy).
 import CPAMesh
+import Foundation
 
 extension Mesh {
     /// Simplification (§5): contracts annular regions (`regions`) and
@@ -29,7 +30,7 @@ extension Mesh {
         o.regions = flag(regions, default: o.regions)
         o.coregions = flag(coregions, default: o.coregions)
         var removed: UInt32 = 0
-        try check(pam_mesh_simplify(&removed, handle, &o))
+        try withHandle { handle in try check(pam_mesh_simplify(&removed, handle, &o)) }
         return Int(removed)
     }
 
@@ -48,29 +49,45 @@ extension Mesh {
     ///   (the source), `.notPAM` (an open or invalid PAM); the mesh and
     ///   journal are then unchanged.
     /// - Complexity: O((iterations + fitRounds) · (V + m) log(V + m)); one journal step.
-    public func refit(positions: [SIMD3<Double>], triangles: [UInt32], iterations: Int? = nil,
-                      step: Double? = nil, keepPoles: Bool? = nil, fitRounds: Int? = nil) throws {
+    ///
+    /// It runs on the calling task, reporting to `progress`; cancelling the
+    /// task stops it within about 20 ms of work with `CancellationError`,
+    /// the mesh and journal unchanged.
+    public func refit(positions: [SIMD3<Double>], triangles: [Int], iterations: Int? = nil,
+                      step: Double? = nil, keepPoles: Bool? = nil, fitRounds: Int? = nil,
+                      progress: ProgressHandler? = nil) async throws {
         guard triangles.count % 3 == 0 else {
             throw invalidArgument("refit: \(triangles.count) triangle indices are not a multiple of 3")
         }
-        var o = try refitOptions(iterations, step, keepPoles, fitRounds)
+        let t = try cids(triangles, "triangle vertex")
         let flat = flatten(positions)
-        try withNonNull(flat) { p in
-            try withNonNull(triangles) { t in
-                try check(pam_mesh_refit(handle, p, positions.count, t, triangles.count / 3, &o))
+        var o = try refitOptions(iterations, step, keepPoles, fitRounds)
+        try cancellable(progress, stages: false) { _, hook in
+            o.progress = hook?.callback
+            o.progress_user = hook?.user
+            try withHandle { handle in
+                try withNonNull(flat) { p in
+                    try withNonNull(t) { tp in
+                        try check(pam_mesh_refit(handle, p, positions.count, tp, t.count / 3, &o))
+                    }
+                }
             }
         }
     }
 
-    /// Refit (§5) to the source mesh kept with this PAM (`source`): as
+    /// Refit (§5) to the source mesh kept with this PAM (`source()`): as
     /// `refit(positions:triangles:...)` with that mesh.
     /// - Throws: `.invalidArgument` when no source is kept ("no source mesh
     ///   kept; pass one or call pam_mesh_set_source") or for options,
     ///   `.notPAM`; the mesh and journal are then unchanged.
     public func refit(iterations: Int? = nil, step: Double? = nil, keepPoles: Bool? = nil,
-                      fitRounds: Int? = nil) throws {
+                      fitRounds: Int? = nil, progress: ProgressHandler? = nil) async throws {
         var o = try refitOptions(iterations, step, keepPoles, fitRounds)
-        try check(pam_mesh_refit(handle, nil, 0, nil, 0, &o))
+        try cancellable(progress, stages: false) { _, hook in
+            o.progress = hook?.callback
+            o.progress_user = hook?.user
+            try withHandle { handle in try check(pam_mesh_refit(handle, nil, 0, nil, 0, &o)) }
+        }
     }
 
     /// The options of both `refit` overloads (nil: the library's default);
@@ -91,8 +108,8 @@ extension Mesh {
     /// The triangle mesh kept with the PAM for `refit()`, or nil: a
     /// conversion keeps its input, `clone()` shares it, undo and redo leave
     /// it as it is.
-    public var source: (positions: [SIMD3<Double>], triangles: [UInt32])? {
-        get throws {
+    public func source() throws -> (positions: [SIMD3<Double>], triangles: [Int])? {
+        try withHandle { handle in
             var vertices = 0, triangles = 0
             try check(pam_mesh_get_source_counts(&vertices, &triangles, handle))
             if vertices == 0 && triangles == 0 { return nil }
@@ -105,7 +122,7 @@ extension Mesh {
                                                   handle))
                 }
             }
-            return (unflatten(p), t)
+            return (unflatten(p), ints(t))
         }
     }
 
@@ -114,7 +131,7 @@ extension Mesh {
     /// - Throws: `.invalidArgument` (an empty mesh, a triangle array whose
     ///   length is not a multiple of 3, indices), `.invalidMesh` (open,
     ///   non-manifold, ...), `.nonFinite`; the kept source is then unchanged.
-    public func setSource(positions: [SIMD3<Double>], triangles: [UInt32]) throws {
+    public func setSource(positions: [SIMD3<Double>], triangles: [Int]) throws {
         guard triangles.count % 3 == 0 else {
             throw invalidArgument("setSource: \(triangles.count) triangle indices are not a multiple of 3")
         }
@@ -122,16 +139,19 @@ extension Mesh {
             throw invalidArgument("setSource: the source mesh is empty; use removeSource() to remove it")
         }
         let flat = flatten(positions)
-        try withNonNull(flat) { p in
-            try withNonNull(triangles) { t in
-                try check(pam_mesh_set_source(handle, p, positions.count, t, triangles.count / 3))
+        let t = try cids(triangles, "triangle vertex")
+        try withHandle { handle in
+            try withNonNull(flat) { p in
+                try withNonNull(t) { tp in
+                    try check(pam_mesh_set_source(handle, p, positions.count, tp, t.count / 3))
+                }
             }
         }
     }
 
     /// Removes the kept source mesh (`refit()` then needs one passed).
     public func removeSource() throws {
-        try check(pam_mesh_set_source(handle, nil, 0, nil, 0))
+        try withHandle { handle in try check(pam_mesh_set_source(handle, nil, 0, nil, 0)) }
     }
 
     // MARK: - Quad export (§5, Figure 10)
@@ -155,10 +175,10 @@ extension Mesh {
     /// - Throws: `.invalidArgument` (levels, limit with 0 levels), `.notPAM`.
     /// - Complexity: O(4^levels · faces).
     public func quadMesh(levels: Int? = nil, limit: Bool? = nil) throws
-        -> (positions: [SIMD3<Double>], faces: [[UInt32]]) {
+        -> (positions: [SIMD3<Double>], faces: [[Int]]) {
         var o = try Mesh.quadOptions(levels: levels, limit: limit)
         var created: OpaquePointer?
-        try check(pam_quad_mesh_create(&created, handle, &o))
+        try withHandle { handle in try check(pam_quad_mesh_create(&created, handle, &o)) }
         let quads = created
         defer { pam_quad_mesh_destroy(quads) }  // computed once, then read
         var nv = 0, nf = 0, ni = 0
@@ -174,23 +194,17 @@ extension Mesh {
                 }
             }
         }
-        var faces = [[UInt32]]()
-        faces.reserveCapacity(nf)
-        var at = 0
-        for n in sizes {
-            faces.append(Array(indices[at..<at + Int(n)]))
-            at += Int(n)
-        }
-        return (unflatten(p), faces)
+        return (unflatten(p), try split(indices, sizes: sizes))
     }
 
     /// Writes `quadMesh(levels:limit:)` as OBJ, PLY or OFF (by extension);
     /// a failure leaves any previous file intact.
     /// - Throws: as `quadMesh`, and `.io` (extension, unwritable path).
-    public func exportQuads(to path: String, levels: Int? = nil, limit: Bool? = nil) throws {
+    public func exportQuads(to url: URL, levels: Int? = nil, limit: Bool? = nil) throws {
+        let path = try filePath(url)
         var o = try Mesh.quadOptions(levels: levels, limit: limit)
         var created: OpaquePointer?
-        try check(pam_quad_mesh_create(&created, handle, &o))
+        try withHandle { handle in try check(pam_quad_mesh_create(&created, handle, &o)) }
         defer { pam_quad_mesh_destroy(created) }
         try check(pam_quad_mesh_save(created, path))
     }

@@ -5,9 +5,13 @@ import CPAMesh
 /// One vertex's skin weights: up to four joints of the animation skeleton,
 /// sorted by decreasing weight, the weights summing to 1 (unused slots hold
 /// joint 0 with weight 0).
-public struct SkinWeight: Equatable, Sendable {
-    public var joints: SIMD4<UInt32>
+public struct SkinWeight: Equatable, Sendable, CustomStringConvertible {
+    public var joints: SIMD4<Int>
     public var weights: SIMD4<Double>
+
+    public var description: String {
+        (0..<4).filter { weights[$0] > 0 }.map { "joint \(joints[$0]): \(weights[$0])" }.joined(separator: ", ")
+    }
 }
 
 /// The rig of a PAM (§5): the joint hierarchy over its line skeleton, the
@@ -16,10 +20,21 @@ public struct SkinWeight: Equatable, Sendable {
 /// A `Rig` owns one library handle, freed when the object is released. It
 /// copies the rest positions, so it stays valid when the mesh it was made
 /// from is edited or released. Joints are numbered parents first; joint 0 is
-/// the root.
-public final class Rig {
-    /// The `pam_rig*`; never nil, owned by this object.
-    let handle: OpaquePointer
+/// the root. Like `Mesh` it is `Sendable`: its own lock serialises the calls.
+public final class Rig: @unchecked Sendable, CustomStringConvertible {
+    /// The `pam_rig*`; never nil, owned by this object. Reached only
+    /// through `withHandle`.
+    private let handle: OpaquePointer
+    private let lock = HandleLock()
+    /// The number of joints of the animation skeleton.
+    public let jointCount: Int
+    /// The vertex count of the mesh the rig was made from.
+    public let vertexCount: Int
+
+    /// Runs `body` with the `pam_rig*` while holding this rig's lock.
+    func withHandle<R>(_ body: (OpaquePointer) throws -> R) rethrows -> R {
+        try lock.run { try body(handle) }
+    }
 
     /// Builds the rig of a closed, valid PAM.
     /// - Parameters:
@@ -34,7 +49,7 @@ public final class Rig {
     ///   (straightAngle, counts a `uint32_t` cannot hold), `.notPAM` (an
     ///   open or invalid PAM).
     /// - Complexity: O(V + nodes log nodes).
-    public init(mesh: Mesh, rootVertex: Int? = nil, straightAngle: Double? = nil,
+    public init(for mesh: Mesh, rootVertex: Int? = nil, straightAngle: Double? = nil,
                 branchCollapses: Int? = nil) throws {
         var o = pam_rig_options()
         pam_rig_options_init(&o)
@@ -48,98 +63,93 @@ public final class Rig {
         o.straight_angle_degrees = straightAngle ?? o.straight_angle_degrees
         o.branch_collapses = try uint32(branchCollapses, "branchCollapses", default: o.branch_collapses)
         var out: OpaquePointer?
-        try check(pam_rig_create(&out, mesh.handle, &o))
+        try mesh.withHandle { meshHandle in try check(pam_rig_create(&out, meshHandle, &o)) }
         guard let out else {
             throw PAMError(status: .internalError, message: "the library reported success but returned no rig")
         }
+        var joints = 0, vertices = 0
+        let status = pam_rig_get_counts(&joints, &vertices, out)
+        if Int32(truncatingIfNeeded: status.rawValue) != 0 {
+            pam_rig_destroy(out)
+            try check(status)
+        }
         handle = out
+        jointCount = joints
+        vertexCount = vertices
     }
+
+    public var description: String { "Rig(\(jointCount) joints, \(vertexCount) vertices)" }
 
     deinit {
         pam_rig_destroy(handle)
     }
 
-    private var counts: (joints: Int, vertices: Int) {
-        get throws {
-            var joints = 0, vertices = 0
-            try check(pam_rig_get_counts(&joints, &vertices, handle))
-            return (Int(joints), Int(vertices))
-        }
-    }
-
-    /// The number of joints of the animation skeleton.
-    public var jointCount: Int { get throws { try counts.joints } }
-
-    /// The vertex count of the mesh the rig was made from.
-    public var vertexCount: Int { get throws { try counts.vertices } }
-
     /// The rest position of every joint (its skeleton node's barycentre).
-    public var jointPositions: [SIMD3<Double>] {
-        get throws {
-            let n = try jointCount
-            var count = 0  // the count the call reports (n)
-            var flat = [Double](repeating: 0, count: 3 * n)
+    public func jointPositions() throws -> [SIMD3<Double>] {
+        let n = jointCount
+        var count = 0  // the count the call reports (n)
+        var flat = [Double](repeating: 0, count: 3 * n)
+        try withHandle { handle in
             try flat.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints($0.baseAddress, nil, nil, n, &count, handle)) }
-            return unflatten(flat)
         }
+        return unflatten(flat)
     }
 
-    /// The parent of every joint, -1 for a root; parents come first.
-    public var parents: [Int] {
-        get throws {
-            let n = try jointCount
-            var count = 0  // the count the call reports (n)
-            var out = [Int32](repeating: 0, count: n)
+    /// The parent of every joint, nil for the root; parents come first.
+    public func parents() throws -> [Int?] {
+        let n = jointCount
+        var count = 0  // the count the call reports (n)
+        var out = [Int32](repeating: 0, count: n)
+        try withHandle { handle in
             try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, $0.baseAddress, nil, n, &count, handle)) }
-            return out.map(Int.init)
         }
+        return out.map { $0 < 0 ? nil : Int($0) }
     }
 
     /// The skeleton node of every joint (`Mesh.skeletonNodes` numbering of
     /// the mesh the rig was made from).
-    public var nodes: [UInt32] {
-        get throws {
-            let n = try jointCount
-            var count = 0  // the count the call reports (n)
-            var out = [UInt32](repeating: 0, count: n)
+    public func nodes() throws -> [Int] {
+        let n = jointCount
+        var count = 0  // the count the call reports (n)
+        var out = [UInt32](repeating: 0, count: n)
+        try withHandle { handle in
             try out.withUnsafeMutableBufferPointer { try check(pam_rig_get_joints(nil, nil, $0.baseAddress, n, &count, handle)) }
-            return out
         }
+        return ints(out)
     }
 
     /// The joints without children, ascending.
-    public var leaves: [Int] {
-        get throws {
-            let p = try parents
-            var hasChild = [Bool](repeating: false, count: p.count)
-            for parent in p where parent >= 0 { hasChild[parent] = true }
-            return hasChild.indices.filter { !hasChild[$0] }
-        }
+    public func leaves() throws -> [Int] {
+        let p = try parents()
+        var hasChild = [Bool](repeating: false, count: p.count)
+        for case let parent? in p { hasChild[parent] = true }
+        return hasChild.indices.filter { !hasChild[$0] }
     }
 
     /// The skin weights of every vertex.
-    public var weights: [SkinWeight] {
-        get throws {
-            let n = try vertexCount
-            var count = 0  // the count the call reports (n)
-            var joints = [UInt32](repeating: 0, count: 4 * n)
-            var weights = [Double](repeating: 0, count: 4 * n)
+    public func weights() throws -> [SkinWeight] {
+        let n = vertexCount
+        var count = 0  // the count the call reports (n)
+        var joints = [UInt32](repeating: 0, count: 4 * n)
+        var weights = [Double](repeating: 0, count: 4 * n)
+        try withHandle { handle in
             try joints.withUnsafeMutableBufferPointer { j in
                 try weights.withUnsafeMutableBufferPointer { w in
                     try check(pam_rig_get_weights(j.baseAddress, w.baseAddress, n, &count, handle))
                 }
             }
-            return (0..<n).map { v in
-                SkinWeight(joints: SIMD4(joints[4 * v], joints[4 * v + 1], joints[4 * v + 2], joints[4 * v + 3]),
-                           weights: SIMD4(weights[4 * v], weights[4 * v + 1], weights[4 * v + 2], weights[4 * v + 3]))
-            }
+        }
+        return (0..<n).map { (v: Int) -> SkinWeight in
+            let j: [Int] = joints[(4 * v)..<(4 * v + 4)].map { Int($0) }
+            let w = SIMD4<Double>(weights[(4 * v)..<(4 * v + 4)])
+            return SkinWeight(joints: SIMD4<Int>(j), weights: w)
         }
     }
 
     /// One identity rotation per joint: the rest pose, to edit and pass to
-    /// `pose(_:)`.
+    /// `positions(posedBy:)`.
     public var identityRotations: [SIMD4<Double>] {
-        get throws { [SIMD4<Double>](repeating: SIMD4(1, 0, 0, 0), count: try jointCount) }
+        [SIMD4<Double>](repeating: SIMD4(1, 0, 0, 0), count: jointCount)
     }
 
     /// Linear blend skinning of the rest positions: one quaternion per
@@ -150,16 +160,18 @@ public final class Rig {
     /// - Throws: `.invalidArgument` (not one rotation per joint, a zero
     ///   quaternion), `.nonFinite` (NaN or infinite).
     /// - Complexity: O(V + joints).
-    public func pose(_ rotations: [SIMD4<Double>]) throws -> [SIMD3<Double>] {
-        let n = try vertexCount
+    public func positions(posedBy rotations: [SIMD4<Double>]) throws -> [SIMD3<Double>] {
+        let n = vertexCount
         var count = 0  // the count the call reports (n)
         var flat = [Double]()
         flat.reserveCapacity(4 * rotations.count)
         for q in rotations { for k in 0..<4 { flat.append(q[k]) } }
         var out = [Double](repeating: 0, count: 3 * n)
-        try withNonNull(flat) { q in
-            try out.withUnsafeMutableBufferPointer { o in
-                try withNonNullMutable(o) { try check(pam_rig_pose($0, n, &count, handle, q, rotations.count)) }
+        try withHandle { handle in
+            try withNonNull(flat) { q in
+                try out.withUnsafeMutableBufferPointer { o in
+                    try withNonNullMutable(o) { try check(pam_rig_pose($0, n, &count, handle, q, rotations.count)) }
+                }
             }
         }
         return unflatten(out)

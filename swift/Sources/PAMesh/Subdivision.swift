@@ -19,7 +19,11 @@ extension Mesh {
     ///   an open or invalid PAM; the mesh and journal are then unchanged.
     /// - Complexity: O(result); one journal step (a snapshot), so one
     ///   `undo()` restores the input bit for bit.
-    public func subdividePolar(levels: Int? = nil) throws {
+    ///
+    /// It runs on the calling task, reporting to `progress`; cancelling the
+    /// task stops it within about 20 ms of work with `CancellationError`,
+    /// the mesh and journal unchanged.
+    public func subdividePolar(levels: Int? = nil, progress: ProgressHandler? = nil) async throws {
         var o = pam_subdivide_options()
         pam_subdivide_options_init(&o)
         if let levels {
@@ -30,6 +34,10 @@ extension Mesh {
             }
             o.levels = n
         }
-        try check(pam_mesh_subdivide_polar_with_options(handle, &o))
+        try cancellable(progress, stages: false) { _, hook in
+            o.progress = hook?.callback
+            o.progress_user = hook?.user
+            try withHandle { handle in try check(pam_mesh_subdivide_polar_with_options(handle, &o)) }
+        }
     }
 }

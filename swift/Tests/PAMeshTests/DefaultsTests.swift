@@ -13,9 +13,9 @@ final class DefaultsTests: XCTestCase {
     static let creature = try! Mesh.exampleCreature(legs: 4, resolution: 32)
 
     /// A coarse PAM of the creature that keeps its source (for refit()).
-    private func converted() throws -> Mesh {
+    private func converted() async throws -> Mesh {
         let options = ConvertOptions(slices: 40, fitTolerance: 0, reportDistance: false)
-        return try Mesh.convert(positions: Self.creature.positions, triangles: Self.creature.triangles,
+        return try await Mesh.convert(positions: Self.creature.positions, triangles: Self.creature.triangles,
                                 options: options).mesh
     }
 
@@ -57,21 +57,21 @@ final class DefaultsTests: XCTestCase {
         XCTAssertNotEqual(implicit == nil, try feature.validate(allowRibBoundaries: o.allow_rib_boundaries == 0) == nil)
     }
 
-    func testSubdivideDefaultsAreTheLibrarys() throws {
+    func testSubdivideDefaultsAreTheLibrarys() async throws {
         var o = pam_subdivide_options()
         pam_subdivide_options_init(&o)
         let implicit = try Mesh.capsule(), explicit = try Mesh.capsule(), other = try Mesh.capsule()
-        try implicit.subdividePolar()
-        try explicit.subdividePolar(levels: Int(o.levels))
-        try other.subdividePolar(levels: Int(o.levels) + 1)
+        try await implicit.subdividePolar()
+        try await explicit.subdividePolar(levels: Int(o.levels))
+        try await other.subdividePolar(levels: Int(o.levels) + 1)
         XCTAssertEqual(try MeshState(implicit), try MeshState(explicit))
         XCTAssertGreaterThan(try other.counts.faces, try implicit.counts.faces)
     }
 
-    func testSimplifyDefaultsAreTheLibrarys() throws {
+    func testSimplifyDefaultsAreTheLibrarys() async throws {
         var o = pam_simplify_options()
         pam_simplify_options_init(&o)
-        let implicit = try converted(), explicit = try converted(), other = try converted()
+        let implicit = try await converted(), explicit = try await converted(), other = try await converted()
         let removed = try implicit.simplify()
         XCTAssertGreaterThan(removed, 1)
         XCTAssertEqual(try explicit.simplify(targetFaces: Int(o.target_faces), maxRemovals: Int(o.max_removals),
@@ -80,46 +80,46 @@ final class DefaultsTests: XCTestCase {
         XCTAssertEqual(try other.simplify(maxRemovals: 1), 1)
     }
 
-    func testRefitDefaultsAreTheLibrarys() throws {
+    func testRefitDefaultsAreTheLibrarys() async throws {
         var o = pam_refit_options()
         pam_refit_options_init(&o)
-        let start = try converted()
+        let start = try await converted()
         let implicit = try start.clone(), explicit = try start.clone(), other = try start.clone()
-        try implicit.refit()
-        try explicit.refit(iterations: Int(o.iterations), step: o.step, keepPoles: o.keep_poles != 0,
+        try await implicit.refit()
+        try await explicit.refit(iterations: Int(o.iterations), step: o.step, keepPoles: o.keep_poles != 0,
                            fitRounds: Int(o.fit_rounds))
-        try other.refit(iterations: Int(o.iterations) + 1)
+        try await other.refit(iterations: Int(o.iterations) + 1)
         // Bit for bit: the same options give the same floating-point operations.
         // (XCTAssertTrue: a failure would otherwise print every coordinate.)
-        let refitted = bits(try implicit.positions)
-        XCTAssertTrue(refitted == bits(try explicit.positions), "refit() differs from the library's options")
-        XCTAssertTrue(refitted != bits(try other.positions), "iterations did not reach the library")
-        XCTAssertTrue(refitted != bits(try start.positions), "refit() moved nothing")
+        let refitted = bits(try implicit.positions())
+        XCTAssertTrue(refitted == bits(try explicit.positions()), "refit() differs from the library's options")
+        XCTAssertTrue(refitted != bits(try other.positions()), "iterations did not reach the library")
+        XCTAssertTrue(refitted != bits(try start.positions()), "refit() moved nothing")
         // The overload taking the source uses the same defaults.
         let given = try start.clone()
-        try given.refit(positions: Self.creature.positions, triangles: Self.creature.triangles)
-        XCTAssertTrue(bits(try given.positions) == refitted, "refit(positions:triangles:) has other defaults")
+        try await given.refit(positions: Self.creature.positions, triangles: Self.creature.triangles)
+        XCTAssertTrue(bits(try given.positions()) == refitted, "refit(positions:triangles:) has other defaults")
     }
 
-    func testRigDefaultsAreTheLibrarys() throws {
+    func testRigDefaultsAreTheLibrarys() async throws {
         var o = pam_rig_options()
         pam_rig_options_init(&o)
         XCTAssertEqual(o.root_vertex, UInt32.max)  // PAM_RIG_ROOT_CENTRE, what rootVertex nil means
-        let mesh = try converted()
-        let implicit = try Rig(mesh: mesh)
-        let explicit = try Rig(mesh: mesh, straightAngle: o.straight_angle_degrees,
+        let mesh = try await converted()
+        let implicit = try Rig(for: mesh)
+        let explicit = try Rig(for: mesh, straightAngle: o.straight_angle_degrees,
                                branchCollapses: Int(o.branch_collapses))
-        XCTAssertEqual(try implicit.parents, try explicit.parents)
-        XCTAssertEqual(try implicit.nodes, try explicit.nodes)
-        XCTAssertEqual(try implicit.weights, try explicit.weights)
+        XCTAssertEqual(try implicit.parents(), try explicit.parents())
+        XCTAssertEqual(try implicit.nodes(), try explicit.nodes())
+        XCTAssertEqual(try implicit.weights(), try explicit.weights())
         // At 180 degrees only exactly straight joints collapse: more joints stay.
-        XCTAssertGreaterThan(try Rig(mesh: mesh, straightAngle: 180).jointCount, try implicit.jointCount)
+        XCTAssertGreaterThan(try Rig(for: mesh, straightAngle: 180).jointCount, implicit.jointCount)
     }
 
-    func testQuadAndGLTFDefaultsAreTheLibrarys() throws {
+    func testQuadAndGLTFDefaultsAreTheLibrarys() async throws {
         var q = pam_quad_options()
         pam_quad_options_init(&q)
-        let mesh = try converted()
+        let mesh = try await converted()
         let implicit = try mesh.quadMesh()
         let explicit = try mesh.quadMesh(levels: Int(q.catmull_clark_levels), limit: q.limit_positions != 0)
         XCTAssertTrue(bits(implicit.positions) == bits(explicit.positions), "quadMesh() differs")
@@ -131,11 +131,11 @@ final class DefaultsTests: XCTestCase {
         pam_gltf_options_init(&g)
         XCTAssertEqual(g.binary, -1)  // by extension, what binary nil means
         let folder = try temporaryDirectory(self)
-        let paths = ["implicit", "explicit", "other"].map { folder.appendingPathComponent("\($0).glb").path }
+        let paths = ["implicit", "explicit", "other"].map { folder.appendingPathComponent("\($0).glb") }
         try mesh.exportGLTF(to: paths[0])
         try mesh.exportGLTF(to: paths[1], regionColors: g.region_colors != 0)
         try mesh.exportGLTF(to: paths[2], regionColors: g.region_colors == 0)
-        let files = try paths.map { try Data(contentsOf: URL(fileURLWithPath: $0)) }
+        let files = try paths.map { try Data(contentsOf: $0) }
         XCTAssertEqual(files[0], files[1])
         XCTAssertNotEqual(files[0], files[2])
         XCTAssertEqual(Array(files[0].prefix(4)), Array("glTF".utf8))

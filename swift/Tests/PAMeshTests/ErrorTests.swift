@@ -21,38 +21,41 @@ final class ErrorTests: XCTestCase {
 
     func testNonFinitePositionsThrow() throws {
         let mesh = try Mesh.capsule()
-        try mesh.setPositions(ids: [3], [SIMD3(1, 1, 1)])  // a journal to keep intact
+        try mesh.setPositions([SIMD3(1, 1, 1)], ofVertices: [3])  // a journal to keep intact
         let nan = try assertRejected(mesh, .nonFinite) {
-            try mesh.setPositions(ids: [0, 5], [SIMD3(0, 0, 0), SIMD3(0, .nan, 0)])
+            try mesh.setPositions([SIMD3(0, 0, 0), SIMD3(0, .nan, 0)], ofVertices: [0, 5])
         }
         let text = nan?.message.lowercased() ?? ""
         XCTAssertTrue(text.contains("nan") || text.contains("finite"), "message: \(text)")
 
-        var all = try mesh.positions
+        var all = try mesh.positions()
         all[all.count - 1].z = .infinity
         let inf = try assertRejected(mesh, .nonFinite) { try mesh.setPositions(all) }
         let infText = inf?.message.lowercased() ?? ""
         XCTAssertTrue(infText.contains("inf") || infText.contains("finite"), "message: \(infText)")
 
         try assertRejected(mesh, .nonFinite) {
-            try mesh.transform([1, 0, 0, .nan, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
+            try mesh.transform(by: rowMajor([1, 0, 0, .nan, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]))
         }
     }
 
     func testBadIdThrowsOutOfRange() throws {
         let mesh = try Mesh.capsule()
-        let n = UInt32(try mesh.counts.vertices)
+        let n = Int(try mesh.counts.vertices)
         let error = try assertRejected(mesh, .outOfRange) {
-            try mesh.setPositions(ids: [0, n + 1000], [SIMD3(0, 0, 0), SIMD3(1, 1, 1)])
+            try mesh.setPositions([SIMD3(0, 0, 0), SIMD3(1, 1, 1)], ofVertices: [0, n + 1000])
         }
         XCTAssertTrue(error?.message.contains("\(n + 1000)") ?? false,
                       "the message names the id: \(String(describing: error?.message))")
-        try assertRejected(mesh, .outOfRange) { try mesh.setPositions(ids: [n], [SIMD3(0, 0, 0)]) }
-        XCTAssertEqual(assertPAMError(try mesh.edgeKind(UInt32(try mesh.counts.edges)))?.status, .outOfRange)
-        XCTAssertEqual(assertPAMError(try mesh.findEdge(0, n + 5))?.status, .outOfRange)
-        // The two poles, at opposite ends of the capsule, are not adjacent.
-        let poles = try mesh.poles
-        XCTAssertEqual(assertPAMError(try mesh.findEdge(poles[0], poles[1]))?.status, .outOfRange)
+        try assertRejected(mesh, .outOfRange) { try mesh.setPositions([SIMD3(0, 0, 0)], ofVertices: [n]) }
+        XCTAssertEqual(assertPAMError(try mesh.kind(ofEdge: Int(try mesh.counts.edges)))?.status, .outOfRange)
+        XCTAssertEqual(assertPAMError(try mesh.edge(between: 0, and: n + 5))?.status, .outOfRange)
+        XCTAssertEqual(assertPAMError(try mesh.edge(between: -1, and: 0))?.status, .outOfRange)
+        // The two poles, at opposite ends of the capsule, are not adjacent: no edge.
+        let poles = try mesh.poles()
+        XCTAssertNil(try mesh.edge(between: poles[0], and: poles[1]))
+        let fan = try XCTUnwrap(try mesh.faces().first { $0.contains(poles[0]) })
+        XCTAssertNotNil(try mesh.edge(between: poles[0], and: fan.first { $0 != poles[0] }!))
     }
 
     func testFreshMeshHasNothingToUndo() throws {
@@ -67,16 +70,15 @@ final class ErrorTests: XCTestCase {
 
     func testMismatchedArguments() throws {
         let mesh = try Mesh.capsule()
-        try assertRejected(mesh, .invalidArgument) { try mesh.setPositions(ids: [0, 1], [SIMD3(0, 0, 0)]) }
-        let positions = try mesh.positions
+        try assertRejected(mesh, .invalidArgument) { try mesh.setPositions([SIMD3(0, 0, 0)], ofVertices: [0, 1]) }
+        let positions = try mesh.positions()
         try assertRejected(mesh, .invalidArgument) { try mesh.setPositions(Array(positions.dropLast())) }
-        try assertRejected(mesh, .invalidArgument) { try mesh.transform([1, 0, 0]) }
         // The last row must be 0 0 0 1; A must be invertible.
         try assertRejected(mesh, .invalidArgument) {
-            try mesh.transform([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1])
+            try mesh.transform(by: rowMajor([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1]))
         }
         try assertRejected(mesh, .invalidArgument) {
-            try mesh.transform(rows: SIMD4(1, 0, 0, 0), SIMD4(0, 1, 0, 0), SIMD4(0, 0, 0, 0), SIMD4(0, 0, 0, 1))
+            try mesh.transform(by: simd_double4x4(SIMD4(1, 0, 0, 0), SIMD4(0, 1, 0, 0), SIMD4(0, 0, 0, 0), SIMD4(0, 0, 0, 1)))
         }
     }
 

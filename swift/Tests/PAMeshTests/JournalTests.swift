@@ -5,8 +5,8 @@ import PAMesh
 
 final class JournalTests: XCTestCase {
     /// `count` distinct vertex ids out of 0..<n (a partial Fisher-Yates shuffle).
-    private func randomIds(_ rng: inout SplitMix64, count: Int, of n: Int) -> [UInt32] {
-        var pool = (0..<n).map(UInt32.init)
+    private func randomIds(_ rng: inout SplitMix64, count: Int, of n: Int) -> [Int] {
+        var pool = Array(0..<n)
         for i in 0..<count {
             pool.swapAt(i, i + rng.below(n - i))
         }
@@ -38,9 +38,9 @@ final class JournalTests: XCTestCase {
 
     /// Moves `count` random vertices by random offsets.
     private func moveSubset(_ mesh: Mesh, _ rng: inout SplitMix64, count: Int) throws {
-        let positions = try mesh.positions
+        let positions = try mesh.positions()
         let ids = randomIds(&rng, count: count, of: positions.count)
-        try mesh.setPositions(ids: ids, ids.map { positions[Int($0)] + rng.point(0.2) })
+        try mesh.setPositions(ids.map { positions[Int($0)] + rng.point(0.2) }, ofVertices: ids)
     }
 
     func testHundredMixedEditsUndoAndRedoBitIdentically() throws {
@@ -57,16 +57,16 @@ final class JournalTests: XCTestCase {
                 try moveSubset(mesh, &rng, count: 1 + rng.below(n))
             case 1:
                 kinds.append("all")
-                let positions = try mesh.positions
+                let positions = try mesh.positions()
                 try mesh.setPositions(positions.map { $0 + rng.point(0.1) })
             case 2:
                 kinds.append("transform")
-                try mesh.transform(randomTransform(&rng))
+                try mesh.transform(by: rowMajor(randomTransform(&rng)))
             default:
                 kinds.append("group")
                 try mesh.group("pair") {
                     try moveSubset(mesh, &rng, count: 1 + rng.below(8))
-                    try mesh.transform(randomTransform(&rng))
+                    try mesh.transform(by: rowMajor(randomTransform(&rng)))
                 }
             }
             let info = try mesh.journalInfo
@@ -131,11 +131,11 @@ final class JournalTests: XCTestCase {
         let mesh = try Mesh.capsule()
         let start = try MeshState(mesh)
         let value = try mesh.group("drag") { () -> Int in
-            try mesh.setPositions(ids: [0, 1], [SIMD3(1, 2, 3), SIMD3(4, 5, 6)])
+            try mesh.setPositions([SIMD3(1, 2, 3), SIMD3(4, 5, 6)], ofVertices: [0, 1])
             XCTAssertEqual(try mesh.journalInfo.groupDepth, 1)
             // Nested groups make no step of their own.
             try mesh.group("inner") {
-                try mesh.transform([1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
+                try mesh.transform(by: rowMajor([1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]))
             }
             XCTAssertEqual(try mesh.journalInfo.groupDepth, 1)
             // Undo is not allowed inside an open group.
@@ -147,7 +147,7 @@ final class JournalTests: XCTestCase {
         XCTAssertEqual(info.undoSteps, 1)
         XCTAssertEqual(info.groupDepth, 0)
         XCTAssertEqual(try mesh.undoName, "drag")
-        let moved = try mesh.positions
+        let moved = try mesh.positions()
         XCTAssertEqual(moved[0], SIMD3(1.5, 2, 3))
         XCTAssertEqual(moved[1], SIMD3(4.5, 5, 6))
         try mesh.undo()
@@ -160,7 +160,7 @@ final class JournalTests: XCTestCase {
         let mesh = try Mesh.capsule()
         let start = try MeshState(mesh)
         XCTAssertThrowsError(try mesh.group("failing") {
-            try mesh.setPositions(ids: [2], [SIMD3(7, 7, 7)])
+            try mesh.setPositions([SIMD3(7, 7, 7)], ofVertices: [2])
             throw Stop()
         }) { error in
             XCTAssertTrue(error is Stop, "the body's error comes through: \(error)")
@@ -173,7 +173,7 @@ final class JournalTests: XCTestCase {
 
         // A PAMError from inside the body ends the group too.
         XCTAssertThrowsError(try mesh.group {
-            try mesh.setPositions(ids: [UInt32.max], [SIMD3(0, 0, 0)])
+            try mesh.setPositions([SIMD3(0, 0, 0)], ofVertices: [Int.max])
         }) { error in
             XCTAssertEqual((error as? PAMError)?.status, .outOfRange)
         }
@@ -207,9 +207,9 @@ final class JournalTests: XCTestCase {
 
         // A zero budget disables undo: edits still apply but keep no step.
         try mesh.setJournalBudget(0)
-        let before = try mesh.positions
+        let before = try mesh.positions()
         try moveSubset(mesh, &rng, count: 4)
-        XCTAssertNotEqual(bits(try mesh.positions), bits(before))
+        XCTAssertNotEqual(bits(try mesh.positions()), bits(before))
         XCTAssertEqual(try mesh.journalInfo.undoSteps, 0)
         XCTAssertEqual(assertPAMError(try mesh.undo())?.status, .nothingToUndo)
         XCTAssertEqual(assertPAMError(try mesh.setJournalBudget(-1))?.status, .invalidArgument)

@@ -1,7 +1,7 @@
 // Skeleton queries and piece operations (§3.1) through the Swift API:
-// adjacentLoops(_:), branchOnSide(a:b:), spineChain(from:toLoop:),
+// loops(adjacentTo: _:), branchOnSide(a:b:), spineChain(from:toLoop:),
 // nearestLoop(to:), stitchBoundaries(a1:b1:a2:b2:rotation:) and
-// splitComponent(face:). Stitching a closed incision back with the matching
+// splitComponent(containing:). Stitching a closed incision back with the matching
 // rotation restores the start bit for bit; splitting it gives two open pieces
 // that cap into closed PAMs; rejected calls change nothing.
 //
@@ -12,11 +12,11 @@ import XCTest
 import PAMesh
 
 final class OpsQueriesTests: XCTestCase {
-    private func v(_ spines: UInt32, _ loop: UInt32, _ j: UInt32) -> UInt32 { 1 + loop * spines + j % spines }
+    private func v(_ spines: Int, _ loop: Int, _ j: Int) -> Int { 1 + loop * spines + j % spines }
 
-    private func cutWholeLoop(_ mesh: Mesh, spines: UInt32, loop: UInt32) throws {
+    private func cutWholeLoop(_ mesh: Mesh, spines: Int, loop: Int) throws {
         let path = (0..<spines).map { v(spines, loop, $0) }
-        try mesh.incise(path: path + [path[0]])
+        try mesh.incise(along: path + [path[0]])
     }
 
     /// `body` throws a PAMError with `status`; mesh and journal stay as they were.
@@ -32,22 +32,22 @@ final class OpsQueriesTests: XCTestCase {
     func testCapsuleLoopsFormAPath() throws {
         let mesh = try Mesh.capsule(ribLoops: 4, spines: 6)
         var ends = 0
-        for loop in UInt32(0)..<4 {
-            let adjacent = try mesh.adjacentLoops(loop)
-            XCTAssertEqual(adjacent, [loop &- 1, loop + 1].filter { $0 < 4 }, "loop \(loop)")
+        for loop in Int(0)..<4 {
+            let adjacent = try mesh.loops(adjacentTo: loop)
+            XCTAssertEqual(adjacent, [loop - 1, loop + 1].filter { 0 <= $0 && $0 < 4 }, "loop \(loop)")
             if adjacent.count == 1 { ends += 1 }
         }
         XCTAssertEqual(ends, 2)
-        try assertRejected(mesh, .outOfRange) { _ = try mesh.adjacentLoops(4) }
+        try assertRejected(mesh, .outOfRange) { _ = try mesh.loops(adjacentTo: 4) }
     }
 
     func testBranchSidesOfACapsuleLoop() throws {
-        let (r, s): (UInt32, UInt32) = (4, 6)
+        let (r, s): (Int, Int) = (4, 6)
         let mesh = try Mesh.capsule(ribLoops: Int(r), spines: Int(s))
         let faces = try mesh.counts.faces
-        for loop in UInt32(0)..<r {
-            let north = try mesh.branchOnSide(a: v(s, loop, 2), b: v(s, loop, 3))
-            let south = try mesh.branchOnSide(a: v(s, loop, 3), b: v(s, loop, 2))
+        for loop in Int(0)..<r {
+            let north = try mesh.branch(from: v(s, loop, 2), to: v(s, loop, 3))
+            let south = try mesh.branch(from: v(s, loop, 3), to: v(s, loop, 2))
             XCTAssertEqual(south.nodes, Array(0..<loop) + [r])
             XCTAssertEqual(north.nodes, Array((loop + 1)..<r) + [r + 1])
             XCTAssertEqual(south.faces.count, Int(loop + 1) * Int(s))
@@ -57,47 +57,47 @@ final class OpsQueriesTests: XCTestCase {
             XCTAssertEqual(south.vertices, south.vertices.sorted())
         }
         // A spine, and a boundary half-edge after an incision.
-        try assertRejected(mesh, .invalidArgument) { _ = try mesh.branchOnSide(a: 0, b: v(s, 0, 0)) }
-        try assertRejected(mesh, .outOfRange) { _ = try mesh.branchOnSide(a: v(s, 1, 0), b: v(s, 1, 3)) }
-        try mesh.incise(path: [v(s, 1, 0), v(s, 1, 1), v(s, 1, 2)])
-        let loop = try mesh.boundaryLoops[0]
-        try assertRejected(mesh, .invalidArgument) { _ = try mesh.branchOnSide(a: loop[0], b: loop[1]) }
+        try assertRejected(mesh, .invalidArgument) { _ = try mesh.branch(from: 0, to: v(s, 0, 0)) }
+        try assertRejected(mesh, .outOfRange) { _ = try mesh.branch(from: v(s, 1, 0), to: v(s, 1, 3)) }
+        try mesh.incise(along: [v(s, 1, 0), v(s, 1, 1), v(s, 1, 2)])
+        let loop = try mesh.boundaryLoops()[0]
+        try assertRejected(mesh, .invalidArgument) { _ = try mesh.branch(from: loop[0], to: loop[1]) }
     }
 
     func testJunctionFanSide() throws {
         let mesh = try Mesh.junction()
-        let poles = Set(try mesh.poles)
-        let kinds = try mesh.skeletonNodeKinds
-        let nodes = try mesh.vertexNodes
-        let faces = try mesh.faces
-        let junction = UInt32(kinds.firstIndex(of: .junction) ?? -1)
+        let poles = Set(try mesh.poles())
+        let kinds = try mesh.skeletonNodeKinds()
+        let nodes = try mesh.vertexNodes()
+        let faces = try mesh.faces()
+        let junction = Int(kinds.firstIndex(of: .junction) ?? -1)
         guard let triangle = faces.first(where: { $0.count == 3 }),
               let k = triangle.firstIndex(where: { poles.contains($0) }) else {
             return XCTFail("no fan triangle")
         }
         let pole = triangle[k], a = triangle[(k + 1) % 3], b = triangle[(k + 2) % 3]
-        let fan = try mesh.branchOnSide(a: a, b: b)
+        let fan = try mesh.branch(from: a, to: b)
         XCTAssertEqual(fan.nodes, [nodes[Int(pole)]])
         XCTAssertEqual(fan.vertices, [pole])
-        XCTAssertEqual(fan.faces, faces.indices.filter { faces[$0].contains(pole) }.map { UInt32($0) })
-        let rest = try mesh.branchOnSide(a: b, b: a)
+        XCTAssertEqual(fan.faces, faces.indices.filter { faces[$0].contains(pole) }.map { Int($0) })
+        let rest = try mesh.branch(from: b, to: a)
         XCTAssertEqual(rest.nodes.count + 2, kinds.count)
         XCTAssertEqual(rest.faces.count + fan.faces.count, faces.count)
         XCTAssertTrue(rest.nodes.contains(junction))
     }
 
     func testSpineChainsAndNearestLoops() throws {
-        let (r, s): (UInt32, UInt32) = (5, 8)
+        let (r, s): (Int, Int) = (5, 8)
         let mesh = try Mesh.capsule(ribLoops: Int(r), spines: Int(s), length: 6)
-        let nodes = try mesh.vertexNodes
-        let centres = try mesh.skeletonNodes
-        for loop in UInt32(0)..<r {
+        let nodes = try mesh.vertexNodes()
+        let centres = try mesh.skeletonNodes()
+        for loop in Int(0)..<r {
             let chain = try mesh.spineChain(from: 0, toLoop: loop)
             XCTAssertEqual(chain.count, Int(loop) + 2)
             XCTAssertEqual(chain.first, 0)
             XCTAssertEqual(chain.last.map { nodes[Int($0)] }, loop)
             for (x, y) in zip(chain, chain.dropFirst()) {
-                XCTAssertEqual(try mesh.edgeKind(try mesh.findEdge(x, y)), .spine)
+                XCTAssertEqual(try mesh.kind(ofEdge: try XCTUnwrap(mesh.edge(between: x, and: y))), .spine)
             }
             XCTAssertEqual(try mesh.nearestLoop(to: centres[Int(loop)]), loop)
             XCTAssertEqual(try mesh.nearestLoop(to: centres[Int(loop)] + SIMD3(0.03, -0.02, 0.01)), loop)
@@ -108,27 +108,27 @@ final class OpsQueriesTests: XCTestCase {
     }
 
     func testStitchRestoresAClosedIncision() throws {
-        let (r, s): (UInt32, UInt32) = (4, 6)
+        let (r, s): (Int, Int) = (4, 6)
         let mesh = try Mesh.capsule(ribLoops: Int(r), spines: Int(s))
         let start = try MeshState(mesh)
         let vertices = try mesh.counts.vertices
         try cutWholeLoop(mesh, spines: s, loop: 1)
         let opened = try MeshState(mesh)
-        let loops = try mesh.boundaryLoops.sorted { $0.min()! < $1.min()! }
+        let loops = try mesh.boundaryLoops().sorted { $0.min()! < $1.min()! }
         XCTAssertEqual(loops.count, 2)
         let (orig, copy) = (loops[0], loops[1])
-        XCTAssertTrue(orig.max()! < UInt32(vertices) && copy.min()! >= UInt32(vertices))
+        XCTAssertTrue(orig.max()! < Int(vertices) && copy.min()! >= Int(vertices))
         // The rotation meeting every vertex with its own copy.
-        let p = try mesh.positions.map { [$0.x.bitPattern, $0.y.bitPattern, $0.z.bitPattern] }
+        let p = try mesh.positions().map { [$0.x.bitPattern, $0.y.bitPattern, $0.z.bitPattern] }
         let n = orig.count
         guard let rotation = (0..<n).first(where: { rot in
             (0..<n).allSatisfy { i in p[Int(orig[i])] == p[Int(copy[((rot - i) % n + n) % n])] }
         }) else { return XCTFail("no matching rotation") }
-        try mesh.stitchBoundaries(a1: orig[0], b1: orig[1], a2: copy[0], b2: copy[1], rotation: Int32(rotation))
+        try mesh.stitchBoundary(from: orig[0], to: orig[1], toBoundaryFrom: copy[0], to: copy[1], rotation: rotation)
         XCTAssertNil(try mesh.validate())
-        XCTAssertEqual(try mesh.boundaryLoops, [])
+        XCTAssertEqual(try mesh.boundaryLoops(), [])
         XCTAssertEqual(try mesh.counts.vertices, vertices)
-        XCTAssertEqual(bits(try mesh.positions), start.positionBits)
+        XCTAssertEqual(bits(try mesh.positions()), start.positionBits)
         try mesh.undo()
         XCTAssertEqual(try MeshState(mesh), opened)
         try mesh.undo()
@@ -136,29 +136,29 @@ final class OpsQueriesTests: XCTestCase {
         try mesh.redo()
         // Refused: a loop to itself.
         try assertRejected(mesh, .invalidArgument) {
-            try mesh.stitchBoundaries(a1: orig[0], b1: orig[1], a2: orig[2], b2: orig[3])
+            try mesh.stitchBoundary(from: orig[0], to: orig[1], toBoundaryFrom: orig[2], to: orig[3])
         }
         XCTAssertEqual(try MeshState(mesh), opened)
     }
 
     func testSplitComponentGivesTwoCappablePieces() throws {
-        let (r, s): (UInt32, UInt32) = (5, 6)
+        let (r, s): (Int, Int) = (5, 6)
         let mesh = try Mesh.capsule(ribLoops: Int(r), spines: Int(s))
         try cutWholeLoop(mesh, spines: s, loop: 1)
         let opened = try MeshState(mesh)
         let total = try mesh.counts.faces
-        let faces = try mesh.faces
+        let faces = try mesh.faces()
         guard let south = faces.firstIndex(where: { $0.contains(0) }) else { return XCTFail("no face at the pole") }
-        let piece = try mesh.splitComponent(face: UInt32(south))
+        let piece = try mesh.splitComponent(containing: Int(south))
         XCTAssertEqual(try piece.counts.faces, 2 * Int(s))
         XCTAssertEqual(try piece.counts.faces + mesh.counts.faces, total)
         XCTAssertEqual(try piece.journalInfo.undoSteps, 0)
         for part in [mesh, piece] {
             XCTAssertEqual(try part.validate()?.rule, .openBoundary)
             XCTAssertNil(try part.validate(allowRibBoundaries: true))
-            let loops = try part.boundaryLoops
+            let loops = try part.boundaryLoops()
             XCTAssertEqual(loops.map(\.count), [Int(s)])
-            try part.capBoundary(a: loops[0][0], b: loops[0][1])
+            try part.capBoundary(from: loops[0][0], to: loops[0][1])
             XCTAssertNil(try part.validate())
         }
         try mesh.undo()  // the cap
@@ -166,7 +166,7 @@ final class OpsQueriesTests: XCTestCase {
         XCTAssertEqual(try MeshState(mesh), opened)
         // Refused: the whole of a connected mesh.
         let whole = try Mesh.capsule(ribLoops: 2, spines: 5)
-        try assertRejected(whole, .invalidArgument) { _ = try whole.splitComponent(face: 0) }
-        try assertRejected(whole, .outOfRange) { _ = try whole.splitComponent(face: 1000) }
+        try assertRejected(whole, .invalidArgument) { _ = try whole.splitComponent(containing: 0) }
+        try assertRejected(whole, .outOfRange) { _ = try whole.splitComponent(containing: 1000) }
     }
 }

@@ -25,24 +25,24 @@ final class OpsTests: XCTestCase {
     // MARK: - Helpers
 
     /// The smallest face id carrying each label (region or co-region id).
-    private func firstFaces(_ labels: [UInt32]) -> [UInt32] {
-        var first = [UInt32: UInt32]()
-        for (face, label) in labels.enumerated() where first[label] == nil { first[label] = UInt32(face) }
+    private func firstFaces(_ labels: [Int]) -> [Int] {
+        var first = [Int: Int]()
+        for (face, label) in labels.enumerated() where first[label] == nil { first[label] = Int(face) }
         return first.keys.sorted().map { first[$0]! }
     }
 
-    private func key(_ a: UInt32, _ b: UInt32) -> Edge { Edge(min(a, b), max(a, b)) }
+    private func key(_ a: Int, _ b: Int) -> Edge { Edge(min(a, b), max(a, b)) }
 
     /// Every edge's kind, keyed by its sorted end vertices.
     private func edgeTable(_ mesh: Mesh) throws -> [Edge: EdgeKind] {
         var table = [Edge: EdgeKind]()
-        for (edge, kind) in zip(try mesh.edges, try mesh.edgeKinds) { table[key(edge.v0, edge.v1)] = kind }
+        for (edge, kind) in zip(try mesh.edges(), try mesh.edgeKinds()) { table[key(edge.v0, edge.v1)] = kind }
         return table
     }
 
     /// Spine and rib neighbours of `v`, sorted.
-    private func neighbours(_ table: [Edge: EdgeKind], _ v: UInt32) -> (spines: [UInt32], ribs: [UInt32]) {
-        var spines = [UInt32](), ribs = [UInt32]()
+    private func neighbours(_ table: [Edge: EdgeKind], _ v: Int) -> (spines: [Int], ribs: [Int]) {
+        var spines = [Int](), ribs = [Int]()
         for (edge, kind) in table where edge.v0 == v || edge.v1 == v {
             let w = edge.v0 == v ? edge.v1 : edge.v0
             if kind == .rib { ribs.append(w) } else { spines.append(w) }
@@ -52,7 +52,7 @@ final class OpsTests: XCTestCase {
 
     private func valences(_ mesh: Mesh) throws -> [Int] {
         var valence = [Int](repeating: 0, count: try mesh.counts.vertices)
-        for edge in try mesh.edges {
+        for edge in try mesh.edges() {
             valence[Int(edge.v0)] += 1
             valence[Int(edge.v1)] += 1
         }
@@ -61,8 +61,8 @@ final class OpsTests: XCTestCase {
 
     /// The end of the old edge (a, b) that p sits t from (`p = end + t (other − end)`):
     /// `.from(a)`, `.from(b)`, `.both` when both fit (t = 1/2), or `.neither`.
-    private enum End: Equatable { case from(UInt32), both, neither }
-    private func placement(_ positions: [SIMD3<Double>], _ a: UInt32, _ b: UInt32, _ p: SIMD3<Double>,
+    private enum End: Equatable { case from(Int), both, neither }
+    private func placement(_ positions: [SIMD3<Double>], _ a: Int, _ b: Int, _ p: SIMD3<Double>,
                            _ t: Double) -> End {
         let pa = positions[Int(a)], pb = positions[Int(b)]
         func near(_ q: SIMD3<Double>) -> Bool {
@@ -92,26 +92,26 @@ final class OpsTests: XCTestCase {
         XCTAssertEqual(try mesh.counts, afterCounts, "\(what): redo did not restore the counts")
     }
 
-    private func checkRefineRegion(_ mesh: Mesh, face: UInt32, t: Double, euler: Int, _ what: String) throws {
+    private func checkRefineRegion(_ mesh: Mesh, face: Int, t: Double, euler: Int, _ what: String) throws {
         let before = try MeshState(mesh)
         let counts = try mesh.counts
         let journal = try mesh.journalInfo
-        let oldPositions = try mesh.positions
+        let oldPositions = try mesh.positions()
         let oldTable = try edgeTable(mesh)
         let oldValences = try valences(mesh)
-        let oldNodes = try mesh.vertexNodes
-        let poles = Set(try mesh.poles)
-        let regions = try mesh.faceRegions
+        let oldNodes = try mesh.vertexNodes()
+        let poles = Set(try mesh.poles())
+        let regions = try mesh.faceRegions()
         let region = regions[Int(face)]
         let members = regions.indices.filter { regions[$0] == region }
-        let polar = try mesh.regionKinds[Int(region)] == .polar
-        let faces = try mesh.faces
+        let polar = try mesh.regionKinds()[Int(region)] == .polar
+        let faces = try mesh.faces()
         let smallest = members.flatMap { faces[$0] }.min()!
         let n = members.count
 
-        let ids = try mesh.refineRegion(face: face, t: t)
+        let ids = try mesh.refineRegion(containing: face, at: t)
 
-        XCTAssertEqual(ids, (0..<n).map { UInt32(counts.vertices + $0) }, "\(what): new ids")
+        XCTAssertEqual(ids, (0..<n).map { Int(counts.vertices + $0) }, "\(what): new ids")
         XCTAssertNil(try mesh.validate(), what)
         let after = try mesh.counts
         var want = counts
@@ -121,11 +121,11 @@ final class OpsTests: XCTestCase {
         want.skeletonNodes += 1; want.skeletonArcs += 1
         XCTAssertEqual(after, want, "\(what): counts")
         XCTAssertEqual(after.vertices - after.edges + after.faces, euler, what)
-        let positions = try mesh.positions
+        let positions = try mesh.positions()
         XCTAssertEqual(bits(Array(positions.prefix(counts.vertices))), bits(oldPositions),
                        "\(what): an existing vertex moved")
         XCTAssertEqual(Array(try valences(mesh).prefix(counts.vertices)), oldValences, "\(what): valences")
-        XCTAssertEqual(Set(try mesh.poles), poles, what)
+        XCTAssertEqual(Set(try mesh.poles()), poles, what)
 
         // The new vertices split old spines of the region at t (from the rib
         // loop of a fan, from the smallest id's side of a ring) and form one
@@ -154,33 +154,33 @@ final class OpsTests: XCTestCase {
                 }
             }
         }
-        let nodes = try mesh.vertexNodes
+        let nodes = try mesh.vertexNodes()
         let loops = Set(ids.map { nodes[Int($0)] })
         XCTAssertEqual(loops.count, 1, "\(what): the new vertices are not one rib loop")
         if let node = loops.first {
             XCTAssertLessThan(Int(node), after.ribLoops, what)
-            XCTAssertEqual(try mesh.skeletonNodeKinds[Int(node)], .loop, what)
+            XCTAssertEqual(try mesh.skeletonNodeKinds()[Int(node)], .loop, what)
         }
 
         try checkUndoRedo(mesh, before: before, counts: counts, journal: journal, what)
     }
 
-    private func checkRefineCoregion(_ mesh: Mesh, face: UInt32, t: Double, euler: Int, _ what: String) throws {
+    private func checkRefineCoregion(_ mesh: Mesh, face: Int, t: Double, euler: Int, _ what: String) throws {
         let before = try MeshState(mesh)
         let counts = try mesh.counts
         let journal = try mesh.journalInfo
-        let oldPositions = try mesh.positions
+        let oldPositions = try mesh.positions()
         let oldTable = try edgeTable(mesh)
         let oldValences = try valences(mesh)
-        let arcs = try mesh.skeletonArcs
-        let nodeKinds = try mesh.skeletonNodeKinds
-        let poles = Set(try mesh.poles)
-        let coregions = try mesh.faceCoregions
+        let arcs = try mesh.skeletonArcs()
+        let nodeKinds = try mesh.skeletonNodeKinds()
+        let poles = Set(try mesh.poles())
+        let coregions = try mesh.faceCoregions()
         let coregion = coregions[Int(face)]
         let members = coregions.indices.filter { coregions[$0] == coregion }
-        let faces = try mesh.faces
+        let faces = try mesh.faces()
         var ribs = Set<Edge>()
-        var trianglesAt = [UInt32: Int]()
+        var trianglesAt = [Int: Int]()
         for f in members {
             let corners = faces[f]
             for (i, v) in corners.enumerated() {
@@ -193,9 +193,9 @@ final class OpsTests: XCTestCase {
         let r = ribs.count, nf = members.count
         let smallest = members.flatMap { faces[$0] }.min()!
 
-        let ids = try mesh.refineCoregion(face: face, t: t)
+        let ids = try mesh.refineCoregion(containing: face, at: t)
 
-        XCTAssertEqual(ids, (0..<r).map { UInt32(counts.vertices + $0) }, "\(what): new ids")
+        XCTAssertEqual(ids, (0..<r).map { Int(counts.vertices + $0) }, "\(what): new ids")
         XCTAssertNil(try mesh.validate(), what)
         let after = try mesh.counts
         var want = counts
@@ -204,9 +204,9 @@ final class OpsTests: XCTestCase {
         want.ribEdges += r; want.spineEdges += nf; want.coregions += 1
         XCTAssertEqual(after, want, "\(what): counts")
         XCTAssertEqual(after.vertices - after.edges + after.faces, euler, what)
-        XCTAssertEqual(try mesh.skeletonArcs, arcs, "\(what): the skeleton's arcs changed")
-        XCTAssertEqual(try mesh.skeletonNodeKinds, nodeKinds, "\(what): the skeleton's nodes changed")
-        let positions = try mesh.positions
+        XCTAssertEqual(try mesh.skeletonArcs(), arcs, "\(what): the skeleton's arcs changed")
+        XCTAssertEqual(try mesh.skeletonNodeKinds(), nodeKinds, "\(what): the skeleton's nodes changed")
+        let positions = try mesh.positions()
         XCTAssertEqual(bits(Array(positions.prefix(counts.vertices))), bits(oldPositions),
                        "\(what): an existing vertex moved")
         // Each pole at an end gains one spine per co-region triangle there;
@@ -214,12 +214,12 @@ final class OpsTests: XCTestCase {
         var wantValences = oldValences
         for (pole, k) in trianglesAt { wantValences[Int(pole)] += k }
         XCTAssertEqual(Array(try valences(mesh).prefix(counts.vertices)), wantValences, "\(what): valences")
-        XCTAssertEqual(Set(try mesh.poles), poles, what)
+        XCTAssertEqual(Set(try mesh.poles()), poles, what)
 
         // The new vertices split the co-region's ribs at t, all from one side
         // (the smallest id's); their spines lead to new vertices or poles.
         let table = try edgeTable(mesh)
-        var froms = Set<UInt32>(), tos = Set<UInt32>()
+        var froms = Set<Int>(), tos = Set<Int>()
         for v in ids {
             let (spines, newRibs) = neighbours(table, v)
             guard spines.count == 2, newRibs.count == 2 else {
@@ -252,7 +252,7 @@ final class OpsTests: XCTestCase {
 
     func testRefineEveryRegionOfEveryFixture() throws {
         for fixture in fixtures {
-            let faces = firstFaces(try fixture.make().faceRegions)
+            let faces = firstFaces(try fixture.make().faceRegions())
             XCTAssertFalse(faces.isEmpty, fixture.name)
             for (i, face) in faces.enumerated() {
                 let t = parameters[i % parameters.count]
@@ -264,7 +264,7 @@ final class OpsTests: XCTestCase {
 
     func testRefineEveryCoregionOfEveryFixture() throws {
         for fixture in fixtures {
-            let faces = firstFaces(try fixture.make().faceCoregions)
+            let faces = firstFaces(try fixture.make().faceCoregions())
             XCTAssertFalse(faces.isEmpty, fixture.name)
             for (i, face) in faces.enumerated() {
                 let t = parameters[i % parameters.count]
@@ -276,8 +276,8 @@ final class OpsTests: XCTestCase {
 
     func testDefaultParameterIsOneHalf() throws {
         let a = try Mesh.capsule(), b = try Mesh.capsule()
-        XCTAssertEqual(try a.refineRegion(face: 3), try b.refineRegion(face: 3, t: 0.5))
-        XCTAssertEqual(try a.refineCoregion(face: 20), try b.refineCoregion(face: 20, t: 0.5))
+        XCTAssertEqual(try a.refineRegion(containing: 3), try b.refineRegion(containing: 3, at: 0.5))
+        XCTAssertEqual(try a.refineCoregion(containing: 20), try b.refineCoregion(containing: 20, at: 0.5))
         XCTAssertEqual(try MeshState(a), try MeshState(b))
     }
 
@@ -290,7 +290,7 @@ final class OpsTests: XCTestCase {
             var states = [try MeshState(mesh)]
             for step in 0..<8 {
                 let faces = try mesh.counts.faces
-                let face = UInt32(rng.below(faces))
+                let face = Int(rng.below(faces))
                 let t = rng.uniform(0.1, 0.9)
                 let region = rng.below(2) == 0
                 let what = "\(fixture.name), step \(step): \(region ? "region" : "co-region") of face \(face), t = \(t)"
@@ -314,7 +314,7 @@ final class OpsTests: XCTestCase {
             try mesh.undo()
             try mesh.undo()
             XCTAssertEqual(try mesh.journalInfo.redoSteps, 2)
-            try mesh.refineRegion(face: 0)
+            try mesh.refineRegion(containing: 0)
             XCTAssertEqual(try mesh.journalInfo.redoSteps, 0, "\(fixture.name): a refinement keeps the redo list")
             XCTAssertEqual(try mesh.journalInfo.undoSteps, 7)
         }
@@ -324,16 +324,16 @@ final class OpsTests: XCTestCase {
         for fixture in fixtures {
             let mesh = try fixture.make()
             // An undo step and a redo step to keep intact.
-            try mesh.refineRegion(face: 0)
-            try mesh.refineCoregion(face: 0)
+            try mesh.refineRegion(containing: 0)
+            try mesh.refineCoregion(containing: 0)
             try mesh.undo()
             let state = try MeshState(mesh)
             let journal = try mesh.journalInfo
             XCTAssertEqual(journal.undoSteps, 1)
             XCTAssertEqual(journal.redoSteps, 1)
-            let faces = UInt32(try mesh.counts.faces)
+            let faces = Int(try mesh.counts.faces)
 
-            func rejected(_ status: PAMStatus, _ what: String, _ call: () throws -> [UInt32]) throws -> PAMError? {
+            func rejected(_ status: PAMStatus, _ what: String, _ call: () throws -> [Int]) throws -> PAMError? {
                 let error = assertPAMError(try call())
                 XCTAssertEqual(error?.status, status, "\(fixture.name), \(what): \(String(describing: error))")
                 XCTAssertEqual(error?.code, status.rawValue, what)
@@ -343,15 +343,15 @@ final class OpsTests: XCTestCase {
                 return error
             }
 
-            let refinements: [(String, (UInt32, Double) throws -> [UInt32])] = [
-                ("refineRegion", { try mesh.refineRegion(face: $0, t: $1) }),
-                ("refineCoregion", { try mesh.refineCoregion(face: $0, t: $1) }),
+            let refinements: [(String, (Int, Double) throws -> [Int])] = [
+                ("refineRegion", { try mesh.refineRegion(containing: $0, at: $1) }),
+                ("refineCoregion", { try mesh.refineCoregion(containing: $0, at: $1) }),
             ]
             for (name, refine) in refinements {
                 let error = try rejected(.outOfRange, "\(name) face \(faces)") { try refine(faces, 0.5) }
                 XCTAssertTrue(error?.message.contains("face") ?? false, "message: \(String(describing: error))")
                 _ = try rejected(.outOfRange, "\(name) face +1000") { try refine(faces + 1000, 0.5) }
-                _ = try rejected(.outOfRange, "\(name) face max") { try refine(UInt32.max, 0.5) }
+                _ = try rejected(.outOfRange, "\(name) face max") { try refine(Int.max, 0.5) }
                 for t in [0.0, 1.0, .nan, -0.0, -0.25, 1.5, .infinity, -.infinity, 1.0.nextUp] {
                     _ = try rejected(.invalidArgument, "\(name) t = \(t)") { try refine(0, t) }
                     _ = try rejected(.invalidArgument, "\(name) t = \(t), last face") { try refine(faces - 1, t) }
@@ -366,8 +366,8 @@ final class OpsTests: XCTestCase {
         let mesh = try Mesh.junction()
         let before = try MeshState(mesh)
         let (first, second) = try mesh.group("refine twice") {
-            (try mesh.refineRegion(face: 0, t: 0.3),
-             try mesh.refineCoregion(face: UInt32(try mesh.counts.faces - 1), t: 0.6))
+            (try mesh.refineRegion(containing: 0, at: 0.3),
+             try mesh.refineCoregion(containing: try mesh.counts.faces - 1, at: 0.6))
         }
         XCTAssertEqual(second.first, first.last.map { $0 + 1 })
         XCTAssertNil(try mesh.validate())
@@ -409,18 +409,18 @@ final class OpsTests: XCTestCase {
     /// contracted (and was checked), false when it was refused with .notPAM
     /// and changed nothing.
     @discardableResult
-    private func checkContract(_ mesh: Mesh, face: UInt32, coregion: Bool, euler: Int, _ what: String) throws
+    private func checkContract(_ mesh: Mesh, face: Int, coregion: Bool, euler: Int, _ what: String) throws
         -> Bool {
         let before = try MeshState(mesh)
         let counts = try mesh.counts
         let journal = try mesh.journalInfo
         let table = try edgeTable(mesh)
-        let faces = try mesh.faces
-        let labels = coregion ? try mesh.faceCoregions : try mesh.faceRegions
+        let faces = try mesh.faces()
+        let labels = coregion ? try mesh.faceCoregions() : try mesh.faceRegions()
         let members = labels.indices.filter { labels[$0] == labels[Int(face)] }
-        let nodeKinds = kindTally(try mesh.skeletonNodeKinds)
-        let polar = try !coregion && mesh.regionKinds[Int(labels[Int(face)])] == .polar
-        let poles = Set(try mesh.poles)
+        let nodeKinds = kindTally(try mesh.skeletonNodeKinds())
+        let polar = try !coregion && mesh.regionKinds()[Int(labels[Int(face)])] == .polar
+        let poles = Set(try mesh.poles())
         var want = counts
         let n = members.count
         if coregion {
@@ -446,7 +446,7 @@ final class OpsTests: XCTestCase {
         }
 
         do {
-            if coregion { try mesh.contractCoregion(face: face) } else { try mesh.contractRegion(face: face) }
+            if coregion { try mesh.contractCoregion(containing: face) } else { try mesh.contractRegion(containing: face) }
         } catch let error as PAMError {
             XCTAssertEqual(error.status, .notPAM, "\(what): \(error)")
             XCTAssertEqual(error.code, PAMStatus.notPAM.rawValue, what)
@@ -462,14 +462,14 @@ final class OpsTests: XCTestCase {
         XCTAssertEqual(after, want, "\(what): counts")
         XCTAssertEqual(after.vertices - after.edges + after.faces, euler, what)
         if coregion {
-            XCTAssertEqual(kindTally(try mesh.skeletonNodeKinds), nodeKinds, "\(what): the skeleton's nodes changed")
+            XCTAssertEqual(kindTally(try mesh.skeletonNodeKinds()), nodeKinds, "\(what): the skeleton's nodes changed")
         }
         // Surviving faces below the new count keep their ids; each freed slot
         // takes the current last face, from the highest slot down. Corners are
         // renumbered, but sizes are predictable: a quad beyond a fan loses
         // its two loop corners to the pole and becomes a triangle.
-        let newFaces = try mesh.faces
-        var loop = Set<UInt32>()
+        let newFaces = try mesh.faces()
+        var loop = Set<Int>()
         if polar {
             for f in members { for v in faces[f] where !poles.contains(v) { loop.insert(v) } }
         }
@@ -493,10 +493,10 @@ final class OpsTests: XCTestCase {
     private func contractEveryGroup(coregion: Bool) throws {
         for fixture in contractionFixtures {
             let probe = try fixture.make()
-            let labels = coregion ? try probe.faceCoregions : try probe.faceRegions
-            let regions = try probe.faceRegions
-            let kinds = try probe.regionKinds
-            var refused = [UInt32]()
+            let labels = coregion ? try probe.faceCoregions() : try probe.faceRegions()
+            let regions = try probe.faceRegions()
+            let kinds = try probe.regionKinds()
+            var refused = [Int]()
             for (i, face) in firstFaces(labels).enumerated() {
                 let what = "\(fixture.name), \(coregion ? "co-region" : "region") \(i) (face \(face))"
                 if try !checkContract(try fixture.make(), face: face, coregion: coregion, euler: fixture.euler, what) {
@@ -520,8 +520,8 @@ final class OpsTests: XCTestCase {
         // Either fan of the octahedron: the other fan is beyond its loop.
         let octahedron = try Mesh.octahedron()
         let state = try MeshState(octahedron)
-        for face in firstFaces(try octahedron.faceRegions) {
-            let error = assertPAMError(try octahedron.contractRegion(face: face))
+        for face in firstFaces(try octahedron.faceRegions()) {
+            let error = assertPAMError(try octahedron.contractRegion(containing: face))
             XCTAssertEqual(error?.status, .notPAM)
             XCTAssertFalse(error?.message.isEmpty ?? true)
             XCTAssertEqual(try MeshState(octahedron), state)
@@ -530,15 +530,15 @@ final class OpsTests: XCTestCase {
         // Two rib loops: a fan has a ring of quads beyond it and goes; then
         // the two fans face each other.
         let capsule = try Mesh.capsule(ribLoops: 2)
-        try capsule.contractRegion(face: 0)
+        try capsule.contractRegion(containing: 0)
         XCTAssertNil(try capsule.validate())
         XCTAssertEqual(try capsule.counts.ribLoops, 1)
         XCTAssertEqual(try capsule.counts.poles, 2)
-        XCTAssertEqual(assertPAMError(try capsule.contractRegion(face: 0))?.status, .notPAM)
+        XCTAssertEqual(assertPAMError(try capsule.contractRegion(containing: 0))?.status, .notPAM)
         // Three spines: every co-region would leave loops of two vertices.
         let thin = try Mesh.capsule(ribLoops: 3, spines: 3)
-        for face in firstFaces(try thin.faceCoregions) {
-            XCTAssertEqual(assertPAMError(try thin.contractCoregion(face: face))?.status, .notPAM)
+        for face in firstFaces(try thin.faceCoregions()) {
+            XCTAssertEqual(assertPAMError(try thin.contractCoregion(containing: face))?.status, .notPAM)
         }
         XCTAssertEqual(try thin.journalInfo.undoSteps, 0)
     }
@@ -546,18 +546,18 @@ final class OpsTests: XCTestCase {
     func testContractionErrorsChangeNothing() throws {
         for fixture in contractionFixtures {
             let mesh = try fixture.make()
-            try mesh.refineRegion(face: 0)
-            try mesh.refineCoregion(face: 0)
+            try mesh.refineRegion(containing: 0)
+            try mesh.refineCoregion(containing: 0)
             try mesh.undo()
             let state = try MeshState(mesh)
             let journal = try mesh.journalInfo
-            let faces = UInt32(try mesh.counts.faces)
-            let contractions: [(String, (UInt32) throws -> Void)] = [
-                ("contractRegion", { try mesh.contractRegion(face: $0) }),
-                ("contractCoregion", { try mesh.contractCoregion(face: $0) }),
+            let faces = Int(try mesh.counts.faces)
+            let contractions: [(String, (Int) throws -> Void)] = [
+                ("contractRegion", { try mesh.contractRegion(containing: $0) }),
+                ("contractCoregion", { try mesh.contractCoregion(containing: $0) }),
             ]
             for (name, contract) in contractions {
-                for face in [faces, faces + 1000, UInt32.max] {
+                for face in [faces, faces + 1000, Int.max] {
                     let error = assertPAMError(try contract(face))
                     XCTAssertEqual(error?.status, .outOfRange, "\(fixture.name), \(name)(\(face))")
                     XCTAssertTrue(error?.message.contains("face") ?? false, "\(String(describing: error))")
@@ -579,7 +579,7 @@ final class OpsTests: XCTestCase {
         var succeeded = [0, 0, 0, 0], refused = 0
         let names = ["refine region", "refine co-region", "contract region", "contract co-region"]
         for call in 0..<60 {
-            let face = UInt32(rng.below(try mesh.counts.faces))
+            let face = Int(rng.below(try mesh.counts.faces))
             let op = rng.below(4)
             let t = rng.uniform(0.1, 0.9)
             let what = "call \(call): \(names[op]) of face \(face), t = \(t)"

@@ -11,18 +11,18 @@ import PAMesh
 final class ProcessTests: XCTestCase {
     static let creature = try! Mesh.exampleCreature(legs: 4, resolution: 32)
 
-    private func converted() throws -> Mesh {
+    private func converted() async throws -> Mesh {
         let options = ConvertOptions(slices: 40, fitTolerance: 0, reportDistance: false)
-        return try Mesh.convert(positions: Self.creature.positions, triangles: Self.creature.triangles,
+        return try await Mesh.convert(positions: Self.creature.positions, triangles: Self.creature.triangles,
                                 options: options).mesh
     }
 
     private func leaves(_ mesh: Mesh) throws -> Int {
-        nodeDegrees(try mesh.skeletonArcs, nodeCount: try mesh.counts.skeletonNodes).filter { $0 == 1 }.count
+        nodeDegrees(try mesh.skeletonArcs(), nodeCount: try mesh.counts.skeletonNodes).filter { $0 == 1 }.count
     }
 
-    func testSimplifyToHalfAndUndo() throws {
-        let mesh = try converted()
+    func testSimplifyToHalfAndUndo() async throws {
+        let mesh = try await converted()
         let before = try MeshState(mesh), c0 = try mesh.counts, leaves0 = try leaves(mesh)
         let removed = try mesh.simplify(targetFaces: c0.faces / 2)
         XCTAssertGreaterThan(removed, 0)
@@ -34,18 +34,18 @@ final class ProcessTests: XCTestCase {
         XCTAssertEqual(try MeshState(mesh), before)
     }
 
-    func testSimplifyMaxRemovals() throws {
-        let mesh = try converted()
+    func testSimplifyMaxRemovals() async throws {
+        let mesh = try await converted()
         XCTAssertEqual(try mesh.simplify(maxRemovals: 3), 3)
         XCTAssertNil(try mesh.validate())
     }
 
-    func testRefitMovesPositionsOnly() throws {
-        let mesh = try converted()
-        let before = try MeshState(mesh), c0 = try mesh.counts, poles = try mesh.poles
-        let p0 = try mesh.positions
-        try mesh.refit(positions: Self.creature.positions, triangles: Self.creature.triangles, iterations: 5)
-        let after = try MeshState(mesh), p1 = try mesh.positions
+    func testRefitMovesPositionsOnly() async throws {
+        let mesh = try await converted()
+        let before = try MeshState(mesh), c0 = try mesh.counts, poles = try mesh.poles()
+        let p0 = try mesh.positions()
+        try await mesh.refit(positions: Self.creature.positions, triangles: Self.creature.triangles, iterations: 5)
+        let after = try MeshState(mesh), p1 = try mesh.positions()
         XCTAssertEqual(try mesh.counts, c0)
         XCTAssertEqual(after.faces, before.faces)
         XCTAssertEqual(after.edges, before.edges)
@@ -56,18 +56,15 @@ final class ProcessTests: XCTestCase {
         XCTAssertEqual(try MeshState(mesh), before)
     }
 
-    func testRejectedCallsChangeNothing() throws {
-        let mesh = try converted()
+    func testRejectedCallsChangeNothing() async throws {
+        let mesh = try await converted()
         let before = try MeshState(mesh), journal = try mesh.journalInfo
         let (positions, triangles) = (Self.creature.positions, Self.creature.triangles)
-        XCTAssertEqual(assertPAMError(try mesh.refit(positions: positions, triangles: triangles, step: 0))?.status,
-                       .invalidArgument)
-        XCTAssertEqual(assertPAMError(try mesh.refit(positions: positions,
-                                                     triangles: Array(triangles.dropLast(3))))?.status,
-                       .invalidMesh)
-        XCTAssertEqual(assertPAMError(try mesh.refit(positions: positions,
-                                                     triangles: Array(triangles.dropLast())))?.status,
-                       .invalidArgument)
+        await assertStatus(.invalidArgument, try await mesh.refit(positions: positions, triangles: triangles, step: 0))
+        await assertStatus(.invalidMesh, try await mesh.refit(positions: positions,
+                                                     triangles: Array(triangles.dropLast(3))))
+        await assertStatus(.invalidArgument, try await mesh.refit(positions: positions,
+                                                     triangles: Array(triangles.dropLast())))
         XCTAssertEqual(assertPAMError(try mesh.simplify(targetFaces: -1))?.status, .invalidArgument)
         XCTAssertEqual(try MeshState(mesh), before)
         XCTAssertEqual(try mesh.journalInfo, journal)

@@ -6,9 +6,9 @@ final class SkeletonTests: XCTestCase {
     func testJunctionSkeleton() throws {
         let loopsPerBranch = 3
         let mesh = try Mesh.junction(arcVertices: 3, loopsPerBranch: loopsPerBranch)
-        let kinds = try mesh.skeletonNodeKinds
-        let nodes = try mesh.skeletonNodes
-        let arcs = try mesh.skeletonArcs
+        let kinds = try mesh.skeletonNodeKinds()
+        let nodes = try mesh.skeletonNodes()
+        let arcs = try mesh.skeletonArcs()
         let counts = try mesh.counts
         XCTAssertEqual(kinds.count, nodes.count)
         XCTAssertEqual(kinds.count, counts.skeletonNodes)
@@ -34,13 +34,13 @@ final class SkeletonTests: XCTestCase {
         // Rib loops come first, then poles in ascending vertex order, each
         // pole node sitting on its pole.
         XCTAssertEqual(poleNodes, Array(counts.ribLoops..<kinds.count))
-        let positions = try mesh.positions
-        let poles = try mesh.poles
+        let positions = try mesh.positions()
+        let poles = try mesh.poles()
         XCTAssertEqual(poles.count, 3)
         for (node, pole) in zip(poleNodes, poles) {
             XCTAssertLessThan(simdLength(nodes[node] - positions[Int(pole)]), 1e-12)
         }
-        let vertexNodes = try mesh.vertexNodes
+        let vertexNodes = try mesh.vertexNodes()
         for (node, pole) in zip(poleNodes, poles) {
             XCTAssertEqual(Int(vertexNodes[Int(pole)]), node)
         }

@@ -35,14 +35,14 @@ func bits(_ points: [SIMD3<Double>]) -> [UInt64] {
 /// Everything an edit or its undo could touch, compared exactly.
 struct MeshState: Equatable {
     var positionBits: [UInt64]
-    var faces: [[UInt32]]
+    var faces: [[Int]]
     var edges: [Edge]
     var edgeKinds: [EdgeKind]
     init(_ mesh: Mesh) throws {
-        positionBits = bits(try mesh.positions)
-        faces = try mesh.faces
-        edges = try mesh.edges
-        edgeKinds = try mesh.edgeKinds
+        positionBits = bits(try mesh.positions())
+        faces = try mesh.faces()
+        edges = try mesh.edges()
+        edgeKinds = try mesh.edgeKinds()
     }
 }
 
@@ -59,6 +59,45 @@ func assertPAMError<T>(_ body: @autoclosure () throws -> T, file: StaticString =
         XCTFail("expected a PAMError, got \(error)", file: file, line: line)
     }
     return nil
+}
+
+/// `assertPAMError` for an async call.
+@discardableResult
+func assertPAMErrorAsync<T>(_ body: @autoclosure () async throws -> T, file: StaticString = #filePath,
+                            line: UInt = #line) async -> PAMError? {
+    do {
+        _ = try await body()
+        XCTFail("expected a PAMError, nothing was thrown", file: file, line: line)
+    } catch let error as PAMError {
+        return error
+    } catch {
+        XCTFail("expected a PAMError, got \(error)", file: file, line: line)
+    }
+    return nil
+}
+
+/// The matrix whose rows are `entries` (16 numbers, row after row), the
+/// layout of pam.h's `matrix[16]`.
+func rowMajor(_ entries: [Double]) -> simd_double4x4 {
+    precondition(entries.count == 16)
+    let column = { (c: Int) in SIMD4(entries[c], entries[4 + c], entries[8 + c], entries[12 + c]) }
+    return simd_double4x4(column(0), column(1), column(2), column(3))
+}
+
+/// Asserts that the async `body` throws a PAMError with `status`.
+func assertStatus<T>(_ status: PAMStatus, _ body: @autoclosure () async throws -> T,
+                     file: StaticString = #filePath, line: UInt = #line) async {
+    let error = await assertPAMErrorAsync(try await body(), file: file, line: line)
+    XCTAssertEqual(error?.status, status, String(describing: error), file: file, line: line)
+}
+
+/// Collects values from a `@Sendable` progress handler (which may run on
+/// another thread), under a lock.
+final class Recorder<T: Sendable>: @unchecked Sendable {
+    private let lock = NSLock()
+    private var items = [T]()
+    func append(_ item: T) { lock.lock(); items.append(item); lock.unlock() }
+    var values: [T] { lock.lock(); defer { lock.unlock() }; return items }
 }
 
 /// A fresh, empty directory removed at the end of the test.

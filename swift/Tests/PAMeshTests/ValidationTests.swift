@@ -22,7 +22,7 @@ final class ValidationTests: XCTestCase {
 
     /// Rejection of a polygon mesh: the status is one of the two mesh
     /// errors and the error carries a violation that names a rule.
-    private func rejection(_ positions: [SIMD3<Double>], _ faces: [[UInt32]], seed: LabelSeed? = nil,
+    private func rejection(_ positions: [SIMD3<Double>], _ faces: [[Int]], seed: LabelSeed? = nil,
                            file: StaticString = #filePath, line: UInt = #line) -> Violation? {
         guard let error = assertPAMError(try Mesh(positions: positions, faces: faces, seed: seed),
                                          file: file, line: line) else { return nil }
@@ -52,10 +52,10 @@ final class ValidationTests: XCTestCase {
                 positions.append(SIMD3(cos(a), sin(a), z))
             }
         }
-        var faces: [[UInt32]] = [[4, 3, 2, 1, 0], [5, 6, 7, 8, 9]]
+        var faces: [[Int]] = [[4, 3, 2, 1, 0], [5, 6, 7, 8, 9]]
         for k in 0..<5 {
-            let n = UInt32((k + 1) % 5)
-            faces.append([UInt32(k), n, n + 5, UInt32(k) + 5])
+            let n = Int((k + 1) % 5)
+            faces.append([Int(k), n, n + 5, Int(k) + 5])
         }
         let v = rejection(positions, faces)
         XCTAssertEqual(v?.rule, .faceDegree)
@@ -71,7 +71,7 @@ final class ValidationTests: XCTestCase {
             SIMD3(0, 0, 0), SIMD3(1, 0, 0), SIMD3(1, 1, 0), SIMD3(0, 1, 0),
             SIMD3(0, 0, 1), SIMD3(1, 0, 1), SIMD3(1, 1, 1), SIMD3(0, 1, 1),
         ]
-        let faces: [[UInt32]] = [
+        let faces: [[Int]] = [
             [0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7],
         ]
         let error = assertPAMError(try Mesh(positions: positions, faces: faces, seed: LabelSeed(0, 1, kind: .rib)))
@@ -85,26 +85,26 @@ final class ValidationTests: XCTestCase {
     /// labels them. Pure-triangle bipyramids are ambiguous without one, and
     /// a spine at a pole is not enough (its other end could be the pole):
     /// seed the rib opposite a pole.
-    private func octahedronArrays() throws -> ([SIMD3<Double>], [[UInt32]], LabelSeed) {
+    private func octahedronArrays() throws -> ([SIMD3<Double>], [[Int]], LabelSeed) {
         let mesh = try Mesh.octahedron()
-        let faces = try mesh.faces
-        let pole = try mesh.poles[0]
+        let faces = try mesh.faces()
+        let pole = try mesh.poles()[0]
         let face = faces.first { $0.contains(pole) }!
         let rib = face.filter { $0 != pole }
-        return (try mesh.positions, faces, LabelSeed(rib[0], rib[1], kind: .rib))
+        return (try mesh.positions(), faces, LabelSeed(rib[0], rib[1], kind: .rib))
     }
 
     func testOctahedronArraysAreValid() throws {
         let (positions, faces, seed) = try octahedronArrays()
         let mesh = try Mesh(positions: positions, faces: faces, seed: seed)
         XCTAssertNil(try mesh.validate())
-        XCTAssertEqual(try mesh.poles, try Mesh.octahedron().poles)
+        XCTAssertEqual(try mesh.poles(), try Mesh.octahedron().poles())
         XCTAssertEqual(try mesh.counts, try Mesh.octahedron().counts)
-        XCTAssertEqual(try mesh.edgeKind(try mesh.findEdge(seed.vertexA, seed.vertexB)), .rib)
+        XCTAssertEqual(try mesh.kind(ofEdge: try XCTUnwrap(mesh.edge(between: seed.vertexA, and: seed.vertexB))), .rib)
 
         // Without a seed, or with a spine at a pole, there are several labellings.
         XCTAssertEqual(assertPAMError(try Mesh(positions: positions, faces: faces))?.status, .ambiguousLabelling)
-        let pole = try mesh.poles[0]
+        let pole = try mesh.poles()[0]
         let spine = LabelSeed(pole, seed.vertexA, kind: .spine)
         XCTAssertEqual(assertPAMError(try Mesh(positions: positions, faces: faces, seed: spine))?.status,
                        .ambiguousLabelling)
