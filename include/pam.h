@@ -987,7 +987,7 @@ PAM_API pam_status pam_mesh_save(const pam_mesh* mesh, const char* path);
 
 typedef struct pam_gltf_options {
     size_t struct_size;
-    int region_colors; /* colour each region distinctly (COLOR_0); default 1 */
+    int region_colors; /* COLOR_0: each vertex the colour of its skeleton node; default 1 */
     int binary;        /* -1: by extension (.glb binary, .gltf text with embedded buffer); 0; 1 */
     /* A rig (pam_rig_create) to export as a glTF skin, or NULL (default).
      * Added in 0.1; read only when struct_size covers it. */
@@ -995,10 +995,16 @@ typedef struct pam_gltf_options {
 } pam_gltf_options;
 PAM_API void pam_gltf_options_init(pam_gltf_options* options);
 
-/* Export glTF 2.0 (triangulated, with normals and optional per-region
- * colours) through tinygltf. options may be NULL. With options->rig, the
+/* Export glTF 2.0 through tinygltf: one mesh over one vertex set (glTF
+ * vertex i is mesh vertex i), triangulated (quads along the shorter
+ * diagonal), smooth normals, so it imports as one connected, closed surface
+ * (Blender: one piece, no open edges); with region_colors, COLOR_0 gives
+ * every vertex its skeleton node's colour (rib loops saturated, poles
+ * paler), showing the loops as bands and each region as the blend of its
+ * two nodes. options may be NULL. With options->rig, the
  * file also holds the rig as a skin: joint j is node 1 + j (translated from
- * its parent joint; root joints are scene roots), the skin's inverse bind
+ * its parent joint; root joints are scene roots; named after its skeleton
+ * node: "root_loop12" for the root, "loop5", "junction3", "pole40"), the skin's inverse bind
  * matrices undo each joint's rest position, and every vertex carries
  * JOINTS_0 (uint16) and WEIGHTS_0 (float, renormalised to sum to 1). The
  * mesh's current positions are the bind pose; the rig need not be made from

@@ -81,6 +81,7 @@ pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
       skin.parent = rig->skeleton.parent;
       skin.joints = rig->weights.joints;
       skin.weights = rig->weights.weights;
+      skin.joint_node = rig->skeleton.joint_node;
       go.skin = &skin;
     }
     pam::export_gltf(m, path, go);

@@ -1,6 +1,8 @@
-// libpam/io — glTF 2.0 export: one mesh, one node, one triangle primitive
-// with POSITION, NORMAL and (optionally) COLOR_0, written by tinygltf (the
-// Debian shared library: only declarations are compiled here).
+// libpam/io — glTF 2.0 export: one mesh, one node, one vertex set (POSITION,
+// NORMAL, COLOR_0 by skeleton node and, with a skin, JOINTS_0/WEIGHTS_0)
+// shared by one triangle primitive, or one per region with its own material,
+// written by tinygltf (the Debian shared library: only declarations are
+// compiled here).
 #include "io/gltf_export.h"
 
 #include "io/mesh_files.h"
@@ -24,8 +26,9 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace pam {
@@ -54,9 +57,10 @@ std::array<double, 3> hsv_to_rgb(double h, double s, double v) {
   }
 }
 
-// Region r gets hue r/phi (mod 1): consecutive regions land far apart on the
-// colour wheel and no two regions share a hue. Polar caps are paler than the
-// annular rings so the two kinds read apart at a glance.
+// Element r (a region, or a skeleton node for vertex colours) gets hue
+// r/phi (mod 1): consecutive ids land far apart on the colour wheel and no
+// two share a hue. Polar caps (and poles) are paler than the annular rings
+// (and rib loops) so the two kinds read apart at a glance.
 std::array<float, 3> region_color(std::uint32_t region, RegionKind kind) {
   constexpr double kInversePhi = 0.6180339887498949;
   const double hue = std::fmod(0.13 + kInversePhi * region, 1.0);
@@ -102,13 +106,33 @@ int add_accessor(tinygltf::Model& model, const std::vector<unsigned char>& bytes
   return static_cast<int>(model.accessors.size() - 1);
 }
 
+// What a joint of the skin is, for its node name: the kind of its skeleton
+// node and the node's id (Mesh::skeleton numbering), the root marked, e.g.
+// "root_loop12", "junction3", "pole40". Without node ids: "joint<i>".
+std::string joint_name(const Mesh& mesh, const GltfSkin& skin, std::size_t j) {
+  if (skin.joint_node.size() != skin.joint_position.size()) return "joint" + std::to_string(j);
+  const std::uint32_t node = skin.joint_node[j];
+  const Skeleton& skeleton = mesh.structure().skeleton;
+  const char* kind = "node";
+  if (node < skeleton.node_kind.size()) {
+    switch (skeleton.node_kind[node]) {
+      case NodeKind::Pole: kind = "pole"; break;
+      case NodeKind::Loop: kind = "loop"; break;
+      case NodeKind::Junction: kind = "junction"; break;
+    }
+  }
+  return std::string(skin.parent[j] < 0 ? "root_" : "") + kind + std::to_string(node);
+}
+
 }  // namespace
 
 void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& options) {
   bool binary = options.binary == 1;
   if (options.binary == -1) {
-    if (ends_with_ci(path, ".glb")) binary = true;
-    else if (ends_with_ci(path, ".gltf")) binary = false;
+    if (ends_with_ci(path, ".glb"))
+      binary = true;
+    else if (ends_with_ci(path, ".gltf"))
+      binary = false;
     else
       throw IoError("cannot write '" + path +
                     "': unsupported extension (expected .gltf or .glb, or choose the encoding)");
@@ -118,64 +142,70 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
   const PolyMesh& poly = mesh.poly();
   if (poly.n_faces() == 0) throw IoError("cannot write '" + path + "': the mesh has no faces");
 
-  // Without colours there is no reason to split the shading at region
-  // borders, so every face is in one group and normals are smooth.
-  const Structure* structure = options.region_colors ? &mesh.structure() : nullptr;
-  auto group_of = [&](FH f) -> std::uint32_t {
-    return structure ? structure->face_region[static_cast<std::size_t>(f.idx())] : 0;
-  };
+  const GltfSkin* skin = options.skin;
+  if (skin) {
+    const std::size_t nj = skin->joint_position.size();
+    if (nj == 0 || nj > 65535 || skin->parent.size() != nj ||
+        skin->joints.size() != poly.n_vertices() || skin->weights.size() != poly.n_vertices() ||
+        (!skin->joint_node.empty() && skin->joint_node.size() != nj))
+      throw std::invalid_argument("glTF skin: joint and per-vertex arrays do not match the mesh");
+    for (std::size_t j = 0; j < nj; ++j)
+      if (skin->parent[j] >= std::int32_t(j))
+        throw std::invalid_argument("glTF skin: a parent must come before its joint");
+    for (const auto& js : skin->joints)
+      for (const std::uint32_t k : js)
+        if (k >= nj) throw std::invalid_argument("glTF skin: joint id out of range");
+  }
 
-  // One output vertex per (mesh vertex, group) pair, numbered in order of
-  // first use; normals accumulate area-weighted face normals.
-  std::unordered_map<std::uint64_t, std::uint32_t> slot;
-  slot.reserve(poly.n_vertices() * 2);
-  std::vector<std::uint32_t> out_vertex, out_group;
-  std::vector<OpenMesh::Vec3d> out_normal;
-  std::vector<std::uint32_t> triangles;
-  triangles.reserve(poly.n_faces() * 6);
+  // One vertex set for the whole mesh (glTF vertex i is mesh vertex i), so a
+  // viewer or DCC tool imports one connected, closed surface; normals are
+  // smooth over the whole mesh. COLOR_0 gives every vertex the colour of its
+  // skeleton node (rib loop or pole), so the loops show as colour bands and
+  // each region as the blend between its two nodes. With region_materials
+  // every region is also its own primitive and material over that vertex set.
+  const Structure* structure =
+      options.region_colors || options.region_materials ? &mesh.structure() : nullptr;
+  const std::size_t groups = options.region_materials ? structure->region_kind.size() : 1;
+  std::vector<std::vector<std::uint32_t>> triangles(groups);
+  const std::size_t n = poly.n_vertices();
+  std::vector<OpenMesh::Vec3d> vertex_normal(n, OpenMesh::Vec3d(0, 0, 0));
   std::vector<std::uint32_t> corners;
   std::vector<OpenMesh::Vec3d> p;
   for (const FH f : poly.faces()) {
-    const std::uint32_t group = group_of(f);
+    const std::size_t group =
+        options.region_materials ? structure->face_region[static_cast<std::size_t>(f.idx())] : 0;
+    std::vector<std::uint32_t>& out = triangles[group];
     corners.clear();
     p.clear();
     for (const VH v : poly.fv_range(f)) {
-      const std::uint64_t key = (std::uint64_t(v.idx()) << 32) | group;
-      auto [it, inserted] = slot.try_emplace(key, static_cast<std::uint32_t>(out_vertex.size()));
-      if (inserted) {
-        out_vertex.push_back(static_cast<std::uint32_t>(v.idx()));
-        out_group.push_back(group);
-        out_normal.emplace_back(0, 0, 0);
-      }
-      corners.push_back(it->second);
+      corners.push_back(static_cast<std::uint32_t>(v.idx()));
       p.push_back(poly.point(v));
     }
     // Newell's normal: twice the area times the unit normal, also for a
     // non-planar quad.
-    OpenMesh::Vec3d n(0, 0, 0);
-    for (std::size_t i = 0; i < p.size(); ++i) n += OpenMesh::cross(p[i], p[(i + 1) % p.size()]);
-    for (const std::uint32_t c : corners) out_normal[c] += n;
+    OpenMesh::Vec3d nf(0, 0, 0);
+    for (std::size_t i = 0; i < p.size(); ++i) nf += OpenMesh::cross(p[i], p[(i + 1) % p.size()]);
+    for (const std::uint32_t c : corners) vertex_normal[c] += nf;
 
     const std::size_t k = corners.size();
     if (k == 4 && (p[0] - p[2]).sqrnorm() > (p[1] - p[3]).sqrnorm()) {
       // The 1-3 diagonal is shorter: split along it.
-      triangles.insert(triangles.end(), {corners[0], corners[1], corners[3]});
-      triangles.insert(triangles.end(), {corners[1], corners[2], corners[3]});
+      out.insert(out.end(), {corners[0], corners[1], corners[3]});
+      out.insert(out.end(), {corners[1], corners[2], corners[3]});
     } else {
       // Triangles, quads split along 0-2, and (never in a PAM) larger
       // polygons as fans.
       for (std::size_t i = 1; i + 1 < k; ++i)
-        triangles.insert(triangles.end(), {corners[0], corners[i], corners[i + 1]});
+        out.insert(out.end(), {corners[0], corners[i], corners[i + 1]});
     }
   }
 
-  const std::size_t n = out_vertex.size();
-  std::vector<float> positions(3 * n), normals(3 * n), colors;
+  std::vector<float> positions(3 * n), normals(3 * n);
   std::vector<double> lo(3, std::numeric_limits<double>::infinity());
   std::vector<double> hi(3, -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
-    const OpenMesh::Vec3d& q = poly.point(VH(static_cast<int>(out_vertex[i])));
-    OpenMesh::Vec3d nn = out_normal[i];
+    const OpenMesh::Vec3d& q = poly.point(VH(static_cast<int>(i)));
+    OpenMesh::Vec3d nn = vertex_normal[i];
     const double len = nn.norm();
     // glTF requires unit normals; a vertex whose faces have no area gets +z.
     nn = len > 0 && std::isfinite(len) ? nn / len : OpenMesh::Vec3d(0, 0, 1);
@@ -187,13 +217,6 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
       hi[k] = std::max(hi[k], static_cast<double>(positions[3 * i + k]));
     }
   }
-  if (structure) {
-    colors.resize(3 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto c = region_color(out_group[i], structure->region_kind[out_group[i]]);
-      std::copy(c.begin(), c.end(), colors.begin() + 3 * i);
-    }
-  }
 
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -201,8 +224,7 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
                           std::to_string(PAM_VERSION_MINOR) + "." +
                           std::to_string(PAM_VERSION_PATCH);
   model.buffers.emplace_back();
-  model.buffers[0].data.reserve(4 * (positions.size() + normals.size() + colors.size() +
-                                     triangles.size()));
+  model.buffers[0].data.reserve(4 * (positions.size() + normals.size()) + 24 * poly.n_faces());
   std::vector<unsigned char> bytes;
   auto pack = [&](const auto& v) -> const std::vector<unsigned char>& {
     bytes.clear();
@@ -210,59 +232,75 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
     return bytes;
   };
 
-  tinygltf::Primitive primitive;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  const int position_accessor = add_accessor(model, pack(positions), kArrayBuffer,
-                                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  model.accessors[position_accessor].minValues = lo;
-  model.accessors[position_accessor].maxValues = hi;
-  primitive.attributes["POSITION"] = position_accessor;
-  primitive.attributes["NORMAL"] = add_accessor(model, pack(normals), kArrayBuffer,
-                                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  if (structure)
-    primitive.attributes["COLOR_0"] = add_accessor(
-        model, pack(colors), kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  primitive.indices = add_accessor(model, pack(triangles), kElementArrayBuffer,
-                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                   triangles.size());
-
-  tinygltf::Material material;
-  material.name = "pam";
-  material.doubleSided = false;
-  material.pbrMetallicRoughness.metallicFactor = 0.0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.7;
-  model.materials.push_back(material);
-  primitive.material = 0;
-
-  const GltfSkin* skin = options.skin;
+  // The vertex attributes, written once and shared by every primitive.
+  std::map<std::string, int> attributes;
+  attributes["POSITION"] = add_accessor(model, pack(positions), kArrayBuffer,
+                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  model.accessors[static_cast<std::size_t>(attributes["POSITION"])].minValues = lo;
+  model.accessors[static_cast<std::size_t>(attributes["POSITION"])].maxValues = hi;
+  attributes["NORMAL"] = add_accessor(model, pack(normals), kArrayBuffer,
+                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  if (options.region_colors) {
+    const Skeleton& skeleton = structure->skeleton;
+    std::vector<float> colors(3 * n);
+    for (std::size_t v = 0; v < n; ++v) {
+      const std::uint32_t node = skeleton.vertex_node[v];
+      const bool pole = skeleton.node_kind[node] == NodeKind::Pole;
+      const auto c = region_color(node, pole ? RegionKind::Polar : RegionKind::Annular);
+      std::copy(c.begin(), c.end(), colors.begin() + 3 * std::ptrdiff_t(v));
+    }
+    attributes["COLOR_0"] = add_accessor(model, pack(colors), kArrayBuffer,
+                                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  }
   if (skin) {
-    const std::size_t nj = skin->joint_position.size();
-    if (nj == 0 || nj > 65535 || skin->parent.size() != nj || skin->joints.size() != poly.n_vertices() ||
-        skin->weights.size() != poly.n_vertices())
-      throw std::invalid_argument("glTF skin: joint and per-vertex arrays do not match the mesh");
     std::vector<std::uint16_t> joints(4 * n);
     std::vector<float> weights(4 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t v = out_vertex[i];
+    for (std::size_t v = 0; v < n; ++v) {
       float sum = 0;
-      for (int k = 0; k < 4; ++k) {
-        if (skin->joints[v][std::size_t(k)] >= nj) throw std::invalid_argument("glTF skin: joint id out of range");
-        joints[4 * i + std::size_t(k)] = std::uint16_t(skin->joints[v][std::size_t(k)]);
-        weights[4 * i + std::size_t(k)] = float(skin->weights[v][std::size_t(k)]);
-        sum += weights[4 * i + std::size_t(k)];
+      for (std::size_t k = 0; k < 4; ++k) {
+        joints[4 * v + k] = std::uint16_t(skin->joints[v][k]);
+        weights[4 * v + k] = float(skin->weights[v][k]);
+        sum += weights[4 * v + k];
       }
-      for (int k = 0; k < 4; ++k) weights[4 * i + std::size_t(k)] = sum > 0 ? weights[4 * i + std::size_t(k)] / sum : (k == 0 ? 1.f : 0.f);
+      for (std::size_t k = 0; k < 4; ++k)
+        weights[4 * v + k] = sum > 0 ? weights[4 * v + k] / sum : (k == 0 ? 1.f : 0.f);
     }
-    primitive.attributes["JOINTS_0"] = add_accessor(model, pack(joints), kArrayBuffer,
-                                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, n);
-    primitive.attributes["WEIGHTS_0"] = add_accessor(model, pack(weights), kArrayBuffer,
-                                                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n);
+    attributes["JOINTS_0"] =
+        add_accessor(model, pack(joints), kArrayBuffer, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                     TINYGLTF_TYPE_VEC4, n);
+    attributes["WEIGHTS_0"] = add_accessor(model, pack(weights), kArrayBuffer,
+                                           TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n);
   }
 
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = "pam";
-  gltf_mesh.primitives.push_back(primitive);
+  for (std::size_t g = 0; g < groups; ++g) {
+    if (triangles[g].empty()) continue;
+    tinygltf::Material material;
+    material.doubleSided = false;
+    material.pbrMetallicRoughness.metallicFactor = 0.0;
+    material.pbrMetallicRoughness.roughnessFactor = 0.7;
+    if (options.region_materials) {
+      const RegionKind kind = structure->region_kind[g];
+      material.name = std::string(kind == RegionKind::Polar ? "polar" : "annular") + "_region" +
+                      std::to_string(g);
+      const auto c = region_color(static_cast<std::uint32_t>(g), kind);
+      material.pbrMetallicRoughness.baseColorFactor = {c[0], c[1], c[2], 1.0};
+    } else {
+      material.name = "pam";
+    }
+    model.materials.push_back(material);
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    primitive.attributes = attributes;
+    primitive.material = static_cast<int>(model.materials.size() - 1);
+    primitive.indices = add_accessor(model, pack(triangles[g]), kElementArrayBuffer,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                     triangles[g].size());
+    gltf_mesh.primitives.push_back(primitive);
+  }
   model.meshes.push_back(gltf_mesh);
+
   tinygltf::Node node;
   node.name = "pam";
   node.mesh = 0;
@@ -276,23 +314,29 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
     model.nodes.push_back(node);
     std::vector<float> inverse_bind(16 * nj, 0.f);
     tinygltf::Skin gltf_skin;
-    gltf_skin.name = "pam-rig";
+    gltf_skin.name = "pam_rig";
     for (std::size_t j = 0; j < nj; ++j) {
       tinygltf::Node joint;
-      joint.name = "joint" + std::to_string(j);
+      joint.name = joint_name(mesh, *skin, j);
       const std::int32_t par = skin->parent[j];
-      if (par >= std::int32_t(j)) throw std::invalid_argument("glTF skin: a parent must come before its joint");
-      const OpenMesh::Vec3d t = par >= 0 ? skin->joint_position[j] - skin->joint_position[std::size_t(par)] : skin->joint_position[j];
+      const OpenMesh::Vec3d t =
+          par >= 0 ? skin->joint_position[j] - skin->joint_position[std::size_t(par)]
+                   : skin->joint_position[j];
       joint.translation = {t[0], t[1], t[2]};
       model.nodes.push_back(joint);
-      if (par >= 0) model.nodes[1 + std::size_t(par)].children.push_back(int(1 + j));
-      else scene.nodes.push_back(int(1 + j));
+      if (par >= 0)
+        model.nodes[1 + std::size_t(par)].children.push_back(int(1 + j));
+      else
+        scene.nodes.push_back(int(1 + j));
       gltf_skin.joints.push_back(int(1 + j));
-      for (int d = 0; d < 4; ++d) inverse_bind[16 * j + std::size_t(5 * d)] = 1.f;  // column-major identity
-      for (int k = 0; k < 3; ++k) inverse_bind[16 * j + 12 + std::size_t(k)] = float(-skin->joint_position[j][k]);
+      for (std::size_t d = 0; d < 4; ++d)
+        inverse_bind[16 * j + 5 * d] = 1.f;  // column-major identity
+      for (std::size_t k = 0; k < 3; ++k)
+        inverse_bind[16 * j + 12 + k] = float(-skin->joint_position[j][int(k)]);
     }
-    gltf_skin.inverseBindMatrices = add_accessor(model, pack(inverse_bind), /*target=*/0, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                                 TINYGLTF_TYPE_MAT4, nj);
+    gltf_skin.inverseBindMatrices =
+        add_accessor(model, pack(inverse_bind), /*target=*/0, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                     TINYGLTF_TYPE_MAT4, nj);
     gltf_skin.skeleton = gltf_skin.joints.front();
     model.skins.push_back(gltf_skin);
   } else {

@@ -587,22 +587,30 @@ GltfData load_gltf(const std::string& path, bool binary) {
   return d;
 }
 
-// Checks the geometry of an export of `m` (grouped by region when
-// `by_region`): vertex and triangle counts, bounds, unit normals, winding,
-// and the shorter-diagonal split of every quad.
-void check_geometry(const Mesh& m, const GltfData& d, bool by_region) {
+// Checks the geometry of an export of `m`: one vertex per mesh vertex at its
+// position, the triangle count, bounds, unit normals, winding, the
+// shorter-diagonal split of every quad, and that the triangles close up
+// (every edge in exactly two triangles: one piece, no open edge). With
+// `in_face_order` the triangles are checked face by face (winding, split).
+void check_geometry(const Mesh& m, const GltfData& d, bool in_face_order = true) {
   const PolyMesh& poly = m.poly();
-  std::set<std::pair<int, std::uint32_t>> pairs;
   std::size_t expected_triangles = 0;
-  for (const FH f : poly.faces()) {
-    const std::uint32_t g = by_region ? m.structure().face_region[f.idx()] : 0;
-    for (const VH v : poly.fv_range(f)) pairs.insert({v.idx(), g});
-    expected_triangles += poly.valence(f) - 2;
-  }
+  for (const FH f : poly.faces()) expected_triangles += poly.valence(f) - 2;
   const std::size_t n = d.position.size() / 3;
-  EXPECT_EQ(n, pairs.size()) << "one vertex per (vertex, region) pair";
+  ASSERT_EQ(n, poly.n_vertices()) << "one vertex set: glTF vertex i is mesh vertex i";
+  for (const VH v : poly.vertices())
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(d.position[3 * std::size_t(v.idx()) + std::size_t(k)], float(poly.point(v)[k]));
   ASSERT_EQ(d.index.size(), 3 * expected_triangles);
   for (const std::uint32_t i : d.index) ASSERT_LT(i, n);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_uses;
+  for (std::size_t t = 0; t < d.index.size(); t += 3)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t a = d.index[t + k], b = d.index[t + (k + 1) % 3];
+      ++edge_uses[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [edge, uses] : edge_uses)
+    ASSERT_EQ(uses, 2) << "edge " << edge.first << "-" << edge.second;
 
   const tinygltf::Primitive& p = d.model.meshes[0].primitives[0];
   const tinygltf::Accessor& pa = d.model.accessors[p.attributes.at("POSITION")];
@@ -625,6 +633,7 @@ void check_geometry(const Mesh& m, const GltfData& d, bool by_region) {
   auto pos = [&](std::uint32_t i) {
     return OpenMesh::Vec3d(d.position[3 * i], d.position[3 * i + 1], d.position[3 * i + 2]);
   };
+  if (!in_face_order) return;
   // Triangles come in face order: one per triangle, two per quad.
   std::size_t t = 0;
   for (const FH f : poly.faces()) {
@@ -667,21 +676,21 @@ TEST(IoGltf, BinaryExportOfEveryFixture) {
     EXPECT_EQ(read_file(path).substr(0, 4), "glTF");
     const GltfData d = load_gltf(path, true);
     ASSERT_FALSE(d.position.empty());
-    check_geometry(m, d, true);
+    check_geometry(m, d);
 
-    // COLOR_0: flat per face, one distinct colour per region.
+    // COLOR_0: every vertex the colour of its skeleton node, one distinct
+    // colour per node.
     ASSERT_EQ(d.color.size(), d.position.size());
+    const Skeleton& skeleton = m.structure().skeleton;
+    std::map<std::uint32_t, std::array<float, 3>> node_color;
     std::set<std::array<float, 3>> distinct;
-    for (std::size_t i = 0; i < d.color.size() / 3; ++i)
-      distinct.insert({d.color[3 * i], d.color[3 * i + 1], d.color[3 * i + 2]});
-    EXPECT_EQ(distinct.size(), m.structure().region_kind.size());
-    auto color_of = [&](std::uint32_t i) {
-      return std::array<float, 3>{d.color[3 * i], d.color[3 * i + 1], d.color[3 * i + 2]};
-    };
-    for (std::size_t t = 0; t < d.index.size(); t += 3) {
-      EXPECT_EQ(color_of(d.index[t]), color_of(d.index[t + 1])) << "triangle " << t / 3;
-      EXPECT_EQ(color_of(d.index[t]), color_of(d.index[t + 2])) << "triangle " << t / 3;
+    for (std::size_t i = 0; i < d.color.size() / 3; ++i) {
+      const std::array<float, 3> c{d.color[3 * i], d.color[3 * i + 1], d.color[3 * i + 2]};
+      const auto [it, inserted] = node_color.try_emplace(skeleton.vertex_node[i], c);
+      EXPECT_EQ(it->second, c) << "vertex " << i << " differs from its node's colour";
+      distinct.insert(c);
     }
+    EXPECT_EQ(distinct.size(), skeleton.node_kind.size());
 
     ASSERT_EQ(d.model.materials.size(), 1u);
     EXPECT_FALSE(d.model.materials[0].doubleSided);
@@ -712,7 +721,7 @@ TEST(IoGltf, QuadsSplitAlongTheShorterDiagonal) {
   export_gltf(m, dir.file("twisted.glb"));
   const GltfData d = load_gltf(dir.file("twisted.glb"), true);
   ASSERT_FALSE(d.position.empty());
-  check_geometry(m, d, true);
+  check_geometry(m, d);
 }
 
 TEST(IoGltf, TextExportEmbedsTheBuffer) {
@@ -726,11 +735,49 @@ TEST(IoGltf, TextExportEmbedsTheBuffer) {
   EXPECT_FALSE(fs::exists(dir.file("junction.bin")));
   const GltfData d = load_gltf(path, false);
   ASSERT_FALSE(d.position.empty());
-  check_geometry(m, d, true);
-  std::set<std::array<float, 3>> distinct;
-  for (std::size_t i = 0; i < d.color.size() / 3; ++i)
-    distinct.insert({d.color[3 * i], d.color[3 * i + 1], d.color[3 * i + 2]});
-  EXPECT_EQ(distinct.size(), m.structure().region_kind.size());
+  check_geometry(m, d);
+  EXPECT_EQ(d.color.size(), d.position.size());
+}
+
+TEST(IoGltf, RegionMaterialsShareOneVertexSet) {
+  TempDir dir;
+  const Mesh m = make_junction();
+  GltfOptions o;
+  o.region_materials = true;
+  export_gltf(m, dir.file("regions.glb"), o);
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, dir.file("regions.glb"))) << err;
+  const Structure& s = m.structure();
+  ASSERT_EQ(model.meshes.size(), 1u);
+  const auto& primitives = model.meshes[0].primitives;
+  ASSERT_EQ(primitives.size(), s.region_kind.size());
+  ASSERT_EQ(model.materials.size(), s.region_kind.size());
+  // Every primitive reads the same accessors; its triangles are the faces of
+  // its region; the union closes up.
+  GltfData all;
+  all.model = model;
+  std::vector<std::size_t> faces_in(s.region_kind.size(), 0);
+  for (const FH f : m.poly().faces())
+    faces_in[s.face_region[std::size_t(f.idx())]] += m.poly().valence(f) - 2;
+  std::set<std::array<float, 4>> colours;
+  for (std::size_t r = 0; r < primitives.size(); ++r) {
+    const tinygltf::Primitive& p = primitives[r];
+    EXPECT_EQ(p.attributes, primitives[0].attributes) << "primitive " << r;
+    const tinygltf::Material& mat = model.materials.at(std::size_t(p.material));
+    EXPECT_EQ(mat.name, std::string(s.region_kind[r] == RegionKind::Polar ? "polar" : "annular") +
+                            "_region" + std::to_string(r));
+    const auto& c = mat.pbrMetallicRoughness.baseColorFactor;
+    colours.insert({float(c[0]), float(c[1]), float(c[2]), float(c[3])});
+    const auto idx = accessor_data<std::uint32_t>(model, p.indices, 1);
+    EXPECT_EQ(idx.size(), 3 * faces_in[r]) << "primitive " << r;
+    all.index.insert(all.index.end(), idx.begin(), idx.end());
+  }
+  EXPECT_EQ(colours.size(), s.region_kind.size()) << "one base colour per region";
+  all.position = accessor_data<float>(model, primitives[0].attributes.at("POSITION"), 3);
+  all.normal = accessor_data<float>(model, primitives[0].attributes.at("NORMAL"), 3);
+  check_geometry(m, all, /*in_face_order=*/false);
 }
 
 TEST(IoGltf, WithoutColoursVerticesAreShared) {
@@ -742,7 +789,7 @@ TEST(IoGltf, WithoutColoursVerticesAreShared) {
   const GltfData d = load_gltf(dir.file("c.glb"), true);
   EXPECT_TRUE(d.color.empty());
   EXPECT_EQ(d.position.size() / 3, m.n_vertices());
-  check_geometry(m, d, false);
+  check_geometry(m, d);
 }
 
 TEST(IoGltf, EncodingOptionOverridesTheExtension) {
