@@ -421,6 +421,71 @@ static void pamesh_convert_call_end(pamesh_convert_call* call) {
     Py_CLEAR(call->error_value);
     Py_CLEAR(call->error_traceback);
 }
+
+/* --- refit and polar subdivision: options with a pam_fraction_fn --------- */
+
+/* One refit or subdivision call: the options copy C reads and the Python
+ * callback (the proxy's held `progress`), with the exception it raised kept
+ * until the call has returned. The GIL is held through these calls (they
+ * edit a handle); the trampoline still takes it the documented way. */
+typedef struct pamesh_fraction_call {
+    union {
+        pam_refit_options refit;
+        pam_subdivide_options subdivide;
+    } options;
+    PyObject* progress;
+    PyObject* error;
+} pamesh_fraction_call;
+
+static int pamesh_fraction_trampoline(double fraction, void* user) {
+    pamesh_fraction_call* call = (pamesh_fraction_call*)user;
+    PyGILState_STATE gil = PyGILState_Ensure();
+    int cancel = 1;
+    if (call->error == NULL) {
+        PyObject* result = PyObject_CallFunction(call->progress, "d", fraction);
+        const int truth = result != NULL ? PyObject_IsTrue(result) : -1;
+        Py_XDECREF(result);
+        if (truth < 0) {
+            PyObject *type, *value, *traceback;
+            PyErr_Fetch(&type, &value, &traceback);
+            PyErr_NormalizeException(&type, &value, &traceback);
+            if (traceback != NULL) PyException_SetTraceback(value, traceback);
+            Py_XDECREF(type);
+            Py_XDECREF(traceback);
+            call->error = value;
+        } else {
+            cancel = truth;
+        }
+    }
+    PyGILState_Release(gil);
+    return cancel;
+}
+
+/* Copies the options proxy `input` (not None) of `size` bytes into `out`
+ * and takes its held progress callable. 0, or -1 with an exception set. */
+static int pamesh_fraction_call_begin(pamesh_fraction_call* call, PyObject* input, swig_type_info* type,
+                                      void* out, size_t size) {
+    void* pointer = NULL;
+    PyObject* value;
+    if (!SWIG_IsOK(SWIG_ConvertPtr(input, &pointer, type, 0)) || pointer == NULL) {
+        PyErr_Format(PyExc_TypeError, "argument 'options' must be None or a %.100s, not %.100s",
+                     type->str, Py_TYPE(input)->tp_name);
+        return -1;
+    }
+    memcpy(out, pointer, size);
+    if ((value = pamesh_held(input, "progress")) == NULL) return -1;
+    if (value == Py_None) {
+        Py_DECREF(value);
+    } else if (!PyCallable_Check(value)) {
+        PyErr_Format(PyExc_TypeError, "options.progress must be None or callable, not %.100s",
+                     Py_TYPE(value)->tp_name);
+        Py_DECREF(value);
+        return -1;
+    } else {
+        call->progress = value; /* the reference is the call's */
+    }
+    return 0;
+}
 %}
 
 %include "stdint.i"
@@ -826,6 +891,49 @@ PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 1, constraint_values, constraint_count)
 %typemap(freearg) const pam_convert_options* options {
     pamesh_convert_call_end(&call$argnum);
 }
+/* pam_refit_options and pam_subdivide_options: None is NULL (the defaults);
+ * a proxy is copied, its held `progress` called as progress(fraction); an
+ * exception it raises cancels and is raised from the call. */
+%define PAMESH_FRACTION_OPTIONS(TYPE, MEMBER)
+%typemap(in) const TYPE* options (pamesh_fraction_call call) {
+    if ($input == Py_None) {
+        $1 = NULL;
+    } else {
+        if (pamesh_fraction_call_begin(&call, $input, $descriptor(TYPE*), &call.options.MEMBER,
+                                       sizeof(TYPE)) < 0)
+            SWIG_fail;
+        call.options.MEMBER.progress = call.progress != NULL ? pamesh_fraction_trampoline : NULL;
+        call.options.MEMBER.progress_user = &call;
+        $1 = &call.options.MEMBER;
+    }
+}
+%typemap(arginit) const TYPE* options {
+    memset(&call$argnum, 0, sizeof(call$argnum));
+}
+%typemap(argout) const TYPE* options {
+    if (call$argnum.error != NULL) {
+        Py_XDECREF($result);
+        $result = NULL;
+        PyErr_SetObject((PyObject*)Py_TYPE(call$argnum.error), call$argnum.error);
+        SWIG_fail;
+    }
+}
+%typemap(freearg) const TYPE* options {
+    Py_CLEAR(call$argnum.progress);
+    Py_CLEAR(call$argnum.error);
+}
+%ignore TYPE::progress;
+%ignore TYPE::progress_user;
+%extend TYPE {
+%pythoncode %{
+    progress = property(lambda self: self.__dict__.get("_held_progress"),
+                        lambda self, value: self.__dict__.__setitem__("_held_progress", value),
+                        doc="None or progress(fraction: float); a true result cancels")
+%}
+}
+%enddef
+PAMESH_FRACTION_OPTIONS(pam_refit_options, refit)
+PAMESH_FRACTION_OPTIONS(pam_subdivide_options, subdivide)
 /* A given field must hold one value per vertex: C reads vertex_count of
  * them. $5 points to the first member of the call record. */
 %typemap(check) (const double* positions, size_t vertex_count, const uint32_t* triangles, size_t triangle_count,

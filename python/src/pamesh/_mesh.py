@@ -26,6 +26,7 @@ from . import capi as _c
 from ._errors import AmbiguousLabellingError, Error, InvalidArgumentError, InvalidMeshError, NotPamError, OutOfRangeError, _check
 from . import _render, _trimesh
 from ._handle import _OwnedHandle, _RigHandle
+from ._progress import StageProgress, stage_progress
 from ._inputs import (
     _U32_MAX,
     PathLike,
@@ -797,7 +798,7 @@ class Mesh(_OwnedHandle):
 
     # --- auxiliary methods (§5) ---------------------------------------------------------
 
-    def subdivide_polar(self, levels: Optional[int] = None) -> None:
+    def subdivide_polar(self, levels: Optional[int] = None, progress=None) -> None:
         """Polar subdivision, `levels` times (1 to 6): Catmull-Clark on the
         annular regions while every pole keeps its fan, its valence doubled.
         Each level splits a quad into four quads and a fan triangle into two
@@ -811,8 +812,10 @@ class Mesh(_OwnedHandle):
         1..6 and NotPamError for an open or invalid PAM; the mesh and
         journal are then unchanged. levels None is the library's default
         (pam_subdivide_options_init, see pam.h). One journal step (a
-        snapshot), so one undo() restores the input bit for bit. Cost
-        O(result)."""
+        snapshot), so one undo() restores the input bit for bit. progress:
+        None, True (a tqdm bar) or progress(stage, fraction) called with
+        stage "subdivide"; a true result cancels (CancelledError, nothing
+        changed). Cost O(result)."""
         options = _c.pam_subdivide_options()
         _c.pam_subdivide_options_init(options)
         if levels is not None:
@@ -821,7 +824,8 @@ class Mesh(_OwnedHandle):
                 # The library's own check names the range; C cannot hold these.
                 raise InvalidArgumentError(f"subdivide_polar: levels must be between 1 and 6, not {levels}")
             options.levels = levels
-        _check(_c.pam_mesh_subdivide_polar_with_options(self._h, options))
+        with _single_stage_progress(options, progress, "subdivide"):
+            _check(_c.pam_mesh_subdivide_polar_with_options(self._h, options))
 
     def simplify(self, target_faces: Optional[int] = None, max_removals: Optional[int] = None,
                  regions: Optional[bool] = None, coregions: Optional[bool] = None) -> int:
@@ -850,7 +854,7 @@ class Mesh(_OwnedHandle):
 
     def refit(self, positions=None, triangles=None, iterations: Optional[int] = None,
               step: Optional[float] = None, keep_poles: Optional[bool] = None,
-              fit_rounds: Optional[int] = None) -> None:
+              fit_rounds: Optional[int] = None, progress=None) -> None:
         """Refit (§5): move every free vertex onto the closed source triangle
         mesh (positions (n, 3) real numbers, triangles (m, 3) integer vertex
         indices; both None: the source kept with the mesh, see `source`) and
@@ -861,7 +865,9 @@ class Mesh(_OwnedHandle):
         onto the source (0: the paper's on-surface refit). With `keep_poles`
         the poles are neither moved nor projected. Only positions change.
         Each option None is the library's default (pam_refit_options_init,
-        see pam.h).
+        see pam.h). progress: None, True (a tqdm bar) or progress(stage,
+        fraction) called with stage "refit"; a true result cancels
+        (CancelledError, nothing changed).
 
         Raises TypeError/ValueError for arrays of the wrong type or shape
         (before the library is called), InvalidArgumentError (options,
@@ -879,7 +885,8 @@ class Mesh(_OwnedHandle):
         options.step = _real(step, "step", default=options.step)
         options.keep_poles = _flag(keep_poles, options.keep_poles)
         options.fit_rounds = _u32(fit_rounds, "fit_rounds", default=options.fit_rounds)
-        _check(_c.pam_mesh_refit(self._h, positions, triangles, options))
+        with _single_stage_progress(options, progress, "refit"):
+            _check(_c.pam_mesh_refit(self._h, positions, triangles, options))
 
     # --- the kept source mesh ------------------------------------------------------------
 
@@ -1108,6 +1115,17 @@ class _Group:
             if exc_type is None:
                 raise
         return False
+
+
+def _single_stage_progress(options, progress, stage: str) -> StageProgress:
+    """Attach `progress` (None, True or a callable taking (stage, fraction))
+    to a refit or subdivision options proxy; the returned StageProgress is
+    the context to make the call in (it closes the bar)."""
+    bar = stage_progress(progress)
+    callback = bar.callback
+    if callback is not None:
+        options.progress = lambda fraction: callback(stage, fraction)
+    return bar
 
 
 def _unpickle_mesh(state) -> Mesh:
