@@ -48,6 +48,19 @@ install_python_packages() {
   "$PYTHON" -m pip install --quiet "${missing[@]}"
 }
 
+# Blender as a Python module, for the headless Blender tests (tests/python/
+# test_blender.py, which skip, saying why, without it). Its wheels exist for
+# one Python version per Blender release and pin numpy below 2, so it is
+# installed without its dependencies (the glTF importer and the add-on run
+# on the numpy installed above) and a failure only warns.
+install_blender_module() {
+  if "$PYTHON" -c "import bpy" 2>/dev/null; then return; fi
+  log "installing bpy (Blender as a Python module, for the Blender tests)"
+  "$PYTHON" -m pip install --quiet zstandard requests &&
+    "$PYTHON" -m pip install --quiet --no-deps bpy ||
+    log "bpy does not install for $("$PYTHON" --version 2>&1): the Blender tests will skip"
+}
+
 build() {
   local jobs
   jobs="$(nproc 2>/dev/null || echo 2)"
@@ -62,4 +75,5 @@ build() {
 
 install_debian_packages
 install_python_packages
+install_blender_module
 build
