@@ -146,6 +146,19 @@ void print_report(const pam_convert_report& r, bool distance_measured) {
     line("max distance:", "not measured");
     line("RMS distance:", "not measured");
   }
+  std::snprintf(buf, sizeof buf, "%u (the input has %u; normals more than 120 degrees apart)",
+                r.folded_edges, r.input_folded_edges);
+  line("folded edges:", buf);
+  std::snprintf(buf, sizeof buf, "%.3f (1 square, below 0 folded)", r.worst_scaled_jacobian);
+  line("worst quad:", buf);
+  if (r.flipped_parts) {
+    std::snprintf(buf, sizeof buf, "%u part%s faced inward and %s converted as if flipped",
+                  r.flipped_parts, r.flipped_parts == 1 ? "" : "s",
+                  r.flipped_parts == 1 ? "was" : "were");
+    line("orientation:", buf);
+  }
+  if (r.dropped_vertices) line("unused vertices:", std::to_string(r.dropped_vertices) + " dropped");
+  if (r.split_faces) line("polygons split:", std::to_string(r.split_faces));
   std::snprintf(buf, sizeof buf, "%.3f s", r.field_seconds);
   line("field time:", buf);
   std::snprintf(buf, sizeof buf, "%.3f s", r.convert_seconds);

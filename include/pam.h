@@ -729,6 +729,8 @@ typedef struct pam_convert_options {
     void* progress_user;
     size_t field_value_count;    /* PAM_FIELD_GIVEN: the length of field_values; 0 trusts it to hold
                                     vertex_count values (pam_convert_run_file requires it) */
+    int strict_orientation;      /* 0 (default): a closed part facing inward (negative signed volume)
+                                    is converted as if flipped; 1: it is PAM_ERR_INVALID_MESH */
 } pam_convert_options;
 PAM_API void pam_convert_options_init(pam_convert_options* options);
 
@@ -740,16 +742,30 @@ typedef struct pam_convert_report {
     double diagonal;                       /* bounding-box diagonal of the input */
     double max_distance, rms_distance;     /* two-sided, as fractions of the diagonal (0 if not measured) */
     double field_seconds, convert_seconds; /* wall-clock time of the field and of the rest */
+    uint32_t folded_edges;                 /* PAM edges whose faces' normals are more than 120° apart */
+    uint32_t input_folded_edges;           /* the same count on the input triangles */
+    double worst_scaled_jacobian;          /* min over quads and corners (1 square, < 0 folded) */
+    uint32_t flipped_parts;                /* closed parts that faced inward, converted as if flipped */
+    uint32_t dropped_vertices;             /* input vertices no face uses, left out */
+    uint32_t split_faces;                  /* input polygons of 4+ corners split into triangles */
 } pam_convert_report;
 
 /* Convert a closed triangle mesh (positions double[3*vertex_count],
  * triangles uint32_t[3*triangle_count], counter-clockwise from outside)
  * into a new, labelled and validated PAM with the input's genus and parts
  * (*out; its journal starts empty; it keeps a copy of the input as its
- * source mesh, see pam_mesh_set_source). options may be NULL (defaults);
- * report may be NULL (set report->struct_size first).
- * Errors: PAM_ERR_INVALID_MESH (open boundary, non-manifold edge or vertex,
- * inconsistent orientation, degenerate or duplicate face, unused vertex),
+ * source mesh, see pam_mesh_set_source: without the vertices no face uses,
+ * and with inward parts flipped). options may be NULL (defaults);
+ * report may be NULL (set report->struct_size first). Vertices no face
+ * uses are dropped (report->dropped_vertices; constraint ids still refer to
+ * the caller's vertices, and a constraint on a dropped one is refused).
+ * Each closed part is checked by its signed volume: one facing inward is
+ * converted as if flipped, so the PAM faces outward (report->flipped_parts),
+ * or refused under options->strict_orientation.
+ * Errors: PAM_ERR_INVALID_MESH with one message listing every problem
+ * class with its count and first instance (open edges and their boundary
+ * loops, non-manifold edges and vertices, inconsistent orientation,
+ * degenerate and duplicate faces),
  * PAM_ERR_NON_FINITE (coordinates, field or constraint values),
  * PAM_ERR_INVALID_ARGUMENT (array sizes, bad index, conflicting or missing
  * constraints, a field constant on a part, options), PAM_ERR_CANCELLED,
@@ -759,10 +775,23 @@ PAM_API pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, c
                                    size_t vertex_count, const uint32_t* triangles,
                                    size_t triangle_count, const pam_convert_options* options);
 
-/* As pam_convert_run, reading the triangle mesh from an OBJ, PLY or OFF
- * file (PAM_ERR_IO if unreadable; faces must be triangles). */
+/* As pam_convert_run, reading the mesh from an OBJ, PLY or OFF file
+ * (PAM_ERR_IO if unreadable); polygons as in pam_convert_run_polygons. */
 PAM_API pam_status pam_convert_run_file(pam_mesh** out, pam_convert_report* report, const char* path,
                                     const pam_convert_options* options);
+
+/* As pam_convert_run for a polygon mesh (face_sizes[face_count] corner
+ * counts, face_indices their sum of vertex ids): quads are split along the
+ * diagonal that keeps both halves facing the quad's normal (the shorter if
+ * both do), convex polygons by cutting off their shortest diagonals; the PAM
+ * keeps no trace of it (report->split_faces counts them). A face of fewer
+ * than 3 corners or a non-convex polygon of 5+ corners is
+ * PAM_ERR_INVALID_ARGUMENT naming the face. */
+PAM_API pam_status pam_convert_run_polygons(pam_mesh** out, pam_convert_report* report,
+                                            const double* positions, size_t vertex_count,
+                                            const uint32_t* face_sizes, size_t face_count,
+                                            const uint32_t* face_indices,
+                                            const pam_convert_options* options);
 
 /* The per-vertex field pam_convert_run would use with these options
  * (vertex_count values; query with NULL), so callers can inspect it or edit

@@ -171,7 +171,7 @@ PAM_OPTIONS_TRAITS(pam_junction_options, sizeof(pam_junction_options))
 PAM_OPTIONS_TRAITS(pam_validate_options,
                    offsetof(pam_validate_options, check_positions) + sizeof(int))
 PAM_OPTIONS_TRAITS(pam_gltf_options, offsetof(pam_gltf_options, rig))
-PAM_OPTIONS_TRAITS(pam_convert_options, sizeof(pam_convert_options))
+PAM_OPTIONS_TRAITS(pam_convert_options, offsetof(pam_convert_options, strict_orientation))  // 0.2 appended
 PAM_OPTIONS_TRAITS(pam_rig_options, sizeof(pam_rig_options))
 PAM_OPTIONS_TRAITS(pam_quad_options, sizeof(pam_quad_options))
 PAM_OPTIONS_TRAITS(pam_simplify_options, sizeof(pam_simplify_options))
@@ -192,7 +192,7 @@ struct OutputTraits;
   };
 PAM_OUTPUT_TRAITS(pam_counts, sizeof(pam_counts))
 PAM_OUTPUT_TRAITS(pam_journal_info, sizeof(pam_journal_info))
-PAM_OUTPUT_TRAITS(pam_convert_report, sizeof(pam_convert_report))
+PAM_OUTPUT_TRAITS(pam_convert_report, offsetof(pam_convert_report, folded_edges))  // 0.2 appended
 PAM_OUTPUT_TRAITS(pam_violation, sizeof(pam_violation))
 #undef PAM_OUTPUT_TRAITS
 

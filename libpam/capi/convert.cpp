@@ -69,6 +69,7 @@ pam::ConvertOptions convert_options(const pam_convert_options& o) {
   co.fit_tolerance = o.fit_tolerance;
   co.fit_rounds = o.fit_rounds;
   co.report_distance = o.report_distance != 0;
+  co.strict_orientation = o.strict_orientation != 0;
   if (o.progress)
     co.progress = [progress = o.progress, user = o.progress_user](pam::ConvertStage stage,
                                                                   double fraction) {
@@ -77,21 +78,40 @@ pam::ConvertOptions convert_options(const pam_convert_options& o) {
   return co;
 }
 
-// Converts `source` and keeps it with the result (pam_mesh_set_source).
-pam_status run_conversion(pam_mesh** out, pam_convert_report* report,
-                          std::shared_ptr<const pam::TriangleMesh> source,
-                          const pam_convert_options& o) {
+// Converts `input` and keeps the mesh as converted (unused vertices
+// dropped, inward parts flipped) with the result (pam_mesh_set_source).
+pam_status run_conversion(pam_mesh** out, pam_convert_report* report, const pam::TriangleMesh& input,
+                          const pam_convert_options& o, std::uint32_t split_faces = 0) {
   check_output(report, "report");
-  const std::size_t nv = std::size_t(source->positions.rows());
-  pam::Conversion c = pam::run_conversion(*source, field_choice(o, nv), convert_options(o));
+  const std::size_t nv = std::size_t(input.positions.rows());
+  pam::Conversion c = pam::run_conversion(input, field_choice(o, nv), convert_options(o));
   if (report) {
     const pam::ConvertReport& x = c.result.report;
-    write_output(report, pam_convert_report{0, x.triangles_in,    x.components,   x.genus,
-                                 x.levels,     x.inserted_levels, x.faces,        x.quads,
-                                 x.triangles,  x.poles,           x.regions,      x.skeleton_nodes,
-                                 x.diagonal,   x.max_distance,    x.rms_distance, c.field_seconds,
-                                 x.seconds});
+    write_output(report, pam_convert_report{0,
+                                            x.triangles_in,
+                                            x.components,
+                                            x.genus,
+                                            x.levels,
+                                            x.inserted_levels,
+                                            x.faces,
+                                            x.quads,
+                                            x.triangles,
+                                            x.poles,
+                                            x.regions,
+                                            x.skeleton_nodes,
+                                            x.diagonal,
+                                            x.max_distance,
+                                            x.rms_distance,
+                                            c.field_seconds,
+                                            x.seconds,
+                                            x.folded_edges,
+                                            x.input_folded_edges,
+                                            x.worst_scaled_jacobian,
+                                            x.flipped_parts,
+                                            x.dropped_vertices,
+                                            split_faces});
   }
+  auto source = std::make_shared<const pam::TriangleMesh>(std::move(c.input));
   return make_handle(out, std::move(c.result.pam), std::move(source));
 }
 
@@ -166,9 +186,9 @@ pam_status pam_convert_run(pam_mesh** out, pam_convert_report* report, const dou
                            const pam_convert_options* options) {
   return guarded("pam_convert_run", [&]() -> pam_status {
     PAM_REQUIRE(out, "out is NULL");
-    auto t = std::make_shared<const pam::TriangleMesh>(
-        triangle_input(positions, vertex_count, triangles, triangle_count));
-    return run_conversion(out, report, std::move(t), read_options(options));
+    return run_conversion(out, report,
+                          triangle_input(positions, vertex_count, triangles, triangle_count),
+                          read_options(options));
   });
 }
 
@@ -181,9 +201,35 @@ pam_status pam_convert_run_file(pam_mesh** out, pam_convert_report* report, cons
     PAM_REQUIRE(enum_value(o.field) != PAM_FIELD_GIVEN || o.field_value_count != 0,
                 "a given field needs field_value_count: the file's vertex count is not known in "
                 "advance");
-    auto t = std::make_shared<const pam::TriangleMesh>(
-        pam::triangles_from_polygons(pam::read_polygons(path)));
-    return run_conversion(out, report, std::move(t), o);
+    std::uint32_t split = 0;
+    const pam::TriangleMesh t = pam::triangles_from_polygons(pam::read_polygons(path), &split);
+    return run_conversion(out, report, t, o, split);
+  });
+}
+
+pam_status pam_convert_run_polygons(pam_mesh** out, pam_convert_report* report,
+                                    const double* positions, size_t vertex_count,
+                                    const uint32_t* face_sizes, size_t face_count,
+                                    const uint32_t* face_indices,
+                                    const pam_convert_options* options) {
+  return guarded("pam_convert_run_polygons", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    PAM_REQUIRE(positions || vertex_count == 0, "positions is NULL");
+    PAM_REQUIRE(face_sizes || face_count == 0, "face_sizes is NULL");
+    PAM_REQUIRE(vertex_count < (std::size_t(1) << 31) && face_count < (std::size_t(1) << 31),
+                "mesh too large");
+    check_finite(positions, 3 * vertex_count, "positions");
+    pam::PolygonArrays a;
+    a.positions.assign(positions, positions + 3 * vertex_count);
+    a.sizes.assign(face_sizes, face_sizes + face_count);
+    std::size_t corners = 0;
+    for (std::uint32_t k : a.sizes) corners += k;
+    PAM_REQUIRE(face_indices || corners == 0, "face_indices is NULL");
+    a.indices.assign(face_indices, face_indices + corners);
+    const pam_convert_options o = read_options(options);
+    std::uint32_t split = 0;
+    const pam::TriangleMesh t = pam::triangles_from_polygons(a, &split);
+    return run_conversion(out, report, t, o, split);
   });
 }
 

@@ -1,6 +1,9 @@
 // libpam/convert — one conversion from start to end (conversion.h).
 #include "convert/conversion.h"
 
+#include "convert/outward_orientation.h"
+#include "convert/unused_vertices.h"
+
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -39,6 +42,37 @@ Eigen::VectorXd conversion_field(const TriangleMesh& t, const TriangleTopology& 
   invalid("unknown field kind");
 }
 
+namespace {
+
+// `choice` with its vertex ids and per-vertex values taken from the
+// caller's mesh to the compacted one.
+FieldChoice remap_choice(const FieldChoice& c, const CompactedTriangles& k, std::vector<double>& values) {
+  if (k.dropped == 0) return c;
+  FieldChoice r = c;
+  const std::size_t n = k.mesh_vertex.size();
+  auto map = [&](std::uint32_t v) {
+    if (v >= n)
+      invalid("constraint vertex " + std::to_string(v) + " is out of range (" + std::to_string(n) + " vertices)");
+    if (k.mesh_vertex[v] < 0)
+      invalid("constraint vertex " + std::to_string(v) + " is used by no face (unused vertices are dropped)");
+    return std::uint32_t(k.mesh_vertex[v]);
+  };
+  for (auto& [v, value] : r.constraints.vertices) v = map(v);
+  for (auto& [loop, value] : r.constraints.loops)
+    for (std::uint32_t& v : loop) v = map(v);
+  if (c.kind == FieldKind::Given) {
+    if (c.values.size() != n)
+      invalid("the given field has " + std::to_string(c.values.size()) + " values for " + std::to_string(n) +
+              " vertices");
+    values.resize(k.input_vertex.size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = c.values[k.input_vertex[i]];
+    r.values = values;
+  }
+  return r;
+}
+
+}  // namespace
+
 Conversion run_conversion(const TriangleMesh& t, const FieldChoice& field,
                           const ConvertOptions& o) {
   if (o.slices < 2 || o.slices > 100000) invalid("slices must be between 2 and 100000");
@@ -52,13 +86,33 @@ Conversion run_conversion(const TriangleMesh& t, const FieldChoice& field,
   if (o.progress) ticker = ProgressTicker([&](double f) { return o.progress(ConvertStage::Field, f); });
   ticker.report(0);
   const auto t0 = std::chrono::steady_clock::now();
-  const TriangleTopology topo = analyse_triangles(t, &ticker);
-  ticker.set(0.1);
-  const Eigen::VectorXd f = conversion_field(t, topo, field, &ticker);
+  // The input as the conversion takes it: vertices no face uses dropped,
+  // then checked (every problem at once), then each part facing outward.
+  CompactedTriangles compact = drop_unused_vertices(t);
+  TriangleTopology topo = analyse_triangles(compact.mesh, &ticker);
   Conversion c;
+  if (o.strict_orientation) {
+    const std::vector<double> volume = part_signed_volumes(compact.mesh, topo);
+    for (std::size_t p = 0; p < volume.size(); ++p)
+      if (volume[p] < 0)
+        throw ConvertError(ConvertErrorKind::InvalidMesh,
+                           "connected part " + std::to_string(p) + " faces inward (signed volume " +
+                               std::to_string(volume[p]) +
+                               "); flip its faces, or allow the conversion to (strict orientation is on)",
+                           Rule::NonManifoldEdge);
+  }
+  const std::vector<std::uint32_t> flipped = orient_outward(compact.mesh, topo);
+  ticker.set(0.1);
+  std::vector<double> values;
+  const FieldChoice choice = remap_choice(field, compact, values);
+  const Eigen::VectorXd f = conversion_field(compact.mesh, topo, choice, &ticker);
   c.field_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ticker.report(1);
-  c.result = convert_to_pam(t, topo, f, o);
+  c.result = convert_to_pam(compact.mesh, topo, f, o);
+  c.result.report.flipped_parts = std::uint32_t(flipped.size());
+  c.result.report.dropped_vertices = compact.dropped;
+  c.input = std::move(compact.mesh);
+  c.input_vertex = std::move(compact.input_vertex);
   return c;
 }
 

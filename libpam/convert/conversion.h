@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include <span>
+#include <vector>
 
 namespace pam {
 
@@ -43,13 +44,23 @@ Eigen::VectorXd conversion_field(const TriangleMesh& mesh, const TriangleTopolog
 struct Conversion {
   ConvertResult result;
   double field_seconds = 0;  // wall-clock time of the analysis and the field
+  // The triangle mesh as converted: the caller's without unused vertices,
+  // each part facing outward (the source a PAM is refitted to), and the
+  // caller's id of each of its vertices.
+  TriangleMesh input;
+  std::vector<std::uint32_t> input_vertex;
 };
 
-// Check `options`, analyse `mesh`, compute the field, and convert. The
-// progress callback (if any) also sees the field stage (fractions 0 to 1),
+// Check `options`; prepare `mesh`: drop the vertices no face uses (their
+// ids in constraints are mapped; a constraint on one is refused), check it
+// (every problem class at once, analyse_triangles), and flip each closed
+// part whose signed volume is negative (counted in the report's
+// flipped_parts; with options.strict_orientation such a part is refused
+// instead); compute the field, and convert. The progress callback (if any) also sees the field stage (fractions 0 to 1),
 // and is called at least every 20 ms of work throughout, so a cancel is
 // seen promptly however large the input.
-// Throws ConvertError (InvalidArgument for options out of range: slices
+// Throws ConvertError (InvalidMesh for an inward part under strict
+// orientation; InvalidArgument for options out of range: slices
 // outside 2..100000, a negative or non-finite target_edge or fit_tolerance,
 // more than 64 fit rounds; Cancelled; the conversion's errors). Cost
 // O(m log m + output).

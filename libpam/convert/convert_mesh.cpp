@@ -2,6 +2,7 @@
 #include "convert/convert_mesh.h"
 
 #include "convert/dual_mesh.h"
+#include "convert/face_quality.h"
 #include "convert/field_perturbation.h"
 #include "convert/front_propagation.h"
 #include "convert/level_set_embedding.h"
@@ -306,6 +307,19 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& t
   }
 
   progress(ConvertStage::Validate, 0);
+  {
+    const FaceQuality out_q = face_quality(all.positions, all.sizes, all.indices);
+    rep.folded_edges = out_q.folded_edges;
+    rep.worst_scaled_jacobian = out_q.worst_scaled_jacobian;
+    const std::vector<std::uint32_t> sizes(std::size_t(mesh.triangles.rows()), 3);
+    std::vector<std::uint32_t> corners(3 * sizes.size());
+    for (std::size_t t = 0; t < sizes.size(); ++t)
+      for (int c = 0; c < 3; ++c) corners[3 * t + std::size_t(c)] = std::uint32_t(mesh.triangles(Eigen::Index(t), c));
+    std::vector<double> xyz(3 * std::size_t(mesh.positions.rows()));
+    for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+      for (int k = 0; k < 3; ++k) xyz[3 * std::size_t(v) + std::size_t(k)] = mesh.positions(v, k);
+    rep.input_folded_edges = face_quality(xyz, sizes, corners).folded_edges;
+  }
   const auto [chi_out, parts_out] = euler_and_parts(all.positions.size() / 3, all.sizes, all.indices);
   if (chi_out != chi_in || parts_out != topo.component_count)
     throw ConvertError(ConvertErrorKind::Failed,

@@ -39,6 +39,8 @@ struct ConvertOptions {
   double fit_tolerance = 0.012;
   std::uint32_t fit_rounds = 6;
   bool report_distance = true;       // measure the two-sided distance (O(n log n))
+  // run_conversion: refuse a part facing inward instead of flipping it.
+  bool strict_orientation = false;
   // Called per stage with a fraction in [0, 1]; return false to cancel (the
   // call then throws ConvertError(Cancelled) and produces nothing).
   std::function<bool(ConvertStage, double)> progress;
@@ -52,6 +54,13 @@ struct ConvertReport {
   double diagonal = 0;               // bounding-box diagonal of the input
   double max_distance = 0, rms_distance = 0;  // two-sided, as fractions of the diagonal
   double seconds = 0;                // time of the conversion (field excluded)
+  // Shading (face_quality): edges whose faces' normals are more than 120°
+  // apart, in the PAM and in the input, and the worst quad's scaled Jacobian.
+  std::uint32_t folded_edges = 0, input_folded_edges = 0;
+  double worst_scaled_jacobian = 1;
+  // What the input preparation did (run_conversion): parts converted as if
+  // flipped (they faced inward), unused vertices dropped, polygons split.
+  std::uint32_t flipped_parts = 0, dropped_vertices = 0, split_faces = 0;
 };
 
 struct ConvertResult {

@@ -1,6 +1,9 @@
 // libpam/convert — input checks and edge adjacency for the conversion (§4).
 #include "convert/triangle_topology.h"
 
+#include "convert/polygon_triangulation.h"
+#include "convert/triangle_diagnosis.h"
+
 #include "mesh/build_mesh.h"
 #include "mesh/union_find.h"
 
@@ -17,10 +20,6 @@ namespace {
 
 std::string s(long long v) { return std::to_string(v); }
 
-[[noreturn]] void bad_mesh(const std::string& message, Rule rule) {
-  throw ConvertError(ConvertErrorKind::InvalidMesh, message, rule);
-}
-
 }  // namespace
 
 TriangleTopology analyse_triangles(const TriangleMesh& mesh, ProgressTicker* ticker) {
@@ -28,57 +27,18 @@ TriangleTopology analyse_triangles(const TriangleMesh& mesh, ProgressTicker* tic
     if (ticker) ticker->poll();
   };
   const std::size_t nv = std::size_t(mesh.positions.rows()), nt = std::size_t(mesh.triangles.rows());
-  if (nv == 0 || nt == 0) bad_mesh("the triangle mesh is empty", Rule::Empty);
-  if (!mesh.positions.allFinite()) {
-    for (std::size_t v = 0; v < nv; ++v)
-      if (!mesh.positions.row(Eigen::Index(v)).allFinite())
-        throw ConvertError(ConvertErrorKind::NonFinite,
-                           "vertex " + s(long(v)) + " has a non-finite coordinate (NaN or infinity)",
-                           Rule::NonFinitePosition);
+  // Every problem class at once, so one run tells the user all there is to fix.
+  const TriangleDiagnosis diagnosis = diagnose_triangles(mesh);
+  poll();
+  if (const Rule rule = diagnosis.rule(); rule != Rule::None) {
+    const ConvertErrorKind kind = rule == Rule::NonFinitePosition ? ConvertErrorKind::NonFinite
+                                  : rule == Rule::FaceDegree      ? ConvertErrorKind::InvalidArgument
+                                                                  : ConvertErrorKind::InvalidMesh;
+    throw ConvertError(kind, diagnosis.message(), rule);
   }
-  // The closed-manifold checks of the PAM builder apply unchanged to
-  // triangles: one code path names the same problems for both.
-  std::vector<double> positions(3 * nv);
-  for (std::size_t v = 0; v < nv; ++v)
-    for (int k = 0; k < 3; ++k) positions[3 * v + k] = mesh.positions(Eigen::Index(v), k);
-  std::vector<std::uint32_t> sizes(nt, 3), indices(3 * nt);
+  std::vector<std::uint32_t> indices(3 * nt);
   for (std::size_t t = 0; t < nt; ++t)
-    for (int c = 0; c < 3; ++c) {
-      const int i = mesh.triangles(Eigen::Index(t), c);
-      if (i < 0 || std::size_t(i) >= nv)
-        throw ConvertError(ConvertErrorKind::InvalidArgument,
-                           "triangle " + s(long(t)) + " uses vertex " + s(i) + ", out of range");
-      indices[3 * t + c] = std::uint32_t(i);
-    }
-  poll();
-  if (Violation v = check_polygons(positions, sizes, indices)) bad_mesh(v.message, v.rule);
-  poll();
-
-  // Zero-area faces have no normal and no level-set segment direction; a
-  // relative threshold keeps the test independent of the model's scale.
-  Eigen::Vector3d lo = mesh.positions.colwise().minCoeff(), hi = mesh.positions.colwise().maxCoeff();
-  const double diag = (hi - lo).norm();
-  for (std::size_t t = 0; t < nt; ++t) {
-    const Eigen::Vector3d a = mesh.positions.row(indices[3 * t]), b = mesh.positions.row(indices[3 * t + 1]),
-                          c = mesh.positions.row(indices[3 * t + 2]);
-    if (!((b - a).cross(c - a).norm() > 1e-14 * diag * diag))
-      bad_mesh("triangle " + s(long(t)) + " has zero area (degenerate face)", Rule::DegenerateFace);
-  }
-  {
-    std::vector<std::array<std::uint32_t, 4>> keys(nt);
-    for (std::size_t t = 0; t < nt; ++t) {
-      std::array<std::uint32_t, 3> k{indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};
-      std::sort(k.begin(), k.end());
-      keys[t] = {k[0], k[1], k[2], std::uint32_t(t)};
-    }
-    poll();
-    std::sort(keys.begin(), keys.end());
-    poll();
-    for (std::size_t i = 1; i < nt; ++i)
-      if (std::equal(keys[i].begin(), keys[i].begin() + 3, keys[i - 1].begin()))
-        bad_mesh("triangles " + s(keys[i - 1][3]) + " and " + s(keys[i][3]) + " are duplicates (same vertices)",
-                 Rule::NonManifoldEdge);
-  }
+    for (int c = 0; c < 3; ++c) indices[3 * t + std::size_t(c)] = std::uint32_t(mesh.triangles(Eigen::Index(t), c));
 
   TriangleTopology topo;
   // Edges by sorting the 3m directed corners on their undirected key.
@@ -97,7 +57,7 @@ TriangleTopology analyse_triangles(const TriangleMesh& mesh, ProgressTicker* tic
   topo.edge_vertex.reserve(3 * nt);
   topo.edge_triangle.reserve(3 * nt);
   for (std::size_t i = 0; i < order.size(); i += 2) {
-    // check_polygons guarantees every edge has exactly two faces.
+    // The diagnosis guarantees every edge has exactly two faces.
     const std::uint32_t e = std::uint32_t(topo.edge_vertex.size() / 2);
     topo.edge_vertex.push_back(std::uint32_t(key[order[i]] >> 32));
     topo.edge_vertex.push_back(std::uint32_t(key[order[i]] & 0xffffffffu));
@@ -166,24 +126,8 @@ TriangleMesh fan_triangulation(const PolygonArrays& a) {
   return t;
 }
 
-TriangleMesh triangles_from_polygons(const PolygonArrays& a) {
-  if (a.positions.size() % 3 != 0)
-    throw ConvertError(ConvertErrorKind::InvalidArgument, "positions must hold 3 values per vertex");
-  std::size_t total = 0;
-  for (std::size_t f = 0; f < a.sizes.size(); ++f) {
-    if (a.sizes[f] != 3)
-      throw ConvertError(ConvertErrorKind::InvalidArgument,
-                         "face " + s(long(f)) + " has " + s(a.sizes[f]) + " corners; the conversion takes triangles");
-    total += 3;
-  }
-  if (total != a.indices.size())
-    throw ConvertError(ConvertErrorKind::InvalidArgument, "face sizes and indices disagree");
-  const std::uint32_t nv = std::uint32_t(a.positions.size() / 3);
-  for (std::size_t i = 0; i < a.indices.size(); ++i)
-    if (a.indices[i] >= nv)
-      throw ConvertError(ConvertErrorKind::InvalidArgument,
-                         "face " + s(long(i / 3)) + " uses vertex " + s(a.indices[i]) + ", out of range");
-  return fan_triangulation(a);
+TriangleMesh triangles_from_polygons(const PolygonArrays& a, std::uint32_t* split_faces) {
+  return triangulate_polygons(a, split_faces);
 }
 
 }  // namespace pam

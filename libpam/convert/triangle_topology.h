@@ -24,10 +24,12 @@ struct TriangleTopology {
 };
 
 // Checks the input and builds its adjacency. Cost O(m log m) for m
-// triangles. Throws ConvertError: NonFinite for NaN/inf coordinates,
-// InvalidMesh (with the rule) for an open boundary, a non-manifold edge or
-// vertex, inconsistent orientation, an unused vertex, a repeated corner, a
-// zero-area or duplicate face.
+// triangles. Throws ConvertError whose message lists every problem class
+// with its count (diagnose_triangles): NonFinite when a coordinate is
+// NaN/inf, InvalidArgument for a corner out of range, else InvalidMesh (the
+// rule of the first class) for open edges, non-manifold edges or vertices,
+// inconsistent orientation, repeated corners, zero-area or duplicate faces,
+// unused vertices.
 // Polls `ticker` (if any) between its steps.
 TriangleTopology analyse_triangles(const TriangleMesh& mesh, ProgressTicker* ticker = nullptr);
 
@@ -42,9 +44,9 @@ TriangleMesh extract_component(const TriangleMesh& mesh, const TriangleTopology&
 // naming the first face with fewer than 3 corners. O(corners).
 TriangleMesh fan_triangulation(const PolygonArrays& polygons);
 
-// A triangle mesh from polygon arrays (as read from OBJ/PLY/OFF). Throws
-// ConvertError(InvalidArgument) naming the first face that is not a
-// triangle, or for inconsistent array sizes. O(m).
-TriangleMesh triangles_from_polygons(const PolygonArrays& polygons);
+// A triangle mesh from polygon arrays (as read from OBJ/PLY/OFF): quads
+// and convex polygons split into triangles (triangulate_polygons, which
+// gives the errors and the cost); `split_faces` receives how many were split.
+TriangleMesh triangles_from_polygons(const PolygonArrays& polygons, std::uint32_t* split_faces = nullptr);
 
 }  // namespace pam

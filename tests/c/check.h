@@ -292,6 +292,7 @@ void test_convert_progress(void);
 void test_convert_cancel(void);
 void test_convert_bad_input(void);
 void test_convert_file(void);
+void test_convert_input_types(void);
 void test_subdivide_capsule(void);
 void test_subdivide_other_fixtures(void);
 void test_subdivide_levels_compose(void);

@@ -223,6 +223,7 @@ static const test_case k_tests[] = {
     TEST(test_convert_cancel),
     TEST(test_convert_bad_input),
     TEST(test_convert_file),
+    TEST(test_convert_input_types),
     TEST(test_subdivide_capsule),
     TEST(test_subdivide_other_fixtures),
     TEST(test_subdivide_levels_compose),

@@ -920,3 +920,154 @@ void test_convert_file(void) {
     CHECK_REJECTS(pam_convert_run_file(NULL, NULL, path, &o), m, PAM_ERR_INVALID_ARGUMENT, "out");
     tri_free(&t);
 }
+
+/* ---- input types: polygons, unused vertices, orientation, many problems ---- */
+
+/* The signed volume of a PAM (its faces as fans), positive when outward. */
+static double pam_signed_volume(const pam_mesh* m) {
+    size_t nv = 0, nf = 0, ni = 0;
+    double volume = 0;
+    if (!CHECK_OK(pam_mesh_get_positions(NULL, 0, &nv, m)) ||
+        !CHECK_OK(pam_mesh_get_faces(NULL, 0, NULL, 0, &nf, &ni, m)))
+        return 0;
+    double* p = (double*)test_calloc(3 * nv, sizeof(double));
+    uint32_t* sizes = (uint32_t*)test_calloc(nf, sizeof(uint32_t));
+    uint32_t* indices = (uint32_t*)test_calloc(ni, sizeof(uint32_t));
+    if (CHECK_OK(pam_mesh_get_positions(p, nv, &nv, m)) &&
+        CHECK_OK(pam_mesh_get_faces(sizes, nf, indices, ni, &nf, &ni, m))) {
+        size_t at = 0;
+        for (size_t f = 0; f < nf; at += sizes[f], ++f)
+            for (uint32_t k = 1; k + 1 < sizes[f]; ++k) {
+                const double* a = p + 3 * indices[at];
+                const double* b = p + 3 * indices[at + k];
+                const double* c = p + 3 * indices[at + k + 1];
+                volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                           a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+            }
+    }
+    free(p);
+    free(sizes);
+    free(indices);
+    return volume;
+}
+
+/* A capsule along x made of quads (rings x segments) closed by a triangle
+ * fan at each end (counter-clockwise from outside): quad-dominant, as
+ * modelling tools export. */
+enum { kRings = 12, kSegments = 16 };
+static void quad_capsule(double* positions, uint32_t* sizes, uint32_t* indices, size_t* nv, size_t* nf,
+                         size_t* ni) {
+    const double pi = 3.14159265358979323846;
+    size_t v = 0, f = 0, i = 0;
+    for (int r = 0; r < kRings; ++r) {
+        const double a = pi * (r + 1) / (kRings + 1);
+        for (int s = 0; s < kSegments; ++s, ++v) {
+            const double b = 2 * pi * s / kSegments;
+            positions[3 * v] = -2 * cos(a);
+            positions[3 * v + 1] = sin(a) * cos(b);
+            positions[3 * v + 2] = sin(a) * sin(b);
+        }
+    }
+    const uint32_t first = (uint32_t)v, last = (uint32_t)v + 1;
+    positions[3 * v] = -2, positions[3 * v + 1] = 0, positions[3 * v + 2] = 0, ++v;
+    positions[3 * v] = 2, positions[3 * v + 1] = 0, positions[3 * v + 2] = 0, ++v;
+    for (int r = 0; r + 1 < kRings; ++r)
+        for (int s = 0; s < kSegments; ++s) {
+            const uint32_t a = (uint32_t)(r * kSegments + s), b = (uint32_t)(r * kSegments + (s + 1) % kSegments);
+            sizes[f++] = 4;
+            indices[i++] = a, indices[i++] = b, indices[i++] = b + kSegments, indices[i++] = a + kSegments;
+        }
+    for (int s = 0; s < kSegments; ++s) {
+        const uint32_t a = (uint32_t)s, b = (uint32_t)((s + 1) % kSegments);
+        const uint32_t top = (uint32_t)((kRings - 1) * kSegments);
+        sizes[f++] = 3;
+        indices[i++] = first, indices[i++] = b, indices[i++] = a;
+        sizes[f++] = 3;
+        indices[i++] = last, indices[i++] = top + a, indices[i++] = top + b;
+    }
+    *nv = v, *nf = f, *ni = i;
+}
+
+void test_convert_input_types(void) {
+    pam_convert_options o = fast_options();
+    o.report_distance = 1;
+    pam_convert_report r = empty_report();
+    pam_mesh* m = NULL;
+
+    /* Quad-dominant input converts; the quads were split, the PAM faces out. */
+    double cap_positions[3 * (kRings * kSegments + 2)];
+    uint32_t cap_sizes[(kRings - 1) * kSegments + 2 * kSegments];
+    uint32_t cap_indices[4 * (kRings - 1) * kSegments + 6 * kSegments];
+    size_t cnv = 0, cnf = 0, cni = 0;
+    quad_capsule(cap_positions, cap_sizes, cap_indices, &cnv, &cnf, &cni);
+    o.field = PAM_FIELD_COORDINATE;
+    o.axis[0] = 1, o.axis[1] = 0, o.axis[2] = 0;
+    if (CHECK_OK(pam_convert_run_polygons(&m, &r, cap_positions, cnv, cap_sizes, cnf, cap_indices, &o))) {
+        CHECK_EQ(r.split_faces, (kRings - 1) * kSegments);
+        CHECK_EQ(r.triangles_in, 2 * (kRings - 1) * kSegments + 2 * kSegments);
+        CHECK_EQ(r.flipped_parts, 0);
+        CHECK(pam_signed_volume(m) > 0, "the PAM of the quad capsule faces inward");
+        CHECK(r.max_distance < 0.02, "max distance %g", r.max_distance);
+        CHECK(r.worst_scaled_jacobian > 0 && r.worst_scaled_jacobian <= 1, "worst scaled Jacobian %g",
+              r.worst_scaled_jacobian);
+        CHECK_EQ(r.folded_edges, 0);
+    }
+    pam_mesh_destroy(m);
+    m = MESH_SENTINEL;
+    cap_sizes[0] = 2; /* a face of two corners is named */
+    CHECK_REJECTS(pam_convert_run_polygons(&m, &r, cap_positions, cnv, cap_sizes, cnf, cap_indices, &o), m,
+                  PAM_ERR_INVALID_ARGUMENT, "face 0 has 2 corners");
+    cap_sizes[0] = 4;
+    o = fast_options();
+
+    /* An inward copy of the creature: converted as if flipped. */
+    tri_mesh t = creature_spare(kLegs, kResolution, 2, 1);
+    const size_t nv = t.vertex_count, nt = t.triangle_count;
+    m = NULL;
+    double outward = 0;
+    if (CHECK_OK(convert(&m, &r, &t, &o))) outward = pam_signed_volume(m);
+    pam_mesh_destroy(m);
+    CHECK(outward > 0, "the creature's PAM has volume %g", outward);
+    for (size_t i = 0; i < nt; ++i) {
+        const uint32_t x = t.triangles[3 * i + 1];
+        t.triangles[3 * i + 1] = t.triangles[3 * i + 2];
+        t.triangles[3 * i + 2] = x;
+    }
+    m = NULL;
+    r = empty_report();
+    if (CHECK_OK(convert(&m, &r, &t, &o))) {
+        CHECK_EQ(r.flipped_parts, 1);
+        const double v = pam_signed_volume(m);
+        CHECK(fabs(v - outward) < 1e-9 * outward, "the inward copy's PAM has volume %g, the outward's %g", v,
+              outward);
+    }
+    pam_mesh_destroy(m);
+    m = MESH_SENTINEL;
+    o.strict_orientation = 1;
+    CHECK_REJECTS(convert(&m, NULL, &t, &o), m, PAM_ERR_INVALID_MESH, "faces inward");
+    o.strict_orientation = 0;
+
+    /* Two unused vertices appended: dropped and reported. */
+    for (int k = 0; k < 6; ++k) t.positions[3 * nv + (size_t)k] = 10.0 + k;
+    t.vertex_count = nv + 2;
+    m = NULL;
+    r = empty_report();
+    if (CHECK_OK(convert(&m, &r, &t, &o))) {
+        CHECK_EQ(r.dropped_vertices, 2);
+        CHECK_EQ(r.flipped_parts, 1);
+    }
+    pam_mesh_destroy(m);
+
+    /* Several problems at once: a hole, a duplicate face and the unused
+     * vertices; one message names every class with its count. */
+    memcpy(t.triangles + 3 * nt, t.triangles + 3 * (nt / 2), 3 * sizeof(uint32_t));
+    m = MESH_SENTINEL;
+    const uint32_t* rest = t.triangles + 3;
+    CHECK_REJECTS(pam_convert_run(&m, NULL, t.positions, t.vertex_count, rest, nt, &o), m, PAM_ERR_INVALID_MESH,
+                  "3 open edges in 1 boundary loop");
+    CHECK_REJECTS(pam_convert_run(&m, NULL, t.positions, t.vertex_count, rest, nt, &o), m, PAM_ERR_INVALID_MESH,
+                  "1 duplicate face");
+    CHECK_REJECTS(pam_convert_run(&m, NULL, t.positions, t.vertex_count, rest, nt, &o), m, PAM_ERR_INVALID_MESH,
+                  "the triangle mesh has 3 problems");
+    tri_free(&t);
+}

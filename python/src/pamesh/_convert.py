@@ -55,9 +55,22 @@ REPORT_FIELDS: Tuple[str, ...] = (
     "rms_distance",
     "field_seconds",
     "convert_seconds",
+    "folded_edges",
+    "input_folded_edges",
+    "worst_scaled_jacobian",
+    "flipped_parts",
+    "dropped_vertices",
+    "split_faces",
 )
 _FLOAT_REPORT_FIELDS = frozenset(
-    ("diagonal", "max_distance", "rms_distance", "field_seconds", "convert_seconds")
+    (
+        "diagonal",
+        "max_distance",
+        "rms_distance",
+        "field_seconds",
+        "convert_seconds",
+        "worst_scaled_jacobian",
+    )
 )
 
 _FIELD_NAMES = {
