@@ -5,6 +5,7 @@
 #include "common.h"
 #include "files.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -298,6 +299,19 @@ std::string parse_arguments(const CommandSpec& spec, std::span<char* const> args
   }
 
   const std::vector<Positional>& p = spec.positionals;
+  if (!spec.batch_option.empty() && out.has(spec.batch_option) && !p.empty()) {
+    if (out.positional.empty())
+      return "missing " + p[0].name + " (one or more with " + spec.batch_option + ")";
+    for (const std::string& value : out.positional) {
+      if (p[0].extensions.empty()) continue;
+      const std::string ext = lower_extension(value);
+      if (std::find(p[0].extensions.begin(), p[0].extensions.end(), ext) == p[0].extensions.end())
+        return p[0].name + " must end in " + join_words(p[0].extensions, "or") + ", not '" + value +
+               "'";
+    }
+    for (const auto& [option, file] : last_output) out.outputs.push_back(file);
+    return "";
+  }
   std::size_t required = 0;
   for (const Positional& x : p) required += x.optional ? 0 : 1;
   if (out.positional.size() < required) {

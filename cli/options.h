@@ -108,6 +108,10 @@ struct CommandSpec {
   std::vector<Positional> positionals = {};
   std::string description = {};
   std::vector<Option> options = {};
+  // An option that, when given, makes every positional argument an input
+  // like the first (a batch: INPUT..., one or more, each checked against
+  // the first positional's extensions; none is an output). "" for none.
+  std::string batch_option = {};
 };
 
 // What the parser hands the command.

@@ -97,7 +97,7 @@ declare -A with_default=(
   [demo]=""
 )
 declare -A without_default=(
-  [convert]="--constraint --axis --skeleton --gltf"
+  [convert]="--constraint --axis --skeleton --gltf --output-dir"
   [subdivide]="--gltf" [simplify]="--gltf" [refit]="--gltf"
 )
 declare -A help_text
