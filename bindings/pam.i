@@ -84,6 +84,11 @@
  */
 %module(package="pamesh", threads="1") capi
 
+/* Every wrapped function and struct gets a docstring with its C signature
+ * and Python types (help(pamesh.capi.pam_mesh_refit)); pam.h explains
+ * each call. */
+%feature("autodoc", "2");
+
 /* GIL released only where listed (see above). */
 %nothread;
 %thread pam_convert_run;
