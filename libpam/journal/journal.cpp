@@ -155,6 +155,15 @@ void Journal::end_group() {
   checked();
 }
 
+void Journal::cancel_group(Mesh& mesh) {
+  if (open_.empty()) throw std::logic_error("cancel_group without a matching begin_group");
+  OpenGroup g = std::move(open_.back());
+  open_.pop_back();
+  bytes_ -= g.bytes;
+  g.group->undo(mesh);
+  checked();
+}
+
 void Journal::absorb(Journal&& other, std::string name) {
   if (!other.open_.empty()) throw std::logic_error("cannot absorb a journal with an open group");
   if (other.undo_.empty()) return;

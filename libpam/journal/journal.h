@@ -109,6 +109,11 @@ class Journal {
   // Throws std::logic_error without an open group.
   void end_group();
   std::size_t group_depth() const { return open_.size(); }
+  // Undo every step of the innermost open group (newest first) and drop it,
+  // so the mesh is exactly as it was at that begin_group (a cancelled
+  // gesture). Redo steps cleared by the group's steps stay cleared. Throws
+  // std::logic_error without an open group. Cost: the group's undo.
+  void cancel_group(Mesh& mesh);
 
   // Move every undo step of `other` (oldest first) into one group step of
   // this journal named `name` (nothing if `other` is empty). Lets an

@@ -3,23 +3,40 @@
 
 #include "mesh/structure.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace pam {
 
 Mesh::Mesh() { mesh_.add_property(kind_, "pam:edge_kind"); }
 // OpenMesh copies custom properties in order, so kind_ stays valid in copies.
-Mesh::Mesh(const Mesh& other) : mesh_(other.mesh_), kind_(other.kind_), structure_(other.structure_) {}
+Mesh::Mesh(const Mesh& other)
+    : mesh_(other.mesh_),
+      kind_(other.kind_),
+      structure_(other.structure_),
+      revision_(other.revision_),
+      topology_revision_(other.topology_revision_) {}
 Mesh& Mesh::operator=(const Mesh& other) {
   if (this != &other) {
     mesh_ = other.mesh_;
     kind_ = other.kind_;
     structure_ = other.structure_;
+    revision_ = std::max(revision_, other.revision_) + 1;
+    topology_revision_ = std::max(topology_revision_, other.topology_revision_) + 1;
   }
   return *this;
 }
 Mesh::Mesh(Mesh&& other) noexcept = default;
-Mesh& Mesh::operator=(Mesh&& other) noexcept = default;
+Mesh& Mesh::operator=(Mesh&& other) noexcept {
+  if (this != &other) {
+    mesh_ = std::move(other.mesh_);
+    kind_ = other.kind_;
+    structure_ = std::move(other.structure_);
+    revision_ = std::max(revision_, other.revision_) + 1;
+    topology_revision_ = std::max(topology_revision_, other.topology_revision_) + 1;
+  }
+  return *this;
+}
 Mesh::~Mesh() = default;
 
 const Structure& Mesh::structure() const {

@@ -88,7 +88,12 @@ class Mesh {
 
   const OpenMesh::Vec3d& point(VH v) const { return mesh_.point(v); }
   // Moves one vertex; keeps the cached structure (it depends on connectivity only).
-  void set_point(VH v, const OpenMesh::Vec3d& p) { mesh_.set_point(v, p); }
+  void set_point(VH v, const OpenMesh::Vec3d& p) {
+    mesh_.set_point(v, p);
+    ++revision_;
+  }
+  // Call after writing positions through poly() without a topology change.
+  void positions_changed() { ++revision_; }
 
   // The derived structure, computed on first use after a topology or label
   // change (O(n)), then O(1). Throws std::logic_error if the mesh is not
@@ -96,7 +101,20 @@ class Mesh {
   const Structure& structure() const;
   bool has_structure() const { return static_cast<bool>(structure_); }
   // Call after any connectivity or label change.
-  void topology_changed() { structure_.reset(); }
+  void topology_changed() {
+    structure_.reset();
+    ++revision_;
+    ++topology_revision_;
+  }
+
+  // Change counters for caches outside the mesh (the picking index of
+  // libpam/sculpt): `revision` grows with every position, label or
+  // connectivity change made through this class, `topology_revision` with
+  // every connectivity or label change. Assignment moves both past the
+  // values either side had, so a cache never mistakes a replaced mesh for
+  // the one it saw. O(1).
+  std::uint64_t revision() const { return revision_; }
+  std::uint64_t topology_revision() const { return topology_revision_; }
 
   // Barycentres of the skeleton nodes' vertices (double[3*nodes]). O(V).
   std::vector<OpenMesh::Vec3d> node_positions() const;
@@ -108,6 +126,7 @@ class Mesh {
   PolyMesh mesh_;
   OpenMesh::EPropHandleT<EdgeKind> kind_;
   mutable std::shared_ptr<const Structure> structure_;
+  std::uint64_t revision_ = 0, topology_revision_ = 0;
 };
 
 // Vertex positions as one flat array (x0,y0,z0,...).

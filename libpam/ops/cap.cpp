@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace pam {
 
@@ -61,6 +62,60 @@ VH cap_boundary(Mesh& mesh, Journal* journal, HH boundary, std::optional<OpenMes
   auto step = edit.finish("cap");
   if (journal) journal->record(std::move(step));
   return apex;
+}
+
+UncapResult uncap_pole(Mesh& mesh, Journal* journal, VH pole) {
+  PolyMesh& m = mesh.poly();
+  const std::string name = "uncap_pole: vertex " + std::to_string(pole.idx());
+  if (!pole.is_valid() || std::size_t(pole.idx()) >= m.n_vertices())
+    throw std::invalid_argument(name + " is out of range");
+  std::vector<HH> spines, ribs;  // ribs[i]: the far edge of fan face i, inside it
+  std::vector<VH> ring;
+  for (HH h : m.voh_range(pole)) {
+    if (mesh.kind(h) != EdgeKind::Spine || m.is_boundary(h) || m.is_boundary(m.opposite_halfedge_handle(h)))
+      throw std::invalid_argument(name + " is not a pole of a closed fan");
+    spines.push_back(h);
+    ring.push_back(m.to_vertex_handle(h));
+    const HH far = m.next_halfedge_handle(h);
+    if (m.next_halfedge_handle(m.next_halfedge_handle(far)) != h || mesh.kind(far) != EdgeKind::Rib ||
+        m.is_boundary(m.opposite_halfedge_handle(far)))
+      throw std::invalid_argument(name + "'s fan is not made of triangles with interior rib edges");
+    ribs.push_back(far);
+  }
+  if (spines.size() < 3) throw std::invalid_argument(name + " is not a pole");
+  std::vector<VH> touched = ring;
+  touched.push_back(pole);
+  LocalEdit edit(mesh, touched);
+  UncapResult out;
+  try {
+    // far = (a -> b) inside face (pole, a, b); its boundary successor is the
+    // far edge that starts at b.
+    std::unordered_map<int, HH> starting;
+    for (HH r : ribs) starting[m.from_vertex_handle(r).idx()] = r;
+    std::vector<int> faces, edges;
+    for (HH r : ribs) {
+      faces.push_back(m.face_handle(r).idx());
+      const auto it = starting.find(m.to_vertex_handle(r).idx());
+      if (it == starting.end()) throw std::invalid_argument(name + "'s fan does not close");
+      m.set_next_halfedge_handle(r, it->second);  // also sets prev
+      m.set_face_handle(r, FH());
+      m.set_halfedge_handle(m.from_vertex_handle(r), r);
+    }
+    for (HH h : spines) edges.push_back(m.edge_handle(h).idx());
+    out.boundary = ribs.front();
+    out.renumbering = remove_unlinked(mesh, edit, {pole.idx()}, edges, faces);
+    for (auto [from, to] : out.renumbering.edges)
+      if (from == out.boundary.idx() >> 1) {
+        out.boundary = HH(2 * to + (out.boundary.idx() & 1));
+        break;
+      }
+  } catch (...) {
+    edit.rollback();
+    throw;
+  }
+  auto step = edit.finish("uncap pole");
+  if (journal) journal->record(std::move(step));
+  return out;
 }
 
 }  // namespace pam

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "journal/journal.h"
+#include "ops/remove_elements.h"
 #include "mesh/mesh.h"
 
 #include <optional>
@@ -19,5 +20,20 @@ namespace pam {
 // a spine on the loop, non-finite point); the mesh is then unchanged.
 VH cap_boundary(Mesh& mesh, Journal* journal, HH boundary,
                 std::optional<OpenMesh::Vec3d> pole = std::nullopt);
+
+// The inverse of capping: remove pole `pole`, its spine edges and its fan,
+// so its rib loop becomes a boundary loop (§6 "Branch creation or
+// extension": "First, the pole is removed to create a boundary loop").
+// Preconditions: `pole` is a pole (only spine edges) whose fan triangles'
+// far edges are interior ribs. Changes: removes one vertex, its spines and
+// its triangles (ids stay dense: moves reported); one LocalPatchStep.
+// Returns a boundary half-edge of the new loop (after the renumbering).
+// Cost O(valence · stars). Errors: std::invalid_argument (not a pole, a
+// fan edge already on a boundary); the mesh is then unchanged.
+struct UncapResult {
+  HH boundary;
+  Renumbering renumbering;
+};
+UncapResult uncap_pole(Mesh& mesh, Journal* journal, VH pole);
 
 }  // namespace pam

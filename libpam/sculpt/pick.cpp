@@ -1,0 +1,157 @@
+// libpam/sculpt — picking. The paper maps "the first touch point ... to the
+// closest projected vertex v (not a pole)" (§6, branch creation); visibility
+// keeps a touch from grabbing a vertex on the far side of the model.
+#include "sculpt/pick.h"
+
+#include "mesh/errors.h"
+#include "mesh/normals.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace pam {
+namespace {
+
+double screen_distance(const Camera& camera, const OpenMesh::Vec3d& p, double x, double y) {
+  const ScreenPoint s = project(camera, p);
+  if (!(s.depth > 0)) return std::numeric_limits<double>::infinity();
+  return std::hypot(s.x - x, s.y - y);
+}
+
+}  // namespace
+
+bool is_pole(const Mesh& mesh, VH v) {
+  const PolyMesh& m = mesh.poly();
+  bool any = false;
+  for (HH h : m.voh_range(v)) {
+    if (mesh.kind(h) != EdgeKind::Spine) return false;
+    any = true;
+  }
+  return any;
+}
+
+bool vertex_visible(const Mesh& mesh, const PickIndex& index, const Camera& camera, VH v) {
+  const OpenMesh::Vec3d p = mesh.point(v);
+  const OpenMesh::Vec3d n = vertex_normal(mesh, v);
+  const bool persp = camera.projection(3, 2) != 0 || camera.projection(3, 3) == 0;
+  const OpenMesh::Vec3d to_eye = persp ? eye_position(camera) - p : -view_direction(camera);
+  if (OpenMesh::dot(n, to_eye) <= 0) return false;
+  if (persp) return !index.occluded(mesh, p, eye_position(camera));
+  // Orthographic: a segment back along the view axis, past the model.
+  const double reach = 1e6 * (1 + p.norm());
+  return !index.occluded(mesh, p, p + reach * to_eye.normalized());
+}
+
+std::optional<RayHit> pick_surface(const Mesh& mesh, const PickIndex& index, const Camera& camera,
+                                   double x, double y) {
+  return index.cast(mesh, screen_ray(camera, x, y));
+}
+
+std::optional<VertexPick> pick_vertex(const Mesh& mesh, const PickIndex& index, const Camera& camera,
+                                      double x, double y, double max_pixels) {
+  const PolyMesh& m = mesh.poly();
+  const auto hit = index.cast(mesh, screen_ray(camera, x, y));
+  std::optional<VertexPick> best;
+  if (hit) {
+    // Greedy descent in screen distance from the hit face's corners.
+    VH cur;
+    double d = std::numeric_limits<double>::infinity();
+    for (std::uint32_t c = 0; c < hit->corner_count; ++c) {
+      const VH v(int(hit->corners[c]));
+      const double dv = screen_distance(camera, m.point(v), x, y);
+      if (!is_pole(mesh, v) && dv < d) {
+        d = dv;
+        cur = v;
+      }
+    }
+    if (!cur.is_valid())  // a fan face whose only non-pole corners... cannot happen; fall back
+      for (std::uint32_t c = 0; c < hit->corner_count; ++c)
+        for (VH w : m.vv_range(VH(int(hit->corners[c]))))
+          if (!is_pole(mesh, w)) {
+            const double dw = screen_distance(camera, m.point(w), x, y);
+            if (dw < d) d = dw, cur = w;
+          }
+    for (bool moved = cur.is_valid(); moved;) {
+      moved = false;
+      for (VH w : m.vv_range(cur)) {
+        if (is_pole(mesh, w)) continue;
+        const double dw = screen_distance(camera, m.point(w), x, y);
+        if (dw < d && OpenMesh::dot(vertex_normal(mesh, w), -view_direction(camera)) > -0.2) {
+          d = dw;
+          cur = w;
+          moved = true;
+        }
+      }
+    }
+    if (cur.is_valid() && d <= max_pixels && vertex_visible(mesh, index, camera, cur))
+      return VertexPick{std::uint32_t(cur.idx()), d};
+  }
+  // No hit (or the walk ended on a hidden vertex): project every vertex.
+  for (VH v : m.vertices()) {
+    const double dv = screen_distance(camera, m.point(v), x, y);
+    if (dv > max_pixels || (best && dv >= best->pixels) || is_pole(mesh, v)) continue;
+    if (!vertex_visible(mesh, index, camera, v)) continue;
+    best = VertexPick{std::uint32_t(v.idx()), dv};
+  }
+  return best;
+}
+
+LoopPick loop_at(const Mesh& mesh, std::uint32_t face, const OpenMesh::Vec3d& point) {
+  const PolyMesh& m = mesh.poly();
+  if (face >= m.n_faces())
+    throw OutOfRangeError("face " + std::to_string(face) + " out of range (" +
+                          std::to_string(m.n_faces()) + " faces)");
+  const Structure& st = mesh.structure();
+  LoopPick out;
+  double dv = std::numeric_limits<double>::infinity(), de = dv;
+  for (HH h : m.fh_range(FH(int(face)))) {
+    const VH v = m.to_vertex_handle(h);
+    const double d = (m.point(v) - point).sqrnorm();
+    if (d < dv) dv = d, out.vertex = std::uint32_t(v.idx());
+    if (mesh.kind(h) == EdgeKind::Rib) {
+      const OpenMesh::Vec3d mid = 0.5 * (m.point(v) + m.point(m.from_vertex_handle(h)));
+      const double d2 = (mid - point).sqrnorm();
+      if (d2 < de) de = d2, out.rib_edge = std::uint32_t(m.edge_handle(h).idx());
+    }
+  }
+  if (de == std::numeric_limits<double>::infinity())
+    throw std::logic_error("face " + std::to_string(face) + " has no rib edge");
+  out.rib_loop = std::uint32_t(st.edge_rib_loop[out.rib_edge]);
+  out.node = st.skeleton.vertex_node[out.vertex];
+  return out;
+}
+
+std::optional<VertexPick> pick_pole(const Mesh& mesh, const PickIndex& index, const Camera& camera,
+                                    double x, double y, double max_pixels) {
+  std::optional<VertexPick> best;
+  for (std::uint32_t p : mesh.structure().poles) {
+    const double d = screen_distance(camera, mesh.point(VH(int(p))), x, y);
+    if (d > max_pixels || (best && d >= best->pixels)) continue;
+    if (!vertex_visible(mesh, index, camera, VH(int(p)))) continue;
+    best = VertexPick{p, d};
+  }
+  return best;
+}
+
+std::optional<std::uint32_t> nearest_vertex(const Mesh& mesh, const OpenMesh::Vec3d& p) {
+  std::optional<std::uint32_t> best;
+  double bd = std::numeric_limits<double>::infinity();
+  for (VH v : mesh.poly().vertices()) {
+    const double d = (mesh.point(v) - p).sqrnorm();
+    if (d < bd && !is_pole(mesh, v)) bd = d, best = std::uint32_t(v.idx());
+  }
+  return best;
+}
+
+std::optional<std::uint32_t> nearest_pole(const Mesh& mesh, const OpenMesh::Vec3d& p) {
+  std::optional<std::uint32_t> best;
+  double bd = std::numeric_limits<double>::infinity();
+  for (std::uint32_t q : mesh.structure().poles) {
+    const double d = (mesh.point(VH(int(q))) - p).sqrnorm();
+    if (d < bd) bd = d, best = q;
+  }
+  return best;
+}
+
+}  // namespace pam
