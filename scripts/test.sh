@@ -24,7 +24,7 @@ log "Swift tests (swift test)"
 if command -v swift >/dev/null 2>&1; then
   bash "$REPO/swift/test.sh" "$BUILD" || status=1
 else
-  log "swift is not on PATH: the Swift tests cannot run (install a Swift 5.9+ toolchain)"
+  log "swift is not on PATH: the Swift tests cannot run (install a Swift 6.0+ toolchain)"
   status=1
 fi
 

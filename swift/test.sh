@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs the Swift package's tests and the demo app against a CMake build of
-# libpamesh.
+# Runs the Swift package's tests, the demo app and the static-library link
+# test against a CMake build of libpamesh.
 #
 #   swift/test.sh [BUILD_DIR] [swift test arguments...]
 #
@@ -12,12 +12,20 @@
 #  1. the package's tests (`swift test`, Swift 6 language mode with complete
 #     concurrency checking) with the build tree's pamesh.pc;
 #  2. the demo app, Examples/SculptDemo, a separate package depending on this
-#     one by path as an app does: built and run on its recorded session; the
+#     one by path as an app does: built and run on its recorded session (and
+#     on a scanned model from ../shared/data when that folder exists); the
 #     glTF it writes is checked;
+#  3. the static link: scripts/build_static.sh builds libpamesh.a
+#     (BUILD_SHARED_LIBS=OFF) into BUILD_DIR/swift-static, and the demo is
+#     built against that prefix alone — SwiftPM reads the prefix's
+#     lib/pkgconfig-swiftpm/pamesh.pc itself (no pkg-config program, no
+#     system .pc) — run, checked not to need libpamesh.so and to write the
+#     same file as the shared build. The first run compiles the library again (minutes);
+#     PAMESH_SKIP_SWIFT_STATIC=1 skips this step.
 #
 # With swift test arguments (e.g. --filter JournalTests) only step 1 runs.
-# SwiftPM's scratch folders are BUILD_DIR/swiftpm and swiftpm-demo, so the
-# source tree stays clean. Exits non-zero on failure.
+# SwiftPM's scratch folders are BUILD_DIR/swiftpm, swiftpm-demo and
+# swiftpm-static, so the source tree stays clean. Exits non-zero on failure.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -96,5 +104,46 @@ check_glb() {
 }
 "$demo_bin" "$demo/Recordings/creature-session.json" "$out/creature-session.glb"
 check_glb "$out/creature-session.glb"
+# The same session on a real scanned model, when the shared test meshes are
+# there (they are not part of the repository).
+bunny="$repo/../shared/data/bunny_6966_libigl.off"
+if [ -f "$bunny" ]; then
+  log "demo app on $(basename "$bunny")"
+  "$demo_bin" "$demo/Recordings/creature-session.json" "$out/bunny-session.glb" --model "$bunny"
+  check_glb "$out/bunny-session.glb"
+else
+  log "demo app on a real mesh skipped: ../shared/data (the shared test meshes) is not beside the repository"
+fi
 
+# 3. The demo linked against a static libpamesh.a, found through the
+# prefix's SwiftPM pamesh.pc alone.
+if [[ "${PAMESH_SKIP_SWIFT_STATIC:-0}" == 1 ]]; then
+  log "static-library link skipped (PAMESH_SKIP_SWIFT_STATIC=1)"
+  exit 0
+fi
+static="$build/swift-static"
+log "static libpamesh.a (scripts/build_static.sh)"
+bash "$here/scripts/build_static.sh" "$static"
+prefix="$static/prefix"
+static_pc="$prefix/lib/pkgconfig-swiftpm"
+if ls "$prefix"/lib/libpamesh.so* >/dev/null 2>&1; then
+  echo "test.sh: $prefix holds a shared libpamesh; the static build must not" >&2
+  exit 1
+fi
+log "demo app against the static library"
+PKG_CONFIG_PATH="$static_pc" build_without_warnings "the demo app (static)" \
+  "$swift" build --package-path "$demo" --scratch-path "$build/swiftpm-static"
+static_bin="$(PKG_CONFIG_PATH="$static_pc" "$swift" build --package-path "$demo" \
+  --scratch-path "$build/swiftpm-static" --show-bin-path)/SculptDemo"
+if ldd "$static_bin" | grep -q "libpamesh"; then
+  echo "test.sh: $static_bin still loads a shared libpamesh:" >&2
+  ldd "$static_bin" >&2
+  exit 1
+fi
+"$static_bin" "$demo/Recordings/creature-session.json" "$out/creature-session-static.glb"
+check_glb "$out/creature-session-static.glb"
+if ! cmp -s "$out/creature-session.glb" "$out/creature-session-static.glb"; then
+  echo "test.sh: the static and shared builds of the demo wrote different files" >&2
+  exit 1
+fi
 log "all Swift checks passed"

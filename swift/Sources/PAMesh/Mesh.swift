@@ -14,7 +14,7 @@ import Foundation
 /// parallel). Element ids are the dense indices `0..<n` of the current mesh,
 /// as `Int`. Each successful edit appends one undo step; a failed edit
 /// changes nothing.
-public final class Mesh: @unchecked Sendable {
+public final class Mesh: @unchecked Sendable, CustomStringConvertible {
     /// The `pam_mesh*`; never nil, owned by this object. Reached only
     /// through `withHandle`.
     private let handle: OpaquePointer
@@ -39,6 +39,15 @@ public final class Mesh: @unchecked Sendable {
     deinit {
         pam_mesh_destroy(handle)
         Mesh.instances.add(-1)
+    }
+
+    /// "Mesh(<counts>)", or the error reading them.
+    public var description: String {
+        do {
+            return "Mesh(\(try counts))"
+        } catch {
+            return "Mesh(counts unavailable: \(error))"
+        }
     }
 
     /// The library version loaded at run time, e.g. "0.1.0".
@@ -189,7 +198,7 @@ public final class Mesh: @unchecked Sendable {
     /// `ribLoops` loops in all and a polar cap; the base is centred at the
     /// origin in z = 0 and the branch extends along +z. It is an open PAM:
     /// `validate(allowRibBoundaries: true)` accepts it and
-    /// `attachFeature(a:b:feature:rotation:)` glues it onto a boundary loop.
+    /// `attach(_:from:to:rotation:)` glues it onto a boundary loop.
     /// - Throws: `.invalidArgument` for ribLoops < 1, spines < 3, or a
     ///   non-positive radius or length.
     public static func branch(ribLoops: Int, spines: Int, radius: Double = 0.5,
