@@ -240,6 +240,9 @@ PAM_API pam_status pam_mesh_create_from_file(pam_mesh** out,
  * empty. The copy shares the kept source mesh (pam_mesh_set_source). */
 PAM_API pam_status pam_mesh_clone(pam_mesh** out, const pam_mesh* mesh);
 
+/* An empty mesh (no vertices), the canvas of pam_sculpt_create_shape. */
+PAM_API pam_status pam_mesh_create_empty(pam_mesh** out);
+
 /* Free a mesh and its journal. NULL is a no-op. */
 PAM_API void pam_mesh_destroy(pam_mesh* mesh);
 
@@ -1114,6 +1117,236 @@ PAM_API pam_status pam_rig_get_weights(uint32_t* out_joints, double* out_weights
  * nothing is written then. O(V + joints). */
 PAM_API pam_status pam_rig_pose(double* out_positions, size_t capacity, size_t* out_count,
                                 const pam_rig* rig, const double* rotations, size_t joint_count);
+
+/* ------------------------------------------------------------------ */
+/* Sculpting (§6): touch input, picking, shape from a stroke, branch   */
+/* creation and extension, delete, detach/paste, copy/clone, mirror    */
+/* ------------------------------------------------------------------ */
+
+/* One touch sample: pixels from the viewport's top-left corner, y down (the
+ * UIKit convention), and time in seconds. */
+typedef struct pam_touch {
+    double x, y, t;
+} pam_touch;
+
+/* The camera that maps the model to the screen: row-major 4x4 view and
+ * projection matrices (the layout of pam_mesh_transform: clip = projection *
+ * view * point) and the viewport in pixels. Perspective and orthographic
+ * projections, in OpenGL's or Metal's clip-depth convention, both work. */
+typedef struct pam_camera {
+    size_t struct_size;
+    double view[16];
+    double projection[16];
+    double width, height;
+} pam_camera;
+/* Identity matrices and a 1 x 1 viewport. */
+PAM_API void pam_camera_init(pam_camera* camera);
+
+/* A mirror plane (a point on it and its normal, any non-zero length): mirror
+ * mode applies a tool at the reflected place too, in the same undo step. */
+typedef struct pam_plane {
+    double point[3];
+    double normal[3];
+} pam_plane;
+
+/* Where a ray or a touch meets the mesh. found is 0 for a miss (then nothing
+ * else is set). weights are those of the face's corners (the order of
+ * pam_mesh_get_faces; they sum to 1); rib_loop and node are the rib loop of
+ * the face's rib edge nearest the point and the skeleton node of its nearest
+ * corner. */
+typedef struct pam_hit {
+    size_t struct_size;
+    int found;
+    uint32_t face;
+    double distance; /* along the ray */
+    double point[3];
+    uint32_t corners[4];
+    double weights[4];
+    uint32_t corner_count;
+    uint32_t rib_loop;
+    uint32_t node;
+    uint32_t vertex; /* the face corner nearest the point */
+} pam_hit;
+
+/* What a sculpting tool created: new vertices are [first_vertex,
+ * first_vertex + vertex_count), the poles it made are poles[0..pole_count).
+ * Tools that delete report how much went; tools may renumber existing ids
+ * (deleting moves last elements into freed slots; extending moves the last
+ * vertex into the removed pole's id). Skeleton nodes of the new vertices:
+ * pam_skeleton_get_vertex_nodes. */
+typedef struct pam_sculpt_result {
+    size_t struct_size;
+    uint32_t first_vertex;
+    uint32_t vertex_count;
+    uint32_t poles[4];
+    uint32_t pole_count;
+    uint32_t moved_count;        /* existing vertices that moved (the opening) */
+    uint64_t removed_vertices;
+    uint64_t removed_faces;
+    int extended;                /* a branch grew from a pole */
+    int mirrored;                /* the mirrored twin was made too */
+    int at_new_place;            /* a pasted branch left its place (the hole was capped) */
+} pam_sculpt_result;
+
+/* Picking keeps a spatial index (a BVH over the faces) in the mesh handle: it
+ * is rebuilt after a connectivity change and refitted after vertex moves,
+ * once, at the next pick; a pick itself costs O(log F). */
+
+/* The visible non-pole vertex whose projection is nearest (x, y), within
+ * max_pixels: front-facing and not occluded (a ray cast). *out_found is 0
+ * when there is none. Errors: PAM_ERR_INVALID_ARGUMENT (NULL, a singular
+ * camera or empty viewport), PAM_ERR_NON_FINITE (a coordinate). */
+PAM_API pam_status pam_sculpt_pick_vertex(uint32_t* out_vertex, int* out_found, pam_mesh* mesh,
+                                          const pam_camera* camera, double x, double y, double max_pixels);
+/* The visible pole nearest (x, y) on screen, within max_pixels. As above. */
+PAM_API pam_status pam_sculpt_pick_pole(uint32_t* out_pole, int* out_found, pam_mesh* mesh,
+                                        const pam_camera* camera, double x, double y, double max_pixels);
+/* The surface under (x, y): the ray through it cast against the mesh. */
+PAM_API pam_status pam_sculpt_pick_surface(pam_hit* out_hit, pam_mesh* mesh, const pam_camera* camera,
+                                           double x, double y);
+/* 3D form: the first hit of the ray origin + t direction (t > 0). */
+PAM_API pam_status pam_sculpt_cast_ray(pam_hit* out_hit, pam_mesh* mesh, const double origin[3],
+                                       const double direction[3]);
+/* 3D form: the non-pole vertex / the pole nearest a point (*out_found 0 on a
+ * mesh without one). O(V) / O(poles). */
+PAM_API pam_status pam_sculpt_nearest_vertex(uint32_t* out_vertex, int* out_found, const pam_mesh* mesh,
+                                             const double point[3]);
+PAM_API pam_status pam_sculpt_nearest_pole(uint32_t* out_pole, int* out_found, const pam_mesh* mesh,
+                                           const double point[3]);
+
+typedef struct pam_shape_options {
+    size_t struct_size;
+    uint32_t spines;          /* vertices per rib loop (>= 3); default 24 */
+    double loop_spacing;      /* distance between rib loops; 0 (default): square quads */
+    int32_t smoothing_rounds; /* smoothing of the averaged touch track; default 8 */
+} pam_shape_options;
+PAM_API void pam_shape_options_init(pam_shape_options* options);
+
+/* Initial shape (§6): a skeletal polyline (points: 3 per point) with a
+ * radius per point, resampled at the loop spacing, swept into rib loops with
+ * poles at the first and last point. Appended to the mesh as a new
+ * component (an empty mesh from pam_mesh_create_empty becomes the shape).
+ * One journal step; cost O(new elements). Errors (mesh unchanged):
+ * PAM_ERR_INVALID_ARGUMENT (NULL, count < 2, a radius not positive, bad
+ * options), PAM_ERR_NON_FINITE. */
+PAM_API pam_status pam_sculpt_create_shape(pam_sculpt_result* out_result, pam_mesh* mesh, const double* points,
+                                           const double* radii, size_t count, const pam_shape_options* options);
+/* Touch form: two finger tracks, averaged and smoothed into the skeletal
+ * curve on the view plane at depth (view-space distance in front of the eye;
+ * <= 0: the depth of the model-space origin); the radius is half the
+ * fingers' distance there. Errors as above, and for tracks of < 2 samples,
+ * times that decrease, or fingers that touch. */
+PAM_API pam_status pam_sculpt_create_shape_from_touches(pam_sculpt_result* out_result, pam_mesh* mesh,
+                                                        const pam_camera* camera, const pam_touch* first,
+                                                        size_t first_count, const pam_touch* second,
+                                                        size_t second_count, double depth,
+                                                        const pam_shape_options* options);
+
+typedef struct pam_branch_options {
+    size_t struct_size;
+    /* Touch form: the width is width_fraction (default 0.25) of the picked
+     * vertex's rib loop perimeter at reference_speed (pixels/s, default 800),
+     * proportional to the stroke's speed, clamped to [min_fraction,
+     * max_fraction] (defaults 0.1, 0.45). */
+    double width_fraction;
+    double reference_speed;
+    double min_fraction, max_fraction;
+    double normal_falloff; /* arc-length fraction over which the curve turns from the normal; default 1/3 */
+    double loop_spacing;   /* distance between new rib loops; 0 (default): square quads */
+    int round_tip;         /* round the end onto the pole; default 1 */
+    double pick_pixels;    /* touch form: pick radius; default 40 */
+} pam_branch_options;
+PAM_API void pam_branch_options_init(pam_branch_options* options);
+
+/* Branch creation (§6) at non-pole vertex `vertex` along a curve (points: 3
+ * per point; the first is moved onto the vertex), `width` wide: rib edges
+ * around the vertex of about that length are incised, opened along their
+ * spines, and a tube of radius width/2 with as many rib edges is grown along
+ * the curve (its tangent turned onto the surface normal with a smooth
+ * fall-off) and stitched in; a pole ends it. mirror (may be NULL): the twin
+ * branch at the reflected vertex too. Existing ids are kept. One journal
+ * step; cost O(new + loop). Errors (mesh and journal unchanged):
+ * PAM_ERR_OUT_OF_RANGE (vertex), PAM_ERR_INVALID_ARGUMENT (a pole, a width
+ * not positive or wider than the loop, a loop through a junction, a curve
+ * of < 2 points or zero length, a zero mirror normal), PAM_ERR_NON_FINITE,
+ * PAM_ERR_NOT_PAM (the result would break Definition 1). */
+PAM_API pam_status pam_sculpt_create_branch(pam_sculpt_result* out_result, pam_mesh* mesh, uint32_t vertex,
+                                            const double* points, size_t count, double width,
+                                            const pam_branch_options* options, const pam_plane* mirror);
+/* Branch extension (§6) at pole `pole`: the pole is removed and the branch
+ * continued along the curve with its rib loop's radius and size. Errors as
+ * pam_sculpt_create_branch (PAM_ERR_INVALID_ARGUMENT when not a pole). */
+PAM_API pam_status pam_sculpt_extend_branch(pam_sculpt_result* out_result, pam_mesh* mesh, uint32_t pole,
+                                            const double* points, size_t count,
+                                            const pam_branch_options* options, const pam_plane* mirror);
+/* Touch form of both: the first sample picks the visible vertex (or a pole
+ * nearer on screen: extend) within options->pick_pixels, the stroke lies on
+ * the view plane through it, the width follows its speed. Errors as above;
+ * PAM_ERR_INVALID_ARGUMENT when the stroke misses the model. */
+PAM_API pam_status pam_sculpt_branch_from_stroke(pam_sculpt_result* out_result, pam_mesh* mesh,
+                                                 const pam_camera* camera, const pam_touch* stroke, size_t count,
+                                                 const pam_branch_options* options, const pam_plane* mirror);
+
+/* Branch delete (§6) at pin vertex `pin`: the branch beyond the pin's rib
+ * loop on the side of `side` (a point on the branch; NULL: the smaller side)
+ * is removed and the hole capped with a polar region, or stitched shut when
+ * the loop is part of a junction. mirror: the twin at the pin's reflection
+ * too. Ids stay dense (moves). One journal step; cost O(removed + loop).
+ * Errors (unchanged): PAM_ERR_OUT_OF_RANGE (pin), PAM_ERR_INVALID_ARGUMENT
+ * (the pin is a pole, no side at a junction), PAM_ERR_NON_FINITE,
+ * PAM_ERR_NOT_PAM (the loop does not separate the model). */
+PAM_API pam_status pam_sculpt_delete_branch(pam_sculpt_result* out_result, pam_mesh* mesh, uint32_t pin,
+                                            const double side[3], const pam_plane* mirror);
+/* Touch form: the pin is the visible vertex nearest `pin` within
+ * pick_pixels, the side is the surface under the swipe (the smaller side
+ * when it misses). */
+PAM_API pam_status pam_sculpt_delete_branch_at(pam_sculpt_result* out_result, pam_mesh* mesh,
+                                               const pam_camera* camera, const pam_touch* pin,
+                                               const pam_touch* swipe, size_t swipe_count, double pick_pixels,
+                                               const pam_plane* mirror);
+
+/* A branch edit (§6 "Branch cut-copy-and-paste"): detach or copy a branch,
+ * rotate it about its axis, move it to other places, paste it — one gesture,
+ * one journal step (a journal group is open from the first change to the
+ * paste; pam_journal_undo is refused meanwhile). Cancel restores the mesh bit
+ * for bit. One edit works on one mesh: destroy it before the mesh. */
+typedef struct pam_branch_edit pam_branch_edit;
+
+/* Detach the branch beyond the rib loop through `pin` on the side of `side`
+ * (NULL: the smaller side): the loop is cut whole, the branch hangs loose and
+ * the body keeps a hole (an open PAM until the paste). Errors (nothing
+ * changes, *out untouched): as pam_sculpt_delete_branch, and
+ * PAM_ERR_INVALID_ARGUMENT for a loop through a junction. O(branch + loop). */
+PAM_API pam_status pam_branch_edit_detach(pam_branch_edit** out, pam_mesh* mesh, uint32_t pin,
+                                          const double side[3]);
+/* Copy the branch (the mesh does not change); clones are made by
+ * pam_branch_edit_move_to + pam_branch_edit_paste, any number of times. */
+PAM_API pam_status pam_branch_edit_copy(pam_branch_edit** out, pam_mesh* mesh, uint32_t pin,
+                                        const double side[3]);
+/* Spin the branch about its first skeletal segment to `angle` radians from
+ * how it was detached or copied (a placed branch is placed again). */
+PAM_API pam_status pam_branch_edit_rotate(pam_branch_edit* edit, double angle);
+/* Attach the branch at non-pole vertex `target` by the branch-creation
+ * procedure (an incision of as many rib edges as its base needs, the branch
+ * moved so its axis follows the surface normal, stitched); a copy adds a
+ * clone. Placing again replaces the last place. mirror (copies only): a
+ * mirrored clone at the reflected place too. Errors leave the edit as it
+ * was: PAM_ERR_OUT_OF_RANGE, PAM_ERR_INVALID_ARGUMENT (a pole, a vertex of
+ * the branch itself, a loop too short or through a junction). */
+PAM_API pam_status pam_branch_edit_move_to(pam_branch_edit* edit, uint32_t target, const pam_plane* mirror);
+/* Finish: a detached branch not moved is stitched back; one moved stays and
+ * the hole it left is capped (out_result->poles). A copy must be placed; it
+ * stays, and the edit can make further clones. out_result may be NULL.
+ * PAM_ERR_INVALID_ARGUMENT for an unplaced copy or a finished edit. */
+PAM_API pam_status pam_branch_edit_paste(pam_sculpt_result* out_result, pam_branch_edit* edit);
+/* Undo everything the edit did since its group opened (bit-exact). */
+PAM_API pam_status pam_branch_edit_cancel(pam_branch_edit* edit);
+/* The branch's vertices in the mesh now (detached), for drawing; count 0
+ * once placed or for an unplaced copy. Query-then-fill. */
+PAM_API pam_status pam_branch_edit_get_vertices(uint32_t* out_vertices, size_t capacity, size_t* out_count,
+                                                const pam_branch_edit* edit);
+/* Cancels an unfinished edit, then frees it. NULL is a no-op. */
+PAM_API void pam_branch_edit_destroy(pam_branch_edit* edit);
 
 #ifdef __cplusplus
 }

@@ -15,6 +15,7 @@
 #include "mesh/mesh.h"
 #include "mesh/validate.h"
 #include "rig/rig.h"
+#include "sculpt/pick_index.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +38,11 @@ struct pam_mesh {
   // pam_mesh_refit without a source. Immutable once kept, so clones share
   // it; deliberately outside the journal: undo and redo never change it.
   std::shared_ptr<const pam::TriangleMesh> source;
+  // The picking BVH of the §6 tools (a cache that follows the mesh through
+  // its change counters; never part of the journal).
+  pam::PickIndex picks;
+  // Open branch edits (pam_branch_edit) working on this mesh.
+  int open_edits = 0;
 };
 
 // The rig of §5 (pam::Rig holds everything; the handle only owns it).

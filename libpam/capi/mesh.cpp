@@ -78,6 +78,13 @@ pam_status pam_mesh_clone(pam_mesh** out, const pam_mesh* mesh) {
   });
 }
 
+pam_status pam_mesh_create_empty(pam_mesh** out) {
+  return guarded("pam_mesh_create_empty", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    return make_handle(out, pam::Mesh());
+  });
+}
+
 void pam_mesh_destroy(pam_mesh* mesh) { delete mesh; }
 
 pam_status pam_mesh_create_capsule(pam_mesh** out, const pam_capsule_options* options) {
