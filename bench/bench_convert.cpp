@@ -77,9 +77,10 @@ std::string solver_text(const pam::HarmonicFieldReport& r) {
 
 void print_report(const char* name, const pam::ConvertReport& r, double field_s) {
   std::printf("%-12s tri %7u  levels %4u (+%u)  faces %7u  quads %5.1f%%  poles %3u  regions %5u  nodes %5u  "
-              "dist max %.4f rms %.5f  field %.3f s  convert %.3f s\n",
+              "dist max %.4f rms %.5f  folded %u (in %u)  worst SJ %.3f  field %.3f s  convert %.3f s\n",
               name, r.triangles_in, r.levels, r.inserted_levels, r.faces, 100.0 * r.quads / std::max(1u, r.faces), r.poles,
-              r.regions, r.skeleton_nodes, r.max_distance, r.rms_distance, field_s, r.seconds);
+              r.regions, r.skeleton_nodes, r.max_distance, r.rms_distance, r.folded_edges, r.input_folded_edges,
+              r.worst_scaled_jacobian, field_s, r.seconds);
 }
 
 
