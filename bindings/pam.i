@@ -252,6 +252,7 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_quad_mesh_get_positions__out_positions 3
 #define PAMESH_ROWS_pam_quad_mesh_get_faces__out_sizes 1
 #define PAMESH_ROWS_pam_quad_mesh_get_faces__out_indices 1
+#define PAMESH_ROWS_pam_branch_edit_get_vertices__out_vertices 1
 
 /* --- conversion: options with Python-held arrays and a progress callback --- */
 
