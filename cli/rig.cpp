@@ -15,7 +15,10 @@ namespace {
 
 class Rig final : public Command {
  public:
-  Rig() { pam_rig_options_init(&options_); }
+  Rig() {
+    pam_rig_options_init(&options_);
+    pam_gltf_options_init(&gltf_);
+  }
 
   CommandSpec spec() override {
     pam_rig_options& o = options_;
@@ -52,6 +55,9 @@ class Rig final : public Command {
                        .help = "move branching joints up to N nodes towards the root",
                        .noun = "non-negative integer"},
                       o.branch_collapses),
+                flag({.name = "--animation",
+                      .help = "add a sample animation that bends one joint by 40 degrees and back"},
+                     gltf_.sample_animation, 1),
             }};
   }
 
@@ -84,8 +90,7 @@ class Rig final : public Command {
     for (const std::int32_t p : parents)
       if (p >= 0) ++children[std::size_t(p)];
     const std::size_t leaves = std::size_t(std::count(children.begin(), children.end(), 0u));
-    pam_gltf_options gltf;
-    pam_gltf_options_init(&gltf);
+    pam_gltf_options gltf = gltf_;
     gltf.rig = rig.get();
     if ((st = pam_mesh_export_gltf(mesh.get(), output.c_str(), &gltf)) != PAM_OK) {
       print_error("cannot write " + output, st);
@@ -101,6 +106,7 @@ class Rig final : public Command {
 
  private:
   pam_rig_options options_{};
+  pam_gltf_options gltf_{};
 };
 
 }  // namespace

@@ -1024,6 +1024,16 @@ typedef struct pam_gltf_options {
     /* A rig (pam_rig_create) to export as a glTF skin, or NULL (default).
      * Added in 0.1; read only when struct_size covers it. */
     const pam_rig* rig;
+    /* Added in 0.2 (read only when struct_size covers them): one triangle
+     * primitive and material per region ("annular_region<r>",
+     * "polar_region<r>", base colour by region) over the one vertex set;
+     * viewers that keep shared accessors show one surface, Blender's importer
+     * splits the primitives unless its "merge vertices" option is on; default 0. */
+    int region_materials;
+    /* With rig: a 2-second animation "bend_<joint>" that bends one joint (the
+     * parent of the first leaf) by 40 degrees and back, to check the rig in
+     * any viewer; default 0. */
+    int sample_animation;
 } pam_gltf_options;
 PAM_API void pam_gltf_options_init(pam_gltf_options* options);
 

@@ -88,7 +88,7 @@ declare -A with_default=(
   [convert]="--legs --resolution --slices --edge --samples --field --uniform-levels --no-adaptive
              --no-fit --no-report --progress --quiet"
   [info]="--seed"
-  [rig]="--root --angle --collapses"
+  [rig]="--root --angle --collapses --animation"
   [quads]="--levels --limit"
   [subdivide]="--levels"
   [simplify]="--faces --removals --no-regions --no-coregions"

@@ -13,7 +13,9 @@ extern "C" {
 
 void pam_gltf_options_init(pam_gltf_options* o) {
   const pam::GltfOptions d;  // the defaults, written once in libpam
-  if (o) *o = {sizeof(*o), d.region_colors ? 1 : 0, d.binary, nullptr};
+  if (o)
+    *o = {sizeof(*o), d.region_colors ? 1 : 0,    d.binary,
+          nullptr,    d.region_materials ? 1 : 0, d.sample_animation ? 1 : 0};
 }
 
 pam_status pam_mesh_load(pam_mesh* mesh, pam_violation* violation, const char* path,
@@ -65,6 +67,8 @@ pam_status pam_mesh_export_gltf(const pam_mesh* mesh, const char* path,
     PAM_REQUIRE(o.binary >= -1 && o.binary <= 1, "options->binary must be -1, 0 or 1");
     pam::GltfOptions go;
     go.region_colors = o.region_colors != 0;
+    go.region_materials = o.region_materials != 0;
+    go.sample_animation = o.sample_animation != 0;
     go.binary = o.binary;
     pam::GltfSkin skin;
     if (o.rig) {

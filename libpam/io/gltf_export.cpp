@@ -124,6 +124,62 @@ std::string joint_name(const Mesh& mesh, const GltfSkin& skin, std::size_t j) {
   return std::string(skin.parent[j] < 0 ? "root_" : "") + kind + std::to_string(node);
 }
 
+// The sample animation: joint b (node 1 + b), the parent of the first leaf
+// (or that leaf when its parent is the root), turns by 40° about an axis
+// across its bone and back, keys at 0, 1 and 2 s.
+void add_bend_animation(tinygltf::Model& model, const GltfSkin& skin, const Mesh& mesh) {
+  const std::size_t nj = skin.parent.size();
+  std::vector<bool> has_child(nj, false);
+  for (std::size_t j = 0; j < nj; ++j)
+    if (skin.parent[j] >= 0) has_child[std::size_t(skin.parent[j])] = true;
+  std::size_t leaf = 0;
+  while (leaf < nj && (has_child[leaf] || skin.parent[leaf] < 0)) ++leaf;
+  if (leaf == nj) return;  // a single joint: nothing to bend
+  const std::size_t parent = std::size_t(skin.parent[leaf]);
+  const std::size_t b = skin.parent[parent] >= 0 ? parent : leaf;
+  const OpenMesh::Vec3d bone = b == leaf ? skin.joint_position[leaf] - skin.joint_position[parent]
+                                         : skin.joint_position[leaf] - skin.joint_position[b];
+  OpenMesh::Vec3d axis = OpenMesh::cross(bone, OpenMesh::Vec3d(0, 0, 1));
+  if (axis.norm() < 1e-9 * (1 + bone.norm()))
+    axis = OpenMesh::cross(bone, OpenMesh::Vec3d(0, 1, 0));
+  axis = axis.norm() > 0 ? axis / axis.norm() : OpenMesh::Vec3d(1, 0, 0);
+  const double half = 0.5 * 40.0 * M_PI / 180.0;
+  const std::vector<float> times{0.f, 1.f, 2.f};
+  const std::vector<float> rotations{0.f,
+                                     0.f,
+                                     0.f,
+                                     1.f,  // glTF quaternions are x, y, z, w
+                                     float(axis[0] * std::sin(half)),
+                                     float(axis[1] * std::sin(half)),
+                                     float(axis[2] * std::sin(half)),
+                                     float(std::cos(half)),
+                                     0.f,
+                                     0.f,
+                                     0.f,
+                                     1.f};
+  std::vector<unsigned char> bytes;
+  append_bytes(bytes, times);
+  tinygltf::AnimationSampler sampler;
+  sampler.input = add_accessor(model, bytes, /*target=*/0, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                               TINYGLTF_TYPE_SCALAR, times.size());
+  model.accessors[std::size_t(sampler.input)].minValues = {0.0};
+  model.accessors[std::size_t(sampler.input)].maxValues = {2.0};
+  bytes.clear();
+  append_bytes(bytes, rotations);
+  sampler.output = add_accessor(model, bytes, /*target=*/0, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                TINYGLTF_TYPE_VEC4, times.size());
+  sampler.interpolation = "LINEAR";
+  tinygltf::AnimationChannel channel;
+  channel.sampler = 0;
+  channel.target_node = int(1 + b);
+  channel.target_path = "rotation";
+  tinygltf::Animation animation;
+  animation.name = "bend_" + joint_name(mesh, skin, b);
+  animation.samplers.push_back(sampler);
+  animation.channels.push_back(channel);
+  model.animations.push_back(animation);
+}
+
 }  // namespace
 
 void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& options) {
@@ -339,6 +395,7 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
                      TINYGLTF_TYPE_MAT4, nj);
     gltf_skin.skeleton = gltf_skin.joints.front();
     model.skins.push_back(gltf_skin);
+    if (options.sample_animation) add_bend_animation(model, *skin, mesh);
   } else {
     model.nodes.push_back(node);
   }

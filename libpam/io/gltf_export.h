@@ -29,6 +29,7 @@ struct GltfSkin {
 struct GltfOptions {
   bool region_colors = true;       // COLOR_0: each vertex the colour of its skeleton node
   bool region_materials = false;   // one primitive and material per region, one vertex set
+  bool sample_animation = false;   // with a skin: "bend_<joint>", one joint bent 40° and back
   int binary = -1;                 // -1: by extension (.glb binary), 0 text, 1 binary
   const GltfSkin* skin = nullptr;  // adds joint nodes, a skin, JOINTS_0 and WEIGHTS_0
 };
@@ -50,7 +51,11 @@ struct GltfOptions {
 // non-metallic. With a skin, joint i becomes node 1 + i (translation from
 // its parent, named by GltfSkin::joint_node), the skin's inverse bind
 // matrices undo each rest position, and the vertex attributes carry the
-// weights (renormalised in float). Throws std::invalid_argument for a skin
+// weights (renormalised in float); with sample_animation also a 2 s
+// animation "bend_<joint name>" rotating the parent of the first leaf
+// (the leaf itself when its parent is the root) by 40° about an axis
+// across its bone and back (keys at 0, 1 and 2 s, linear). Throws
+// std::invalid_argument for a skin
 // of the wrong size, a joint id out of range or a parent after its joint
 // (nothing written). Precondition: a labelled mesh when region_colors,
 // region_materials or joint_node is set (it reads structure()). Writes

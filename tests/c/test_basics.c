@@ -196,6 +196,9 @@ void test_options_init(void) {
     CHECK_EQ(g.struct_size, sizeof(pam_gltf_options));
     CHECK_EQ(g.region_colors, 1);
     CHECK_EQ(g.binary, -1);
+    CHECK(g.rig == NULL, "glTF rig default");
+    CHECK_EQ(g.region_materials, 0);
+    CHECK_EQ(g.sample_animation, 0);
 }
 
 /* Every entry point that takes a handle or an out-pointer rejects NULL with

@@ -780,6 +780,55 @@ TEST(IoGltf, RegionMaterialsShareOneVertexSet) {
   check_geometry(m, all, /*in_face_order=*/false);
 }
 
+TEST(IoGltf, SampleAnimationBendsOneJoint) {
+  TempDir dir;
+  const Mesh m = make_capsule(4, 8);
+  // A two-joint chain along the capsule: joint 1 is the only leaf and its
+  // parent is the root, so joint 1 itself bends.
+  GltfSkin skin;
+  skin.joint_position = {OpenMesh::Vec3d(0, 0, -0.5), OpenMesh::Vec3d(0, 0, 0.5)};
+  skin.parent = {-1, 0};
+  for (const VH v : m.poly().vertices()) {
+    const bool upper = m.point(v)[2] > 0;
+    skin.joints.push_back({upper ? 1u : 0u, 0, 0, 0});
+    skin.weights.push_back({1, 0, 0, 0});
+  }
+  GltfOptions o;
+  o.skin = &skin;
+  o.sample_animation = true;
+  export_gltf(m, dir.file("bend.glb"), o);
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, dir.file("bend.glb"))) << err;
+  ASSERT_EQ(model.animations.size(), 1u);
+  const tinygltf::Animation& a = model.animations[0];
+  EXPECT_EQ(a.name, "bend_joint1");
+  ASSERT_EQ(a.channels.size(), 1u);
+  EXPECT_EQ(a.channels[0].target_node, 2);  // joint 1 is node 1 + 1
+  EXPECT_EQ(a.channels[0].target_path, "rotation");
+  const tinygltf::AnimationSampler& s = a.samplers.at(std::size_t(a.channels[0].sampler));
+  EXPECT_EQ(s.interpolation, "LINEAR");
+  EXPECT_EQ(accessor_data<float>(model, s.input, 1), (std::vector<float>{0, 1, 2}));
+  const std::vector<float> q = accessor_data<float>(model, s.output, 4);
+  ASSERT_EQ(q.size(), 12u);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(
+        std::hypot(std::hypot(q[4 * k], q[4 * k + 1]), std::hypot(q[4 * k + 2], q[4 * k + 3])), 1.0,
+        1e-6);
+  EXPECT_EQ(q[3], 1.f);
+  EXPECT_EQ(q[11], 1.f);
+  EXPECT_NEAR(2 * std::acos(q[7]) * 180 / M_PI, 40.0, 1e-3) << "the middle key bends by 40 degrees";
+  EXPECT_NEAR(q[6], 0.f, 1e-7) << "the axis is across the bone (z), not along it";
+
+  // Without the option, or without a skin, no animation.
+  o.sample_animation = false;
+  export_gltf(m, dir.file("still.glb"), o);
+  tinygltf::Model still;  // a fresh model: the loader does not clear one
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&still, &err, &warn, dir.file("still.glb"))) << err;
+  EXPECT_TRUE(still.animations.empty());
+}
+
 TEST(IoGltf, WithoutColoursVerticesAreShared) {
   TempDir dir;
   const Mesh m = make_capsule(4, 8);

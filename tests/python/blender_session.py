@@ -69,6 +69,44 @@ out["gltf_rig"] = {"bones": sorted(b.name for b in armatures[0].data.bones),
                    "expected": sorted(pamesh_blender.joint_names(pam, rig)),
                    "parts": parts, "open_edges": open_edges}
 
+# The sample animation: at its middle frame only the bent joint's branch moves.
+pam.export_gltf(f"{work}/creature_bend.glb", rig=rig, sample_animation=True)
+with open(f"{work}/creature_bend.glb", "rb") as glb:
+    data = glb.read()
+length = int.from_bytes(data[12:16], "little")
+animation = json.loads(data[20:20 + length])["animations"][0]["name"]
+bent = animation[len("bend_"):]
+bpy.ops.wm.read_factory_settings(use_empty=True)
+bpy.ops.import_scene.gltf(filepath=f"{work}/creature_bend.glb")
+scene = bpy.context.scene
+armature = next(o for o in bpy.data.objects if o.type == "ARMATURE")
+skinned = max((o for o in bpy.data.objects if o.type == "MESH"), key=lambda o: len(o.data.vertices))
+
+
+def evaluated_positions(frame):
+    scene.frame_set(frame)
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    return np.array([v.co[:] for v in skinned.evaluated_get(depsgraph).data.vertices])
+
+
+# The importer keys the action at 0, 24 and 48 (24 frames a second); the
+# scene's own range is left as it was.
+start, end = (int(round(f)) for f in armature.animation_data.action.frame_range)
+rest = evaluated_positions(start)
+middle = evaluated_positions((start + end) // 2)
+branch = {bent} | {b.name for b in armature.data.bones[bent].children_recursive}
+names = [g.name for g in skinned.vertex_groups]
+in_branch = np.zeros(len(rest), bool)
+for v in skinned.data.vertices:
+    for g in v.groups:
+        if names[g.group] in branch and g.weight > 1e-6:
+            in_branch[v.index] = True
+moved = np.linalg.norm(middle - rest, axis=1) > 1e-5
+out["gltf_animation"] = {"name": animation, "frames": [start, end], "moved": int(moved.sum()),
+                         "in_branch": int(in_branch.sum()),
+                         "moved_outside": int((moved & ~in_branch).sum()),
+                         "back_at_end": float(np.abs(evaluated_positions(end) - rest).max())}
+
 # --- 2. the add-on's operators on a generated mesh ---------------------------
 bpy.ops.wm.read_factory_settings(use_empty=True)
 pamesh_blender.register()

@@ -54,6 +54,13 @@ def test_skinned_gltf_bones_are_named_after_their_nodes(session):
     assert g["parts"] == 1 and g["open_edges"] == 0
 
 
+def test_sample_animation_bends_only_its_joints_branch(session):
+    a = session["gltf_animation"]
+    assert a["name"].startswith("bend_") and a["frames"][1] > a["frames"][0]
+    assert a["moved"] > 0 and a["moved_outside"] == 0
+    assert a["back_at_end"] < 1e-4
+
+
 def test_addon_convert_refit_subdivide_simplify(session):
     c = session["convert"]
     assert c["result"] == ["FINISHED"] and c["valid"] and c["poles"] == 6

@@ -996,21 +996,31 @@ class Mesh(_OwnedHandle):
         _check(_c.pam_mesh_save(self._h, _path(path)))
 
     def export_gltf(self, path: PathLike, region_colors: Optional[bool] = None,
-                    binary: Optional[bool] = None, rig=None) -> None:
-        """Export glTF 2.0 (triangulated, with normals, optionally coloured
-        by region). binary None is the library's default, which chooses by
-        extension (.glb binary, .gltf text); region_colors None is the
-        library's default (pam_gltf_options_init, see pam.h).
+                    binary: Optional[bool] = None, rig=None, region_materials: Optional[bool] = None,
+                    sample_animation: Optional[bool] = None) -> None:
+        """Export glTF 2.0: one connected, closed mesh over one vertex set
+        (vertex i is mesh vertex i; quads split along the shorter diagonal;
+        smooth normals), so DCC tools import it whole. region_colors: COLOR_0
+        gives each vertex its skeleton node's colour; region_materials: one
+        primitive and material per region over the same vertex set (Blender
+        splits such primitives unless its importer merges vertices). binary
+        None chooses by extension (.glb binary, .gltf text). Each option None
+        is the library's default (pam_gltf_options_init, see pam.h).
 
         With a pamesh.Rig the file also holds a skin: joint j is node 1 + j
-        (translated from its parent), inverse bind matrices undo the rest
-        positions, and every vertex has JOINTS_0 and WEIGHTS_0. Raises
+        (translated from its parent, named after its skeleton node:
+        "root_loop12", "loop5", "junction3", "pole40"), inverse bind
+        matrices undo the rest positions, and every vertex has JOINTS_0 and
+        WEIGHTS_0; sample_animation adds "bend_<joint>", one joint bent by
+        40 degrees and back over 2 s, to check the rig in any viewer. Raises
         InvalidArgumentError (a rig with another vertex count; nothing is
         written) and PamIOError."""
         options = _c.pam_gltf_options()
         _c.pam_gltf_options_init(options)
         options.region_colors = _flag(region_colors, options.region_colors)
         options.binary = _flag(binary, options.binary)
+        options.region_materials = _flag(region_materials, options.region_materials)
+        options.sample_animation = _flag(sample_animation, options.sample_animation)
         if rig is not None:
             if not isinstance(rig, _RigHandle):
                 raise TypeError(f"rig must be None or a pamesh.Rig, not {type(rig).__name__}")
