@@ -79,6 +79,19 @@ def test_notebook_repr_is_a_png():
     assert m._repr_png_() is None  # closed
 
 
+def test_show_displays_the_picture_in_ipython(monkeypatch):
+    ipython = pytest.importorskip("IPython", reason="IPython is not installed")
+    from IPython import display as ipython_display
+
+    shown = []
+    monkeypatch.setattr(ipython, "get_ipython", lambda: object())
+    monkeypatch.setattr(ipython_display, "display", lambda obj: shown.append(obj))
+    with pamesh.capsule() as m:
+        m.show(size=(200, 150))
+    (image,) = shown
+    assert read_png(image.data).shape == (150, 200, 3)
+
+
 def _cli():
     configured = os.environ.get("PAMESH_CLI")
     if configured:

@@ -147,6 +147,11 @@ class Mesh(_OwnedHandle):
         Needs matplotlib. Cost O(faces log faces)."""
         return _render.render_png(self, path, **options)
 
+    def show(self, **options) -> None:
+        """Show render(**options): inline in a notebook (IPython's display),
+        otherwise in a matplotlib window. Needs matplotlib."""
+        _render.show(self, **options)
+
     def _repr_png_(self) -> Optional[bytes]:
         """The notebook picture (a small render); None when closed or when
         matplotlib is missing, so the text repr is shown instead."""

@@ -46,6 +46,28 @@ def _view_basis(elevation: float, azimuth: float) -> Tuple[np.ndarray, np.ndarra
     return right, up, toward
 
 
+def show(mesh, **options) -> None:
+    """Mesh.show: the picture inline where IPython displays (a notebook),
+    otherwise in a matplotlib window (pyplot, the user's backend)."""
+    data = render_png(mesh, **options)
+    try:
+        from IPython import get_ipython
+        from IPython.display import Image, display
+    except ImportError:
+        get_ipython = None
+    if get_ipython is not None and get_ipython() is not None:
+        display(Image(data=data, format="png"))
+        return
+    from matplotlib import image as mpimg
+    from matplotlib import pyplot
+
+    figure = pyplot.figure()
+    axes = figure.add_axes((0, 0, 1, 1))
+    axes.imshow(mpimg.imread(io.BytesIO(data), format="png"))
+    axes.set_axis_off()
+    pyplot.show()
+
+
 def render_png(mesh, path=None, *, size: Sequence[int] = (800, 600),
                view: Sequence[float] = (20.0, -60.0), skeleton: bool = True, poles: bool = True,
                ribs: bool = False, background="#f2f2f2", title: Optional[str] = None) -> bytes:
