@@ -119,10 +119,12 @@ def test_report_has_every_field_of_the_c_record(auto_result):
     }
     assert list(report) == list(pamesh.REPORT_FIELDS)
     assert set(report) == c_fields
-    for name in ("diagonal", "max_distance", "rms_distance", "field_seconds", "convert_seconds"):
+    # The double fields of pam_convert_report are floats, the others ints.
+    floats = ("diagonal", "max_distance", "rms_distance", "field_seconds", "convert_seconds",
+              "worst_scaled_jacobian")
+    for name in floats:
         assert isinstance(report[name], float)
-    assert all(isinstance(report[name], int) for name in report if name not in
-               ("diagonal", "max_distance", "rms_distance", "field_seconds", "convert_seconds"))
+    assert all(isinstance(report[name], int) for name in report if name not in floats)
     assert report["field_seconds"] > 0 and report["convert_seconds"] > 0
 
 
