@@ -77,8 +77,9 @@ class Render final : public Command {
         .description =
             "Read a mesh file (OBJ, PLY or OFF) and write a PNG picture of it: faces coloured by "
             "region (polar caps paler), shaded by a headlight, the line skeleton in black with "
-            "white nodes, the poles facing the viewer as red dots; orthographic, z up, seen from "
-            "--elevation and --azimuth. A file that is not a PAM (an ordinary closed triangle "
+            "white nodes, the poles facing the viewer as red dots; orthographic, --up axis up, "
+            "seen from --elevation and --azimuth. A file that is not a PAM (an ordinary closed "
+            "triangle "
             "mesh) is converted first with the library's default options, as `pamesh convert` "
             "would. Drawn with cairo; no display is needed.",
         .options = {
@@ -112,6 +113,10 @@ class Render final : public Command {
                   .max = 360,
                   .unit = "degrees"},
                  azimuth_),
+            choice({.name = "--up",
+                    .metavar = "AXIS",
+                    .help = "the axis that points up in the picture (many scanned models use y)"},
+                   up_, {{"x", 0}, {"y", 1}, {"z", 2}}),
             flag({.name = "--no-skeleton", .help = "do not draw the line skeleton"}, skeleton_, 0),
             flag({.name = "--no-poles", .help = "do not mark the poles"}, poles_, 0),
         }};
@@ -204,10 +209,17 @@ class Render final : public Command {
     auto point = [&](std::size_t v) {
       return Vec{positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
     };
-    // Orthographic view: `toward` points at the viewer, z is up.
+    // Orthographic view: `toward` points at the viewer; axis up_ is up and
+    // the azimuth turns about it from the axis after it (z up: from x).
+    const int ua = up_, aa = (up_ + 1) % 3, ba = (up_ + 2) % 3;
     const double e = elevation_ * M_PI / 180, az = azimuth_ * M_PI / 180;
-    const Vec toward{std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e)};
-    const Vec up_hint = std::abs(toward[2]) < 0.999 ? Vec{0, 0, 1} : Vec{0, 1, 0};
+    Vec toward{0, 0, 0}, u_axis{0, 0, 0}, b_axis{0, 0, 0};
+    toward[aa] = std::cos(e) * std::cos(az);
+    toward[ba] = std::cos(e) * std::sin(az);
+    toward[ua] = std::sin(e);
+    u_axis[ua] = 1;
+    b_axis[ba] = 1;
+    const Vec up_hint = std::abs(toward[ua]) < 0.999 ? u_axis : b_axis;
     const Vec right = unit(cross(up_hint, toward));
     const Vec up = cross(toward, right);
     Vec lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
@@ -332,7 +344,7 @@ class Render final : public Command {
 
   std::uint32_t width_ = kWidth, height_ = kHeight;
   double elevation_ = kElevation, azimuth_ = kAzimuth;
-  int skeleton_ = 1, poles_ = 1;
+  int skeleton_ = 1, poles_ = 1, up_ = 2;
 };
 
 }  // namespace

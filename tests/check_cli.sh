@@ -93,7 +93,7 @@ declare -A with_default=(
   [subdivide]="--levels"
   [simplify]="--faces --removals --no-regions --no-coregions"
   [refit]="--iterations --step --fit-rounds --move-poles"
-  [render]="--width --height --elevation --azimuth --no-skeleton --no-poles"
+  [render]="--width --height --elevation --azimuth --up --no-skeleton --no-poles"
   [demo]=""
 )
 declare -A without_default=(

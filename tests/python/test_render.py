@@ -70,6 +70,12 @@ def test_render_checks_its_options(pam):
         pam.render(size=(8, 8))
     with pytest.raises(TypeError):
         pam.render(colour="red")
+    with pytest.raises(ValueError, match="up"):
+        pam.render(up="w")
+    # Another up axis is another picture; z is the default.
+    small = dict(size=(120, 90))
+    assert pam.render(up="z", **small) == pam.render(**small)
+    assert pam.render(up="y", **small) != pam.render(**small)
 
 
 def test_notebook_repr_is_a_png():

@@ -141,7 +141,8 @@ class Mesh(_OwnedHandle):
         paler), rib loops and the line skeleton drawn, poles marked; headless
         (matplotlib's Agg backend). Writes it to `path` when given and
         returns the PNG bytes. Options: size=(width, height) in pixels
-        (default (800, 600)), view=(elevation, azimuth) in degrees, skeleton,
+        (default (800, 600)), view=(elevation, azimuth) in degrees, up
+        ("x", "y" or "z", default "z"; many scanned models are "y"), skeleton,
         poles (bools, default True), ribs (draw rib edges over the faces,
         default False), background (a colour), title.
         Needs matplotlib. Cost O(faces log faces)."""

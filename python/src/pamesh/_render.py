@@ -35,11 +35,18 @@ def region_colors(region_kinds: np.ndarray) -> np.ndarray:
     return out
 
 
-def _view_basis(elevation: float, azimuth: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(right, up, towards-viewer) unit vectors, z up."""
+_UP_AXES = {"x": (1, 2, 0), "y": (2, 0, 1), "z": (0, 1, 2)}
+
+
+def _view_basis(elevation: float, azimuth: float, up_axis: str = "z") -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(right, up, towards-viewer) unit vectors; `up_axis` ("x", "y" or "z")
+    is up, the azimuth turns about it from the axis after it (z up: from x)."""
+    if up_axis not in _UP_AXES:
+        raise ValueError(f"up must be 'x', 'y' or 'z', not {up_axis!r}")
+    a_axis, b_axis, u_axis = (np.eye(3)[k] for k in _UP_AXES[up_axis])
     e, a = np.radians(elevation), np.radians(azimuth)
-    toward = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
-    world_up = np.array([0.0, 0.0, 1.0]) if abs(toward[2]) < 0.999 else np.array([0.0, 1.0, 0.0])
+    toward = np.cos(e) * np.cos(a) * a_axis + np.cos(e) * np.sin(a) * b_axis + np.sin(e) * u_axis
+    world_up = u_axis if abs(toward @ u_axis) < 0.999 else b_axis
     right = np.cross(world_up, toward)
     right /= np.linalg.norm(right)
     up = np.cross(toward, right)
@@ -69,7 +76,8 @@ def show(mesh, **options) -> None:
 
 
 def render_png(mesh, path=None, *, size: Sequence[int] = (800, 600),
-               view: Sequence[float] = (20.0, -60.0), skeleton: bool = True, poles: bool = True,
+               view: Sequence[float] = (20.0, -60.0), up: str = "z", skeleton: bool = True,
+               poles: bool = True,
                ribs: bool = False, background="#f2f2f2", title: Optional[str] = None) -> bytes:
     """See Mesh.render. Raises ValueError for a size below 16 pixels or a
     mesh without faces, ImportError without matplotlib."""
@@ -95,7 +103,7 @@ def render_png(mesh, path=None, *, size: Sequence[int] = (800, 600),
     starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
     corners = indices[starts[:, None] + np.minimum(np.arange(4), sizes[:, None] - 1)]
 
-    right, up, toward = _view_basis(elevation, azimuth)
+    right, up, toward = _view_basis(elevation, azimuth, up)
     centre = 0.5 * (positions.min(axis=0) + positions.max(axis=0))
     rel = positions - centre
     xy = np.stack((rel @ right, rel @ up), axis=1)
