@@ -1048,6 +1048,138 @@ PAMESH_FRACTION_OPTIONS(pam_subdivide_options, subdivide)
     }
 }
 
+
+/* ------------------------------------------------------------------ */
+/* Sculpting (§6)                                                     */
+/* ------------------------------------------------------------------ */
+
+/* Curves: float64 rows of 3 (points), radii: float64, counts from the buffers. */
+PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 3, points, point_count)
+PAMESH_IN_BUFFER(double, PAMESH_FLOAT, 1, radii, radius_count)
+
+/* Touch tracks: float64 rows of (x, y, t), the layout of pam_touch. */
+%define PAMESH_IN_TOUCHES(NAME, COUNT)
+%typemap(in) (const pam_touch* NAME, size_t COUNT) (Py_buffer view, size_t rows = 0) {
+    if (pamesh_get_buffer($input, &view, PAMESH_FLOAT, sizeof(double), 0, 3, "NAME", &rows) < 0)
+        SWIG_fail;
+    $1 = (pam_touch*)view.buf;
+    $2 = rows;
+}
+%typemap(arginit) (const pam_touch* NAME, size_t COUNT) {
+    view$argnum.obj = NULL;
+}
+%typemap(freearg) (const pam_touch* NAME, size_t COUNT) {
+    pamesh_release_buffer(&view$argnum);
+}
+%enddef
+PAMESH_IN_TOUCHES(stroke, stroke_count)
+PAMESH_IN_TOUCHES(first, first_count)
+PAMESH_IN_TOUCHES(second, second_count)
+PAMESH_IN_TOUCHES(swipe, swipe_count)
+
+/* Fixed-size float64 inputs: a buffer of exactly N values (or None for the
+ * optional ones), read into a local. */
+%define PAMESH_IN_FIXED(TYPE, NAME, N, OPTIONAL)
+%typemap(in) const TYPE* NAME (Py_buffer view, size_t rows = 0, TYPE temp) {
+    if (pamesh_get_buffer($input, &view, PAMESH_FLOAT, sizeof(double), 0, N, "NAME", &rows) < 0)
+        SWIG_fail;
+    if (view.obj == NULL) {
+        if (!OPTIONAL) {
+            PyErr_SetString(PyExc_ValueError, "argument 'NAME' must hold N float64");
+            SWIG_fail;
+        }
+        $1 = NULL;
+    } else {
+        if (rows != 1) {
+            PyErr_SetString(PyExc_ValueError, "argument 'NAME' must hold exactly N float64");
+            SWIG_fail;
+        }
+        memcpy(&temp, view.buf, sizeof temp);
+        $1 = &temp;
+    }
+}
+%typemap(arginit) const TYPE* NAME {
+    view$argnum.obj = NULL;
+}
+%typemap(freearg) const TYPE* NAME {
+    pamesh_release_buffer(&view$argnum);
+}
+%enddef
+/* pam_touch pin: (x, y, t). pam_plane mirror: point then normal, or None. */
+PAMESH_IN_FIXED(pam_touch, pin, 3, 0)
+PAMESH_IN_FIXED(pam_plane, mirror, 6, 1)
+
+/* The camera: 34 float64 (view 16, projection 16, width, height), row-major. */
+%typemap(in) const pam_camera* camera (Py_buffer cambuf, size_t rows = 0, pam_camera temp) {
+    if (pamesh_get_buffer($input, &cambuf, PAMESH_FLOAT, sizeof(double), 0, 34, "camera", &rows) < 0)
+        SWIG_fail;
+    if (cambuf.obj == NULL || rows != 1) {
+        PyErr_SetString(PyExc_ValueError, "argument 'camera' must hold 34 float64: view (16), projection (16), width, height");
+        SWIG_fail;
+    }
+    temp.struct_size = sizeof temp;
+    memcpy(temp.view, cambuf.buf, 16 * sizeof(double));
+    memcpy(temp.projection, (const double*)cambuf.buf + 16, 16 * sizeof(double));
+    temp.width = ((const double*)cambuf.buf)[32];
+    temp.height = ((const double*)cambuf.buf)[33];
+    $1 = &temp;
+}
+%typemap(arginit) const pam_camera* camera {
+    cambuf$argnum.obj = NULL;
+}
+%typemap(freearg) const pam_camera* camera {
+    pamesh_release_buffer(&cambuf$argnum);
+}
+
+/* 3-vectors: the same as pam_skeleton_find_nearest_loop's point. */
+%apply const double point[3] { const double side[3], const double origin[3], const double direction[3] };
+
+%apply uint32_t* PAMESH_OUT_ID { uint32_t* out_vertex };
+%typemap(in, numinputs=0) int* out_found (int value = 0) {
+    $1 = &value;
+}
+%typemap(argout) int* out_found {
+    %append_output(PyBool_FromLong(value$argnum));
+}
+
+/* New branch edits. The Python layer (pamesh.BranchEdit) owns them. */
+%typemap(in, numinputs=0) pam_branch_edit** out (pam_branch_edit* handle = NULL) {
+    $1 = &handle;
+}
+%typemap(argout) pam_branch_edit** out {
+    %append_output(handle$argnum != NULL
+                       ? SWIG_NewPointerObj(SWIG_as_voidptr(handle$argnum), $descriptor(pam_branch_edit*), 0)
+                       : SWIG_Py_Void());
+}
+
+%typemap(check) pam_sculpt_result* out_result {
+    if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_sculpt_result);
+}
+%typemap(check) pam_hit* out_hit {
+    if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_hit);
+}
+/* Result arrays read as tuples (the structs are filled by the library). */
+%define PAMESH_OUT_TUPLE(CTYPE, NAME, MAKE)
+%typemap(out) CTYPE NAME[ANY] {
+    size_t i;
+    $result = PyTuple_New($1_dim0);
+    if ($result == NULL) SWIG_fail;
+    for (i = 0; i < $1_dim0; ++i) {
+        PyObject* item = MAKE($1[i]);
+        if (item == NULL) SWIG_fail;
+        PyTuple_SET_ITEM($result, i, item);
+    }
+}
+%enddef
+PAMESH_OUT_TUPLE(uint32_t, poles, PyLong_FromUnsignedLong)
+PAMESH_OUT_TUPLE(uint32_t, corners, PyLong_FromUnsignedLong)
+PAMESH_OUT_TUPLE(double, weights, PyFloat_FromDouble)
+PAMESH_OUT_TUPLE(double, point, PyFloat_FromDouble)
+%ignore pam_camera;
+%ignore pam_camera_init;
+%ignore pam_plane;
+%ignore pam_touch;
+
 %include "pam.h"
 
 /* pam.h defines PAM_RIG_ROOT_CENTRE as UINT32_MAX, a value SWIG's own

@@ -1240,7 +1240,8 @@ PAM_API void pam_shape_options_init(pam_shape_options* options);
  * PAM_ERR_INVALID_ARGUMENT (NULL, count < 2, a radius not positive, bad
  * options), PAM_ERR_NON_FINITE. */
 PAM_API pam_status pam_sculpt_create_shape(pam_sculpt_result* out_result, pam_mesh* mesh, const double* points,
-                                           const double* radii, size_t count, const pam_shape_options* options);
+                                           size_t point_count, const double* radii, size_t radius_count,
+                                           const pam_shape_options* options);
 /* Touch form: two finger tracks, averaged and smoothed into the skeletal
  * curve on the view plane at depth (view-space distance in front of the eye;
  * <= 0: the depth of the model-space origin); the radius is half the
@@ -1281,20 +1282,20 @@ PAM_API void pam_branch_options_init(pam_branch_options* options);
  * of < 2 points or zero length, a zero mirror normal), PAM_ERR_NON_FINITE,
  * PAM_ERR_NOT_PAM (the result would break Definition 1). */
 PAM_API pam_status pam_sculpt_create_branch(pam_sculpt_result* out_result, pam_mesh* mesh, uint32_t vertex,
-                                            const double* points, size_t count, double width,
+                                            const double* points, size_t point_count, double width,
                                             const pam_branch_options* options, const pam_plane* mirror);
 /* Branch extension (§6) at pole `pole`: the pole is removed and the branch
  * continued along the curve with its rib loop's radius and size. Errors as
  * pam_sculpt_create_branch (PAM_ERR_INVALID_ARGUMENT when not a pole). */
 PAM_API pam_status pam_sculpt_extend_branch(pam_sculpt_result* out_result, pam_mesh* mesh, uint32_t pole,
-                                            const double* points, size_t count,
+                                            const double* points, size_t point_count,
                                             const pam_branch_options* options, const pam_plane* mirror);
 /* Touch form of both: the first sample picks the visible vertex (or a pole
  * nearer on screen: extend) within options->pick_pixels, the stroke lies on
  * the view plane through it, the width follows its speed. Errors as above;
  * PAM_ERR_INVALID_ARGUMENT when the stroke misses the model. */
 PAM_API pam_status pam_sculpt_branch_from_stroke(pam_sculpt_result* out_result, pam_mesh* mesh,
-                                                 const pam_camera* camera, const pam_touch* stroke, size_t count,
+                                                 const pam_camera* camera, const pam_touch* stroke, size_t stroke_count,
                                                  const pam_branch_options* options, const pam_plane* mirror);
 
 /* Branch delete (§6) at pin vertex `pin`: the branch beyond the pin's rib

@@ -292,15 +292,18 @@ pam_status pam_sculpt_nearest_pole(uint32_t* out_pole, int* out_found, const pam
 }
 
 pam_status pam_sculpt_create_shape(pam_sculpt_result* out_result, pam_mesh* mesh, const double* points,
-                                   const double* radii, size_t count, const pam_shape_options* options) {
+                                   size_t point_count, const double* radii, size_t radius_count,
+                                   const pam_shape_options* options) {
   return guarded("pam_sculpt_create_shape", [&]() -> pam_status {
     check_output(out_result, "out_result");
     pam_mesh& m = PAM_NEED_MESH();
     require_no_edit(m, "creating a shape");
-    const auto curve = points_of(points, count, "points");
-    PAM_REQUIRE(radii || count == 0, "radii is NULL");
+    const auto curve = points_of(points, point_count, "points");
+    PAM_REQUIRE(radii || radius_count == 0, "radii is NULL");
+    PAM_REQUIRE(radius_count == point_count, std::to_string(point_count) + " points but " +
+                                                 std::to_string(radius_count) + " radii");
     const pam::ShapeOptions o = shape_options(options);
-    const pam::ShapeResult s = pam::create_shape(m.mesh, &m.journal, curve, {radii, count}, o);
+    const pam::ShapeResult s = pam::create_shape(m.mesh, &m.journal, curve, {radii, radius_count}, o);
     write_result(out_result, [&](pam_sculpt_result& r) {
       r.first_vertex = s.first_vertex;
       r.vertex_count = s.vertex_count;
@@ -332,14 +335,14 @@ pam_status pam_sculpt_create_shape_from_touches(pam_sculpt_result* out_result, p
 }
 
 pam_status pam_sculpt_create_branch(pam_sculpt_result* out_result, pam_mesh* mesh, uint32_t vertex,
-                                    const double* points, size_t count, double width,
+                                    const double* points, size_t point_count, double width,
                                     const pam_branch_options* options, const pam_plane* mirror) {
   return guarded("pam_sculpt_create_branch", [&]() -> pam_status {
     check_output(out_result, "out_result");
     pam_mesh& m = PAM_NEED_MESH();
     require_no_edit(m, "creating a branch");
     check_vertices(m.mesh, {vertex});
-    const auto curve = points_of(points, count, "points");
+    const auto curve = points_of(points, point_count, "points");
     if (!std::isfinite(width)) raise(PAM_ERR_NON_FINITE, "width is not finite");
     const pam::BranchOptions o = branch_options(options, mirror);
     branch_result(out_result, pam::create_branch(m.mesh, &m.journal, pam::VH(int(vertex)), curve, width, o));
@@ -348,14 +351,14 @@ pam_status pam_sculpt_create_branch(pam_sculpt_result* out_result, pam_mesh* mes
 }
 
 pam_status pam_sculpt_extend_branch(pam_sculpt_result* out_result, pam_mesh* mesh, uint32_t pole,
-                                    const double* points, size_t count, const pam_branch_options* options,
+                                    const double* points, size_t point_count, const pam_branch_options* options,
                                     const pam_plane* mirror) {
   return guarded("pam_sculpt_extend_branch", [&]() -> pam_status {
     check_output(out_result, "out_result");
     pam_mesh& m = PAM_NEED_MESH();
     require_no_edit(m, "extending a branch");
     check_vertices(m.mesh, {pole});
-    const auto curve = points_of(points, count, "points");
+    const auto curve = points_of(points, point_count, "points");
     const pam::BranchOptions o = branch_options(options, mirror);
     branch_result(out_result, pam::extend_branch(m.mesh, &m.journal, pam::VH(int(pole)), curve, o));
     return PAM_OK;
@@ -363,14 +366,14 @@ pam_status pam_sculpt_extend_branch(pam_sculpt_result* out_result, pam_mesh* mes
 }
 
 pam_status pam_sculpt_branch_from_stroke(pam_sculpt_result* out_result, pam_mesh* mesh, const pam_camera* camera,
-                                         const pam_touch* stroke, size_t count, const pam_branch_options* options,
+                                         const pam_touch* stroke, size_t stroke_count, const pam_branch_options* options,
                                          const pam_plane* mirror) {
   return guarded("pam_sculpt_branch_from_stroke", [&]() -> pam_status {
     check_output(out_result, "out_result");
     pam_mesh& m = PAM_NEED_MESH();
     require_no_edit(m, "creating a branch");
     const pam::Camera c = camera_of(camera);
-    const auto s = touches(stroke, count, "stroke");
+    const auto s = touches(stroke, stroke_count, "stroke");
     const pam::BranchOptions o = branch_options(options, mirror);
     branch_result(out_result, pam::branch_from_stroke(m.mesh, &m.journal, synced(m), c, s, o));
     return PAM_OK;

@@ -89,7 +89,7 @@ void test_sculpt_shape_and_picking(void) {
     CHECK_EQ(so.spines, 24);
     so.spines = 16;
     pam_sculpt_result r = result();
-    CHECK_OK(pam_sculpt_create_shape(&r, m, pts, radii, 9, &so));
+    CHECK_OK(pam_sculpt_create_shape(&r, m, pts, 9, radii, 9, &so));
     check_valid(m, "the shape");
     CHECK_EQ(r.first_vertex, 0);
     CHECK_EQ(r.vertex_count, get_counts(m).vertices);
@@ -136,10 +136,10 @@ void test_sculpt_shape_and_picking(void) {
     CHECK_STATUS(pam_sculpt_pick_surface(&hit, m, &c, NAN, 400), PAM_ERR_NON_FINITE);
     CHECK_STATUS(pam_sculpt_pick_vertex(&v, &found, NULL, &c, 1, 1, 1), PAM_ERR_INVALID_ARGUMENT);
     radii[3] = -1;
-    CHECK_REJECTED_UNCHANGED(pam_sculpt_create_shape(&r, m, pts, radii, 9, NULL), PAM_ERR_INVALID_ARGUMENT, &s, m);
+    CHECK_REJECTED_UNCHANGED(pam_sculpt_create_shape(&r, m, pts, 9, radii, 9, NULL), PAM_ERR_INVALID_ARGUMENT, &s, m);
     radii[3] = NAN;
-    CHECK_REJECTED_UNCHANGED(pam_sculpt_create_shape(&r, m, pts, radii, 9, NULL), PAM_ERR_NON_FINITE, &s, m);
-    CHECK_REJECTED_UNCHANGED(pam_sculpt_create_shape(&r, m, pts, radii, 1, NULL), PAM_ERR_INVALID_ARGUMENT, &s, m);
+    CHECK_REJECTED_UNCHANGED(pam_sculpt_create_shape(&r, m, pts, 9, radii, 9, NULL), PAM_ERR_NON_FINITE, &s, m);
+    CHECK_REJECTED_UNCHANGED(pam_sculpt_create_shape(&r, m, pts, 1, radii, 1, NULL), PAM_ERR_INVALID_ARGUMENT, &s, m);
 
     /* Two finger tracks add a second component. */
     pam_touch a[10], b[10];
@@ -371,7 +371,7 @@ void test_sculpt_detach_move_paste_and_clones(void) {
 
 void test_sculpt_null_and_bad_arguments(void) {
     pam_sculpt_result r = result();
-    CHECK_STATUS(pam_sculpt_create_shape(&r, NULL, NULL, NULL, 0, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_sculpt_create_shape(&r, NULL, NULL, 0, NULL, 0, NULL), PAM_ERR_INVALID_ARGUMENT);
     CHECK_STATUS(pam_branch_edit_rotate(NULL, 0), PAM_ERR_INVALID_ARGUMENT);
     CHECK_STATUS(pam_branch_edit_paste(NULL, NULL), PAM_ERR_INVALID_ARGUMENT);
     pam_branch_edit_destroy(NULL);
@@ -381,11 +381,11 @@ void test_sculpt_null_and_bad_arguments(void) {
     pam_sculpt_result small = result();
     small.struct_size = 4;
     double pts[6] = {0, 0, 0, 1, 0, 0}, radii[2] = {1, 1};
-    CHECK_STATUS(pam_sculpt_create_shape(&small, m, pts, radii, 2, NULL), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_sculpt_create_shape(&small, m, pts, 2, radii, 2, NULL), PAM_ERR_INVALID_ARGUMENT);
     pam_shape_options so;
     pam_shape_options_init(&so);
     so.spines = 2;
-    CHECK_STATUS(pam_sculpt_create_shape(&r, m, pts, radii, 2, &so), PAM_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(pam_sculpt_create_shape(&r, m, pts, 2, radii, 2, &so), PAM_ERR_INVALID_ARGUMENT);
     pam_branch_edit* e = NULL;
     CHECK_STATUS(pam_branch_edit_detach(&e, m, 0, NULL), PAM_ERR_INVALID_ARGUMENT); /* a pole */
     CHECK(e == NULL, "no edit on failure");

@@ -66,6 +66,27 @@ from ._mesh import (
     torus,
 )
 from ._rig import Rig
+from . import _sculpt as sculpt
+from ._sculpt import (
+    BranchEdit,
+    Camera,
+    Hit,
+    SculptResult,
+    branch_from_stroke,
+    cast_ray,
+    create_branch,
+    create_shape,
+    create_shape_from_touches,
+    delete_branch,
+    delete_branch_at,
+    empty,
+    extend_branch,
+    nearest_pole,
+    nearest_vertex,
+    pick_pole,
+    pick_surface,
+    pick_vertex,
+)
 from ._convert import (
     REPORT_FIELDS,
     auto_constraints,
@@ -107,6 +128,25 @@ if capi.pam_version_number() // 10000 != capi.PAM_VERSION_MAJOR:
     )
 
 __all__ = [
+    "sculpt",
+    "BranchEdit",
+    "Camera",
+    "Hit",
+    "SculptResult",
+    "branch_from_stroke",
+    "cast_ray",
+    "create_branch",
+    "create_shape",
+    "create_shape_from_touches",
+    "delete_branch",
+    "delete_branch_at",
+    "empty",
+    "extend_branch",
+    "nearest_pole",
+    "nearest_vertex",
+    "pick_pole",
+    "pick_surface",
+    "pick_vertex",
     "AmbiguousLabellingError",
     "Branch",
     "BufferTooSmallError",
