@@ -22,7 +22,9 @@ public struct ProgressUpdate: Sendable, Hashable, CustomStringConvertible {
 
 /// Receives progress on the thread doing the work, in order, at least every
 /// 20 ms or so of work. It must return quickly; to update a UI, hop to the
-/// main actor or feed an `AsyncStream` (see README.md).
+/// main actor or feed an `AsyncStream` (see README.md). It must not call the
+/// mesh being worked on: that call would re-enter the library in the middle
+/// of the long one (the mesh's lock is recursive, so it would not wait).
 public typealias ProgressHandler = @Sendable (ProgressUpdate) -> Void
 
 /// What the C callbacks' `user` pointer points to during one long call. It
