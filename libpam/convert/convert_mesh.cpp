@@ -4,6 +4,7 @@
 #include "convert/dual_mesh.h"
 #include "convert/face_quality.h"
 #include "convert/field_perturbation.h"
+#include "convert/tied_critical_points.h"
 #include "convert/front_propagation.h"
 #include "convert/level_set_embedding.h"
 #include "convert/surface_distance.h"
@@ -85,7 +86,7 @@ struct Part {
 Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const Eigen::VectorXd& field,
                   const ConvertOptions& options, const Progress& progress, std::uint32_t part, double diagonal) {
   Part out;
-  const Eigen::VectorXd f = distinct_values(mesh, field);
+  Eigen::VectorXd f = distinct_values(mesh, field);
   const TriangleIndex input_index(mesh);
   double spacing = 0;
   std::vector<double> levels = place_levels(mesh, f, options.slices, options.spacing, &spacing);
@@ -96,10 +97,12 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
   const std::size_t initial = levels.size();
   const double lo = f.minCoeff(), hi = f.maxCoeff();
   LevelSets ls;
+  std::uint32_t perturbations = 0;  // rounds of separate_tied_vertices
   FrontOptions fo;
   fo.adaptive = options.adaptive_sampling;
   std::vector<std::pair<double, double>> changed;  // f ranges the last round's new levels touched
   for (std::uint32_t fit = 0;; ++fit) {
+    const std::vector<double> levels_before = levels;
     for (std::uint32_t round = 0;; ++round) {
       progress(ConvertStage::Embed, double(round) / (options.max_refinements + 1));
       ls = embed_level_sets(mesh, topo, f, levels);
@@ -110,17 +113,28 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       std::set<double> insert;
       std::string problem;
       double where_lo = 0, where_hi = 0;
+      std::uint32_t where_interval = 0;
       for (std::uint32_t bi = 0; bi < ls.bands.size(); ++bi) {
         const LevelBand& b = ls.bands[bi];
         std::string p = band_problem(ls, bi);
         if (p.empty()) continue;
         const double a = b.index == 0 ? lo : ls.levels[b.index - 1];
         const double c = b.index >= ls.levels.size() ? hi : ls.levels[b.index];
-        if (problem.empty()) problem = p, where_lo = a, where_hi = c;
+        if (problem.empty()) problem = p, where_lo = a, where_hi = c, where_interval = b.index;
         const double mid = 0.5 * (a + c);
         if (mid > a && mid < c) insert.insert(mid);
       }
       if (problem.empty()) break;
+      if ((insert.empty() || (where_hi - where_lo) < 1e-6 * (hi - lo)) && perturbations < 8 &&
+          separate_tied_vertices(mesh, topo, f, ls, where_interval)) {
+        // Critical points at one value (a symmetric model's two saddles at
+        // one height) were spread apart: slice again from the levels before
+        // the halving that could not part them.
+        ++perturbations;
+        levels = levels_before;
+        round = 0;
+        continue;
+      }
       if (round >= options.max_refinements || insert.empty() || (where_hi - where_lo) < 1e-12 * (hi - lo))
         throw ConvertError(ConvertErrorKind::Failed,
                            "connected part " + std::to_string(part) + ": " + problem + " between f = " + num(where_lo) +

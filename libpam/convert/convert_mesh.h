@@ -73,7 +73,8 @@ struct ConvertResult {
 // analyse_triangles), InvalidArgument for a field of the wrong size, a
 // field constant on a part, or bad options; NonFinite for a NaN in the
 // field; Cancelled; Failed when the field cannot be sliced (a degenerate
-// critical point no level can separate). Cost O(m log m + output).
+// critical point that neither levels nor separate_tied_vertices, the local
+// perturbation the pipeline then applies to the field, can separate). Cost O(m log m + output).
 ConvertResult convert_to_pam(const TriangleMesh& mesh, const Eigen::VectorXd& field, const ConvertOptions& options = {});
 
 // The same with the input's checked adjacency, when the caller has it

@@ -496,6 +496,33 @@ TEST(ConvertSharedData, EveryMeshInBothModes) {
   if (converted == 0) GTEST_SKIP() << "none of the expected meshes is in " << data.string();
 }
 
+// A coordinate field along each axis converts every shared mesh (degenerate
+// saddles of a height field included).
+TEST(ConvertSharedData, CoordinateFieldAlongEveryAxis) {
+  const fs::path data = shared_data();
+  if (data.empty() || !fs::is_directory(data)) GTEST_SKIP() << "the shared test meshes are absent (" << data.string() << ")";
+  std::size_t converted = 0;
+  for (const RealMesh& m : real_meshes()) {
+    const fs::path path = data / m.file;
+    if (!fs::exists(path)) continue;
+    const TriangleMesh t = triangles_from_polygons(read_polygons(path.string()));
+    for (int axis = 0; axis < 3; ++axis) {
+      SCOPED_TRACE(std::string(m.file) + ", axis " + std::to_string(axis));
+      ConvertOptions o;
+      o.report_distance = false;
+      try {
+        const ConvertResult r = convert_to_pam(t, coordinate_field(t, Eigen::Vector3d::Unit(axis)), o);
+        EXPECT_FALSE(validate(r.pam)) << validate(r.pam).message;
+        EXPECT_EQ(euler(r.pam), 2 - 2 * long(m.genus));
+      } catch (const ConvertError& e) {
+        ADD_FAILURE() << e.what();
+      }
+    }
+    ++converted;
+  }
+  if (converted == 0) GTEST_SKIP() << "none of the expected meshes is in " << data.string();
+}
+
 TEST(ConvertSharedData, AutomaticPolesAtFingertipsHeadHandsAndFeet) {
   const fs::path data = shared_data();
   if (data.empty() || !fs::is_directory(data)) GTEST_SKIP() << "the shared test meshes are absent";

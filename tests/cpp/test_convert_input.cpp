@@ -4,9 +4,11 @@
 // converted as if flipped (or refused when strict), and the report's shading
 // figures (folded edges, worst scaled Jacobian).
 #include "convert/conversion.h"
+#include "convert/convert_mesh.h"
 #include "convert/face_quality.h"
 #include "convert/outward_orientation.h"
 #include "convert/polygon_triangulation.h"
+#include "convert/tied_critical_points.h"
 #include "convert/triangle_diagnosis.h"
 #include "examples/implicit_creature.h"
 #include "io/mesh_files.h"
@@ -328,6 +330,97 @@ TEST(FaceQuality, FoldsAndJacobians) {
   const PolygonArrays a = test::arrays_of(c.result.pam);
   EXPECT_EQ(c.result.report.folded_edges,
             face_quality(a.positions, a.sizes, a.indices).folded_edges);
+}
+
+}  // namespace
+}  // namespace pam
+
+namespace pam {
+namespace {
+
+// A UV sphere (rings x segments, a vertex at each pole) whose segments start
+// half a step off the x axis, so no neighbour of a pole lies on a line of
+// symmetry of x^3 - 3xy^2.
+TriangleMesh uv_sphere(int rings, int segments) {
+  TriangleMesh t;
+  t.positions.resize(2 + rings * segments, 3);
+  t.positions.row(0) << 0, 0, 1;
+  t.positions.row(1) << 0, 0, -1;
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double a = std::numbers::pi * (r + 1) / (rings + 1), b = 2 * std::numbers::pi * (s + 0.5) / segments;
+      t.positions.row(2 + r * segments + s) << std::sin(a) * std::cos(b), std::sin(a) * std::sin(b), std::cos(a);
+    }
+  t.triangles.resize(2 * segments * rings, 3);
+  int row = 0;
+  auto id = [&](int r, int s) { return 2 + r * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) {
+    t.triangles.row(row++) << 0, id(0, s), id(0, s + 1);
+    t.triangles.row(row++) << 1, id(rings - 1, s + 1), id(rings - 1, s);
+  }
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      t.triangles.row(row++) << id(r, s), id(r + 1, s), id(r + 1, s + 1);
+      t.triangles.row(row++) << id(r, s), id(r + 1, s + 1), id(r, s + 1);
+    }
+  return t;
+}
+
+TEST(DegenerateSaddles, MonkeySaddlesAtVerticesAreSplit) {
+  // f = x^3 - 3xy^2 has a monkey saddle at each pole (the link of the pole
+  // runs above and below it six times) and three maxima and three minima on
+  // the equator; no level can split a saddle of multiplicity 2 at one vertex.
+  const TriangleMesh t = uv_sphere(24, 36);
+  ASSERT_TRUE(diagnose_triangles(t).ok()) << diagnose_triangles(t).message();
+  Eigen::VectorXd f(t.positions.rows());
+  for (Eigen::Index v = 0; v < f.size(); ++v) {
+    const double x = t.positions(v, 0), y = t.positions(v, 1);
+    f[v] = x * x * x - 3 * x * y * y;
+  }
+  ConvertOptions o;
+  o.slices = 40;
+  const ConvertResult r = convert_to_pam(t, f, o);
+  EXPECT_FALSE(validate(r.pam)) << validate(r.pam).message;
+  EXPECT_EQ(long(r.pam.n_vertices()) - long(r.pam.n_edges()) + long(r.pam.n_faces()), 2);
+  EXPECT_EQ(r.report.poles, 6u);  // the six extrema on the equator
+  EXPECT_LT(r.report.max_distance, 0.03);
+}
+
+TEST(DegenerateSaddles, TiedVerticesAreSpreadWithoutPassingANeighbour) {
+  const TriangleMesh t = uv_sphere(8, 12);
+  const TriangleTopology topo = analyse_triangles(t);
+  Eigen::VectorXd f = t.positions.col(2);
+  // Two vertices far apart on one ring, at exactly one value.
+  const std::uint32_t a = 2 + 3 * 12 + 0, b = 2 + 3 * 12 + 6;
+  ASSERT_EQ(f[a], f[b]);
+  LevelSets ls;
+  ls.vertex_band.assign(std::size_t(f.size()), 0);
+  for (Eigen::Index v = 0; v < f.size(); ++v) ls.vertex_band[std::size_t(v)] = f[v] < f[a] ? 0 : f[v] > f[a] ? 2 : 1;
+  // The whole ring shares that value: every ring vertex is in interval 1.
+  std::vector<std::uint32_t> ring;
+  for (std::uint32_t v = 0; v < std::uint32_t(f.size()); ++v)
+    if (ls.vertex_band[v] == 1) ring.push_back(v);
+  ASSERT_EQ(ring.size(), 12u);
+  const Eigen::VectorXd before = f;
+  ASSERT_TRUE(separate_tied_vertices(t, topo, f, ls, 1));
+  std::vector<double> values;
+  for (std::uint32_t v : ring) values.push_back(f[v]);
+  std::sort(values.begin(), values.end());
+  EXPECT_EQ(std::unique(values.begin(), values.end()), values.end()) << "the tie is broken";
+  // The gap to the next ring is what bounds the spread: nobody passes a neighbour off the ring.
+  for (std::size_t e = 0; e < topo.n_edges(); ++e) {
+    const std::uint32_t x = topo.edge_vertex[2 * e], y = topo.edge_vertex[2 * e + 1];
+    if ((ls.vertex_band[x] == 1) != (ls.vertex_band[y] == 1)) {
+      EXPECT_EQ(before[x] < before[y], f[x] < f[y]) << "edge " << x << "-" << y;
+    }
+  }
+  EXPECT_GT(values.back() - values.front(), 1e-3);  // wide enough for a level between them
+  // One vertex alone in its interval that is no multiple saddle: nothing to do.
+  ls.vertex_band.assign(std::size_t(f.size()), 0);
+  ls.vertex_band[5] = 1;
+  Eigen::VectorXd g = t.positions.col(2);
+  EXPECT_FALSE(separate_tied_vertices(t, topo, g, ls, 1));
+  EXPECT_EQ(g, Eigen::VectorXd(t.positions.col(2)));
 }
 
 }  // namespace
