@@ -4,6 +4,7 @@
 #include "common.h"
 #include "files.h"
 #include "reports.h"
+#include "scripted_modelling.h"
 
 #include <cmath>
 #include <cstdio>
@@ -133,8 +134,9 @@ class Demo final : public Command {
                        std::to_string(convert.slices) +
                        " slices) and print its report, build the example meshes (capsule, torus "
                        "in both labellings, octahedron, three-branch junction, a capsule with an "
-                       "attached branch), check them, print their skeletons and write OBJ and "
-                       "glTF files to OUTPUT_DIR (default: ./" +
+                       "attached branch), grow a creature from scripted touch strokes with the §6 tools (body, "
+                       "mirrored legs, head, tail, a deleted horn, cloned legs), check them, print their "
+                       "skeletons and write OBJ and glTF files to OUTPUT_DIR (default: ./" +
                        kDefaultFolder + ", created if missing).",
         .options = {}};
   }
@@ -151,6 +153,7 @@ class Demo final : public Command {
 
     std::size_t written = 0;
     bool all_ok = demo_creature(dir, written);
+    all_ok = demo_scripted_modelling(dir, written) && all_ok;
     std::vector<DemoMesh> meshes;
     auto add = [&](const char* name, pam_status st, pam_mesh* m) {
       if (st != PAM_OK) {

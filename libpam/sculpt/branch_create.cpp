@@ -139,7 +139,7 @@ BranchResult create_branch(Mesh& mesh, Journal* journal, VH v, std::span<const V
   if (o.mirror) {
     plane = checked_plane(*o.mirror);
     const auto t = nearest_vertex(mesh, reflect_point(*plane, m.point(v)));
-    if (t && (m.point(VH(int(*t))) - m.point(v)).norm() > width) {
+    if (t && *t != std::uint32_t(v.idx())) {
       twin = VH(int(*t));
       twin_path = branch_path(mesh, twin, width);
       twin_normal = vertex_normal(mesh, twin);

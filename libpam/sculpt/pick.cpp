@@ -31,12 +31,12 @@ bool is_pole(const Mesh& mesh, VH v) {
   return any;
 }
 
-bool vertex_visible(const Mesh& mesh, const PickIndex& index, const Camera& camera, VH v) {
+bool vertex_visible(const Mesh& mesh, const PickIndex& index, const Camera& camera, VH v, double min_cos) {
   const OpenMesh::Vec3d p = mesh.point(v);
   const OpenMesh::Vec3d n = vertex_normal(mesh, v);
   const bool persp = camera.projection(3, 2) != 0 || camera.projection(3, 3) == 0;
   const OpenMesh::Vec3d to_eye = persp ? eye_position(camera) - p : -view_direction(camera);
-  if (OpenMesh::dot(n, to_eye) <= 0) return false;
+  if (OpenMesh::dot(n, to_eye) <= min_cos * to_eye.norm()) return false;
   if (persp) return !index.occluded(mesh, p, eye_position(camera));
   // Orthographic: a segment back along the view axis, past the model.
   const double reach = 1e6 * (1 + p.norm());
@@ -128,7 +128,9 @@ std::optional<VertexPick> pick_pole(const Mesh& mesh, const PickIndex& index, co
   for (std::uint32_t p : mesh.structure().poles) {
     const double d = screen_distance(camera, mesh.point(VH(int(p))), x, y);
     if (d > max_pixels || (best && d >= best->pixels)) continue;
-    if (!vertex_visible(mesh, index, camera, VH(int(p)))) continue;
+    // A pole on the silhouette (a tube's end seen from the side) still
+    // counts: its fan faces the eye only in part.
+    if (!vertex_visible(mesh, index, camera, VH(int(p)), -0.5)) continue;
     best = VertexPick{p, d};
   }
   return best;

@@ -10,9 +10,10 @@
 
 namespace pam {
 
-// Whether vertex v is visible: its normal faces the eye and nothing lies
+// Whether vertex v is visible: the cosine between its normal and the
+// direction to the eye exceeds `min_cos` (0: front-facing) and nothing lies
 // between the eye and it. `index` must be synced with `mesh`. O(log F).
-bool vertex_visible(const Mesh& mesh, const PickIndex& index, const Camera& camera, VH v);
+bool vertex_visible(const Mesh& mesh, const PickIndex& index, const Camera& camera, VH v, double min_cos = 0);
 
 // The visible non-pole vertex whose projection is closest to (x, y), within
 // `max_pixels`. When the ray through (x, y) hits the mesh the search starts
