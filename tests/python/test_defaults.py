@@ -44,6 +44,7 @@ PLAIN_C_ARGUMENTS = {
     ("Mesh.stitch_boundaries", "rotation"),
     ("example_creature", "legs"),
     ("example_creature", "resolution"),
+    ("create_shape_from_touches", "depth"),  # 0: the view plane through the origin
 }
 
 

@@ -207,17 +207,25 @@ def empty() -> Mesh:
 # --- picking -------------------------------------------------------------------
 
 
-def pick_vertex(mesh: Mesh, camera: Camera, x: float, y: float, max_pixels: float = 40.0) -> Optional[int]:
+def _pick_pixels(value: Optional[float]) -> float:
+    """A pick radius; None: the library's (pam_branch_options.pick_pixels)."""
+    return _branch_options().pick_pixels if value is None else _real(value, "max_pixels")
+
+
+def pick_vertex(mesh: Mesh, camera: Camera, x: float, y: float, max_pixels: Optional[float] = None) -> Optional[int]:
     """The visible non-pole vertex nearest (x, y) on screen, within
-    `max_pixels`, or None. O(log F) after the first pick following an edit."""
-    status, vertex, found = _c.pam_sculpt_pick_vertex(mesh._h, camera._packed(), float(x), float(y), float(max_pixels))
+    `max_pixels` (None: the library's pick radius), or None. O(log F) after
+    the first pick following an edit."""
+    status, vertex, found = _c.pam_sculpt_pick_vertex(mesh._h, camera._packed(), float(x), float(y),
+                                                      _pick_pixels(max_pixels))
     _check(status)
     return int(vertex) if found else None
 
 
-def pick_pole(mesh: Mesh, camera: Camera, x: float, y: float, max_pixels: float = 40.0) -> Optional[int]:
+def pick_pole(mesh: Mesh, camera: Camera, x: float, y: float, max_pixels: Optional[float] = None) -> Optional[int]:
     """The visible pole nearest (x, y) on screen, within `max_pixels`, or None."""
-    status, pole, found = _c.pam_sculpt_pick_pole(mesh._h, camera._packed(), float(x), float(y), float(max_pixels))
+    status, pole, found = _c.pam_sculpt_pick_pole(mesh._h, camera._packed(), float(x), float(y),
+                                                  _pick_pixels(max_pixels))
     _check(status)
     return int(pole) if found else None
 
@@ -319,13 +327,13 @@ def delete_branch(mesh: Mesh, pin: int, side=None, *, mirror: Optional[Plane] = 
     return _result(r)
 
 
-def delete_branch_at(mesh: Mesh, camera: Camera, pin, swipe, *, pick_pixels: float = 40.0,
+def delete_branch_at(mesh: Mesh, camera: Camera, pin, swipe, *, pick_pixels: Optional[float] = None,
                      mirror: Optional[Plane] = None) -> SculptResult:
     """Touch form of :func:`delete_branch`: `pin` is a touch (x, y, t), the
     side the surface under the swipe's samples."""
     r = _new_result()
     _check(_c.pam_sculpt_delete_branch_at(r, mesh._h, camera._packed(), _point3(pin, "pin"), _touches(swipe, "swipe"),
-                                          float(pick_pixels), _plane(mirror)))
+                                          _pick_pixels(pick_pixels), _plane(mirror)))
     return _result(r)
 
 
