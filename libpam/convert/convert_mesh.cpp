@@ -321,19 +321,6 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& t
   }
 
   progress(ConvertStage::Validate, 0);
-  {
-    const FaceQuality out_q = face_quality(all.positions, all.sizes, all.indices);
-    rep.folded_edges = out_q.folded_edges;
-    rep.worst_scaled_jacobian = out_q.worst_scaled_jacobian;
-    const std::vector<std::uint32_t> sizes(std::size_t(mesh.triangles.rows()), 3);
-    std::vector<std::uint32_t> corners(3 * sizes.size());
-    for (std::size_t t = 0; t < sizes.size(); ++t)
-      for (int c = 0; c < 3; ++c) corners[3 * t + std::size_t(c)] = std::uint32_t(mesh.triangles(Eigen::Index(t), c));
-    std::vector<double> xyz(3 * std::size_t(mesh.positions.rows()));
-    for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
-      for (int k = 0; k < 3; ++k) xyz[3 * std::size_t(v) + std::size_t(k)] = mesh.positions(v, k);
-    rep.input_folded_edges = face_quality(xyz, sizes, corners).folded_edges;
-  }
   const auto [chi_out, parts_out] = euler_and_parts(all.positions.size() / 3, all.sizes, all.indices);
   if (chi_out != chi_in || parts_out != topo.component_count)
     throw ConvertError(ConvertErrorKind::Failed,
@@ -344,6 +331,12 @@ ConvertResult convert_to_pam(const TriangleMesh& mesh, const TriangleTopology& t
     result.pam = build_pam(all.positions, all.sizes, all.indices, {}, false, progress.poller());
   } catch (const std::exception& e) {
     throw ConvertError(ConvertErrorKind::Failed, std::string("internal: the converted mesh is not a PAM: ") + e.what());
+  }
+  {
+    const FaceQuality out_q = face_quality(result.pam);
+    rep.folded_edges = out_q.folded_edges;
+    rep.worst_scaled_jacobian = out_q.worst_scaled_jacobian;
+    rep.input_folded_edges = face_quality(mesh, topo).folded_edges;
   }
   const Structure& st = result.pam.structure();
   rep.faces = std::uint32_t(result.pam.n_faces());

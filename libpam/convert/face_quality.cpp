@@ -58,4 +58,64 @@ FaceQuality face_quality(std::span<const double> positions, std::span<const std:
   return q;
 }
 
+FaceQuality face_quality(const TriangleMesh& mesh, const TriangleTopology& topo,
+                         double fold_degrees) {
+  FaceQuality q;
+  const Eigen::Index nt = mesh.triangles.rows();
+  std::vector<Eigen::Vector3d> normal(static_cast<std::size_t>(nt));
+  for (Eigen::Index t = 0; t < nt; ++t) {
+    const Eigen::Vector3d a = mesh.positions.row(mesh.triangles(t, 0)).transpose(),
+                          b = mesh.positions.row(mesh.triangles(t, 1)).transpose(),
+                          c = mesh.positions.row(mesh.triangles(t, 2)).transpose();
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double len = n.norm();
+    normal[std::size_t(t)] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+  }
+  const double limit = std::cos(fold_degrees * std::numbers::pi / 180.0);
+  for (std::size_t e = 0; e < topo.n_edges(); ++e) {
+    ++q.edges;
+    if (normal[topo.edge_triangle[2 * e]].dot(normal[topo.edge_triangle[2 * e + 1]]) < limit)
+      ++q.folded_edges;
+  }
+  return q;
+}
+
+FaceQuality face_quality(const Mesh& mesh, double fold_degrees) {
+  FaceQuality q;
+  const PolyMesh& m = mesh.poly();
+  std::vector<Eigen::Vector3d> normal(m.n_faces());
+  auto P = [&](OpenMesh::VertexHandle v) {
+    const auto& p = m.point(v);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  std::vector<Eigen::Vector3d> corner;
+  for (const auto f : m.faces()) {
+    corner.clear();
+    for (const auto v : m.fv_range(f)) corner.push_back(P(v));
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < corner.size(); ++i)
+      n += corner[i].cross(corner[(i + 1) % corner.size()]);
+    const double len = n.norm();
+    normal[std::size_t(f.idx())] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+    if (corner.size() != 4 || !(len > 0)) continue;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Eigen::Vector3d e1 = corner[(i + 1) % 4] - corner[i],
+                            e2 = corner[(i + 3) % 4] - corner[i];
+      const double l = e1.norm() * e2.norm();
+      q.worst_scaled_jacobian =
+          std::min(q.worst_scaled_jacobian,
+                   l > 0 ? e1.cross(e2).dot(normal[std::size_t(f.idx())]) / l : 0.0);
+    }
+  }
+  const double limit = std::cos(fold_degrees * std::numbers::pi / 180.0);
+  for (const auto e : m.edges()) {
+    if (m.is_boundary(e)) continue;
+    ++q.edges;
+    const auto h = m.halfedge_handle(e, 0);
+    const int a = m.face_handle(h).idx(), b = m.face_handle(m.opposite_halfedge_handle(h)).idx();
+    if (normal[std::size_t(a)].dot(normal[std::size_t(b)]) < limit) ++q.folded_edges;
+  }
+  return q;
+}
+
 }  // namespace pam

@@ -5,6 +5,9 @@
 // Jacobian.
 #pragma once
 
+#include "convert/triangle_topology.h"
+#include "mesh/mesh.h"
+
 #include <cstdint>
 #include <span>
 
@@ -25,5 +28,11 @@ struct FaceQuality {
 // corners. No errors.
 FaceQuality face_quality(std::span<const double> positions, std::span<const std::uint32_t> sizes,
                          std::span<const std::uint32_t> indices, double fold_degrees = 120);
+
+// The same on a triangle mesh with its adjacency (analyse_triangles), and
+// on a mesh with its own edges (a PAM): no sort, O(m) and O(faces + edges).
+FaceQuality face_quality(const TriangleMesh& mesh, const TriangleTopology& topology,
+                         double fold_degrees = 120);
+FaceQuality face_quality(const Mesh& mesh, double fold_degrees = 120);
 
 }  // namespace pam

@@ -328,8 +328,24 @@ TEST(FaceQuality, FoldsAndJacobians) {
   EXPECT_GT(c.result.report.worst_scaled_jacobian, -1.0);
   EXPECT_LE(c.result.report.worst_scaled_jacobian, 1.0);
   const PolygonArrays a = test::arrays_of(c.result.pam);
-  EXPECT_EQ(c.result.report.folded_edges,
-            face_quality(a.positions, a.sizes, a.indices).folded_edges);
+  // The pipeline measures on the PAM's own edges; the sorted arrays agree.
+  const FaceQuality from_arrays = face_quality(a.positions, a.sizes, a.indices);
+  EXPECT_EQ(c.result.report.folded_edges, from_arrays.folded_edges);
+  EXPECT_EQ(c.result.report.worst_scaled_jacobian, from_arrays.worst_scaled_jacobian);
+  EXPECT_EQ(face_quality(c.result.pam).edges, from_arrays.edges);
+  // And on a triangle mesh with folds, the adjacency version agrees with the arrays.
+  TriangleMesh crumpled = make_creature({2, 24});
+  for (Eigen::Index v = 0; v < crumpled.positions.rows(); v += 7) crumpled.positions.row(v) *= 0.7;
+  const TriangleTopology topo = analyse_triangles(crumpled);
+  std::vector<double> xyz;
+  for (Eigen::Index v = 0; v < crumpled.positions.rows(); ++v)
+    for (int k = 0; k < 3; ++k) xyz.push_back(crumpled.positions(v, k));
+  std::vector<std::uint32_t> tsizes(std::size_t(crumpled.triangles.rows()), 3), tcorners;
+  for (Eigen::Index r = 0; r < crumpled.triangles.rows(); ++r)
+    for (int k = 0; k < 3; ++k) tcorners.push_back(std::uint32_t(crumpled.triangles(r, k)));
+  const std::uint32_t folds = face_quality(xyz, tsizes, tcorners).folded_edges;
+  EXPECT_GT(folds, 0u);
+  EXPECT_EQ(face_quality(crumpled, topo).folded_edges, folds);
 }
 
 }  // namespace
@@ -348,8 +364,10 @@ TriangleMesh uv_sphere(int rings, int segments) {
   t.positions.row(1) << 0, 0, -1;
   for (int r = 0; r < rings; ++r)
     for (int s = 0; s < segments; ++s) {
-      const double a = std::numbers::pi * (r + 1) / (rings + 1), b = 2 * std::numbers::pi * (s + 0.5) / segments;
-      t.positions.row(2 + r * segments + s) << std::sin(a) * std::cos(b), std::sin(a) * std::sin(b), std::cos(a);
+      const double a = std::numbers::pi * (r + 1) / (rings + 1),
+                   b = 2 * std::numbers::pi * (s + 0.5) / segments;
+      t.positions.row(2 + r * segments + s) << std::sin(a) * std::cos(b), std::sin(a) * std::sin(b),
+          std::cos(a);
     }
   t.triangles.resize(2 * segments * rings, 3);
   int row = 0;
@@ -395,7 +413,8 @@ TEST(DegenerateSaddles, TiedVerticesAreSpreadWithoutPassingANeighbour) {
   ASSERT_EQ(f[a], f[b]);
   LevelSets ls;
   ls.vertex_band.assign(std::size_t(f.size()), 0);
-  for (Eigen::Index v = 0; v < f.size(); ++v) ls.vertex_band[std::size_t(v)] = f[v] < f[a] ? 0 : f[v] > f[a] ? 2 : 1;
+  for (Eigen::Index v = 0; v < f.size(); ++v)
+    ls.vertex_band[std::size_t(v)] = f[v] < f[a] ? 0 : f[v] > f[a] ? 2 : 1;
   // The whole ring shares that value: every ring vertex is in interval 1.
   std::vector<std::uint32_t> ring;
   for (std::uint32_t v = 0; v < std::uint32_t(f.size()); ++v)
