@@ -149,7 +149,7 @@ done
 demo_out=""
 if run 0 demo "$demo"; then
   demo_out=$out
-  expect "wrote 17 files to"
+  expect "wrote 19 files to"
   expect "$(cd "$demo" && pwd)"
   expect "== creature"
   # The creature's quality report: a single genus-0 part with a pole per
@@ -207,6 +207,12 @@ n_l=$(grep -c '^l [0-9]* [0-9]*$' "$demo/creature_skeleton.obj" || true)
 bad_arcs=$(awk -v n="$n_v" '/^l /{ if ($2 < 1 || $2 > n || $3 < 1 || $3 > n) bad++ } END { print bad + 0 }' \
   "$demo/creature_skeleton.obj")
 [[ $bad_arcs -eq 0 ]] || fail "creature_skeleton.obj: $bad_arcs arcs name nodes that do not exist"
+# The creature grown by scripted strokes (§6): head, tail, four legs, a
+# mirrored pair of cloned legs and the cap where the horn was deleted.
+if run 0 info "$demo/sculpted_creature.obj"; then
+  expect "valid PAM"
+  expect "poles: 9"
+fi
 if run 0 info "$demo/creature_pam.obj"; then
   expect "valid PAM"
   expect "poles: 6"
@@ -215,7 +221,7 @@ if run 0 info "$demo/creature_pam.obj"; then
   expect "skeleton arcs: $n_l"
 fi
 n_files=$( (find "$demo" -type f 2>/dev/null || true) | wc -l)
-[[ $n_files -eq 17 ]] || fail "demo wrote $n_files files, expected 17"
+[[ $n_files -eq 19 ]] || fail "demo wrote $n_files files, expected 19"
 
 # --- info on written files ------------------------------------------------------
 # The default capsule: 4 rib loops of 8 vertices and two poles.
