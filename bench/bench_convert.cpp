@@ -10,7 +10,9 @@
 // Goals (conversion issue): field + conversion >= 100x faster than the
 // paper on every row; direct solve >= 50x faster than Jacobi; 10^6
 // triangles in < 15 s and < 4 GB.
-// Usage: bench_convert [mesh-file [slices]]  (one file: just convert it)
+// Usage: bench_convert [mesh-file [slices]]  (one file: just convert it;
+// PAMESH_BENCH_FIT_TOLERANCE and PAMESH_BENCH_FIT_ROUNDS override the
+// error-driven slicing's tolerance and rounds, PAMESH_BENCH_NOFIT turns it off)
 #include "convert/auto_constraints.h"
 #include "convert/convert_mesh.h"
 #include "convert/scalar_field.h"
@@ -57,6 +59,7 @@ Run convert_auto(const pam::TriangleMesh& mesh, std::uint32_t slices) {
   o.report_distance = !std::getenv("PAMESH_BENCH_NOREPORT");
   if (std::getenv("PAMESH_BENCH_NOFIT")) o.fit_tolerance = 0;
   if (const char* r = std::getenv("PAMESH_BENCH_FIT_ROUNDS")) o.fit_rounds = std::uint32_t(std::atoi(r));
+  if (const char* r = std::getenv("PAMESH_BENCH_FIT_TOLERANCE")) o.fit_tolerance = std::atof(r);
   const pam::ConvertResult res = pam::convert_to_pam(mesh, run.field, o);
   run.report = res.report;
   if (const char* save = std::getenv("PAMESH_BENCH_SAVE")) pam::save_mesh(res.pam, save);
