@@ -9,19 +9,35 @@
 
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace pam {
 namespace {
 
 using Vec = OpenMesh::Vec3d;
 
+// Append the moves of `ren` to `into` (old id, id now), chaining a move of
+// a vertex already moved. The entries are found by their current id through
+// a hash map, so merging k moves costs O(k), not O(k^2) (a 20k-vertex
+// branch renumbers thousands of survivors).
 void merge(std::vector<std::pair<std::uint32_t, std::uint32_t>>& into, const Renumbering& ren, std::size_t n_before) {
+  std::unordered_multimap<std::uint32_t, std::size_t> at;  // current id -> entries of `into`
+  at.reserve(into.size() + ren.vertices.size());
+  for (std::size_t i = 0; i < into.size(); ++i) at.emplace(into[i].second, i);
+  std::vector<std::size_t> moved;
   for (auto [from, to] : ren.vertices) {
     if (std::size_t(from) >= n_before) continue;  // made and moved inside the operation
-    bool chained = false;
-    for (auto& [a, b] : into)
-      if (b == std::uint32_t(from)) b = std::uint32_t(to), chained = true;
-    if (!chained) into.emplace_back(std::uint32_t(from), std::uint32_t(to));
+    const auto [lo, hi] = at.equal_range(std::uint32_t(from));
+    moved.clear();
+    for (auto it = lo; it != hi; ++it) moved.push_back(it->second);
+    at.erase(lo, hi);
+    for (std::size_t i : moved) into[i].second = std::uint32_t(to);
+    if (moved.empty()) {
+      into.emplace_back(std::uint32_t(from), std::uint32_t(to));
+      moved.push_back(into.size() - 1);
+    }
+    for (std::size_t i : moved) at.emplace(std::uint32_t(to), i);
   }
 }
 

@@ -36,6 +36,21 @@ OpenMesh::Vec3d unproject(const Camera& c, double xn, double yn, double zn) {
   return OpenMesh::Vec3d(q[0] / q[3], q[1] / q[3], q[2] / q[3]);
 }
 
+// view_direction and eye_position from the inverse view matrix, so
+// project() inverts it once per point, not twice.
+OpenMesh::Vec3d view_direction_with(const Camera& c, const Eigen::Matrix4d& view_inverse) {
+  // Depth grows away from the eye: along view-space z with the sign of the
+  // clip w (perspective) or clip z (orthographic) it produces.
+  const double s = perspective(c) ? c.projection(3, 2) : c.projection(2, 2);
+  const Eigen::Vector3d f = view_inverse.topLeftCorner<3, 3>() * Eigen::Vector3d(0, 0, s < 0 ? -1.0 : 1.0);
+  return OpenMesh::Vec3d(f[0], f[1], f[2]).normalized();
+}
+
+OpenMesh::Vec3d eye_position_with(const Eigen::Matrix4d& view_inverse) {
+  const Eigen::Vector4d e = view_inverse * Eigen::Vector4d(0, 0, 0, 1);
+  return OpenMesh::Vec3d(e[0] / e[3], e[1] / e[3], e[2] / e[3]);
+}
+
 }  // namespace
 
 Camera make_camera(const std::array<double, 16>& view, const std::array<double, 16>& projection,
@@ -59,19 +74,9 @@ Camera make_camera(const std::array<double, 16>& view, const std::array<double, 
   return c;
 }
 
-OpenMesh::Vec3d view_direction(const Camera& c) {
-  // Depth grows away from the eye: along view-space z with the sign of the
-  // clip w (perspective) or clip z (orthographic) it produces.
-  const double s = perspective(c) ? c.projection(3, 2) : c.projection(2, 2);
-  const Eigen::Vector3d f =
-      c.view.inverse().topLeftCorner<3, 3>() * Eigen::Vector3d(0, 0, s < 0 ? -1.0 : 1.0);
-  return OpenMesh::Vec3d(f[0], f[1], f[2]).normalized();
-}
+OpenMesh::Vec3d view_direction(const Camera& c) { return view_direction_with(c, c.view.inverse()); }
 
-OpenMesh::Vec3d eye_position(const Camera& c) {
-  const Eigen::Vector4d e = c.view.inverse() * Eigen::Vector4d(0, 0, 0, 1);
-  return OpenMesh::Vec3d(e[0] / e[3], e[1] / e[3], e[2] / e[3]);
-}
+OpenMesh::Vec3d eye_position(const Camera& c) { return eye_position_with(c.view.inverse()); }
 
 Ray screen_ray(const Camera& c, double x, double y) {
   if (!std::isfinite(x) || !std::isfinite(y))
@@ -94,7 +99,8 @@ ScreenPoint project(const Camera& c, const OpenMesh::Vec3d& p) {
   ScreenPoint s;
   s.x = (q[0] / q[3] + 1) * 0.5 * c.width;
   s.y = (1 - q[1] / q[3]) * 0.5 * c.height;
-  s.depth = OpenMesh::dot(p - eye_position(c), view_direction(c));
+  const Eigen::Matrix4d view_inverse = c.view.inverse();
+  s.depth = OpenMesh::dot(p - eye_position_with(view_inverse), view_direction_with(c, view_inverse));
   return s;
 }
 
