@@ -1,0 +1,476 @@
+// libpam/sculpt — branch posing gesture (§6 "Branch deformation").
+#include "sculpt/pose_gesture.h"
+
+#include "mesh/errors.h"
+#include "sculpt/pick.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pam {
+namespace {
+
+using Vec = OpenMesh::Vec3d;
+
+// The skeleton's node adjacency as compressed rows (self-loops dropped,
+// repeated arcs kept). O(nodes + arcs).
+struct Adjacency {
+  std::vector<std::uint32_t> start, to;
+  std::span<const std::uint32_t> of(std::uint32_t n) const {
+    return {to.data() + start[n], to.data() + start[n + 1]};
+  }
+};
+
+Adjacency adjacency(const Skeleton& sk) {
+  Adjacency a;
+  a.start.assign(sk.node_count() + 1, 0);
+  for (auto [x, y] : sk.arcs)
+    if (x != y) ++a.start[x + 1], ++a.start[y + 1];
+  for (std::size_t i = 0; i < sk.node_count(); ++i) a.start[i + 1] += a.start[i];
+  a.to.resize(a.start.back());
+  std::vector<std::uint32_t> fill(a.start.begin(), a.start.end() - 1);
+  for (auto [x, y] : sk.arcs)
+    if (x != y) a.to[fill[x]++] = y, a.to[fill[y]++] = x;
+  return a;
+}
+
+// Breadth-first from `seeds` over nodes with allowed[n] (seeds included
+// whatever their flag); returns hop distance (-1 unreached). O(nodes + arcs).
+std::vector<std::int32_t> hops(const Adjacency& adj, std::span<const std::uint32_t> seeds,
+                               const std::vector<std::uint8_t>& allowed) {
+  std::vector<std::int32_t> d(adj.start.size() - 1, -1);
+  std::vector<std::uint32_t> queue;
+  for (std::uint32_t s : seeds)
+    if (d[s] < 0) d[s] = 0, queue.push_back(s);
+  for (std::size_t i = 0; i < queue.size(); ++i)
+    for (std::uint32_t m : adj.of(queue[i]))
+      if (allowed[m] && d[m] < 0) d[m] = d[queue[i]] + 1, queue.push_back(m);
+  return d;
+}
+
+// Barycentres of every skeleton node. O(V).
+std::vector<Vec> barycentres(const Mesh& mesh, const Skeleton& sk) {
+  std::vector<Vec> c(sk.node_count(), Vec(0, 0, 0));
+  const PolyMesh& m = mesh.poly();
+  for (std::size_t v = 0; v < m.n_vertices(); ++v) c[sk.vertex_node[v]] += m.point(VH(int(v)));
+  for (std::size_t n = 0; n < c.size(); ++n)
+    if (sk.node_vertex_count[n]) c[n] /= double(sk.node_vertex_count[n]);
+  return c;
+}
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
+
+Eigen::Vector3d ev(const Vec& p) { return {p[0], p[1], p[2]}; }
+Vec ov(const Eigen::Vector3d& p) { return Vec(p[0], p[1], p[2]); }
+
+std::uint32_t checked_vertex(const Mesh& mesh, std::uint32_t v, const char* what) {
+  if (v >= mesh.n_vertices())
+    throw OutOfRangeError(std::string(what) + " vertex " + std::to_string(v) + " is out of range (" +
+                          std::to_string(mesh.n_vertices()) + " vertices)");
+  return v;
+}
+
+std::uint32_t checked_node(const Mesh& mesh, std::uint32_t v, const char* what) {
+  const Skeleton& sk = mesh.structure().skeleton;
+  const std::uint32_t n = sk.vertex_node[checked_vertex(mesh, v, what)];
+  if (sk.node_kind[n] == NodeKind::Pole)
+    throw std::invalid_argument(std::string(what) + " vertex " + std::to_string(v) +
+                                " is a pole; place the " + what + " on a rib loop");
+  return n;
+}
+
+}  // namespace
+
+void PoseGesture::begin(Mesh& mesh, std::uint32_t pin, std::uint32_t pivot, const PoseOptions& options) {
+  if (active()) throw std::logic_error("a pose gesture is already active; end or cancel it first");
+  const std::uint32_t p = checked_node(mesh, pin, "pin");
+  const std::uint32_t q = checked_node(mesh, pivot, "pivot");
+  if (p == q)
+    throw std::invalid_argument("pin vertex " + std::to_string(pin) + " and pivot vertex " + std::to_string(pivot) +
+                                " lie on one rib loop; they must segment the model");
+  begin_nodes(mesh, p, q, options);
+}
+
+void PoseGesture::begin(Mesh& mesh, std::uint32_t pivot, const PoseOptions& options) {
+  if (active()) throw std::logic_error("a pose gesture is already active; end or cancel it first");
+  if (!(std::isfinite(options.inferred_pin_radii) && options.inferred_pin_radii > 0))
+    throw std::invalid_argument("inferred_pin_radii must be positive");
+  const std::uint32_t q = checked_node(mesh, pivot, "pivot");
+  const Skeleton& sk = mesh.structure().skeleton;
+  const Adjacency adj = adjacency(sk);
+  // The bigger side: the neighbour whose component (without q) holds the
+  // most vertices.
+  std::vector<std::uint8_t> allowed(sk.node_count(), 1);
+  allowed[q] = 0;
+  std::int64_t best_size = -1;
+  std::uint32_t first = q;
+  for (std::uint32_t nb : adj.of(q)) {
+    const std::uint32_t seed[1] = {nb};
+    const std::vector<std::int32_t> d = hops(adj, seed, allowed);
+    std::int64_t size = 0;
+    for (std::size_t n = 0; n < d.size(); ++n)
+      if (d[n] >= 0) size += sk.node_vertex_count[n];
+    if (size > best_size) best_size = size, first = nb;
+  }
+  if (first == q || sk.node_kind[first] != NodeKind::Loop)
+    throw std::domain_error("pivot vertex " + std::to_string(pivot) +
+                            " has no rib loop beside it on the body's side to place the pin on");
+  // Walk rib loops until the skeletal distance reaches the target.
+  const std::vector<Vec> c = barycentres(mesh, sk);
+  double radius = 0;
+  const PolyMesh& m = mesh.poly();
+  for (std::size_t v = 0; v < m.n_vertices(); ++v)
+    if (sk.vertex_node[v] == q) radius += (m.point(VH(int(v))) - c[q]).norm();
+  radius /= double(std::max<std::uint32_t>(1, sk.node_vertex_count[q]));
+  const double target = options.inferred_pin_radii * radius;
+  std::uint32_t prev = q, cur = first;
+  double dist = (c[cur] - c[q]).norm();
+  while (dist < target) {
+    const auto nbs = adj.of(cur);
+    if (nbs.size() != 2) break;
+    const std::uint32_t next = nbs[0] == prev ? nbs[1] : nbs[0];
+    if (sk.node_kind[next] != NodeKind::Loop || next == q) break;
+    dist += (c[next] - c[cur]).norm();
+    prev = cur, cur = next;
+  }
+  begin_nodes(mesh, cur, q, options);
+}
+
+void PoseGesture::begin_nodes(Mesh& mesh, std::uint32_t p, std::uint32_t q, const PoseOptions& options) {
+  const Skeleton& sk = mesh.structure().skeleton;
+  const std::size_t nodes = sk.node_count();
+  const Adjacency adj = adjacency(sk);
+  // C: the pivot's side of the pin's node.
+  std::vector<std::uint8_t> allowed(nodes, 1);
+  allowed[p] = 0;
+  const std::uint32_t qs[1] = {q};
+  const std::vector<std::int32_t> from_q = hops(adj, qs, allowed);
+  bool separates = false;
+  for (std::uint32_t nb : adj.of(p)) separates = separates || from_q[nb] < 0;
+  if (!separates)
+    throw std::domain_error("the rib loop of the pin does not separate the model (the skeleton has a cycle through "
+                            "it), so it cannot bound the deformation");
+  // T: nodes of C reached from the pin's neighbours without passing the pivot.
+  std::vector<std::uint8_t> in_c(nodes, 0);
+  for (std::size_t n = 0; n < nodes; ++n) in_c[n] = from_q[n] >= 0;
+  std::vector<std::uint8_t> t_allowed = in_c;
+  t_allowed[q] = 0;
+  std::vector<std::uint32_t> seeds;
+  for (std::uint32_t nb : adj.of(p))
+    if (in_c[nb] && nb != q) seeds.push_back(nb);
+  const std::vector<std::int32_t> from_p_nbs = hops(adj, seeds, t_allowed);
+  std::vector<std::uint8_t> in_t(nodes, 0);
+  for (std::size_t n = 0; n < nodes; ++n) in_t[n] = from_p_nbs[n] >= 0;
+
+  // The chain pin → pivot: fewest arcs through T.
+  std::vector<std::uint8_t> chain_allowed = in_t;
+  chain_allowed[q] = 1;
+  const std::uint32_t ps[1] = {p};
+  const std::vector<std::int32_t> from_p = hops(adj, ps, chain_allowed);
+  if (from_p[q] < 0) throw std::logic_error("PoseGesture: the pivot is not reachable from the pin");
+  std::vector<std::uint32_t> chain{q};
+  while (chain.back() != p) {
+    const std::uint32_t cur = chain.back();
+    std::uint32_t step = cur;
+    for (std::uint32_t nb : adj.of(cur))
+      if ((nb == p || in_t[nb]) && from_p[nb] == from_p[cur] - 1) {
+        step = nb;
+        break;
+      }
+    chain.push_back(step);
+  }
+  std::reverse(chain.begin(), chain.end());
+
+  const std::vector<Vec> bary = barycentres(mesh, sk);
+  std::vector<double> chain_w(chain.size(), 0);
+  {
+    std::vector<double> s(chain.size(), 0);
+    for (std::size_t i = 1; i < chain.size(); ++i) s[i] = s[i - 1] + (bary[chain[i]] - bary[chain[i - 1]]).norm();
+    const double total = s.back();
+    for (std::size_t i = 0; i < chain.size(); ++i)
+      chain_w[i] = total > 0 ? smoothstep(s[i] / total) : double(i + 1 == chain.size());
+    chain_w.front() = 0, chain_w.back() = 1;
+  }
+
+  // Slots: 0 = beyond; chain interior nodes; then the other transition nodes.
+  std::vector<std::int32_t> node_slot(nodes, -1);
+  for (std::size_t n = 0; n < nodes; ++n)
+    if (in_c[n] && !in_t[n]) node_slot[n] = 0;
+  std::vector<double> slot_w{1};
+  std::vector<Vec> slot_b{bary[q]};
+  std::vector<std::int32_t> slot_prev{-2}, slot_next{-2};
+  std::vector<std::uint8_t> slot_rot{0};
+  for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
+    node_slot[chain[i]] = std::int32_t(slot_w.size());
+    slot_w.push_back(chain_w[i]);
+    slot_b.push_back(bary[chain[i]]);
+    slot_rot.push_back(options.rotate_ribs && sk.node_kind[chain[i]] == NodeKind::Loop);
+  }
+  for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
+    slot_prev.push_back(i == 1 ? -1 : node_slot[chain[i - 1]]);
+    slot_next.push_back(node_slot[chain[i + 1]]);  // the pivot's is slot 0
+  }
+  // Side nodes of T hang from the chain node they are fewest arcs from;
+  // T nodes no chain node reaches (a second arm of a junction pin) blend
+  // by their hop distances to pin and pivot.
+  {
+    std::vector<std::uint32_t> interior(chain.begin() + 1, chain.end() - 1);
+    std::vector<std::int32_t> owner(nodes, -1);
+    std::vector<std::uint32_t> queue;
+    for (std::uint32_t n : interior) owner[n] = node_slot[n], queue.push_back(n);
+    for (std::size_t i = 0; i < queue.size(); ++i)
+      for (std::uint32_t m : adj.of(queue[i]))
+        if (in_t[m] && owner[m] < 0) owner[m] = owner[queue[i]], queue.push_back(m);
+    std::vector<std::int32_t> to_q;
+    for (std::size_t n = 0; n < nodes; ++n) {
+      if (!in_t[n] || node_slot[n] >= 0) continue;
+      double w;
+      if (owner[n] >= 0) {
+        w = slot_w[std::size_t(owner[n])];
+      } else {
+        if (to_q.empty()) {
+          std::vector<std::uint8_t> a = in_t;
+          a[q] = 1;
+          to_q = hops(adj, qs, a);
+        }
+        const double hp = from_p[n] >= 0 ? from_p[n] : 1, hq = to_q[n] >= 0 ? to_q[n] : 1;
+        w = smoothstep(hp / (hp + hq));
+      }
+      node_slot[n] = std::int32_t(slot_w.size());
+      slot_w.push_back(w);
+      slot_b.push_back(bary[n]);
+      slot_prev.push_back(-2), slot_next.push_back(-2), slot_rot.push_back(0);
+    }
+  }
+
+  // One pass over the vertices: group the affected by slot.
+  const std::size_t slots = slot_w.size();
+  std::vector<std::uint32_t> start(slots + 1, 0);
+  const std::size_t nv = mesh.n_vertices();
+  for (std::size_t v = 0; v < nv; ++v) {
+    const std::int32_t s = node_slot[sk.vertex_node[v]];
+    if (s >= 0) ++start[std::size_t(s) + 1];
+  }
+  for (std::size_t s = 0; s < slots; ++s) start[s + 1] += start[s];
+  std::vector<std::uint32_t> ids(start.back());
+  std::vector<Vec> pos(start.back());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    const PolyMesh& m = mesh.poly();
+    for (std::size_t v = 0; v < nv; ++v) {
+      const std::int32_t s = node_slot[sk.vertex_node[v]];
+      if (s < 0) continue;
+      const std::uint32_t k = fill[std::size_t(s)]++;
+      ids[k] = std::uint32_t(v);
+      pos[k] = m.point(VH(int(v)));
+    }
+  }
+
+  // Commit the state (nothing above changed the mesh).
+  options_ = options;
+  pin_node_ = p, pivot_node_ = q;
+  centre_ = bary[q];
+  pin_barycentre_ = bary[p];
+  ids_ = std::move(ids);
+  begin_pos_ = std::move(pos);
+  slot_begin_ = std::move(start);
+  slot_weight_ = std::move(slot_w);
+  slot_barycentre_ = std::move(slot_b);
+  slot_prev_ = std::move(slot_prev);
+  slot_next_ = std::move(slot_next);
+  slot_rotate_ = std::move(slot_rot);
+  slot_linear_.assign(slots, Eigen::Matrix3d::Identity());
+  slot_translation_.assign(slots, Vec(0, 0, 0));
+  chain_ = std::move(chain);
+  chain_weight_ = std::move(chain_w);
+  written_stamp_ = stamp_;
+  topology_revision_ = mesh.topology_revision();
+  mesh_ = &mesh;
+}
+
+void PoseGesture::update(const Eigen::Matrix4d& transform) {
+  if (!active()) throw std::logic_error("PoseGesture::update without begin");
+  if (mesh_->topology_revision() != topology_revision_)
+    throw std::logic_error("the mesh's connectivity changed during the pose gesture");
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      if (!std::isfinite(transform(r, c)))
+        throw NonFiniteError("pose transform entry (" + std::to_string(r) + ", " + std::to_string(c) +
+                             ") is not finite");
+  if (transform(3, 0) != 0 || transform(3, 1) != 0 || transform(3, 2) != 0 || transform(3, 3) != 1)
+    throw std::invalid_argument("pose transform is not affine: its last row must be 0 0 0 1");
+  const Eigen::Matrix3d L = transform.topLeftCorner<3, 3>();
+  if (!(L.determinant() > 0))
+    throw std::invalid_argument("pose transform's linear part must have a positive determinant (no reflection "
+                                "or collapse)");
+  const Eigen::Vector3d t = transform.topRightCorner<3, 1>();
+  // Polar decomposition L = R S.
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(L, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+  const Eigen::Matrix3d S = svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
+  const Eigen::AngleAxisd aa(R);
+  const std::size_t slots = slot_weight_.size();
+  slot_linear_[0] = L;
+  slot_translation_[0] = ov(t);
+  for (std::size_t s = 1; s < slots; ++s) {
+    const double w = slot_weight_[s];
+    slot_linear_[s] = Eigen::AngleAxisd(w * aa.angle(), aa.axis()).toRotationMatrix() *
+                      ((1 - w) * Eigen::Matrix3d::Identity() + w * S);
+    slot_translation_[s] = ov(w * t);
+  }
+  PolyMesh& m = mesh_->poly();
+  const Eigen::Vector3d c = ev(centre_);
+  for (std::size_t s = 0; s < slots; ++s) {
+    const Eigen::Matrix3d& A = slot_linear_[s];
+    const Eigen::Vector3d ts = c + ev(slot_translation_[s]);
+    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k)
+      m.point(VH(int(ids_[k]))) = ov(A * (ev(begin_pos_[k]) - c) + ts);
+  }
+  // Rib rotation (§6): turn each chain loop about its barycentre so its
+  // best-fit plane is perpendicular to the line joining its neighbours'
+  // barycentres. A slot's barycentre is its affine image (rotating a loop
+  // about its barycentre keeps it), so the order does not matter.
+  auto current_barycentre = [&](std::int32_t s) -> Eigen::Vector3d {
+    if (s < 0) return ev(pin_barycentre_);
+    return slot_linear_[std::size_t(s)] * (ev(slot_barycentre_[std::size_t(s)]) - c) + c +
+           ev(slot_translation_[std::size_t(s)]);
+  };
+  for (std::size_t s = 1; s < slots; ++s) {
+    if (!slot_rotate_[s] || slot_begin_[s + 1] - slot_begin_[s] < 3) continue;
+    Eigen::Vector3d tangent = current_barycentre(slot_next_[s]) - current_barycentre(slot_prev_[s]);
+    const double len = tangent.norm();
+    if (!(len > 0)) continue;
+    tangent /= len;
+    const Eigen::Vector3d b = current_barycentre(std::int32_t(s));
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k) {
+      const Eigen::Vector3d d = ev(m.point(VH(int(ids_[k])))) - b;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    Eigen::Vector3d normal = es.eigenvectors().col(0);
+    if (normal.dot(tangent) < 0) normal = -normal;
+    const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(normal, tangent).toRotationMatrix();
+    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k) {
+      Vec& p = m.point(VH(int(ids_[k])));
+      p = ov(turn * (ev(p) - b) + b);
+    }
+  }
+  mesh_->positions_changed();
+  written_stamp_ = ++stamp_;
+}
+
+void PoseGesture::write_begin_positions() {
+  PolyMesh& m = mesh_->poly();
+  for (std::size_t k = 0; k < ids_.size(); ++k) m.point(VH(int(ids_[k]))) = begin_pos_[k];
+  mesh_->positions_changed();
+}
+
+void PoseGesture::end(Journal& journal) {
+  if (!active()) throw std::logic_error("PoseGesture::end without begin");
+  // MoveStep captures the current positions: put the begin positions back,
+  // record, then write the final ones again.
+  PolyMesh& m = mesh_->poly();
+  std::vector<Vec> final_pos(ids_.size());
+  for (std::size_t k = 0; k < ids_.size(); ++k) final_pos[k] = m.point(VH(int(ids_[k])));
+  write_begin_positions();
+  auto write_final = [&] {
+    for (std::size_t k = 0; k < ids_.size(); ++k) m.point(VH(int(ids_[k]))) = final_pos[k];
+    mesh_->positions_changed();
+  };
+  try {
+    journal.record_move(*mesh_, "pose", ids_);
+  } catch (...) {
+    write_final();
+    throw;
+  }
+  write_final();
+  mesh_ = nullptr;
+}
+
+void PoseGesture::cancel() {
+  if (!active()) return;
+  write_begin_positions();
+  written_stamp_ = ++stamp_;
+  mesh_ = nullptr;
+}
+
+std::span<const std::uint32_t> PoseGesture::changed_since(std::uint64_t stamp) const {
+  if (stamp < written_stamp_) return ids_;
+  return {};
+}
+
+double PoseGesture::vertex_weight(std::uint32_t v) const {
+  for (std::size_t k = 0; k < ids_.size(); ++k)
+    if (ids_[k] == v) {
+      const auto it = std::upper_bound(slot_begin_.begin(), slot_begin_.end(), std::uint32_t(k));
+      return slot_weight_[std::size_t(it - slot_begin_.begin()) - 1];
+    }
+  return 0;
+}
+
+// --- touch form --------------------------------------------------------------
+
+void PoseTouchGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camera, std::optional<TouchSample> pin,
+                             TouchSample pivot, TouchSample a0, TouchSample b0, const PoseOptions& options) {
+  if (pose_.active()) throw std::logic_error("a pose gesture is already active; end or cancel it first");
+  // The camera's own check (finite, positive viewport, invertible matrices).
+  std::array<double, 16> view{}, projection{};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) view[std::size_t(4 * r + c)] = camera.view(r, c),
+                                projection[std::size_t(4 * r + c)] = camera.projection(r, c);
+  const Camera checked = make_camera(view, projection, camera.width, camera.height);
+  std::vector<TouchSample> samples{pivot, a0, b0};
+  if (pin) samples.push_back(*pin);
+  for (TouchSample& s : samples) s.t = 0;  // times are not used here
+  check_samples(samples, samples.size(), "pose touches");
+  if (std::hypot(b0.x - a0.x, b0.y - a0.y) < 1)
+    throw std::invalid_argument("the two fingers of the pose gesture must be at least a pixel apart");
+  index.sync(mesh);
+  auto pick = [&](const TouchSample& s, const char* what) {
+    const auto v = pick_vertex(mesh, index, checked, s.x, s.y, options.pick_pixels);
+    if (!v)
+      throw std::domain_error(std::string("no visible vertex under the ") + what + " touch (" + std::to_string(s.x) +
+                              ", " + std::to_string(s.y) + ")");
+    return v->vertex;
+  };
+  const std::uint32_t pivot_v = pick(pivot, "pivot");
+  if (pin) {
+    const std::uint32_t pin_v = pick(*pin, "pin");
+    pose_.begin(mesh, pin_v, pivot_v, options);
+  } else {
+    pose_.begin(mesh, pivot_v, options);
+  }
+  camera_ = checked;
+  a0_ = a0, b0_ = b0;
+}
+
+Eigen::Matrix4d PoseTouchGesture::transform_for(TouchSample a, TouchSample b) const {
+  if (!pose_.active()) throw std::logic_error("PoseTouchGesture without begin");
+  if (!(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(b.x) && std::isfinite(b.y)))
+    throw NonFiniteError("a pose touch sample is not finite");
+  const double dx0 = b0_.x - a0_.x, dy0 = b0_.y - a0_.y, dx = b.x - a.x, dy = b.y - a.y;
+  const double len = std::hypot(dx, dy);
+  if (!(len > 0)) throw std::invalid_argument("the two fingers of the pose gesture are on one point");
+  // Screen y points down, so a growing atan2 is a clockwise twist on
+  // screen: a turn by that angle about the view direction (into the scene).
+  const double angle = std::atan2(dy, dx) - std::atan2(dy0, dx0);
+  const double scale = len / std::hypot(dx0, dy0);
+  const Vec c = pose_.centre();
+  const Vec pan = on_view_plane(camera_, 0.5 * (a.x + b.x), 0.5 * (a.y + b.y), c) -
+                  on_view_plane(camera_, 0.5 * (a0_.x + b0_.x), 0.5 * (a0_.y + b0_.y), c);
+  const Vec axis = view_direction(camera_);
+  Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+  M.topLeftCorner<3, 3>() = scale * Eigen::AngleAxisd(angle, ev(axis)).toRotationMatrix();
+  M.topRightCorner<3, 1>() = ev(pan);
+  return M;
+}
+
+void PoseTouchGesture::update(TouchSample a, TouchSample b) { pose_.update(transform_for(a, b)); }
+
+}  // namespace pam
