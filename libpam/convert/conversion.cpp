@@ -2,6 +2,7 @@
 #include "convert/conversion.h"
 
 #include "convert/outward_orientation.h"
+#include "convert/triangle_diagnosis.h"
 #include "convert/unused_vertices.h"
 
 #include <chrono>
@@ -89,7 +90,15 @@ Conversion run_conversion(const TriangleMesh& t, const FieldChoice& field,
   // The input as the conversion takes it: vertices no face uses dropped,
   // then checked (every problem at once), then each part facing outward.
   CompactedTriangles compact = drop_unused_vertices(t);
-  TriangleTopology topo = analyse_triangles(compact.mesh, &ticker);
+  TriangleTopology topo;
+  try {
+    topo = analyse_triangles(compact.mesh, &ticker);
+  } catch (const ConvertError& e) {
+    // The message again from the caller's mesh, so its ids are the caller's
+    // and the unused vertices are listed with the rest.
+    if (compact.dropped == 0 || e.kind == ConvertErrorKind::Cancelled) throw;
+    throw ConvertError(e.kind, diagnose_triangles(t).message() + " (the conversion drops unused vertices)", e.rule);
+  }
   Conversion c;
   if (o.strict_orientation) {
     const std::vector<double> volume = part_signed_volumes(compact.mesh, topo);

@@ -1068,6 +1068,8 @@ void test_convert_input_types(void) {
     CHECK_REJECTS(pam_convert_run(&m, NULL, t.positions, t.vertex_count, rest, nt, &o), m, PAM_ERR_INVALID_MESH,
                   "1 duplicate face");
     CHECK_REJECTS(pam_convert_run(&m, NULL, t.positions, t.vertex_count, rest, nt, &o), m, PAM_ERR_INVALID_MESH,
-                  "the triangle mesh has 3 problems");
+                  "the triangle mesh has 4 problems");
+    CHECK_REJECTS(pam_convert_run(&m, NULL, t.positions, t.vertex_count, rest, nt, &o), m, PAM_ERR_INVALID_MESH,
+                  "2 unused vertices");
     tri_free(&t);
 }

@@ -124,8 +124,10 @@ TEST(TriangleDiagnosis, EveryProblemClassIsCountedInOneMessage) {
     EXPECT_EQ(e.rule, Rule::OpenBoundary);
     for (const char* word : {"open edges", "duplicate face", "non-manifold"})
       EXPECT_TRUE(has(e.what(), word)) << word << " missing from: " << e.what();
-    // Unused vertices are dropped by the conversion, so they are no problem of it.
-    EXPECT_FALSE(has(e.what(), "unused")) << e.what();
+    // Unused vertices are dropped by the conversion, and the message says so.
+    EXPECT_TRUE(has(e.what(), "2 unused vertices (in no face; the first is vertex " + std::to_string(nv)))
+        << e.what();
+    EXPECT_TRUE(has(e.what(), "the conversion drops unused vertices")) << e.what();
   }
   EXPECT_TRUE(diagnose_triangles(t).ok());
   EXPECT_EQ(diagnose_triangles(t).message(), "");
