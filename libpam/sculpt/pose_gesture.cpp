@@ -275,7 +275,7 @@ void PoseGesture::begin_nodes(Mesh& mesh, std::uint32_t p, std::uint32_t q, cons
   options_ = options;
   pin_node_ = p, pivot_node_ = q;
   centre_ = bary[q];
-  pin_barycentre_ = bary[p];
+  pin_centre_ = ev(bary[p]);
   ids_ = std::move(ids);
   begin_pos_ = std::move(pos);
   slot_begin_ = std::move(start);
@@ -285,7 +285,21 @@ void PoseGesture::begin_nodes(Mesh& mesh, std::uint32_t p, std::uint32_t q, cons
   slot_next_ = std::move(slot_next);
   slot_rotate_ = std::move(slot_rot);
   slot_linear_.assign(slots, Eigen::Matrix3d::Identity());
-  slot_translation_.assign(slots, Vec(0, 0, 0));
+  slot_offset_.assign(slots, Eigen::Vector3d::Zero());
+  slot_centre_.assign(slots, Eigen::Vector3d::Zero());
+  // Covariance of each turned loop about its barycentre, at begin.
+  slot_cov_.assign(slots, Eigen::Matrix3d::Zero());
+  for (std::size_t s = 1; s < slots; ++s) {
+    if (!slot_rotate_[s]) continue;
+    if (slot_begin_[s + 1] - slot_begin_[s] < 3) {
+      slot_rotate_[s] = 0;
+      continue;
+    }
+    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k) {
+      const Eigen::Vector3d d = ev(begin_pos_[k] - slot_barycentre_[s]);
+      slot_cov_[s] += d * d.transpose();
+    }
+  }
   chain_ = std::move(chain);
   chain_weight_ = std::move(chain_w);
   written_stamp_ = stamp_;
@@ -315,51 +329,53 @@ void PoseGesture::update(const Eigen::Matrix4d& transform) {
   const Eigen::Matrix3d S = svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
   const Eigen::AngleAxisd aa(R);
   const std::size_t slots = slot_weight_.size();
-  slot_linear_[0] = L;
-  slot_translation_[0] = ov(t);
-  for (std::size_t s = 1; s < slots; ++s) {
-    const double w = slot_weight_[s];
-    slot_linear_[s] = Eigen::AngleAxisd(w * aa.angle(), aa.axis()).toRotationMatrix() *
-                      ((1 - w) * Eigen::Matrix3d::Identity() + w * S);
-    slot_translation_[s] = ov(w * t);
-  }
-  PolyMesh& m = mesh_->poly();
   const Eigen::Vector3d c = ev(centre_);
+  // Each slot's map p' = A (p0 - c) + offset, and its barycentre's image.
   for (std::size_t s = 0; s < slots; ++s) {
-    const Eigen::Matrix3d& A = slot_linear_[s];
-    const Eigen::Vector3d ts = c + ev(slot_translation_[s]);
-    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k)
-      m.point(VH(int(ids_[k]))) = ov(A * (ev(begin_pos_[k]) - c) + ts);
+    const double w = slot_weight_[s];
+    Eigen::Matrix3d& A = slot_linear_[s];
+    if (s == 0)
+      A = L;
+    else
+      A = Eigen::AngleAxisd(w * aa.angle(), aa.axis()).toRotationMatrix() *
+          ((1 - w) * Eigen::Matrix3d::Identity() + w * S);
+    slot_offset_[s] = c + (s == 0 ? 1.0 : w) * t;
+    slot_centre_[s] = A * (ev(slot_barycentre_[s]) - c) + slot_offset_[s];
   }
   // Rib rotation (§6): turn each chain loop about its barycentre so its
   // best-fit plane is perpendicular to the line joining its neighbours'
-  // barycentres. A slot's barycentre is its affine image (rotating a loop
-  // about its barycentre keeps it), so the order does not matter.
-  auto current_barycentre = [&](std::int32_t s) -> Eigen::Vector3d {
-    if (s < 0) return ev(pin_barycentre_);
-    return slot_linear_[std::size_t(s)] * (ev(slot_barycentre_[std::size_t(s)]) - c) + c +
-           ev(slot_translation_[std::size_t(s)]);
+  // barycentres. A loop's vertices share one affine map A, so its
+  // covariance is A C0 A^T (C0 captured at begin) and the turn folds into
+  // the map: no pass over the vertices. Turning about the barycentre keeps
+  // it, so the order of the loops does not matter.
+  auto centre_of = [&](std::int32_t s) -> const Eigen::Vector3d& {
+    return s < 0 ? pin_centre_ : slot_centre_[std::size_t(s)];
   };
   for (std::size_t s = 1; s < slots; ++s) {
-    if (!slot_rotate_[s] || slot_begin_[s + 1] - slot_begin_[s] < 3) continue;
-    Eigen::Vector3d tangent = current_barycentre(slot_next_[s]) - current_barycentre(slot_prev_[s]);
+    if (!slot_rotate_[s]) continue;
+    Eigen::Vector3d tangent = centre_of(slot_next_[s]) - centre_of(slot_prev_[s]);
     const double len = tangent.norm();
     if (!(len > 0)) continue;
     tangent /= len;
-    const Eigen::Vector3d b = current_barycentre(std::int32_t(s));
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k) {
-      const Eigen::Vector3d d = ev(m.point(VH(int(ids_[k])))) - b;
-      cov += d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    Eigen::Matrix3d& A = slot_linear_[s];
+    const Eigen::Matrix3d cov = A * slot_cov_[s] * A.transpose();
+    // The closed-form 3x3 solver: a loop's covariance has its smallest
+    // eigenvalue well apart from the other two (a loop is nearly planar).
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov);
     Eigen::Vector3d normal = es.eigenvectors().col(0);
     if (normal.dot(tangent) < 0) normal = -normal;
     const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(normal, tangent).toRotationMatrix();
-    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k) {
-      Vec& p = m.point(VH(int(ids_[k])));
-      p = ov(turn * (ev(p) - b) + b);
-    }
+    const Eigen::Vector3d& b = slot_centre_[s];
+    A = turn * A;
+    slot_offset_[s] = turn * (slot_offset_[s] - b) + b;
+  }
+  PolyMesh& m = mesh_->poly();
+  for (std::size_t s = 0; s < slots; ++s) {
+    const Eigen::Matrix3d& A = slot_linear_[s];
+    const Eigen::Vector3d& o = slot_offset_[s];
+    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k)
+      m.point(VH(int(ids_[k]))) = ov(A * (ev(begin_pos_[k]) - c) + o);
   }
   mesh_->positions_changed();
   written_stamp_ = ++stamp_;

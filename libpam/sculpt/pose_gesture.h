@@ -71,7 +71,10 @@ class PoseGesture {
   // Per frame: positions p' = c + L (p0 − c) + t for the beyond region, and
   // for a transition node of weight w the blended map (rotation part of L
   // scaled in angle by w, stretch part (1−w) I + w S, translation w t; L =
-  // R S its polar decomposition), then the rib rotation. `transform` is a
+  // R S its polar decomposition), then the rib rotation (a loop's vertices
+  // share one affine map, so its best-fit plane comes from its begin
+  // covariance and the turn folds into that map: O(chain loops), no extra
+  // pass over the vertices). `transform` is a
   // row-major 4x4 affine matrix [L t; 0 0 0 1] in coordinates centred at c.
   // Throws NonFiniteError (non-finite entry), std::invalid_argument (last
   // row not 0 0 0 1, det L <= 0), std::logic_error (no gesture, or the mesh's
@@ -133,11 +136,12 @@ class PoseGesture {
   std::vector<std::int32_t> slot_prev_, slot_next_;  // chain neighbours' slots (-1 pin, -2 none); rib rotation if >= -1
   std::vector<std::uint8_t> slot_rotate_;
   // Per-update scratch (sized at begin).
+  std::vector<Eigen::Matrix3d> slot_cov_;  // turned loops' covariance at begin
   std::vector<Eigen::Matrix3d> slot_linear_;
-  std::vector<OpenMesh::Vec3d> slot_translation_;
+  std::vector<Eigen::Vector3d> slot_offset_, slot_centre_;
   std::vector<std::uint32_t> chain_;
   std::vector<double> chain_weight_;
-  OpenMesh::Vec3d pin_barycentre_{0, 0, 0};
+  Eigen::Vector3d pin_centre_ = Eigen::Vector3d::Zero();
   std::uint64_t stamp_ = 0, written_stamp_ = 0;
 };
 

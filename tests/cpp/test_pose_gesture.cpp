@@ -407,3 +407,45 @@ TEST(PoseGesture, TouchFormRefusesBadCamerasAndTouches) {
   EXPECT_TRUE(kernel_of(m) == pristine);
   g.cancel();
 }
+
+TEST(PoseGesture, PosesALegOfAConvertedCreature) {
+  // A PAM from the conversion (§4), never built by hand: pivot three loops
+  // from a foot's pole, pin inferred.
+  Mesh m = pam::test::converted_creature();
+  const Skeleton& sk = m.structure().skeleton;
+  std::vector<std::vector<std::uint32_t>> adj(sk.node_count());
+  for (auto [a, b] : sk.arcs)
+    if (a != b) adj[a].push_back(b), adj[b].push_back(a);
+  std::uint32_t pole = 0;
+  for (std::uint32_t n = 0; n < sk.node_count(); ++n)
+    if (sk.node_kind[n] == NodeKind::Pole) pole = n;
+  std::uint32_t prev = pole, cur = adj[pole][0];
+  for (int i = 0; i < 3 && adj[cur].size() == 2; ++i) {
+    const std::uint32_t next = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
+    prev = cur, cur = next;
+  }
+  ASSERT_EQ(sk.node_kind[cur], NodeKind::Loop);
+  const std::uint32_t pivot = node_vertices(m, cur)[0].idx();
+  const auto before = kernel_of(m);
+  Journal j;
+  PoseGesture g;
+  g.begin(m, pivot);
+  EXPECT_GE(g.chain().size(), 3u);
+  const std::set<std::uint32_t> affected(g.affected().begin(), g.affected().end());
+  EXPECT_LT(affected.size(), m.n_vertices() / 2);  // the leg, not the body
+  Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+  M.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 1, 0.3).normalized()).toRotationMatrix();
+  g.update(M);
+  EXPECT_LT(worst_rib_angle(m, g), 1.0);
+  const std::vector<double> after = flat_positions(m);
+  for (std::size_t i = 0; i < m.n_vertices(); ++i) {
+    if (affected.count(std::uint32_t(i))) continue;
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(before.positions[3 * i + k], after[3 * i + k]) << i;
+  }
+  g.end(j);
+  const auto posed = kernel_of(m);
+  ASSERT_TRUE(j.undo(m));
+  EXPECT_TRUE(kernel_of(m) == before);
+  ASSERT_TRUE(j.redo(m));
+  EXPECT_TRUE(kernel_of(m) == posed);
+}
