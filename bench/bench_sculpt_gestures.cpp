@@ -7,7 +7,9 @@
 // Goals (issue #13): a posing update moving ~20k vertices under 1 ms, the
 // segmentation (begin) of 20k under 3 ms, rib rotation over a 15k-vertex
 // transition under 0.3 ms, and no allocation in a steady-state update
-// (counted by the replaced global operator new below).
+// (counted by the replaced global operator new below). Also the sculpt
+// brush (libpam/sculpt/brush_gesture.h) on ~5000 vertices beside §6's
+// "5000 vertices affected by sculpting are determined within 0.02 sec.".
 //
 // Input: ../shared/data/armadillo_29170_odedstein.obj converted (§4,
 // automatic constraints) at the slice count giving about 37.6k vertices;
@@ -24,6 +26,7 @@
 #include "examples/implicit_creature.h"
 #include "io/mesh_files.h"
 #include "journal/journal.h"
+#include "sculpt/brush_gesture.h"
 #include "sculpt/pose_gesture.h"
 
 #include <algorithm>
@@ -265,7 +268,60 @@ int main(int argc, char** argv) {
   std::printf("(the counter is live: one begin makes %zu allocations)\n", begin_allocations);
   std::printf("end (one journal step)                   %8.3f ms\n", 1e3 * median(ends));
   std::printf("(paper's update figure: 1/58 s, the middle of its 56-60 fps; its counts are 20000 and 15000 vertices)\n");
-  const bool ok = upd_on < 1e-3 && seg_s < 3e-3 && rib_s < 0.3e-3 && alloc_on == 0 && alloc_off == 0;
+
+  // Sculpt brush (§6 "Sculpting and Smoothing": "5000 vertices affected by
+  // sculpting are determined within 0.02 sec. Deformations are carried on
+  // at 58-60 fps"): a bump whose reach holds about 5000 vertices, centred
+  // on the vertex nearest the model's centroid direction +x.
+  std::uint32_t centre = 0;
+  {
+    Vec lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+    for (auto v : mesh.poly().vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+    const Vec target((lo[0] + hi[0]) / 2, hi[1] - 0.35 * (hi[1] - lo[1]), hi[2]);
+    double best_d = 1e300;
+    for (auto v : mesh.poly().vertices())
+      if (const double d = (mesh.point(v) - target).sqrnorm(); d < best_d) best_d = d, centre = std::uint32_t(v.idx());
+  }
+  BrushGesture brush;
+  double r_lo = 0, r_hi = 0;
+  {
+    Vec lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+    for (auto v : mesh.poly().vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+    r_hi = (hi - lo).norm();
+  }
+  for (int i = 0; i < 40; ++i) {  // bisect the radius for ~5000 vertices
+    const double r = 0.5 * (r_lo + r_hi);
+    brush.begin(mesh, centre, r);
+    const std::size_t n = brush.affected().size();
+    brush.cancel();
+    (n < 5000 ? r_lo : r_hi) = r;
+  }
+  const double radius = 0.5 * (r_lo + r_hi);
+  std::vector<double> brush_begin, brush_update;
+  std::size_t brush_n = 0, brush_alloc = 0;
+  for (int r = 0; r < runs; ++r) {
+    t0 = clock_type::now();
+    brush.begin(mesh, centre, radius);
+    brush_begin.push_back(seconds_since(t0));
+    brush_n = brush.affected().size();
+    brush.update(0.0);
+    const std::size_t a = g_allocations.load();
+    t0 = clock_type::now();
+    brush.update(0.01 * (1 + r % 7));
+    const double dt = seconds_since(t0);
+    brush_alloc += g_allocations.load() - a;
+    brush_update.push_back(dt);
+    brush.cancel();
+  }
+  std::printf("\nsculpt brush (median of %d)               pamesh       paper (iPad)    paper/pamesh\n", runs);
+  std::printf("affected vertices found (begin), %5zu    %8.3f ms  %8.1f ms      %8.0fx\n", brush_n,
+              1e3 * median(brush_begin), 20.0, 0.02 / median(brush_begin));
+  std::printf("bump update, %5zu vertices               %8.3f ms  %8.1f ms      %8.0fx\n", brush_n,
+              1e3 * median(brush_update), 1e3 / 59, (1.0 / 59) / median(brush_update));
+  std::printf("allocations per brush update             %8.2f\n", double(brush_alloc) / runs);
+
+  const bool ok = upd_on < 1e-3 && seg_s < 3e-3 && rib_s < 0.3e-3 && alloc_on == 0 && alloc_off == 0 &&
+                  brush_alloc == 0;
   std::printf("goals %s\n", ok ? "met" : "NOT met");
   return ok ? 0 : 1;
 }
