@@ -17,9 +17,66 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <cstdint>
 #include <unordered_set>
+#include <vector>
 
 namespace pam {
+namespace {
+
+// A copy of `mesh` without the flagged elements (a whole connected piece:
+// nothing else refers to them), ids compacted in order; `ren` receives every
+// id that changed. O(V + E + F).
+Mesh without_component(const Mesh& mesh, const std::vector<std::uint8_t>& vertex_in,
+                       const std::vector<std::uint8_t>& edge_in, const std::vector<std::uint8_t>& face_in,
+                       Renumbering& ren) {
+  const PolyMesh& m = mesh.poly();
+  std::vector<int> vmap(m.n_vertices(), -1), emap(m.n_edges(), -1);
+  Mesh out;
+  PolyMesh& o = out.poly();
+  o.reserve(m.n_vertices(), m.n_edges(), m.n_faces());
+  for (std::size_t v = 0; v < m.n_vertices(); ++v)
+    if (!vertex_in[v]) {
+      vmap[v] = o.add_vertex(m.point(VH(int(v)))).idx();
+      if (vmap[v] != int(v)) ren.vertices.emplace_back(int(v), vmap[v]);
+    }
+  // Edges in their old order with their labels, then faces (their
+  // half-edge cycles rebuilt), then the vertices' out-half-edges.
+  for (std::size_t e = 0; e < m.n_edges(); ++e) {
+    if (edge_in[e]) continue;
+    const HH h = m.halfedge_handle(EH(int(e)), 0);
+    const HH n = o.new_edge(VH(vmap[std::size_t(m.from_vertex_handle(h).idx())]),
+                            VH(vmap[std::size_t(m.to_vertex_handle(h).idx())]));
+    emap[e] = o.edge_handle(n).idx();
+    out.kinds_data()[emap[e]] = mesh.kind(EH(int(e)));
+    if (emap[e] != int(e)) ren.edges.emplace_back(int(e), emap[e]);
+  }
+  auto mapped = [&](HH h) { return HH(2 * emap[std::size_t(h.idx() >> 1)] + (h.idx() & 1)); };
+  for (std::size_t f = 0; f < m.n_faces(); ++f) {
+    if (face_in[f]) continue;
+    const FH nf = o.new_face();
+    if (nf.idx() != int(f)) ren.faces.emplace_back(int(f), nf.idx());
+    o.set_halfedge_handle(nf, mapped(m.halfedge_handle(FH(int(f)))));
+  }
+  std::vector<int> fmap(m.n_faces(), -1);
+  for (std::size_t f = 0, k = 0; f < m.n_faces(); ++f)
+    if (!face_in[f]) fmap[f] = int(k++);
+  for (std::size_t e = 0; e < m.n_edges(); ++e) {
+    if (edge_in[e]) continue;
+    for (int s = 0; s < 2; ++s) {
+      const HH h = m.halfedge_handle(EH(int(e)), s), n = mapped(h);
+      o.set_next_halfedge_handle(n, mapped(m.next_halfedge_handle(h)));
+      const FH f = m.face_handle(h);
+      o.set_face_handle(n, f.is_valid() ? FH(fmap[std::size_t(f.idx())]) : FH());
+    }
+  }
+  for (std::size_t v = 0; v < m.n_vertices(); ++v)
+    if (!vertex_in[v]) o.set_halfedge_handle(VH(vmap[v]), mapped(m.halfedge_handle(VH(int(v)))));
+  out.topology_changed();
+  return out;
+}
+
+}  // namespace
 
 RemoveFeatureResult remove_feature(Mesh& mesh, Journal* journal, HH rib) {
   PolyMesh& m = mesh.poly();
@@ -74,29 +131,35 @@ RemoveFeatureResult remove_feature(Mesh& mesh, Journal* journal, HH rib) {
   try {
     const InciseResult cut = incise(mesh, &scratch, loop);
     // The removed piece: faces reachable from removed_face without crossing
-    // the new boundaries.
-    std::unordered_set<int> faces{removed_face.idx()}, vertices, edges;
-    std::vector<FH> stack{removed_face};
-    while (!stack.empty()) {
-      const FH f = stack.back();
-      stack.pop_back();
-      for (HH fh : m.fh_range(f)) {
-        vertices.insert(m.to_vertex_handle(fh).idx());
-        edges.insert(m.edge_handle(fh).idx());
+    // the new boundaries (flag vectors, not hash sets: a branch can be most
+    // of the mesh).
+    std::vector<std::uint8_t> face_in(m.n_faces(), 0), vertex_in(m.n_vertices(), 0), edge_in(m.n_edges(), 0);
+    std::vector<int> faces{removed_face.idx()}, vertices, edges;
+    face_in[std::size_t(removed_face.idx())] = 1;
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      for (HH fh : m.fh_range(FH(faces[i]))) {
+        const int v = m.to_vertex_handle(fh).idx(), e = m.edge_handle(fh).idx();
+        if (!vertex_in[std::size_t(v)]) vertex_in[std::size_t(v)] = 1, vertices.push_back(v);
+        if (!edge_in[std::size_t(e)]) edge_in[std::size_t(e)] = 1, edges.push_back(e);
         const FH g = m.opposite_face_handle(fh);
-        if (g.is_valid() && faces.insert(g.idx()).second) stack.push_back(g);
+        if (g.is_valid() && !face_in[std::size_t(g.idx())]) face_in[std::size_t(g.idx())] = 1, faces.push_back(g.idx());
       }
-    }
-    if (faces.count(kept_face.idx()))
+    if (face_in[std::size_t(kept_face.idx())])
       throw std::domain_error("remove_feature: the rib loop does not separate the model, so no "
                               "side can be removed");
-    std::vector<VH> piece_vertices;
-    for (int v : vertices) piece_vertices.emplace_back(v);
-    {
+    if (4 * vertices.size() > m.n_vertices()) {
+      // More than a quarter of the mesh goes: one pass over the whole mesh
+      // (a compacting copy, kept as a snapshot step) is cheaper than moving
+      // every survivor past the end into a freed slot and recording each.
+      Mesh rest = without_component(mesh, vertex_in, edge_in, face_in, result.renumbering);
+      scratch.replace(mesh, std::move(rest), "delete side");
+    } else {
+      std::vector<VH> piece_vertices;
+      piece_vertices.reserve(vertices.size());
+      for (int v : vertices) piece_vertices.emplace_back(v);
       LocalEdit edit(mesh, piece_vertices);
       try {
-        result.renumbering = remove_unlinked(mesh, edit, {vertices.begin(), vertices.end()},
-                                             {edges.begin(), edges.end()}, {faces.begin(), faces.end()});
+        result.renumbering = remove_unlinked(mesh, edit, vertices, edges, faces);
       } catch (...) {
         edit.rollback();
         throw;

@@ -6,9 +6,13 @@
 #include "mesh/errors.h"
 #include "mesh/normals.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <unordered_set>
+#include <utility>
+#include <vector>
 
 namespace pam {
 namespace {
@@ -51,45 +55,69 @@ std::optional<RayHit> pick_surface(const Mesh& mesh, const PickIndex& index, con
 std::optional<VertexPick> pick_vertex(const Mesh& mesh, const PickIndex& index, const Camera& camera,
                                       double x, double y, double max_pixels) {
   const PolyMesh& m = mesh.poly();
-  const auto hit = index.cast(mesh, screen_ray(camera, x, y));
-  std::optional<VertexPick> best;
-  if (hit) {
-    // Greedy descent in screen distance from the hit face's corners.
+  const Ray ray = screen_ray(camera, x, y);
+  // The camera's products once per pick, not per vertex.
+  const Eigen::Matrix4d pv = camera.projection * camera.view;
+  const OpenMesh::Vec3d eye = eye_position(camera), forward = view_direction(camera);
+  const bool persp = camera.projection(3, 2) != 0 || camera.projection(3, 3) == 0;
+  auto pixels = [&](const OpenMesh::Vec3d& p) {
+    const Eigen::Vector4d q = pv * Eigen::Vector4d(p[0], p[1], p[2], 1);
+    if (!(OpenMesh::dot(p - eye, forward) > 0) || !(q[3] != 0)) return std::numeric_limits<double>::infinity();
+    return std::hypot((q[0] / q[3] + 1) * 0.5 * camera.width - x, (1 - q[1] / q[3]) * 0.5 * camera.height - y);
+  };
+  auto facing = [&](VH v) {
+    const OpenMesh::Vec3d to_eye = persp ? eye - m.point(v) : -forward;
+    return OpenMesh::dot(vertex_normal(mesh, v), to_eye) > 0;
+  };
+  std::vector<std::pair<double, VH>> near;
+  if (const auto hit = index.cast(mesh, ray)) {
+    // Usually enough: from the hit face's nearest corner, step to closer
+    // front-facing neighbours on screen (a few steps).
     VH cur;
     double d = std::numeric_limits<double>::infinity();
     for (std::uint32_t c = 0; c < hit->corner_count; ++c) {
       const VH v(int(hit->corners[c]));
-      const double dv = screen_distance(camera, m.point(v), x, y);
-      if (!is_pole(mesh, v) && dv < d) {
-        d = dv;
-        cur = v;
-      }
+      const double dv = pixels(m.point(v));
+      if (dv < d && !is_pole(mesh, v) && facing(v)) d = dv, cur = v;
     }
-    if (!cur.is_valid())  // a fan face whose only non-pole corners... cannot happen; fall back
-      for (std::uint32_t c = 0; c < hit->corner_count; ++c)
-        for (VH w : m.vv_range(VH(int(hit->corners[c]))))
-          if (!is_pole(mesh, w)) {
-            const double dw = screen_distance(camera, m.point(w), x, y);
-            if (dw < d) d = dw, cur = w;
-          }
     for (bool moved = cur.is_valid(); moved;) {
       moved = false;
       for (VH w : m.vv_range(cur)) {
-        if (is_pole(mesh, w)) continue;
-        const double dw = screen_distance(camera, m.point(w), x, y);
-        if (dw < d && OpenMesh::dot(vertex_normal(mesh, w), -view_direction(camera)) > -0.2) {
-          d = dw;
-          cur = w;
-          moved = true;
-        }
+        const double dw = pixels(m.point(w));
+        if (dw < d && !is_pole(mesh, w) && facing(w)) d = dw, cur = w, moved = true;
       }
     }
     if (cur.is_valid() && d <= max_pixels && vertex_visible(mesh, index, camera, cur))
       return VertexPick{std::uint32_t(cur.idx()), d};
+    // Otherwise: the front-facing vertices within the radius connected to the hit face
+    // (a local flood on the surface: O(vertices under the touch)), nearest
+    // first; the first that is not occluded wins.
+    std::vector<VH> stack;
+    std::unordered_set<int> seen;
+    auto visit = [&](VH v, bool seed) {
+      if (!seen.insert(v.idx()).second) return;
+      const double d = pixels(m.point(v));
+      if (d > max_pixels && !seed) return;
+      if (!facing(v)) return;
+      if (d <= max_pixels && !is_pole(mesh, v)) near.emplace_back(d, v);
+      stack.push_back(v);
+    };
+    for (std::uint32_t c = 0; c < hit->corner_count; ++c) visit(VH(int(hit->corners[c])), true);
+    while (!stack.empty() && seen.size() < 4096) {
+      const VH v = stack.back();
+      stack.pop_back();
+      for (VH w : m.vv_range(v)) visit(w, false);
+    }
+    std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [d, v] : near)
+      if (vertex_visible(mesh, index, camera, v)) return VertexPick{std::uint32_t(v.idx()), d};
+    return std::nullopt;
   }
-  // No hit (or the walk ended on a hidden vertex): project every vertex.
+  // The ray misses the model (a touch beside its silhouette): project every
+  // vertex. O(V).
+  std::optional<VertexPick> best;
   for (VH v : m.vertices()) {
-    const double dv = screen_distance(camera, m.point(v), x, y);
+    const double dv = pixels(m.point(v));
     if (dv > max_pixels || (best && dv >= best->pixels) || is_pole(mesh, v)) continue;
     if (!vertex_visible(mesh, index, camera, v)) continue;
     best = VertexPick{std::uint32_t(v.idx()), dv};

@@ -16,9 +16,10 @@ namespace pam {
 bool vertex_visible(const Mesh& mesh, const PickIndex& index, const Camera& camera, VH v, double min_cos = 0);
 
 // The visible non-pole vertex whose projection is closest to (x, y), within
-// `max_pixels`. When the ray through (x, y) hits the mesh the search starts
-// at the hit face and walks to closer neighbours (O(local)); otherwise every
-// vertex is projected (O(V)). None when no visible vertex is that close.
+// `max_pixels`. When the ray through (x, y) hits the mesh the search floods
+// from the hit face over the front-facing vertices within the radius
+// (O(vertices under the touch)); otherwise every vertex is projected (O(V)).
+// None when no visible vertex is that close.
 // Throws NonFiniteError for a non-finite point.
 struct VertexPick {
   std::uint32_t vertex = 0;

@@ -637,3 +637,25 @@ TEST(SculptConverted, ToolsOnAConvertedCreature) {
   }
   EXPECT_TRUE(kernel_of(m) == start);
 }
+
+// Removing more than a quarter of the mesh compacts it in one pass (a
+// snapshot step) instead of moving survivors one by one: same result rules.
+TEST(SculptDelete, DeletingMostOfTheModelCompactsItAndUndoesExactly) {
+  Mesh m = make_capsule(12, 16, 1.0, 8.0);
+  Journal j;
+  const VH pin = VH(int(*nearest_vertex(m, Vec(1.2, 0, -2.5))));
+  const Vec far = m.point(VH(int(m.structure().poles.back())));  // the other end: most of the model
+  const std::size_t nv = m.n_vertices();
+  const Kernel before = kernel_of(m);
+  const DeleteResult d = delete_branch(m, &j, pin, far);
+  ASSERT_FALSE(validate(m)) << validate(m).message;
+  EXPECT_GT(4 * d.removed_vertices, nv);
+  EXPECT_EQ(count_kind(m, NodeKind::Pole), 2u);
+  EXPECT_EQ(m.n_vertices(), nv - d.removed_vertices + 1);  // and the cap's pole
+  // The renumbering names where the surviving vertices went.
+  for (auto [from, to] : d.renumbered) {
+    ASSERT_LT(to, m.n_vertices());
+    EXPECT_EQ(m.point(VH(int(to))), Vec(before.positions[3 * from], before.positions[3 * from + 1], before.positions[3 * from + 2]));
+  }
+  expect_undo_redo_exact(m, j, before);
+}
