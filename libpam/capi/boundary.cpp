@@ -78,7 +78,7 @@ void require_valid_pam(const pam::Mesh& mesh, const char* what) {
 
 pam_status make_handle(pam_mesh** out, pam::Mesh mesh,
                        std::shared_ptr<const pam::TriangleMesh> source) {
-  *out = new pam_mesh{std::move(mesh), {}, std::move(source), {}, 0};
+  *out = new pam_mesh{std::move(mesh), {}, std::move(source), {}, 0, 0};
   return PAM_OK;
 }
 

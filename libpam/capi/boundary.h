@@ -41,8 +41,11 @@ struct pam_mesh {
   // The picking BVH of the §6 tools (a cache that follows the mesh through
   // its change counters; never part of the journal).
   pam::PickIndex picks;
-  // Open branch edits (pam_branch_edit) working on this mesh.
+  // Open branch edits (pam_branch_edit) working on this mesh, and the
+  // journal's group depth with the edit's groups open (the app may nest its
+  // own groups above them, not close them).
   int open_edits = 0;
+  std::size_t edit_group_depth = 0;
 };
 
 // The rig of §5 (pam::Rig holds everything; the handle only owns it).

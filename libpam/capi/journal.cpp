@@ -42,6 +42,8 @@ pam_status pam_journal_end_group(pam_mesh* mesh) {
   return guarded("pam_journal_end_group", [&]() -> pam_status {
     pam_mesh& m = PAM_NEED_MESH();
     if (m.journal.group_depth() == 0) raise(PAM_ERR_GROUP_STATE, "no journal group is open");
+    if (m.open_edits > 0 && m.journal.group_depth() <= m.edit_group_depth)
+      raise(PAM_ERR_GROUP_STATE, "the open group belongs to a branch edit; paste or cancel the edit");
     m.journal.end_group();
     return PAM_OK;
   });

@@ -175,6 +175,12 @@ const pam::PickIndex& synced(pam_mesh& m) {
   return m.picks;
 }
 
+// The edit's own groups must be the innermost open ones when it acts.
+void require_edit_groups_innermost(const pam_mesh& m) {
+  if (m.open_edits > 0 && m.journal.group_depth() != m.edit_group_depth)
+    raise(PAM_ERR_GROUP_STATE, "a journal group opened during the branch edit is still open; end it first");
+}
+
 void require_no_edit(const pam_mesh& m, const char* what) {
   if (m.open_edits > 0)
     raise(PAM_ERR_GROUP_STATE, std::string(what) + " while a branch edit is open; paste or cancel it first");
@@ -433,6 +439,7 @@ pam_status pam_branch_edit_detach(pam_branch_edit** out, pam_mesh* mesh, uint32_
     const auto s = point_or_none(side, "side");
     auto* e = new pam_branch_edit{mesh, pam::BranchEdit::detach(m.mesh, m.journal, pam::VH(int(pin)), s)};
     ++m.open_edits;
+    m.edit_group_depth = m.journal.group_depth();
     *out = e;
     return PAM_OK;
   });
@@ -452,6 +459,7 @@ pam_status pam_branch_edit_copy(pam_branch_edit** out, pam_mesh* mesh, uint32_t 
 pam_status pam_branch_edit_rotate(pam_branch_edit* edit, double angle) {
   return guarded("pam_branch_edit_rotate", [&]() -> pam_status {
     pam_branch_edit& e = need(edit, "edit");
+    require_edit_groups_innermost(*e.mesh);
     e.edit.rotate(e.mesh->mesh, e.mesh->journal, angle);
     return PAM_OK;
   });
@@ -462,8 +470,11 @@ pam_status pam_branch_edit_move_to(pam_branch_edit* edit, uint32_t target, const
     pam_branch_edit& e = need(edit, "edit");
     check_vertices(e.mesh->mesh, {target});
     const bool was_open = e.edit.kind() == pam::BranchEdit::Kind::Copy && !e.edit.placed();
+    if (!was_open) require_edit_groups_innermost(*e.mesh);
+    else require_no_edit(*e.mesh, "placing a clone");
     e.edit.move_to(e.mesh->mesh, e.mesh->journal, pam::VH(int(target)), plane_of(mirror));
     if (was_open) ++e.mesh->open_edits;  // a clone's group is open until its paste
+    e.mesh->edit_group_depth = e.mesh->journal.group_depth();  // outer group + placement
     return PAM_OK;
   });
 }
@@ -472,8 +483,9 @@ pam_status pam_branch_edit_paste(pam_sculpt_result* out_result, pam_branch_edit*
   return guarded("pam_branch_edit_paste", [&]() -> pam_status {
     check_output(out_result, "out_result");
     pam_branch_edit& e = need(edit, "edit");
+    if (e.edit.placed() || e.edit.kind() == pam::BranchEdit::Kind::Detached) require_edit_groups_innermost(*e.mesh);
     const pam::PasteResult p = e.edit.paste(e.mesh->mesh, e.mesh->journal);
-    --e.mesh->open_edits;
+    if (--e.mesh->open_edits == 0) e.mesh->edit_group_depth = 0;
     write_result(out_result, [&](pam_sculpt_result& r) {
       r.first_vertex = p.first_vertex;
       r.vertex_count = p.vertex_count;
@@ -488,8 +500,9 @@ pam_status pam_branch_edit_cancel(pam_branch_edit* edit) {
   return guarded("pam_branch_edit_cancel", [&]() -> pam_status {
     pam_branch_edit& e = need(edit, "edit");
     const bool open = e.edit.kind() == pam::BranchEdit::Kind::Detached ? !e.edit.finished() : e.edit.placed();
+    if (open) require_edit_groups_innermost(*e.mesh);
     e.edit.cancel(e.mesh->mesh, e.mesh->journal);
-    if (open) --e.mesh->open_edits;
+    if (open && --e.mesh->open_edits == 0) e.mesh->edit_group_depth = 0;
     return PAM_OK;
   });
 }

@@ -325,6 +325,12 @@ void test_sculpt_detach_move_paste_and_clones(void) {
     CHECK_STATUS(pam_journal_undo(m), PAM_ERR_GROUP_STATE);
     pam_sculpt_result r2 = result();
     CHECK_STATUS(pam_sculpt_create_branch(&r2, m, v, curve, 8, 1.0, NULL, NULL), PAM_ERR_GROUP_STATE);
+    /* The edit's group cannot be closed from outside; a group opened inside
+     * it must be closed before the edit goes on. */
+    CHECK_STATUS(pam_journal_end_group(m), PAM_ERR_GROUP_STATE);
+    CHECK_OK(pam_journal_begin_group(m, "inside"));
+    CHECK_STATUS(pam_branch_edit_rotate(e, 0.6), PAM_ERR_GROUP_STATE);
+    CHECK_OK(pam_journal_end_group(m));
     CHECK_OK(pam_branch_edit_rotate(e, 0.6));
     CHECK_STATUS(pam_branch_edit_move_to(e, 0, NULL), PAM_ERR_INVALID_ARGUMENT); /* a pole */
     CHECK_STATUS(pam_branch_edit_rotate(e, NAN), PAM_ERR_NON_FINITE);
