@@ -135,6 +135,8 @@ void BrushGesture::write_begin_positions() {
 
 void BrushGesture::end(Journal& journal) {
   if (!active()) throw std::logic_error("BrushGesture::end without begin");
+  if (mesh_->topology_revision() != topology_revision_)
+    throw std::logic_error("the mesh's connectivity changed during the gesture; cancel it");
   PolyMesh& m = mesh_->poly();
   std::vector<Vec> final_pos(ids_.size());
   for (std::size_t k = 0; k < ids_.size(); ++k) final_pos[k] = m.point(VH(int(ids_[k])));
@@ -155,6 +157,10 @@ void BrushGesture::end(Journal& journal) {
 
 void BrushGesture::cancel() {
   if (!active()) return;
+  if (mesh_->topology_revision() != topology_revision_) {  // another mesh now: drop only
+    mesh_ = nullptr;
+    return;
+  }
   write_begin_positions();
   written_stamp_ = ++stamp_;
   mesh_ = nullptr;
@@ -164,5 +170,33 @@ std::span<const std::uint32_t> BrushGesture::changed_since(std::uint64_t stamp) 
   if (stamp < written_stamp_) return ids_;
   return {};
 }
+
+void BrushTouchGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camera, TouchSample a0, TouchSample b0,
+                              const BrushOptions& options) {
+  if (brush_.active()) throw std::logic_error("a brush gesture is already active; end or cancel it first");
+  if (!(std::isfinite(a0.x) && std::isfinite(a0.y) && std::isfinite(b0.x) && std::isfinite(b0.y)))
+    throw NonFiniteError("a brush touch sample is not finite");
+  const double spread = std::hypot(b0.x - a0.x, b0.y - a0.y);
+  if (!(spread >= 1)) throw std::invalid_argument("the two fingers of the brush must be at least a pixel apart");
+  const TouchSample mid{0.5 * (a0.x + b0.x), 0.5 * (a0.y + b0.y), 0};
+  brush_.begin(mesh, index, camera, mid, spread, options);
+  // The scale on the view plane through the centre (the camera was checked).
+  const Vec p = mesh.point(VH(int(brush_.affected()[0])));
+  model_per_pixel_ = (on_view_plane(camera, mid.x + 1, mid.y, p) - on_view_plane(camera, mid.x, mid.y, p)).norm();
+  spread0_pixels_ = spread;
+  mode_ = options.mode;
+  a0_ = a0, b0_ = b0;
+}
+
+double BrushTouchGesture::amount_for(TouchSample a, TouchSample b) const {
+  if (!brush_.active()) throw std::logic_error("BrushTouchGesture without begin");
+  if (!(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(b.x) && std::isfinite(b.y)))
+    throw NonFiniteError("a brush touch sample is not finite");
+  const double change = spread0_pixels_ - std::hypot(b.x - a.x, b.y - a.y);  // > 0: gathered
+  if (mode_ == BrushMode::Displace) return change * model_per_pixel_;
+  return std::min(1.0, std::abs(change) / spread0_pixels_);
+}
+
+void BrushTouchGesture::update(TouchSample a, TouchSample b) { brush_.update(amount_for(a, b)); }
 
 }  // namespace pam

@@ -66,9 +66,11 @@ class BrushGesture {
   // nothing changes on a throw. O(affected), allocates nothing.
   void update(double amount);
   // One journal step ("sculpt" or "smooth") over the affected vertices with
-  // their begin positions. O(affected log affected).
+  // their begin positions. O(affected log affected). Throws
+  // std::logic_error without a gesture or after a connectivity change.
   void end(Journal& journal);
-  // Restores the begin positions bit for bit. No-op without a gesture.
+  // Restores the begin positions bit for bit. No-op without a gesture;
+  // after a connectivity change it only ends the gesture.
   void cancel();
   bool active() const { return mesh_ != nullptr; }
 
@@ -87,6 +89,36 @@ class BrushGesture {
   std::vector<double> weight_;
   std::vector<OpenMesh::Vec3d> begin_pos_, direction_;  // direction: normal, or smoothing offset
   std::uint64_t stamp_ = 0, written_stamp_ = 0;
+};
+
+// Two-finger sculpting (§6: "If both fingers are inside the model,
+// two-finger spreading and gathering gestures sculpt the shape, creating
+// dents or bumps, respectively"). Built on BrushGesture.
+class BrushTouchGesture {
+ public:
+  // The brush centre is the visible vertex under the fingers' midpoint, its
+  // reach the fingers' spread |b0 − a0| measured on the view plane there.
+  // Throws as BrushGesture's touch form, and std::invalid_argument when the
+  // fingers are less than a pixel apart. Nothing changes on a throw.
+  void begin(Mesh& mesh, PickIndex& index, const Camera& camera, TouchSample a0, TouchSample b0,
+             const BrushOptions& options = {});
+  // Displace: the amount is how far the fingers gathered (> 0, a bump) or
+  // spread (< 0, a dent), in model units on the view plane through the
+  // centre. SmoothRibs: the fraction |change of spread| / spread at begin,
+  // at most 1. Throws NonFiniteError for a non-finite sample. O(affected),
+  // allocates nothing.
+  void update(TouchSample a, TouchSample b);
+  // The amount update(a, b) applies. O(1).
+  double amount_for(TouchSample a, TouchSample b) const;
+  void end(Journal& journal) { brush_.end(journal); }
+  void cancel() { brush_.cancel(); }
+  const BrushGesture& brush() const { return brush_; }
+
+ private:
+  BrushGesture brush_;
+  BrushMode mode_ = BrushMode::Displace;
+  double spread0_pixels_ = 1, model_per_pixel_ = 1;
+  TouchSample a0_, b0_;
 };
 
 }  // namespace pam

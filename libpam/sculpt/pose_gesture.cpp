@@ -389,6 +389,8 @@ void PoseGesture::write_begin_positions() {
 
 void PoseGesture::end(Journal& journal) {
   if (!active()) throw std::logic_error("PoseGesture::end without begin");
+  if (mesh_->topology_revision() != topology_revision_)
+    throw std::logic_error("the mesh's connectivity changed during the gesture; cancel it");
   // MoveStep captures the current positions: put the begin positions back,
   // record, then write the final ones again.
   PolyMesh& m = mesh_->poly();
@@ -411,6 +413,10 @@ void PoseGesture::end(Journal& journal) {
 
 void PoseGesture::cancel() {
   if (!active()) return;
+  if (mesh_->topology_revision() != topology_revision_) {  // another mesh now: drop only
+    mesh_ = nullptr;
+    return;
+  }
   write_begin_positions();
   written_stamp_ = ++stamp_;
   mesh_ = nullptr;

@@ -84,10 +84,12 @@ class PoseGesture {
 
   // Commits: one journal step (a MoveStep named "pose" over the affected
   // vertices holding their begin positions), also when nothing moved.
-  // O(affected log affected). Throws std::logic_error without a gesture.
+  // O(affected log affected). Throws std::logic_error without a gesture or
+  // when the mesh's connectivity changed since begin.
   void end(Journal& journal);
   // Restores every affected vertex to its begin position, bit for bit.
-  // O(affected). No-op without a gesture.
+  // O(affected). No-op without a gesture; when the connectivity changed
+  // since begin (the ids may name other vertices) it only ends the gesture.
   void cancel();
   bool active() const { return mesh_ != nullptr; }
 

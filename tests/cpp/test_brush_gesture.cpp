@@ -203,3 +203,27 @@ TEST(BrushGesture, TouchFormPicksTheVertexUnderTheFingers) {
   EXPECT_LT(g.affected().size(), m.n_vertices() / 4);
   g.cancel();
 }
+
+TEST(BrushGesture, TwoFingersGatherABumpAndSpreadADent) {
+  Mesh m = capsule();
+  const Camera cam = pam::test::camera_at(Vec(14, 0, 0));
+  const std::uint32_t v = *nearest_vertex(m, Vec(1, 0, 0.5));
+  const ScreenPoint p = project(cam, m.point(VH(int(v))));
+  PickIndex index;
+  BrushTouchGesture g;
+  const TouchSample a0{p.x - 30, p.y, 0}, b0{p.x + 30, p.y, 0};
+  g.begin(m, index, cam, a0, b0);
+  const std::uint32_t c = g.brush().affected()[0];
+  const double r0 = std::hypot(m.point(VH(int(c)))[0], m.point(VH(int(c)))[1]);
+  g.update({p.x - 20, p.y, 0.1}, {p.x + 20, p.y, 0.1});  // gather: a bump
+  const double r_bump = std::hypot(m.point(VH(int(c)))[0], m.point(VH(int(c)))[1]);
+  EXPECT_GT(r_bump, r0);
+  // 20 pixels at the centre's depth, in model units, is the amount.
+  EXPECT_NEAR(r_bump - r0, g.amount_for({p.x - 20, p.y, 0}, {p.x + 20, p.y, 0}), 0.01);
+  g.update({p.x - 45, p.y, 0.2}, {p.x + 45, p.y, 0.2});  // spread: a dent
+  EXPECT_LT(std::hypot(m.point(VH(int(c)))[0], m.point(VH(int(c)))[1]), r0);
+  EXPECT_THROW(g.update({std::nan(""), 0, 0}, b0), NonFiniteError);
+  g.cancel();
+  EXPECT_THROW(g.begin(m, index, cam, a0, a0), std::invalid_argument);
+  EXPECT_FALSE(g.brush().active());
+}

@@ -449,3 +449,33 @@ TEST(PoseGesture, PosesALegOfAConvertedCreature) {
   ASSERT_TRUE(j.redo(m));
   EXPECT_TRUE(kernel_of(m) == posed);
 }
+
+TEST(PoseGesture, AdjacentLoopsHaveNoTransitionAndTopologyChangesAreRefused) {
+  Mesh m = capsule();
+  const Skeleton& sk = m.structure().skeleton;
+  // Two neighbouring rib loops: everything past the pivot's loop is rigid.
+  std::uint32_t a = 0, b = 0;
+  for (auto [x, y] : sk.arcs)
+    if (sk.node_kind[x] == NodeKind::Loop && sk.node_kind[y] == NodeKind::Loop) {
+      a = x, b = y;
+      break;
+    }
+  PoseGesture g;
+  g.begin(m, node_vertices(m, a)[0].idx(), node_vertices(m, b)[0].idx());
+  EXPECT_EQ(g.chain().size(), 2u);
+  EXPECT_TRUE(g.transition().empty());
+  EXPECT_EQ(g.beyond().size(), g.affected().size());
+  g.update(rotation_x(40));
+  // A connectivity change mid-gesture: update and end refuse, cancel only
+  // drops the gesture (its ids may name other vertices now).
+  const auto frame = kernel_of(m);
+  m.topology_changed();
+  EXPECT_THROW(g.update(rotation_x(50)), std::logic_error);
+  Journal j;
+  EXPECT_THROW(g.end(j), std::logic_error);
+  EXPECT_EQ(j.undo_count(), 0u);
+  EXPECT_TRUE(kernel_of(m) == frame);
+  g.cancel();
+  EXPECT_FALSE(g.active());
+  EXPECT_TRUE(kernel_of(m) == frame);
+}
