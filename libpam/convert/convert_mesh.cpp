@@ -46,8 +46,18 @@ struct Progress {
   Progress(const Progress&) = delete;
   void operator()(ConvertStage s, double f) const {
     f = std::clamp(f, 0.0, 1.0);
-    if (int(s) > stage) stage = int(s), fraction = f;
-    else fraction = std::max(fraction, int(s) == stage ? f : fraction);
+    if (int(s) > stage) {
+      // Embed, front and dual count rounds out of their maximum; a stage
+      // that needed fewer is done all the same: say so before the next
+      // stage starts, so the caller sees every stage end at 1.
+      if (stage >= 0 && fraction < 1) {
+        fraction = 1;
+        ticker.report(fraction);
+      }
+      stage = int(s), fraction = f;
+    } else {
+      fraction = std::max(fraction, int(s) == stage ? f : fraction);
+    }
     ticker.report(fraction);
   }
   ProgressTicker* poller() const { return &ticker; }

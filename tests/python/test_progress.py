@@ -77,10 +77,6 @@ def test_cancelling_refit_or_subdivision_changes_nothing(pam, call):
         getattr(pam, call)(progress="yes")
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "the conversion reports embed, front and dual as rounds out of their maximum count "
-    "(libpam/convert/convert_mesh.cpp), so a conversion that needs fewer rounds ends those "
-    "stages early (armadillo: embed at 0.08, front at 0, dual at 0.43)"))
 def test_armadillo_fractions_reach_one_in_every_stage():
     if not ARMADILLO.is_file():
         pytest.skip(f"{ARMADILLO} is not there: the shared test data folder is absent")
