@@ -65,11 +65,13 @@ struct TouchSample: Codable, Sendable {
 }
 
 /// The tools the demo maps strokes to: the §3.1 operations at the touched
-/// place, posing through the rig, and the journal. (The §6 tools — brushes,
-/// branch tools — join this list when the library has them.)
+/// place, posing through the rig, the §6 branch tools (a branch from a
+/// one-finger stroke; a delete at a pin with a swipe across the branch) and
+/// the journal.
 enum Tool: String, Codable, Sendable {
     case refineRegion, refineCoregion, contractRegion, contractCoregion
     case pose
+    case branch, deleteBranch
     case undo, redo
 
     var needsTouches: Bool { self != .undo && self != .redo }
@@ -83,6 +85,9 @@ struct Stroke: Codable, Sendable {
     var parameter: Double?
     /// pose: true when the gesture was cancelled (a second finger, say).
     var cancelled: Bool?
+    /// branch, deleteBranch: the normal of a mirror plane through the
+    /// origin (mirror mode: the tool acts at the reflected place too).
+    var mirrorNormal: [Double]?
     var camera: CameraRecord?
 }
 

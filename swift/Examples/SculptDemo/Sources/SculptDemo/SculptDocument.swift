@@ -36,11 +36,16 @@ final class SculptDocument {
             editCount += 1
             note("\(label): redone (\(try mesh.journalInfo))")
             return
+        case .branch, .deleteBranch:
+            try branchTool(stroke, record: stroke.camera ?? sessionCamera, label: label)
+            return
         default:
             break
         }
         let down = stroke.touches[0]
-        guard let vertex = pickVertex(try mesh.positions(), along: camera.ray(through: down)) else {
+        // The library's picking: the visible vertex nearest the touch.
+        guard let vertex = try mesh.pickVertex(at: [down.x, down.y], camera: libraryCamera(stroke.camera ?? sessionCamera),
+                                               within: 120) else {
             note("\(label): the touch hit nothing")
             return
         }
@@ -64,7 +69,7 @@ final class SculptDocument {
                 note("\(label) at vertex \(vertex), face \(face): contracted")
             case .pose:
                 try pose(stroke, vertex: vertex, camera: camera, label: label)
-            case .undo, .redo:
+            case .undo, .redo, .branch, .deleteBranch:
                 break
             }
             editCount += 1
@@ -72,6 +77,37 @@ final class SculptDocument {
             // A refused edit changes nothing; the app tells the user and goes on.
             refused += 1
             note("\(label) at vertex \(vertex), face \(face): refused, \(error.status): \(error.message)")
+        }
+    }
+
+    /// The session's camera as the library takes it.
+    private func libraryCamera(_ record: CameraRecord) -> PAMesh.Camera {
+        PAMesh.Camera(view: matrix(rows: record.view), projection: matrix(rows: record.projection),
+                      viewportWidth: record.viewport[0], viewportHeight: record.viewport[1])
+    }
+
+    /// The §6 branch tools: a one-finger stroke grows a branch from the
+    /// touched vertex (or extends the touched pole); a delete pins the first
+    /// touch and takes the side the rest of the swipe crosses.
+    private func branchTool(_ stroke: Stroke, record: CameraRecord, label: String) throws {
+        let camera = libraryCamera(record)
+        let mirror = stroke.mirrorNormal.map { MirrorPlane(normal: [$0[0], $0[1], $0[2]]) }
+        let samples = stroke.touches.map { PAMesh.TouchSample(x: $0.x, y: $0.y, time: $0.t) }
+        do {
+            if stroke.tool == .branch {
+                let made = try mesh.createBranch(fromStroke: samples, camera: camera, mirror: mirror)
+                note("\(label): \(made.extended ? "extended a pole" : "a new branch"), "
+                     + "\(made.newVertices.count) vertices, \(made.poles.count) pole(s)\(made.mirrored ? ", mirrored" : "")")
+            } else {
+                let removed = try mesh.deleteBranch(pin: samples[0], swipe: Array(samples.dropFirst()), camera: camera,
+                                                    mirror: mirror)
+                note("\(label): \(removed.removedVertexCount) vertices removed, the hole "
+                     + (removed.poles.isEmpty ? "stitched" : "capped"))
+            }
+            editCount += 1
+        } catch let error as PAMError {
+            refused += 1
+            note("\(label): refused, \(error.status): \(error.message)")
         }
     }
 
