@@ -147,6 +147,14 @@ RemoveFeatureResult remove_feature(Mesh& mesh, Journal* journal, HH rib) {
     if (face_in[std::size_t(kept_face.idx())])
       throw std::domain_error("remove_feature: the rib loop does not separate the model, so no "
                               "side can be removed");
+    // The piece must touch nothing else: on an open mesh a boundary can pinch
+    // it to the rest at a vertex, and removing it would cut that vertex out
+    // from under the rest. O(piece stars).
+    for (int v : vertices)
+      for (HH o : m.voh_range(VH(v)))
+        if (!edge_in[std::size_t(m.edge_handle(o).idx())])
+          throw std::domain_error("remove_feature: the side to remove shares vertex " + std::to_string(v) +
+                                  " with the rest of the mesh, so it cannot be removed alone");
     if (4 * vertices.size() > m.n_vertices()) {
       // More than a quarter of the mesh goes: one pass over the whole mesh
       // (a compacting copy, kept as a snapshot step) is cheaper than moving
