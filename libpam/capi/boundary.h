@@ -186,6 +186,9 @@ PAM_OPTIONS_TRAITS(pam_quad_options, sizeof(pam_quad_options))
 PAM_OPTIONS_TRAITS(pam_simplify_options, sizeof(pam_simplify_options))
 PAM_OPTIONS_TRAITS(pam_refit_options, offsetof(pam_refit_options, fit_rounds))
 PAM_OPTIONS_TRAITS(pam_subdivide_options, sizeof(pam_subdivide_options))  // new in 0.2
+PAM_OPTIONS_TRAITS(pam_shape_options, sizeof(pam_shape_options))          // new in 0.2
+PAM_OPTIONS_TRAITS(pam_branch_options, sizeof(pam_branch_options))        // new in 0.2
+PAM_OPTIONS_TRAITS(pam_camera, sizeof(pam_camera))                        // new in 0.2
 #undef PAM_OPTIONS_TRAITS
 
 // Output structs follow the same rule: the caller's struct_size (at least
@@ -203,6 +206,8 @@ PAM_OUTPUT_TRAITS(pam_counts, sizeof(pam_counts))
 PAM_OUTPUT_TRAITS(pam_journal_info, sizeof(pam_journal_info))
 PAM_OUTPUT_TRAITS(pam_convert_report, offsetof(pam_convert_report, folded_edges))  // 0.2 appended
 PAM_OUTPUT_TRAITS(pam_violation, sizeof(pam_violation))
+PAM_OUTPUT_TRAITS(pam_hit, sizeof(pam_hit))                      // new in 0.2
+PAM_OUTPUT_TRAITS(pam_sculpt_result, sizeof(pam_sculpt_result))  // new in 0.2
 #undef PAM_OUTPUT_TRAITS
 
 // PAM_ERR_INVALID_ARGUMENT, naming `name`, unless out is NULL or its

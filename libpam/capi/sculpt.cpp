@@ -20,39 +20,6 @@ struct pam_branch_edit {
   pam::BranchEdit edit;
 };
 
-namespace pam::capi {
-template <>
-struct OptionsTraits<pam_shape_options> {
-  static constexpr std::size_t v0_1_size = sizeof(pam_shape_options);  // new in 0.2
-  static constexpr const char* type_name = "pam_shape_options";
-  static constexpr const char* init_name = "pam_shape_options_init";
-  static void init(pam_shape_options* o) { pam_shape_options_init(o); }
-};
-template <>
-struct OptionsTraits<pam_branch_options> {
-  static constexpr std::size_t v0_1_size = sizeof(pam_branch_options);  // new in 0.2
-  static constexpr const char* type_name = "pam_branch_options";
-  static constexpr const char* init_name = "pam_branch_options_init";
-  static void init(pam_branch_options* o) { pam_branch_options_init(o); }
-};
-template <>
-struct OptionsTraits<pam_camera> {
-  static constexpr std::size_t v0_1_size = sizeof(pam_camera);  // new in 0.2
-  static constexpr const char* type_name = "pam_camera";
-  static constexpr const char* init_name = "pam_camera_init";
-  static void init(pam_camera* o) { pam_camera_init(o); }
-};
-template <>
-struct OutputTraits<pam_hit> {
-  static constexpr std::size_t v0_1_size = sizeof(pam_hit);
-  static constexpr const char* type_name = "pam_hit";
-};
-template <>
-struct OutputTraits<pam_sculpt_result> {
-  static constexpr std::size_t v0_1_size = sizeof(pam_sculpt_result);
-  static constexpr const char* type_name = "pam_sculpt_result";
-};
-}  // namespace pam::capi
 
 namespace {
 
