@@ -9,7 +9,7 @@ BUILD="${PAMESH_BUILD_DIR:-$REPO/build}"
 
 DEB_PACKAGES=(cmake ninja-build g++ pkg-config binutils libeigen3-dev libopenmesh-dev libosd-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev swig libgtest-dev python3-numpy libpam0g
-  abigail-tools libcairo2-dev)
+  abigail-tools libcairo2-dev ccache)
 PY_PACKAGES=(numpy pytest scikit-build-core pygltflib trimesh matplotlib tqdm nbclient nbformat
   ipykernel)
 
@@ -61,6 +61,15 @@ install_blender_module() {
     log "bpy does not install for $("$PYTHON" --version 2>&1): the Blender tests will skip"
 }
 
+# ccache: the static library of the Swift tests (swift/scripts/build_static.sh)
+# compiles the same core sources with the same flags as this build, so they
+# come from the cache; a caller's own launcher setting wins.
+use_compiler_cache() {
+  if [[ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]] && command -v ccache >/dev/null 2>&1; then
+    export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
+  fi
+}
+
 build() {
   local jobs
   jobs="$(nproc 2>/dev/null || echo 2)"
@@ -76,4 +85,5 @@ build() {
 install_debian_packages
 install_python_packages
 install_blender_module
+use_compiler_cache
 build
