@@ -1359,6 +1359,166 @@ PAM_API pam_status pam_branch_edit_get_vertices(uint32_t* out_vertices, size_t c
 /* Cancels an unfinished edit, then frees it. NULL is a no-op. */
 PAM_API void pam_branch_edit_destroy(pam_branch_edit* edit);
 
+/* ------------------------------------------------------------------ */
+/* Gestures (§6 "Branch deformation", "Sculpting and Smoothing"):     */
+/* begin -> update ... -> end (one undo step) or cancel (bit-exact)   */
+/* ------------------------------------------------------------------ */
+
+/* A gesture: one interactive edit of one mesh. begin does the analysis once
+ * (segmentation, the affected vertices and their weights) and captures their
+ * positions; every update writes them from those captured positions (never
+ * accumulating error), costs O(affected vertices), allocates nothing and
+ * writes no journal step; end commits exactly one journal step (joining an
+ * open journal group of the caller's, if any); cancel restores every vertex
+ * bit for bit. While a gesture is active, every call that takes the mesh as
+ * a non-const pam_mesh* (edits, picks, journal undo/redo/groups, another
+ * gesture) is refused with PAM_ERR_GROUP_STATE and changes nothing; calls
+ * that read the mesh (const pam_mesh*) work and see the gesture's current
+ * positions. A gesture is refused while a branch edit is open. Destroy the
+ * gesture before its mesh (destroy cancels an active gesture); after end or
+ * cancel the handle only answers queries. One thread at a time per mesh. */
+typedef struct pam_gesture pam_gesture;
+
+/* What a gesture does (pam_gesture_get_kind). */
+typedef enum pam_gesture_kind {
+    PAM_GESTURE_POSE = 0,        /* branch posing (pin, pivot, an affine transform) */
+    PAM_GESTURE_SCULPT = 1,      /* displacement along the normals: bump (> 0) or dent (< 0) */
+    PAM_GESTURE_SMOOTH_RIBS = 2  /* Laplacian smoothing along the rib loops */
+} pam_gesture_kind;
+
+/* pam_gesture_begin_brush_at's mode. */
+typedef enum pam_brush_mode {
+    PAM_BRUSH_DISPLACE = 0,   /* update_amount: model units at the centre, > 0 bump, < 0 dent */
+    PAM_BRUSH_SMOOTH_RIBS = 1 /* update_amount: the fraction in [0, 1] at the centre */
+} pam_brush_mode;
+
+/* pam_gesture_begin_pose_at's pin for "inferred from the pivot". */
+#define PAM_GESTURE_INFERRED_PIN UINT32_MAX
+
+typedef struct pam_gesture_options {
+    size_t struct_size;
+    /* Pose: turn the transition's rib loops against shearing (§6); default 1. */
+    int rotate_ribs;
+    /* Pose with an inferred pin: the pin loop lies this many pivot-loop radii
+     * back along the skeleton, towards the larger side; default 2. */
+    double inferred_pin_radii;
+    /* Touch forms: how far (pixels) a touch may be from the vertex it picks;
+     * default 40. */
+    double pick_pixels;
+    /* Smoothing brushes: iterations computed at begin (amount 1); default 3. */
+    uint32_t smooth_iterations;
+} pam_gesture_options;
+PAM_API void pam_gesture_options_init(pam_gesture_options* options);
+
+/* What end committed. */
+typedef struct pam_gesture_result {
+    size_t struct_size;
+    uint32_t kind;            /* pam_gesture_kind */
+    uint64_t moved_vertices;  /* vertices the gesture wrote (its affected set) */
+    uint64_t updates;         /* updates applied between begin and end */
+} pam_gesture_result;
+
+/* Posing, touch form (§6 "Branch deformation"): the pivot is the visible
+ * vertex nearest `pivot` within options->pick_pixels, the pin that nearest
+ * `pin` (NULL: inferred from the pivot); fingers[0..1] are the two fingers'
+ * first samples. Updates (pam_gesture_update_touches) twist about the view
+ * vector, spread/gather to scale and pan to translate, about the pivot's
+ * rib-loop centre; the pin's far side never moves, the transition between
+ * the pin and pivot loops falls off smoothly. options may be NULL. Cost:
+ * two picks, O(V) segmentation and O(affected) captures. Errors (nothing
+ * changes, *out untouched): PAM_ERR_INVALID_ARGUMENT (NULL out, mesh,
+ * camera, pivot or fingers; a singular camera or empty viewport; fingers
+ * less than a pixel apart; pin and pivot on one rib loop; a pole; bad
+ * options), PAM_ERR_NON_FINITE (a touch or camera entry), PAM_ERR_NOT_PAM
+ * (no visible vertex under a touch; a pin loop that does not separate the
+ * model), PAM_ERR_GROUP_STATE (a gesture or branch edit is active on the
+ * mesh). */
+PAM_API pam_status pam_gesture_begin_pose(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
+                                          const pam_touch* pin, const pam_touch* pivot,
+                                          const pam_touch fingers[2], const pam_gesture_options* options);
+/* Posing, 3D form: pin and pivot are non-pole vertices of different rib
+ * loops (pin PAM_GESTURE_INFERRED_PIN: inferred); update with
+ * pam_gesture_update_transform. Errors as the touch form, and
+ * PAM_ERR_OUT_OF_RANGE for an id that is not a vertex. */
+PAM_API pam_status pam_gesture_begin_pose_at(pam_gesture** out, pam_mesh* mesh, uint32_t pin, uint32_t pivot,
+                                             const pam_gesture_options* options);
+/* Sculpting, touch form (§6 "Sculpting and Smoothing": two fingers inside
+ * the model): the brush centre is the visible vertex under the fingers'
+ * midpoint, its reach their spread on the view plane there; gathering
+ * (pam_gesture_update_touches) raises a bump, spreading makes a dent.
+ * Errors as pam_gesture_begin_pose (PAM_ERR_NOT_PAM when the midpoint
+ * misses the model). */
+PAM_API pam_status pam_gesture_begin_sculpt(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
+                                            const pam_touch fingers[2], const pam_gesture_options* options);
+/* A brush, 3D form: at non-pole vertex `centre` with reach `radius` (model
+ * units; the vertices joined to the centre by rib and spine edges within
+ * that distance, weight (1 - (d / radius)^2)^2), mode a pam_brush_mode;
+ * update with pam_gesture_update_amount. Cost O(affected * valence), and
+ * smoothing's O(iterations * affected). Errors: PAM_ERR_OUT_OF_RANGE,
+ * PAM_ERR_INVALID_ARGUMENT (a pole, a radius not positive, a bad mode),
+ * PAM_ERR_NON_FINITE, PAM_ERR_GROUP_STATE. */
+PAM_API pam_status pam_gesture_begin_brush_at(pam_gesture** out, pam_mesh* mesh, uint32_t centre, double radius,
+                                              int mode, const pam_gesture_options* options);
+
+/* The fingers now (touch forms: pose, sculpt). Errors (nothing changes):
+ * PAM_ERR_INVALID_ARGUMENT (NULL, fingers on one point, a gesture of a 3D
+ * form), PAM_ERR_NON_FINITE (a sample), PAM_ERR_GROUP_STATE (the gesture has
+ * ended). O(affected), allocates nothing. */
+PAM_API pam_status pam_gesture_update_touches(pam_gesture* gesture, const pam_touch fingers[2]);
+/* Pose, 3D form: m is a row-major 4x4 affine matrix [L t; 0 0 0 1] in
+ * coordinates centred at the pivot loop's centre (identity: the begin
+ * pose). Errors: PAM_ERR_NON_FINITE, PAM_ERR_INVALID_ARGUMENT (not affine,
+ * det L <= 0, not a pose gesture), PAM_ERR_GROUP_STATE. O(affected). */
+PAM_API pam_status pam_gesture_update_transform(pam_gesture* gesture, const double m[16]);
+/* Brushes, 3D form: the amount (see pam_brush_mode). Errors as above. */
+PAM_API pam_status pam_gesture_update_amount(pam_gesture* gesture, double amount);
+
+/* The gesture's kind (pam_gesture_kind) and whether it is still active. */
+PAM_API pam_status pam_gesture_get_kind(int* out_kind, int* out_active, const pam_gesture* gesture);
+/* The change stamp: it grows with every update and with cancel. O(1). */
+PAM_API pam_status pam_gesture_get_stamp(uint64_t* out_stamp, const pam_gesture* gesture);
+/* The vertices the gesture wrote after stamp `since` (0: since begin), for
+ * re-uploading only those: their ids, positions (3 doubles) and unit
+ * normals (3 doubles, area-weighted over each vertex's faces as they are
+ * now; a vertex's unmoved neighbours keep the normals they had only up to
+ * the moved faces' share, which the brushes' fall-off keeps small at the
+ * border). Each buffer may be NULL; capacity counts vertices for all three;
+ * *out_count (not NULL) receives the count, *out_stamp (may be NULL) the
+ * stamp now, to pass as `since` next time. Query with NULL buffers.
+ * PAM_ERR_BUFFER_TOO_SMALL (nothing written). Cost O(changed * valence),
+ * independent of the mesh size; no allocation. After cancel the restored
+ * vertices are listed. */
+PAM_API pam_status pam_gesture_get_changed(uint32_t* out_ids, double* out_positions, double* out_normals,
+                                           size_t capacity, size_t* out_count, uint64_t* out_stamp,
+                                           const pam_gesture* gesture, uint64_t since);
+/* Commit: exactly one journal step over the moved vertices (also when
+ * nothing moved). out_result may be NULL. Errors (nothing changes):
+ * PAM_ERR_GROUP_STATE (the gesture is not active), PAM_ERR_INVALID_ARGUMENT
+ * (out_result->struct_size). O(affected log affected). */
+PAM_API pam_status pam_gesture_end(pam_gesture_result* out_result, pam_gesture* gesture);
+/* Restore the begin positions bit for bit; no journal step. A finished
+ * gesture: no-op. O(affected). */
+PAM_API pam_status pam_gesture_cancel(pam_gesture* gesture);
+/* Cancels an active gesture, then frees it. NULL is a no-op. */
+PAM_API void pam_gesture_destroy(pam_gesture* gesture);
+
+/* A whole-mesh render buffer: every face as triangles (a triangle as is, a
+ * quad split along its shorter diagonal: the triangulation of
+ * pam_mesh_export_gltf), 3 vertex ids each; per vertex the unit
+ * area-weighted normal (3 doubles; +z for a vertex whose faces have no
+ * area) and, when out_colors is given, the colour of its skeleton node (3
+ * doubles, linear RGB in [0, 1], the glTF export's COLOR_0). Positions are
+ * pam_mesh_get_positions. Any buffer may be NULL; triangle_capacity counts
+ * triangles, vertex_capacity vertices (normals and colours);
+ * *out_triangle_count and *out_vertex_count (not NULL) receive the counts.
+ * Query with NULL buffers. Errors: PAM_ERR_INVALID_ARGUMENT (NULL mesh or
+ * counts), PAM_ERR_BUFFER_TOO_SMALL (nothing written), PAM_ERR_NOT_PAM
+ * (colours of a mesh without labels). O(V + F). */
+PAM_API pam_status pam_mesh_get_render_buffer(uint32_t* out_triangles, size_t triangle_capacity,
+                                              size_t* out_triangle_count, double* out_normals, double* out_colors,
+                                              size_t vertex_capacity, size_t* out_vertex_count,
+                                              const pam_mesh* mesh);
+
 #ifdef __cplusplus
 }
 #endif

@@ -46,6 +46,9 @@ struct pam_mesh {
   // own groups above them, not close them).
   int open_edits = 0;
   std::size_t edit_group_depth = 0;
+  // An active gesture (pam_gesture) on this mesh: every entry point taking
+  // the mesh as a non-const pam_mesh* is refused meanwhile (see need()).
+  bool gesture_active = false;
 };
 
 // The rig of §5 (pam::Rig holds everything; the handle only owns it).
@@ -189,6 +192,7 @@ PAM_OPTIONS_TRAITS(pam_subdivide_options, sizeof(pam_subdivide_options))  // new
 PAM_OPTIONS_TRAITS(pam_shape_options, sizeof(pam_shape_options))          // new in 0.2
 PAM_OPTIONS_TRAITS(pam_branch_options, sizeof(pam_branch_options))        // new in 0.2
 PAM_OPTIONS_TRAITS(pam_camera, sizeof(pam_camera))                        // new in 0.2
+PAM_OPTIONS_TRAITS(pam_gesture_options, sizeof(pam_gesture_options))      // new in 0.2
 #undef PAM_OPTIONS_TRAITS
 
 // Output structs follow the same rule: the caller's struct_size (at least
@@ -208,6 +212,7 @@ PAM_OUTPUT_TRAITS(pam_convert_report, offsetof(pam_convert_report, folded_edges)
 PAM_OUTPUT_TRAITS(pam_violation, sizeof(pam_violation))
 PAM_OUTPUT_TRAITS(pam_hit, sizeof(pam_hit))                      // new in 0.2
 PAM_OUTPUT_TRAITS(pam_sculpt_result, sizeof(pam_sculpt_result))  // new in 0.2
+PAM_OUTPUT_TRAITS(pam_gesture_result, sizeof(pam_gesture_result))  // new in 0.2
 #undef PAM_OUTPUT_TRAITS
 
 // PAM_ERR_INVALID_ARGUMENT, naming `name`, unless out is NULL or its
@@ -307,6 +312,17 @@ const H& need(const H* handle, const char* name) {
 template <class H>
 H& need(H* handle, const char* name) {
   if (!handle) raise(PAM_ERR_INVALID_ARGUMENT, std::string(name) + " is NULL");
+  return *handle;
+}
+// A mutable mesh handle: refused (PAM_ERR_GROUP_STATE) while a gesture is
+// active on it, since the gesture owns its positions until end or cancel
+// and every entry point taking a non-const pam_mesh* may change the mesh,
+// its journal or its pick index. Reading entry points take a const
+// pam_mesh* and use the template above.
+inline pam_mesh& need(pam_mesh* handle, const char* name) {
+  if (!handle) raise(PAM_ERR_INVALID_ARGUMENT, std::string(name) + " is NULL");
+  if (handle->gesture_active)
+    raise(PAM_ERR_GROUP_STATE, std::string("a gesture is active on ") + name + "; end or cancel it first");
   return *handle;
 }
 #define PAM_NEED_MESH() ::pam::capi::need(mesh, "mesh")

@@ -6,6 +6,7 @@
 #include "io/gltf_export.h"
 
 #include "io/mesh_files.h"
+#include "io/render_buffer.h"
 
 #include <pam.h>
 
@@ -36,38 +37,6 @@ namespace {
 
 constexpr int kArrayBuffer = 34962;         // GL ARRAY_BUFFER
 constexpr int kElementArrayBuffer = 34963;  // GL ELEMENT_ARRAY_BUFFER
-
-// sRGB in [0,1] to the linear values glTF vertex colours are defined in.
-float srgb_to_linear(double c) {
-  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-}
-
-std::array<double, 3> hsv_to_rgb(double h, double s, double v) {
-  const double h6 = (h - std::floor(h)) * 6.0;
-  const int sector = static_cast<int>(h6) % 6;
-  const double f = h6 - std::floor(h6);
-  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  switch (sector) {
-    case 0: return {v, t, p};
-    case 1: return {q, v, p};
-    case 2: return {p, v, t};
-    case 3: return {p, q, v};
-    case 4: return {t, p, v};
-    default: return {v, p, q};
-  }
-}
-
-// Element r (a region, or a skeleton node for vertex colours) gets hue
-// r/phi (mod 1): consecutive ids land far apart on the colour wheel and no
-// two share a hue. Polar caps (and poles) are paler than the annular rings
-// (and rib loops) so the two kinds read apart at a glance.
-std::array<float, 3> region_color(std::uint32_t region, RegionKind kind) {
-  constexpr double kInversePhi = 0.6180339887498949;
-  const double hue = std::fmod(0.13 + kInversePhi * region, 1.0);
-  const bool polar = kind == RegionKind::Polar;
-  const auto rgb = hsv_to_rgb(hue, polar ? 0.35 : 0.75, polar ? 1.0 : 0.85);
-  return {srgb_to_linear(rgb[0]), srgb_to_linear(rgb[1]), srgb_to_linear(rgb[2])};
-}
 
 bool ends_with_ci(const std::string& s, const char* suffix) {
   const std::size_t n = std::strlen(suffix);
@@ -224,7 +193,8 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
   const std::size_t groups = options.region_materials ? structure->region_kind.size() : 1;
   std::vector<std::vector<std::uint32_t>> triangles(groups);
   const std::size_t n = poly.n_vertices();
-  std::vector<OpenMesh::Vec3d> vertex_normal(n, OpenMesh::Vec3d(0, 0, 0));
+  // Smooth unit normals (the render buffer's), +z where the faces have no area.
+  const std::vector<OpenMesh::Vec3d> vertex_normal = render_normals(mesh);
   std::vector<std::uint32_t> corners;
   std::vector<OpenMesh::Vec3d> p;
   for (const FH f : poly.faces()) {
@@ -237,23 +207,8 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
       corners.push_back(static_cast<std::uint32_t>(v.idx()));
       p.push_back(poly.point(v));
     }
-    // Newell's normal: twice the area times the unit normal, also for a
-    // non-planar quad.
-    OpenMesh::Vec3d nf(0, 0, 0);
-    for (std::size_t i = 0; i < p.size(); ++i) nf += OpenMesh::cross(p[i], p[(i + 1) % p.size()]);
-    for (const std::uint32_t c : corners) vertex_normal[c] += nf;
-
-    const std::size_t k = corners.size();
-    if (k == 4 && (p[0] - p[2]).sqrnorm() > (p[1] - p[3]).sqrnorm()) {
-      // The 1-3 diagonal is shorter: split along it.
-      out.insert(out.end(), {corners[0], corners[1], corners[3]});
-      out.insert(out.end(), {corners[1], corners[2], corners[3]});
-    } else {
-      // Triangles, quads split along 0-2, and (never in a PAM) larger
-      // polygons as fans.
-      for (std::size_t i = 1; i + 1 < k; ++i)
-        out.insert(out.end(), {corners[0], corners[i], corners[i + 1]});
-    }
+    // Quads along the shorter diagonal (the render buffer's triangulation).
+    append_face_triangles(corners, p, out);
   }
 
   std::vector<float> positions(3 * n), normals(3 * n);
@@ -261,10 +216,7 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
   std::vector<double> hi(3, -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
     const OpenMesh::Vec3d& q = poly.point(VH(static_cast<int>(i)));
-    OpenMesh::Vec3d nn = vertex_normal[i];
-    const double len = nn.norm();
-    // glTF requires unit normals; a vertex whose faces have no area gets +z.
-    nn = len > 0 && std::isfinite(len) ? nn / len : OpenMesh::Vec3d(0, 0, 1);
+    const OpenMesh::Vec3d& nn = vertex_normal[i];
     for (int k = 0; k < 3; ++k) {
       positions[3 * i + k] = static_cast<float>(q[k]);
       normals[3 * i + k] = static_cast<float>(nn[k]);
@@ -300,9 +252,7 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
     const Skeleton& skeleton = structure->skeleton;
     std::vector<float> colors(3 * n);
     for (std::size_t v = 0; v < n; ++v) {
-      const std::uint32_t node = skeleton.vertex_node[v];
-      const bool pole = skeleton.node_kind[node] == NodeKind::Pole;
-      const auto c = region_color(node, pole ? RegionKind::Polar : RegionKind::Annular);
+      const auto c = vertex_node_color(skeleton, static_cast<std::uint32_t>(v));
       std::copy(c.begin(), c.end(), colors.begin() + 3 * std::ptrdiff_t(v));
     }
     attributes["COLOR_0"] = add_accessor(model, pack(colors), kArrayBuffer,

@@ -130,6 +130,13 @@ typedef struct test_case {
 
 #define TEST(fn) {#fn, fn}
 
+/* tests/c/test_gesture.c */
+void test_gesture_pose_3d(void);
+void test_gesture_pose_touch(void);
+void test_gesture_sculpt_touch(void);
+void test_gesture_brush_3d(void);
+void test_gesture_render_buffer(void);
+
 static const test_case k_tests[] = {
     /* First: nothing has failed yet, so the message must still be "". */
     TEST(test_error_message_initially_empty),
@@ -202,6 +209,11 @@ static const test_case k_tests[] = {
     TEST(test_sculpt_strokes_on_screen),
     TEST(test_sculpt_detach_move_paste_and_clones),
     TEST(test_sculpt_null_and_bad_arguments),
+    TEST(test_gesture_pose_3d),
+    TEST(test_gesture_pose_touch),
+    TEST(test_gesture_sculpt_touch),
+    TEST(test_gesture_brush_3d),
+    TEST(test_gesture_render_buffer),
     TEST(test_adjacent_loops),
     TEST(test_branch_capsule_sides),
     TEST(test_branch_junction_fans),

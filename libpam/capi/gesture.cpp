@@ -1,0 +1,372 @@
+// libpam/capi — the §6 gestures (pam.h "Gestures"): one pam_gesture handle
+// over libpam/sculpt's posing and brush gestures, the changed-vertex query
+// and the whole-mesh render buffer. It checks and translates; libpam/sculpt
+// and libpam/io compute.
+#include "capi/boundary.h"
+
+#include "io/render_buffer.h"
+#include "mesh/normals.h"
+#include "sculpt/brush_gesture.h"
+#include "sculpt/camera.h"
+#include "sculpt/pose_gesture.h"
+
+#include <array>
+#include <optional>
+#include <variant>
+
+using namespace pam::capi;
+
+namespace {
+
+using Vec = OpenMesh::Vec3d;
+
+// The gestures a handle can hold; the 3D and touch forms of each.
+using Core = std::variant<pam::PoseGesture, pam::PoseTouchGesture, pam::BrushGesture, pam::BrushTouchGesture>;
+
+// The gesture that owns the positions, the stamp and the changed list.
+const pam::PoseGesture& base(const pam::PoseGesture& g) { return g; }
+const pam::PoseGesture& base(const pam::PoseTouchGesture& g) { return g.pose(); }
+const pam::BrushGesture& base(const pam::BrushGesture& g) { return g; }
+const pam::BrushGesture& base(const pam::BrushTouchGesture& g) { return g.brush(); }
+
+}  // namespace
+
+struct pam_gesture {
+  pam_mesh* mesh = nullptr;
+  pam_gesture_kind kind = PAM_GESTURE_POSE;
+  bool active = false;
+  std::uint64_t updates = 0;
+  std::uint64_t moved = 0;  // the affected count, kept for the result after end
+  Core core;
+};
+
+namespace {
+
+pam::Camera camera_of(const pam_camera* c) {
+  PAM_REQUIRE(c, "camera is NULL");
+  const pam_camera o = read_options(c, "camera");
+  std::array<double, 16> v, p;
+  std::copy(o.view, o.view + 16, v.begin());
+  std::copy(o.projection, o.projection + 16, p.begin());
+  return pam::make_camera(v, p, o.width, o.height);
+}
+
+pam::TouchSample touch_of(const pam_touch* t, const char* name) {
+  PAM_REQUIRE(t, std::string(name) + " is NULL");
+  if (!std::isfinite(t->x) || !std::isfinite(t->y) || !std::isfinite(t->t))
+    raise(PAM_ERR_NON_FINITE, std::string(name) + " is not finite");
+  return {t->x, t->y, t->t};
+}
+
+std::array<pam::TouchSample, 2> fingers_of(const pam_touch* f) {
+  PAM_REQUIRE(f, "fingers is NULL");
+  return {touch_of(&f[0], "fingers[0]"), touch_of(&f[1], "fingers[1]")};
+}
+
+pam_gesture_options gesture_options(const pam_gesture_options* given) {
+  const pam_gesture_options o = read_options(given);
+  PAM_REQUIRE(std::isfinite(o.inferred_pin_radii) && o.inferred_pin_radii > 0,
+              "options->inferred_pin_radii must be positive");
+  PAM_REQUIRE(std::isfinite(o.pick_pixels) && o.pick_pixels > 0, "options->pick_pixels must be positive");
+  PAM_REQUIRE(o.smooth_iterations <= 1000, "options->smooth_iterations must be at most 1000");
+  return o;
+}
+
+pam::PoseOptions pose_options(const pam_gesture_options& o) {
+  pam::PoseOptions p;
+  p.rotate_ribs = o.rotate_ribs != 0;
+  p.inferred_pin_radii = o.inferred_pin_radii;
+  p.pick_pixels = o.pick_pixels;
+  return p;
+}
+
+pam::BrushOptions brush_options(const pam_gesture_options& o, pam::BrushMode mode) {
+  pam::BrushOptions b;
+  b.mode = mode;
+  b.smooth_iterations = o.smooth_iterations;
+  b.pick_pixels = o.pick_pixels;
+  return b;
+}
+
+// The mesh a new gesture works on: no other gesture (need) and no open
+// branch edit, whose journal groups a gesture's step would join.
+pam_mesh& gesture_mesh(pam_mesh* mesh) {
+  pam_mesh& m = PAM_NEED_MESH();
+  if (m.open_edits > 0)
+    raise(PAM_ERR_GROUP_STATE, "a gesture cannot start while a branch edit is open; paste or cancel it first");
+  return m;
+}
+
+// Runs `start` on a new handle holding a default-constructed T, marks the
+// mesh busy and hands the handle out; a throw frees it (nothing changed).
+template <class T, class Start>
+void begin_gesture(pam_gesture** out, pam_mesh& m, pam_gesture_kind kind, Start&& start) {
+  PAM_REQUIRE(out, "out is NULL");
+  auto g = std::make_unique<pam_gesture>();
+  g->mesh = &m;
+  g->kind = kind;
+  T& core = g->core.emplace<T>();
+  start(core);
+  g->moved = base(core).affected().size();
+  g->active = true;
+  m.gesture_active = true;
+  *out = g.release();
+}
+
+pam_gesture& active_gesture(pam_gesture* gesture) {
+  pam_gesture& g = need(gesture, "gesture");
+  if (!g.active) raise(PAM_ERR_GROUP_STATE, "the gesture has ended (end or cancel); begin a new one");
+  return g;
+}
+
+void finish(pam_gesture& g) {
+  g.active = false;
+  g.mesh->gesture_active = false;
+}
+
+}  // namespace
+
+extern "C" {
+
+void pam_gesture_options_init(pam_gesture_options* o) {
+  if (!o) return;
+  const pam::PoseOptions p;
+  const pam::BrushOptions b;
+  *o = pam_gesture_options{};
+  o->struct_size = sizeof(pam_gesture_options);
+  o->rotate_ribs = p.rotate_ribs ? 1 : 0;
+  o->inferred_pin_radii = p.inferred_pin_radii;
+  o->pick_pixels = b.pick_pixels;
+  o->smooth_iterations = b.smooth_iterations;
+}
+
+pam_status pam_gesture_begin_pose(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera, const pam_touch* pin,
+                                  const pam_touch* pivot, const pam_touch fingers[2],
+                                  const pam_gesture_options* options) {
+  return guarded("pam_gesture_begin_pose", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    pam_mesh& m = gesture_mesh(mesh);
+    const pam::Camera c = camera_of(camera);
+    std::optional<pam::TouchSample> p;
+    if (pin) p = touch_of(pin, "pin");
+    const pam::TouchSample q = touch_of(pivot, "pivot");
+    const auto f = fingers_of(fingers);
+    const pam::PoseOptions o = pose_options(gesture_options(options));
+    begin_gesture<pam::PoseTouchGesture>(out, m, PAM_GESTURE_POSE, [&](pam::PoseTouchGesture& g) {
+      g.begin(m.mesh, m.picks, c, p, q, f[0], f[1], o);
+    });
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_begin_pose_at(pam_gesture** out, pam_mesh* mesh, uint32_t pin, uint32_t pivot,
+                                     const pam_gesture_options* options) {
+  return guarded("pam_gesture_begin_pose_at", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    pam_mesh& m = gesture_mesh(mesh);
+    check_vertices(m.mesh, {pivot});
+    if (pin != PAM_GESTURE_INFERRED_PIN) check_vertices(m.mesh, {pin});
+    const pam::PoseOptions o = pose_options(gesture_options(options));
+    begin_gesture<pam::PoseGesture>(out, m, PAM_GESTURE_POSE, [&](pam::PoseGesture& g) {
+      if (pin == PAM_GESTURE_INFERRED_PIN) g.begin(m.mesh, pivot, o);
+      else g.begin(m.mesh, pin, pivot, o);
+    });
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_begin_sculpt(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
+                                    const pam_touch fingers[2], const pam_gesture_options* options) {
+  return guarded("pam_gesture_begin_sculpt", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    pam_mesh& m = gesture_mesh(mesh);
+    const pam::Camera c = camera_of(camera);
+    const auto f = fingers_of(fingers);
+    const pam::BrushOptions o = brush_options(gesture_options(options), pam::BrushMode::Displace);
+    begin_gesture<pam::BrushTouchGesture>(out, m, PAM_GESTURE_SCULPT, [&](pam::BrushTouchGesture& g) {
+      g.begin(m.mesh, m.picks, c, f[0], f[1], o);
+    });
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_begin_brush_at(pam_gesture** out, pam_mesh* mesh, uint32_t centre, double radius, int mode,
+                                      const pam_gesture_options* options) {
+  return guarded("pam_gesture_begin_brush_at", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    pam_mesh& m = gesture_mesh(mesh);
+    check_vertices(m.mesh, {centre});
+    if (!std::isfinite(radius)) raise(PAM_ERR_NON_FINITE, "radius is not finite");
+    PAM_REQUIRE(radius > 0, "radius must be positive");
+    PAM_REQUIRE(mode == PAM_BRUSH_DISPLACE || mode == PAM_BRUSH_SMOOTH_RIBS,
+                "mode " + std::to_string(mode) + " is not a pam_brush_mode");
+    const pam::BrushMode bm = mode == PAM_BRUSH_DISPLACE ? pam::BrushMode::Displace : pam::BrushMode::SmoothRibs;
+    const pam::BrushOptions o = brush_options(gesture_options(options), bm);
+    const pam_gesture_kind kind = mode == PAM_BRUSH_DISPLACE ? PAM_GESTURE_SCULPT : PAM_GESTURE_SMOOTH_RIBS;
+    begin_gesture<pam::BrushGesture>(out, m, kind,
+                                     [&](pam::BrushGesture& g) { g.begin(m.mesh, centre, radius, o); });
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_update_touches(pam_gesture* gesture, const pam_touch fingers[2]) {
+  return guarded("pam_gesture_update_touches", [&]() -> pam_status {
+    pam_gesture& g = active_gesture(gesture);
+    const auto f = fingers_of(fingers);
+    if (auto* p = std::get_if<pam::PoseTouchGesture>(&g.core)) p->update(f[0], f[1]);
+    else if (auto* b = std::get_if<pam::BrushTouchGesture>(&g.core)) b->update(f[0], f[1]);
+    else raise(PAM_ERR_INVALID_ARGUMENT, "the gesture was begun in a 3D form; update it with its 3D update");
+    ++g.updates;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_update_transform(pam_gesture* gesture, const double m[16]) {
+  return guarded("pam_gesture_update_transform", [&]() -> pam_status {
+    pam_gesture& g = active_gesture(gesture);
+    PAM_REQUIRE(m, "m is NULL");
+    auto* p = std::get_if<pam::PoseGesture>(&g.core);
+    PAM_REQUIRE(p, "pam_gesture_update_transform needs a pose gesture begun with pam_gesture_begin_pose_at");
+    Eigen::Matrix4d t;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) t(r, c) = m[4 * r + c];
+    p->update(t);
+    ++g.updates;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_update_amount(pam_gesture* gesture, double amount) {
+  return guarded("pam_gesture_update_amount", [&]() -> pam_status {
+    pam_gesture& g = active_gesture(gesture);
+    auto* b = std::get_if<pam::BrushGesture>(&g.core);
+    PAM_REQUIRE(b, "pam_gesture_update_amount needs a gesture begun with pam_gesture_begin_brush_at");
+    b->update(amount);
+    ++g.updates;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_get_kind(int* out_kind, int* out_active, const pam_gesture* gesture) {
+  return guarded("pam_gesture_get_kind", [&]() -> pam_status {
+    const pam_gesture& g = need(gesture, "gesture");
+    if (out_kind) *out_kind = g.kind;
+    if (out_active) *out_active = g.active ? 1 : 0;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_get_stamp(uint64_t* out_stamp, const pam_gesture* gesture) {
+  return guarded("pam_gesture_get_stamp", [&]() -> pam_status {
+    PAM_REQUIRE(out_stamp, "out_stamp is NULL");
+    const pam_gesture& g = need(gesture, "gesture");
+    *out_stamp = std::visit([](const auto& c) { return base(c).stamp(); }, g.core);
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_get_changed(uint32_t* out_ids, double* out_positions, double* out_normals, size_t capacity,
+                                   size_t* out_count, uint64_t* out_stamp, const pam_gesture* gesture,
+                                   uint64_t since) {
+  return guarded("pam_gesture_get_changed", [&]() -> pam_status {
+    const pam_gesture& g = need(gesture, "gesture");
+    const std::span<const std::uint32_t> ids =
+        std::visit([since](const auto& c) { return base(c).changed_since(since); }, g.core);
+    const std::uint64_t stamp = std::visit([](const auto& c) { return base(c).stamp(); }, g.core);
+    set_count(out_count, ids.size());
+    if (check_buffers({{out_ids, capacity, ids.size(), "ids"},
+                       {out_positions, capacity, ids.size(), "positions"},
+                       {out_normals, capacity, ids.size(), "normals"}})) {
+      const pam::Mesh& mesh = g.mesh->mesh;
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        const pam::VH v{int(ids[i])};
+        if (out_ids) out_ids[i] = ids[i];
+        if (out_positions) {
+          const Vec& p = mesh.point(v);
+          for (int a = 0; a < 3; ++a) out_positions[3 * i + a] = p[a];
+        }
+        if (out_normals) {
+          // O(valence): the changed vertex's faces only. +z where they have
+          // no area, as the render buffer.
+          Vec n = pam::vertex_normal(mesh, v);
+          if (!(n.sqrnorm() > 0)) n = Vec(0, 0, 1);
+          for (int a = 0; a < 3; ++a) out_normals[3 * i + a] = n[a];
+        }
+      }
+    }
+    if (out_stamp) *out_stamp = stamp;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_end(pam_gesture_result* out_result, pam_gesture* gesture) {
+  return guarded("pam_gesture_end", [&]() -> pam_status {
+    check_output(out_result, "out_result");
+    pam_gesture& g = active_gesture(gesture);
+    pam_mesh& m = *g.mesh;
+    std::visit([&](auto& c) { c.end(m.journal); }, g.core);
+    finish(g);
+    if (out_result) {
+      pam_gesture_result r{};
+      r.kind = std::uint32_t(g.kind);
+      r.moved_vertices = g.moved;
+      r.updates = g.updates;
+      write_output(out_result, r);
+    }
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_cancel(pam_gesture* gesture) {
+  return guarded("pam_gesture_cancel", [&]() -> pam_status {
+    pam_gesture& g = need(gesture, "gesture");
+    if (!g.active) return PAM_OK;
+    std::visit([](auto& c) { c.cancel(); }, g.core);
+    finish(g);
+    return PAM_OK;
+  });
+}
+
+void pam_gesture_destroy(pam_gesture* gesture) {
+  if (!gesture) return;
+  pam_gesture_cancel(gesture);
+  delete gesture;
+}
+
+pam_status pam_mesh_get_render_buffer(uint32_t* out_triangles, size_t triangle_capacity, size_t* out_triangle_count,
+                                      double* out_normals, double* out_colors, size_t vertex_capacity,
+                                      size_t* out_vertex_count, const pam_mesh* mesh) {
+  return guarded("pam_mesh_get_render_buffer", [&]() -> pam_status {
+    const pam::Mesh& mesh_ = PAM_NEED_MESH().mesh;
+    PAM_REQUIRE(out_triangle_count, "out_triangle_count is NULL");
+    PAM_REQUIRE(out_vertex_count, "out_vertex_count is NULL");
+    // Counting the triangles is O(F) without building them.
+    std::size_t triangles = 0;
+    for (const pam::FH f : mesh_.poly().faces()) triangles += mesh_.poly().valence(f) - 2;
+    const std::size_t n = mesh_.n_vertices();
+    *out_triangle_count = triangles;
+    *out_vertex_count = n;
+    if (!check_buffers({{out_triangles, triangle_capacity, triangles, "triangles"},
+                        {out_normals, vertex_capacity, n, "normals"},
+                        {out_colors, vertex_capacity, n, "colors"}}))
+      return PAM_OK;
+    const pam::Skeleton* skeleton = out_colors ? &mesh_.structure().skeleton : nullptr;
+    if (out_triangles) {
+      const std::vector<std::uint32_t> t = pam::render_triangles(mesh_);
+      std::copy(t.begin(), t.end(), out_triangles);
+    }
+    if (out_normals) {
+      const std::vector<Vec> normals = pam::render_normals(mesh_);
+      for (std::size_t v = 0; v < n; ++v)
+        for (int a = 0; a < 3; ++a) out_normals[3 * v + a] = normals[v][a];
+    }
+    if (skeleton)
+      for (std::size_t v = 0; v < n; ++v) {
+        const auto c = pam::vertex_node_color(*skeleton, std::uint32_t(v));
+        for (int a = 0; a < 3; ++a) out_colors[3 * v + a] = c[a];
+      }
+    return PAM_OK;
+  });
+}
+
+}  // extern "C"
