@@ -17,11 +17,30 @@
 namespace pam {
 namespace {
 
-double screen_distance(const Camera& camera, const OpenMesh::Vec3d& p, double x, double y) {
-  const ScreenPoint s = project(camera, p);
-  if (!(s.depth > 0)) return std::numeric_limits<double>::infinity();
-  return std::hypot(s.x - x, s.y - y);
-}
+// Pixel distances from one touch: the camera's products once per pick, not
+// once per vertex (project() inverts the view matrix for every point).
+class ScreenDistances {
+ public:
+  ScreenDistances(const Camera& camera, double x, double y)
+      : camera_(camera), pv_(camera.projection * camera.view), eye_(eye_position(camera)),
+        forward_(view_direction(camera)), x_(x), y_(y) {}
+  // Infinite behind the eye.
+  double operator()(const OpenMesh::Vec3d& p) const {
+    const Eigen::Vector4d q = pv_ * Eigen::Vector4d(p[0], p[1], p[2], 1);
+    if (!(OpenMesh::dot(p - eye_, forward_) > 0) || !(q[3] != 0))
+      return std::numeric_limits<double>::infinity();
+    return std::hypot((q[0] / q[3] + 1) * 0.5 * camera_.width - x_,
+                      (1 - q[1] / q[3]) * 0.5 * camera_.height - y_);
+  }
+  const OpenMesh::Vec3d& eye() const { return eye_; }
+  const OpenMesh::Vec3d& forward() const { return forward_; }
+
+ private:
+  const Camera& camera_;
+  Eigen::Matrix4d pv_;
+  OpenMesh::Vec3d eye_, forward_;
+  double x_, y_;
+};
 
 }  // namespace
 
@@ -56,15 +75,9 @@ std::optional<VertexPick> pick_vertex(const Mesh& mesh, const PickIndex& index, 
                                       double x, double y, double max_pixels) {
   const PolyMesh& m = mesh.poly();
   const Ray ray = screen_ray(camera, x, y);
-  // The camera's products once per pick, not per vertex.
-  const Eigen::Matrix4d pv = camera.projection * camera.view;
-  const OpenMesh::Vec3d eye = eye_position(camera), forward = view_direction(camera);
+  const ScreenDistances pixels(camera, x, y);
+  const OpenMesh::Vec3d &eye = pixels.eye(), &forward = pixels.forward();
   const bool persp = camera.projection(3, 2) != 0 || camera.projection(3, 3) == 0;
-  auto pixels = [&](const OpenMesh::Vec3d& p) {
-    const Eigen::Vector4d q = pv * Eigen::Vector4d(p[0], p[1], p[2], 1);
-    if (!(OpenMesh::dot(p - eye, forward) > 0) || !(q[3] != 0)) return std::numeric_limits<double>::infinity();
-    return std::hypot((q[0] / q[3] + 1) * 0.5 * camera.width - x, (1 - q[1] / q[3]) * 0.5 * camera.height - y);
-  };
   auto facing = [&](VH v) {
     const OpenMesh::Vec3d to_eye = persp ? eye - m.point(v) : -forward;
     return OpenMesh::dot(vertex_normal(mesh, v), to_eye) > 0;
@@ -152,9 +165,10 @@ LoopPick loop_at(const Mesh& mesh, std::uint32_t face, const OpenMesh::Vec3d& po
 
 std::optional<VertexPick> pick_pole(const Mesh& mesh, const PickIndex& index, const Camera& camera,
                                     double x, double y, double max_pixels) {
+  const ScreenDistances pixels(camera, x, y);
   std::optional<VertexPick> best;
   for (std::uint32_t p : mesh.structure().poles) {
-    const double d = screen_distance(camera, mesh.point(VH(int(p))), x, y);
+    const double d = pixels(mesh.point(VH(int(p))));
     if (d > max_pixels || (best && d >= best->pixels)) continue;
     // A pole on the silhouette (a tube's end seen from the side) still
     // counts: its fan faces the eye only in part.
