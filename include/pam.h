@@ -1407,34 +1407,53 @@ typedef struct pam_gesture_options {
     double pick_pixels;
     /* Smoothing brushes: iterations computed at begin (amount 1); default 3. */
     uint32_t smooth_iterations;
+    /* Dynamic resolution at end, inside the gesture's one journal step:
+     * spine or rib edges of the changed area longer than target_edge_length
+     * get their region or co-region refined (§3.1), regions or co-regions
+     * whose edges there are all shorter than min_edge_length are contracted
+     * (0: none), at most resolution_rounds refinement rounds. 0 (default):
+     * off. min_edge_length must be below target_edge_length / 2. */
+    double target_edge_length;
+    double min_edge_length;
+    uint32_t resolution_rounds; /* default 16 */
 } pam_gesture_options;
 PAM_API void pam_gesture_options_init(pam_gesture_options* options);
 
-/* What end committed. */
+/* What end committed. With dynamic resolution, new vertices are
+ * [first_new_vertex, first_new_vertex + new_vertices); a contraction
+ * removes vertices and renumbers (renumbered 1: re-read ids and faces). */
 typedef struct pam_gesture_result {
     size_t struct_size;
     uint32_t kind;            /* pam_gesture_kind */
     uint64_t moved_vertices;  /* vertices the gesture wrote (its affected set) */
     uint64_t updates;         /* updates applied between begin and end */
+    uint32_t first_new_vertex;
+    uint32_t new_vertices;
+    uint64_t removed_vertices;
+    uint32_t refined;         /* regions and co-regions refined */
+    uint32_t contracted;      /* regions and co-regions contracted */
+    int renumbered;
+    int converged;            /* 0: an edge of the area is still longer than the target */
 } pam_gesture_result;
 
 /* Posing, touch form (§6 "Branch deformation"): the pivot is the visible
- * vertex nearest `pivot` within options->pick_pixels, the pin that nearest
- * `pin` (NULL: inferred from the pivot); fingers[0..1] are the two fingers'
- * first samples. Updates (pam_gesture_update_touches) twist about the view
- * vector, spread/gather to scale and pan to translate, about the pivot's
- * rib-loop centre; the pin's far side never moves, the transition between
- * the pin and pivot loops falls off smoothly. options may be NULL. Cost:
- * two picks, O(V) segmentation and O(affected) captures. Errors (nothing
- * changes, *out untouched): PAM_ERR_INVALID_ARGUMENT (NULL out, mesh,
- * camera, pivot or fingers; a singular camera or empty viewport; fingers
+ * vertex nearest `pivot_touch` within options->pick_pixels, the pin that
+ * nearest `pin_touch` (the long press; NULL: inferred from the pivot);
+ * fingers[0..1] are the two fingers' first samples. Updates
+ * (pam_gesture_update_touches) twist about the view vector, spread/gather
+ * to scale and pan to translate, about the pivot's rib-loop centre; the
+ * pin's far side never moves, the transition between the pin and pivot
+ * loops falls off smoothly. options may be NULL. Cost: two picks, O(V)
+ * segmentation and O(affected) captures. Errors (nothing changes, *out
+ * untouched): PAM_ERR_INVALID_ARGUMENT (NULL out, mesh, camera,
+ * pivot_touch or fingers; a singular camera or empty viewport; fingers
  * less than a pixel apart; pin and pivot on one rib loop; a pole; bad
  * options), PAM_ERR_NON_FINITE (a touch or camera entry), PAM_ERR_NOT_PAM
  * (no visible vertex under a touch; a pin loop that does not separate the
  * model), PAM_ERR_GROUP_STATE (a gesture or branch edit is active on the
  * mesh). */
 PAM_API pam_status pam_gesture_begin_pose(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
-                                          const pam_touch* pin, const pam_touch* pivot,
+                                          const pam_touch* pin_touch, const pam_touch* pivot_touch,
                                           const pam_touch fingers[2], const pam_gesture_options* options);
 /* Posing, 3D form: pin and pivot are non-pole vertices of different rib
  * loops (pin PAM_GESTURE_INFERRED_PIN: inferred); update with
@@ -1465,11 +1484,11 @@ PAM_API pam_status pam_gesture_begin_brush_at(pam_gesture** out, pam_mesh* mesh,
  * form), PAM_ERR_NON_FINITE (a sample), PAM_ERR_GROUP_STATE (the gesture has
  * ended). O(affected), allocates nothing. */
 PAM_API pam_status pam_gesture_update_touches(pam_gesture* gesture, const pam_touch fingers[2]);
-/* Pose, 3D form: m is a row-major 4x4 affine matrix [L t; 0 0 0 1] in
+/* Pose, 3D form: matrix is a row-major 4x4 affine matrix [L t; 0 0 0 1] in
  * coordinates centred at the pivot loop's centre (identity: the begin
  * pose). Errors: PAM_ERR_NON_FINITE, PAM_ERR_INVALID_ARGUMENT (not affine,
  * det L <= 0, not a pose gesture), PAM_ERR_GROUP_STATE. O(affected). */
-PAM_API pam_status pam_gesture_update_transform(pam_gesture* gesture, const double m[16]);
+PAM_API pam_status pam_gesture_update_transform(pam_gesture* gesture, const double matrix[16]);
 /* Brushes, 3D form: the amount (see pam_brush_mode). Errors as above. */
 PAM_API pam_status pam_gesture_update_amount(pam_gesture* gesture, double amount);
 
@@ -1492,9 +1511,15 @@ PAM_API pam_status pam_gesture_get_changed(uint32_t* out_ids, double* out_positi
                                            size_t capacity, size_t* out_count, uint64_t* out_stamp,
                                            const pam_gesture* gesture, uint64_t since);
 /* Commit: exactly one journal step over the moved vertices (also when
- * nothing moved). out_result may be NULL. Errors (nothing changes):
- * PAM_ERR_GROUP_STATE (the gesture is not active), PAM_ERR_INVALID_ARGUMENT
- * (out_result->struct_size). O(affected log affected). */
+ * nothing moved), holding the dynamic resolution's refinements and
+ * contractions when options->target_edge_length is set (then the mesh may
+ * gain, lose and renumber vertices: see pam_gesture_result). out_result
+ * may be NULL. Errors: PAM_ERR_GROUP_STATE (the gesture is not active),
+ * PAM_ERR_INVALID_ARGUMENT (out_result->struct_size): nothing changes and
+ * the gesture stays active; should the resampling fail, the gesture is
+ * cancelled (the mesh as at begin, bit for bit, no journal step) and its
+ * status returned. O(affected log affected), plus the resampling's
+ * O(area + new elements). */
 PAM_API pam_status pam_gesture_end(pam_gesture_result* out_result, pam_gesture* gesture);
 /* Restore the begin positions bit for bit; no journal step. A finished
  * gesture: no-op. O(affected). */

@@ -8,6 +8,7 @@
 #include "mesh/normals.h"
 #include "sculpt/brush_gesture.h"
 #include "sculpt/camera.h"
+#include "sculpt/dynamic_resolution.h"
 #include "sculpt/pose_gesture.h"
 
 #include <array>
@@ -37,6 +38,7 @@ struct pam_gesture {
   bool active = false;
   std::uint64_t updates = 0;
   std::uint64_t moved = 0;  // the affected count, kept for the result after end
+  pam::ResolutionOptions resolution;  // target_length 0: off
   Core core;
 };
 
@@ -69,6 +71,12 @@ pam_gesture_options gesture_options(const pam_gesture_options* given) {
               "options->inferred_pin_radii must be positive");
   PAM_REQUIRE(std::isfinite(o.pick_pixels) && o.pick_pixels > 0, "options->pick_pixels must be positive");
   PAM_REQUIRE(o.smooth_iterations <= 1000, "options->smooth_iterations must be at most 1000");
+  PAM_REQUIRE(std::isfinite(o.target_edge_length) && o.target_edge_length >= 0 && std::isfinite(o.min_edge_length) &&
+                  o.min_edge_length >= 0,
+              "options->target_edge_length and min_edge_length must be 0 or positive");
+  PAM_REQUIRE(o.target_edge_length == 0 || o.min_edge_length < o.target_edge_length / 2,
+              "options->min_edge_length must be below target_edge_length / 2");
+  PAM_REQUIRE(o.resolution_rounds >= 1 && o.resolution_rounds <= 64, "options->resolution_rounds must be 1..64");
   return o;
 }
 
@@ -100,11 +108,13 @@ pam_mesh& gesture_mesh(pam_mesh* mesh) {
 // Runs `start` on a new handle holding a default-constructed T, marks the
 // mesh busy and hands the handle out; a throw frees it (nothing changed).
 template <class T, class Start>
-void begin_gesture(pam_gesture** out, pam_mesh& m, pam_gesture_kind kind, Start&& start) {
+void begin_gesture(pam_gesture** out, pam_mesh& m, pam_gesture_kind kind, const pam_gesture_options& o,
+                   Start&& start) {
   PAM_REQUIRE(out, "out is NULL");
   auto g = std::make_unique<pam_gesture>();
   g->mesh = &m;
   g->kind = kind;
+  g->resolution = pam::ResolutionOptions{o.target_edge_length, o.min_edge_length, o.resolution_rounds};
   T& core = g->core.emplace<T>();
   start(core);
   g->moved = base(core).affected().size();
@@ -117,6 +127,16 @@ pam_gesture& active_gesture(pam_gesture* gesture) {
   pam_gesture& g = need(gesture, "gesture");
   if (!g.active) raise(PAM_ERR_GROUP_STATE, "the gesture has ended (end or cancel); begin a new one");
   return g;
+}
+
+// The journal step's name of a gesture of `kind`.
+const char* kind_name(pam_gesture_kind kind) {
+  switch (kind) {
+    case PAM_GESTURE_POSE: return "pose";
+    case PAM_GESTURE_SCULPT: return "sculpt";
+    case PAM_GESTURE_SMOOTH_RIBS: return "smooth";
+  }
+  return "gesture";
 }
 
 void finish(pam_gesture& g) {
@@ -138,21 +158,26 @@ void pam_gesture_options_init(pam_gesture_options* o) {
   o->inferred_pin_radii = p.inferred_pin_radii;
   o->pick_pixels = b.pick_pixels;
   o->smooth_iterations = b.smooth_iterations;
+  const pam::ResolutionOptions r;
+  o->target_edge_length = r.target_length;
+  o->min_edge_length = r.min_length;
+  o->resolution_rounds = r.max_rounds;
 }
 
-pam_status pam_gesture_begin_pose(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera, const pam_touch* pin,
-                                  const pam_touch* pivot, const pam_touch fingers[2],
+pam_status pam_gesture_begin_pose(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
+                                  const pam_touch* pin_touch, const pam_touch* pivot_touch, const pam_touch fingers[2],
                                   const pam_gesture_options* options) {
   return guarded("pam_gesture_begin_pose", [&]() -> pam_status {
     PAM_REQUIRE(out, "out is NULL");
     pam_mesh& m = gesture_mesh(mesh);
     const pam::Camera c = camera_of(camera);
     std::optional<pam::TouchSample> p;
-    if (pin) p = touch_of(pin, "pin");
-    const pam::TouchSample q = touch_of(pivot, "pivot");
+    if (pin_touch) p = touch_of(pin_touch, "pin_touch");
+    const pam::TouchSample q = touch_of(pivot_touch, "pivot_touch");
     const auto f = fingers_of(fingers);
-    const pam::PoseOptions o = pose_options(gesture_options(options));
-    begin_gesture<pam::PoseTouchGesture>(out, m, PAM_GESTURE_POSE, [&](pam::PoseTouchGesture& g) {
+    const pam_gesture_options go = gesture_options(options);
+    const pam::PoseOptions o = pose_options(go);
+    begin_gesture<pam::PoseTouchGesture>(out, m, PAM_GESTURE_POSE, go, [&](pam::PoseTouchGesture& g) {
       g.begin(m.mesh, m.picks, c, p, q, f[0], f[1], o);
     });
     return PAM_OK;
@@ -166,8 +191,9 @@ pam_status pam_gesture_begin_pose_at(pam_gesture** out, pam_mesh* mesh, uint32_t
     pam_mesh& m = gesture_mesh(mesh);
     check_vertices(m.mesh, {pivot});
     if (pin != PAM_GESTURE_INFERRED_PIN) check_vertices(m.mesh, {pin});
-    const pam::PoseOptions o = pose_options(gesture_options(options));
-    begin_gesture<pam::PoseGesture>(out, m, PAM_GESTURE_POSE, [&](pam::PoseGesture& g) {
+    const pam_gesture_options go = gesture_options(options);
+    const pam::PoseOptions o = pose_options(go);
+    begin_gesture<pam::PoseGesture>(out, m, PAM_GESTURE_POSE, go, [&](pam::PoseGesture& g) {
       if (pin == PAM_GESTURE_INFERRED_PIN) g.begin(m.mesh, pivot, o);
       else g.begin(m.mesh, pin, pivot, o);
     });
@@ -182,8 +208,9 @@ pam_status pam_gesture_begin_sculpt(pam_gesture** out, pam_mesh* mesh, const pam
     pam_mesh& m = gesture_mesh(mesh);
     const pam::Camera c = camera_of(camera);
     const auto f = fingers_of(fingers);
-    const pam::BrushOptions o = brush_options(gesture_options(options), pam::BrushMode::Displace);
-    begin_gesture<pam::BrushTouchGesture>(out, m, PAM_GESTURE_SCULPT, [&](pam::BrushTouchGesture& g) {
+    const pam_gesture_options go = gesture_options(options);
+    const pam::BrushOptions o = brush_options(go, pam::BrushMode::Displace);
+    begin_gesture<pam::BrushTouchGesture>(out, m, PAM_GESTURE_SCULPT, go, [&](pam::BrushTouchGesture& g) {
       g.begin(m.mesh, m.picks, c, f[0], f[1], o);
     });
     return PAM_OK;
@@ -201,9 +228,10 @@ pam_status pam_gesture_begin_brush_at(pam_gesture** out, pam_mesh* mesh, uint32_
     PAM_REQUIRE(mode == PAM_BRUSH_DISPLACE || mode == PAM_BRUSH_SMOOTH_RIBS,
                 "mode " + std::to_string(mode) + " is not a pam_brush_mode");
     const pam::BrushMode bm = mode == PAM_BRUSH_DISPLACE ? pam::BrushMode::Displace : pam::BrushMode::SmoothRibs;
-    const pam::BrushOptions o = brush_options(gesture_options(options), bm);
+    const pam_gesture_options go = gesture_options(options);
+    const pam::BrushOptions o = brush_options(go, bm);
     const pam_gesture_kind kind = mode == PAM_BRUSH_DISPLACE ? PAM_GESTURE_SCULPT : PAM_GESTURE_SMOOTH_RIBS;
-    begin_gesture<pam::BrushGesture>(out, m, kind,
+    begin_gesture<pam::BrushGesture>(out, m, kind, go,
                                      [&](pam::BrushGesture& g) { g.begin(m.mesh, centre, radius, o); });
     return PAM_OK;
   });
@@ -221,15 +249,15 @@ pam_status pam_gesture_update_touches(pam_gesture* gesture, const pam_touch fing
   });
 }
 
-pam_status pam_gesture_update_transform(pam_gesture* gesture, const double m[16]) {
+pam_status pam_gesture_update_transform(pam_gesture* gesture, const double matrix[16]) {
   return guarded("pam_gesture_update_transform", [&]() -> pam_status {
     pam_gesture& g = active_gesture(gesture);
-    PAM_REQUIRE(m, "m is NULL");
+    PAM_REQUIRE(matrix, "matrix is NULL");
     auto* p = std::get_if<pam::PoseGesture>(&g.core);
     PAM_REQUIRE(p, "pam_gesture_update_transform needs a pose gesture begun with pam_gesture_begin_pose_at");
     Eigen::Matrix4d t;
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) t(r, c) = m[4 * r + c];
+      for (int c = 0; c < 4; ++c) t(r, c) = matrix[4 * r + c];
     p->update(t);
     ++g.updates;
     return PAM_OK;
@@ -304,13 +332,41 @@ pam_status pam_gesture_end(pam_gesture_result* out_result, pam_gesture* gesture)
     check_output(out_result, "out_result");
     pam_gesture& g = active_gesture(gesture);
     pam_mesh& m = *g.mesh;
-    std::visit([&](auto& c) { c.end(m.journal); }, g.core);
+    pam::ResolutionReport report;
+    if (g.resolution.target_length > 0) {
+      // One journal step: the gesture's move and the resampling of its area
+      // in one group. A failure cancels the group, which swaps the
+      // positions back to those at begin: the gesture ends cancelled.
+      const std::span<const std::uint32_t> affected =
+          std::visit([](const auto& c) { return base(c).affected(); }, g.core);
+      const std::vector<std::uint32_t> area(affected.begin(), affected.end());
+      pam::check_resolution_input(m.mesh, area, g.resolution);
+      m.journal.begin_group(kind_name(g.kind));
+      try {
+        std::visit([&](auto& c) { c.end(m.journal); }, g.core);
+        report = pam::resample_gesture_area(m.mesh, &m.journal, area, g.resolution);
+        m.journal.end_group();
+      } catch (...) {
+        m.journal.cancel_group(m.mesh);
+        finish(g);
+        throw;
+      }
+    } else {
+      std::visit([&](auto& c) { c.end(m.journal); }, g.core);
+    }
     finish(g);
     if (out_result) {
       pam_gesture_result r{};
       r.kind = std::uint32_t(g.kind);
       r.moved_vertices = g.moved;
       r.updates = g.updates;
+      r.first_new_vertex = report.new_vertices ? report.first_new_vertex : std::uint32_t(m.mesh.n_vertices());
+      r.new_vertices = report.new_vertices;
+      r.removed_vertices = report.removed_vertices.size();
+      r.refined = report.refined_regions + report.refined_coregions;
+      r.contracted = report.contracted_regions + report.contracted_coregions;
+      r.renumbered = report.renumbered ? 1 : 0;
+      r.converged = report.converged ? 1 : 0;
       write_output(out_result, r);
     }
     return PAM_OK;

@@ -136,6 +136,7 @@ void test_gesture_pose_touch(void);
 void test_gesture_sculpt_touch(void);
 void test_gesture_brush_3d(void);
 void test_gesture_render_buffer(void);
+void test_gesture_dynamic_resolution(void);
 
 static const test_case k_tests[] = {
     /* First: nothing has failed yet, so the message must still be "". */
@@ -214,6 +215,7 @@ static const test_case k_tests[] = {
     TEST(test_gesture_sculpt_touch),
     TEST(test_gesture_brush_3d),
     TEST(test_gesture_render_buffer),
+    TEST(test_gesture_dynamic_resolution),
     TEST(test_adjacent_loops),
     TEST(test_branch_capsule_sides),
     TEST(test_branch_junction_fans),

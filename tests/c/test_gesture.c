@@ -560,3 +560,65 @@ void test_gesture_render_buffer(void) {
     free(idx);
     pam_mesh_destroy(m);
 }
+
+/* Dynamic resolution at end: a pose that stretches the tip side to twice
+ * its length refines the stretched regions inside the one journal step;
+ * undo gives the begin state back bit for bit, redo the refined mesh. */
+void test_gesture_dynamic_resolution(void) {
+    pam_mesh* m = tube();
+    if (!m) return;
+    const uint32_t pin = vertex_near(m, 1, 0, -1), pivot = vertex_near(m, 1, 0, 1);
+    mesh_state before;
+    state_capture(&before, m);
+    const size_t v0 = get_counts(m).vertices;
+    const size_t steps = journal_info(m).undo_steps;
+    pam_gesture_options o;
+    pam_gesture_options_init(&o);
+    CHECK_EQ(o.target_edge_length, 0);
+    CHECK_EQ(o.resolution_rounds, 16);
+    /* Bad resolution options are refused at begin. */
+    pam_gesture* g = NULL;
+    o.target_edge_length = 0.8;
+    o.min_edge_length = 0.5;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pose_at(&g, m, pin, pivot, &o), PAM_ERR_INVALID_ARGUMENT, &before, m);
+    o.min_edge_length = NAN;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pose_at(&g, m, pin, pivot, &o), PAM_ERR_INVALID_ARGUMENT, &before, m);
+    o.min_edge_length = 0;
+    if (!CHECK_OK(pam_gesture_begin_pose_at(&g, m, pin, pivot, &o))) goto done;
+    /* Stretch along z (the skeleton) by 2. */
+    const double stretch[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1};
+    CHECK_OK(pam_gesture_update_transform(g, stretch));
+    CHECK_EQ(get_counts(m).vertices, v0);
+    pam_gesture_result r = result();
+    CHECK_OK(pam_gesture_end(&r, g));
+    CHECK(r.new_vertices > 0 && r.refined > 0, "the stretched part is refined (%u new vertices, %u refined)",
+          r.new_vertices, r.refined);
+    CHECK_EQ(r.first_new_vertex, v0);
+    CHECK_EQ(get_counts(m).vertices, v0 + r.new_vertices);
+    CHECK_EQ(journal_info(m).undo_steps, steps + 1);
+    pam_violation v;
+    pam_violation_init(&v);
+    CHECK(pam_mesh_validate(&v, m, NULL) == PAM_OK, "the refined mesh is a valid PAM: %s", v.message);
+    mesh_state after;
+    state_capture(&after, m);
+    CHECK_OK(pam_journal_undo(m));
+    CHECK(state_matches(&before, m), "one undo takes back the pose and the refinement");
+    CHECK_OK(pam_journal_redo(m));
+    CHECK(state_matches(&after, m), "redo is bit-exact");
+    state_free(&after);
+    pam_gesture_destroy(g);
+    /* Without a target the same pose adds no vertices. */
+    g = NULL;
+    if (CHECK_OK(pam_gesture_begin_pose_at(&g, m, pin, pivot, NULL))) {
+        const size_t v1 = get_counts(m).vertices;
+        CHECK_OK(pam_gesture_update_transform(g, stretch));
+        r = result();
+        CHECK_OK(pam_gesture_end(&r, g));
+        CHECK_EQ(r.new_vertices, 0);
+        CHECK_EQ(get_counts(m).vertices, v1);
+    }
+    pam_gesture_destroy(g);
+done:
+    state_free(&before);
+    pam_mesh_destroy(m);
+}
