@@ -10,14 +10,49 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 namespace pam {
 namespace {
 
 using Vec = OpenMesh::Vec3d;
 
+// Taubin's λ|μ smoothing (pass band k = 0.1): the μ step undoes the
+// shrinking of the λ step, so smoothing keeps the volume.
+constexpr double kTaubinLambda = 0.6307, kTaubinMu = -0.6732;
+
 }  // namespace
+
+bool BrushGesture::collect(const Mesh& mesh, std::uint32_t centre, double radius, std::uint32_t gen,
+                           std::uint32_t avoid, std::vector<std::uint32_t>& ids, std::vector<Vec>& pos) {
+  // Breadth-first over the mesh edges while within reach: rib edges follow
+  // the touched loop, spine edges step to the neighbouring loops, so the
+  // cost is O(affected · valence) on flat arrays (the marks are kept
+  // between gestures, so no O(V) clearing).
+  const PolyMesh& m = mesh.poly();
+  const Vec pc = m.point(VH(int(centre)));
+  const double r2 = radius * radius;
+  const std::size_t first = ids.size();
+  if (mark_[centre] == avoid) return false;
+  mark_[centre] = gen, local_[centre] = std::uint32_t(ids.size());
+  ids.push_back(centre), pos.push_back(pc);
+  for (std::size_t i = first; i < ids.size(); ++i) {
+    const HH h0 = m.halfedge_handle(VH(int(ids[i])));
+    if (!h0.is_valid()) continue;
+    HH h = h0;
+    do {
+      const VH w = m.to_vertex_handle(h);
+      const std::uint32_t id = std::uint32_t(w.idx());
+      h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
+      if (mark_[id] == gen) continue;
+      const Vec& p = m.point(w);
+      if ((p - pc).sqrnorm() >= r2) continue;
+      if (mark_[id] == avoid) return false;
+      mark_[id] = gen, local_[id] = std::uint32_t(ids.size());
+      ids.push_back(id), pos.push_back(p);
+    } while (h != h0);
+  }
+  return true;
+}
 
 void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const BrushOptions& options) {
   if (active()) throw std::logic_error("a brush gesture is already active; end or cancel it first");
@@ -26,50 +61,59 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
                           std::to_string(mesh.n_vertices()) + " vertices)");
   if (!(std::isfinite(radius) && radius > 0))
     throw std::invalid_argument("brush radius must be positive and finite, got " + std::to_string(radius));
+  if (!(options.pat_fraction > 0 && options.pat_fraction <= 1))
+    throw std::invalid_argument("brush pat_fraction must lie in (0, 1], got " + std::to_string(options.pat_fraction));
+  const std::optional<MirrorPlane> plane =
+      options.mirror ? std::optional<MirrorPlane>(checked_plane(*options.mirror)) : std::nullopt;
   const PolyMesh& m = mesh.poly();
-  const VH c{int(centre)};
-  if (is_pole(mesh, c))
+  if (is_pole(mesh, VH(int(centre))))
     throw std::invalid_argument("brush centre vertex " + std::to_string(centre) + " is a pole; touch a rib loop");
-  // Walk the rib and spine edges out from the centre while within reach:
-  // along a rib the walk follows the touched loop, along a spine it steps
-  // to the neighbouring loops, so the loops nearest the touch are found
-  // first and the cost is O(affected · valence).
-  const Vec pc = m.point(c);
-  std::vector<std::uint32_t> ids{centre};
-  std::unordered_map<std::uint32_t, std::uint32_t> local{{centre, 0}};
-  for (std::size_t i = 0; i < ids.size(); ++i)
-    for (VH w : m.vv_range(VH(int(ids[i])))) {
-      const std::uint32_t id = std::uint32_t(w.idx());
-      if (local.count(id) || (m.point(w) - pc).norm() >= radius) continue;
-      local.emplace(id, std::uint32_t(ids.size()));
-      ids.push_back(id);
+  std::optional<std::uint32_t> twin;
+  if (plane) twin = nearest_vertex(mesh, reflect_point(*plane, m.point(VH(int(centre)))));
+
+  if (local_.size() < mesh.n_vertices()) local_.resize(mesh.n_vertices(), 0);
+  const std::uint32_t gen = mark_.next(mesh.n_vertices());
+  std::vector<std::uint32_t> ids;
+  std::vector<Vec> pos;
+  collect(mesh, centre, radius, gen, gen, ids, pos);
+  std::size_t twin_begin = ids.size();
+  std::uint32_t twin_gen = gen;
+  if (twin) {
+    twin_gen = mark_.next(mesh.n_vertices());
+    if (!collect(mesh, *twin, radius, twin_gen, gen, ids, pos)) {
+      ids.resize(twin_begin), pos.resize(twin_begin);
+      twin_gen = gen;
     }
+  }
+  auto inside = [&](std::uint32_t v) { return mark_[v] == gen || mark_[v] == twin_gen; };
   const std::size_t n = ids.size();
   std::vector<double> weight(n);
-  std::vector<Vec> pos(n), dir(n, Vec(0, 0, 0));
+  std::vector<Vec> dir(n, Vec(0, 0, 0));
   for (std::size_t k = 0; k < n; ++k) {
-    pos[k] = m.point(VH(int(ids[k])));
-    const double x = (pos[k] - pc).norm() / radius;
-    weight[k] = (1 - x * x) * (1 - x * x);
+    const Vec& pc = pos[k < twin_begin ? 0 : twin_begin];
+    const double x2 = (pos[k] - pc).sqrnorm() / (radius * radius);
+    weight[k] = (1 - x2) * (1 - x2);
   }
   if (options.mode == BrushMode::Displace) {
     for (std::size_t k = 0; k < n; ++k) dir[k] = vertex_normal(mesh, VH(int(ids[k])));
   } else {
-    // Rib neighbours (two on a simple loop, more at a junction; none at a
-    // pole) as local indices, or positions held fixed outside the brush.
+    // Neighbours (rib ones for SmoothRibs: two on a simple loop, more at a
+    // junction, none at a pole) as local indices, or positions held fixed
+    // outside the brush.
+    const bool ribs_only = options.mode == BrushMode::SmoothRibs;
     std::vector<std::uint32_t> start{0};
     std::vector<std::int64_t> nb;  // >= 0 local index, < 0: -(vertex id) - 1 (fixed)
+    nb.reserve(5 * n);
     for (std::size_t k = 0; k < n; ++k) {
       for (HH h : m.voh_range(VH(int(ids[k])))) {
-        if (mesh.kind(h) != EdgeKind::Rib) continue;
+        if (ribs_only && mesh.kind(h) != EdgeKind::Rib) continue;
         const std::uint32_t to = std::uint32_t(m.to_vertex_handle(h).idx());
-        const auto it = local.find(to);
-        nb.push_back(it != local.end() ? std::int64_t(it->second) : -std::int64_t(to) - 1);
+        nb.push_back(inside(to) ? std::int64_t(local_[to]) : -std::int64_t(to) - 1);
       }
       start.push_back(std::uint32_t(nb.size()));
     }
     std::vector<Vec> cur = pos, next(n);
-    for (std::uint32_t it = 0; it < std::max<std::uint32_t>(1, options.smooth_iterations); ++it) {
+    auto step = [&](double lambda) {
       for (std::size_t k = 0; k < n; ++k) {
         if (start[k + 1] == start[k]) {
           next[k] = cur[k];
@@ -78,30 +122,32 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
         Vec s(0, 0, 0);
         for (std::uint32_t j = start[k]; j < start[k + 1]; ++j)
           s += nb[j] >= 0 ? cur[std::size_t(nb[j])] : m.point(VH(int(-nb[j] - 1)));
-        next[k] = s / double(start[k + 1] - start[k]);
+        const Vec mean = s / double(start[k + 1] - start[k]);
+        next[k] = cur[k] + lambda * (mean - cur[k]);
       }
       std::swap(cur, next);
+    };
+    for (std::uint32_t it = 0; it < std::max<std::uint32_t>(1, options.smooth_iterations); ++it) {
+      if (ribs_only) {
+        step(1.0);
+      } else {
+        step(kTaubinLambda);
+        step(kTaubinMu);
+      }
     }
     for (std::size_t k = 0; k < n; ++k) dir[k] = cur[k] - pos[k];
   }
   mode_ = options.mode;
-  ids_ = std::move(ids);
   weight_ = std::move(weight);
-  begin_pos_ = std::move(pos);
   direction_ = std::move(dir);
-  written_stamp_ = stamp_;
-  topology_revision_ = mesh.topology_revision();
-  mesh_ = &mesh;
+  twin_begin_ = twin_gen != gen ? twin_begin : weight_.size();
+  capture_.start(mesh, std::move(ids), std::move(pos));
 }
 
 void BrushGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camera, TouchSample touch,
                          double radius_pixels, const BrushOptions& options) {
   if (active()) throw std::logic_error("a brush gesture is already active; end or cancel it first");
-  std::array<double, 16> view{}, projection{};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      view[std::size_t(4 * r + c)] = camera.view(r, c), projection[std::size_t(4 * r + c)] = camera.projection(r, c);
-  const Camera checked = make_camera(view, projection, camera.width, camera.height);
+  const Camera checked = checked_camera(camera);
   if (!(std::isfinite(touch.x) && std::isfinite(touch.y)))
     throw NonFiniteError("the brush touch is not finite");
   if (!(std::isfinite(radius_pixels) && radius_pixels > 0))
@@ -116,60 +162,17 @@ void BrushGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camera, Tou
 }
 
 void BrushGesture::update(double amount) {
-  if (!active()) throw std::logic_error("BrushGesture::update without begin");
-  if (mesh_->topology_revision() != topology_revision_)
-    throw std::logic_error("the mesh's connectivity changed during the brush gesture");
+  Mesh& mesh = capture_.live("BrushGesture::update");
   if (!std::isfinite(amount)) throw NonFiniteError("brush amount is not finite");
-  PolyMesh& m = mesh_->poly();
-  for (std::size_t k = 0; k < ids_.size(); ++k)
-    m.point(VH(int(ids_[k]))) = begin_pos_[k] + (amount * weight_[k]) * direction_[k];
-  mesh_->positions_changed();
-  written_stamp_ = ++stamp_;
+  PolyMesh& m = mesh.poly();
+  const std::vector<std::uint32_t>& ids = capture_.ids();
+  const std::vector<Vec>& pos = capture_.begin_pos();
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    m.point(VH(int(ids[k]))) = pos[k] + (amount * weight_[k]) * direction_[k];
+  capture_.wrote();
 }
 
-void BrushGesture::write_begin_positions() {
-  PolyMesh& m = mesh_->poly();
-  for (std::size_t k = 0; k < ids_.size(); ++k) m.point(VH(int(ids_[k]))) = begin_pos_[k];
-  mesh_->positions_changed();
-}
-
-void BrushGesture::end(Journal& journal) {
-  if (!active()) throw std::logic_error("BrushGesture::end without begin");
-  if (mesh_->topology_revision() != topology_revision_)
-    throw std::logic_error("the mesh's connectivity changed during the gesture; cancel it");
-  PolyMesh& m = mesh_->poly();
-  std::vector<Vec> final_pos(ids_.size());
-  for (std::size_t k = 0; k < ids_.size(); ++k) final_pos[k] = m.point(VH(int(ids_[k])));
-  write_begin_positions();
-  auto write_final = [&] {
-    for (std::size_t k = 0; k < ids_.size(); ++k) m.point(VH(int(ids_[k]))) = final_pos[k];
-    mesh_->positions_changed();
-  };
-  try {
-    journal.record_move(*mesh_, mode_ == BrushMode::Displace ? "sculpt" : "smooth", ids_);
-  } catch (...) {
-    write_final();
-    throw;
-  }
-  write_final();
-  mesh_ = nullptr;
-}
-
-void BrushGesture::cancel() {
-  if (!active()) return;
-  if (mesh_->topology_revision() != topology_revision_) {  // another mesh now: drop only
-    mesh_ = nullptr;
-    return;
-  }
-  write_begin_positions();
-  written_stamp_ = ++stamp_;
-  mesh_ = nullptr;
-}
-
-std::span<const std::uint32_t> BrushGesture::changed_since(std::uint64_t stamp) const {
-  if (stamp < written_stamp_) return ids_;
-  return {};
-}
+void BrushGesture::end(Journal& journal) { capture_.end(journal, mode_ == BrushMode::Displace ? "sculpt" : "smooth"); }
 
 void BrushTouchGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camera, TouchSample a0, TouchSample b0,
                               const BrushOptions& options) {
@@ -198,5 +201,21 @@ double BrushTouchGesture::amount_for(TouchSample a, TouchSample b) const {
 }
 
 void BrushTouchGesture::update(TouchSample a, TouchSample b) { brush_.update(amount_for(a, b)); }
+
+void PatGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camera, TouchSample tap, double radius_pixels,
+                       const BrushOptions& options) {
+  if (brush_.active()) throw std::logic_error("a pat gesture is already active; end or cancel it first");
+  BrushOptions o = options;
+  if (o.mode == BrushMode::Displace) o.mode = BrushMode::Smooth;
+  brush_.begin(mesh, index, camera, tap, radius_pixels, o);  // checks pat_fraction too
+  fraction_ = o.pat_fraction;
+}
+
+double PatGesture::amount_for(std::uint32_t pats) const {
+  if (!brush_.active()) throw std::logic_error("PatGesture without begin");
+  return 1 - std::pow(1 - fraction_, double(pats));
+}
+
+void PatGesture::update(std::uint32_t pats) { brush_.update(amount_for(pats)); }
 
 }  // namespace pam

@@ -2,6 +2,7 @@
 #include "sculpt/pose_gesture.h"
 
 #include "mesh/errors.h"
+#include "sculpt/gesture_capture.h"
 #include "sculpt/pick.h"
 
 #include <algorithm>
@@ -93,7 +94,7 @@ void PoseGesture::begin(Mesh& mesh, std::uint32_t pin, std::uint32_t pivot, cons
   if (p == q)
     throw std::invalid_argument("pin vertex " + std::to_string(pin) + " and pivot vertex " + std::to_string(pivot) +
                                 " lie on one rib loop; they must segment the model");
-  begin_nodes(mesh, p, q, options);
+  start(mesh, p, q, pin, pivot, options);
 }
 
 void PoseGesture::begin(Mesh& mesh, std::uint32_t pivot, const PoseOptions& options) {
@@ -101,6 +102,54 @@ void PoseGesture::begin(Mesh& mesh, std::uint32_t pivot, const PoseOptions& opti
   if (!(std::isfinite(options.inferred_pin_radii) && options.inferred_pin_radii > 0))
     throw std::invalid_argument("inferred_pin_radii must be positive");
   const std::uint32_t q = checked_node(mesh, pivot, "pivot");
+  start(mesh, inferred_pin(mesh, q, pivot, options), q, std::nullopt, pivot, options);
+}
+
+void PoseGesture::start(Mesh& mesh, std::uint32_t p, std::uint32_t q, std::optional<std::uint32_t> pin,
+                        std::uint32_t pivot, const PoseOptions& options) {
+  const std::optional<MirrorPlane> plane =
+      options.mirror ? std::optional<MirrorPlane>(checked_plane(*options.mirror)) : std::nullopt;
+  std::vector<std::uint32_t> ids;
+  std::vector<Vec> pos;
+  Segment first = segment(mesh, p, q, options, ids, pos);
+  Segment twin;
+  bool mirrored = false;
+  if (plane) {
+    // The twin at the reflected place; skipped when it cannot segment
+    // there or its vertices meet the first's (a pose at the plane).
+    const std::size_t n_first = ids.size();
+    const Skeleton& sk = mesh.structure().skeleton;
+    const auto tq = nearest_vertex(mesh, reflect_point(*plane, mesh.point(VH(int(pivot)))));
+    const auto tp = pin ? nearest_vertex(mesh, reflect_point(*plane, mesh.point(VH(int(*pin))))) : tq;
+    if (tq && tp) {
+      try {
+        const std::uint32_t twin_q = sk.vertex_node[*tq];
+        const std::uint32_t twin_p = pin ? sk.vertex_node[*tp] : inferred_pin(mesh, twin_q, *tq, options);
+        if (twin_p != twin_q) {
+          twin = segment(mesh, twin_p, twin_q, options, ids, pos);
+          const std::uint32_t gen = mark_.next(mesh.n_vertices());
+          for (std::size_t k = 0; k < n_first; ++k) mark_[ids[k]] = gen;
+          mirrored = true;
+          for (std::size_t k = n_first; k < ids.size() && mirrored; ++k) mirrored = mark_[ids[k]] != gen;
+        }
+      } catch (const std::domain_error&) {  // the twin's pin does not separate, or no loop to infer it on
+      } catch (const std::invalid_argument&) {
+      }
+    }
+    if (!mirrored) ids.resize(n_first), pos.resize(n_first), twin = Segment{};
+    if (mirrored) {
+      const Eigen::Vector3d n(plane->normal[0], plane->normal[1], plane->normal[2]);
+      mirror_ = Eigen::Matrix3d::Identity() - 2 * n * n.transpose();
+    }
+  }
+  seg_ = std::move(first);
+  twin_ = std::move(twin);
+  mirrored_ = mirrored;
+  capture_.start(mesh, std::move(ids), std::move(pos));
+}
+
+std::uint32_t PoseGesture::inferred_pin(const Mesh& mesh, std::uint32_t q, std::uint32_t pivot,
+                                        const PoseOptions& options) {
   const Skeleton& sk = mesh.structure().skeleton;
   const Adjacency adj = adjacency(sk);
   // The bigger side: the neighbour whose component (without q) holds the
@@ -138,10 +187,12 @@ void PoseGesture::begin(Mesh& mesh, std::uint32_t pivot, const PoseOptions& opti
     dist += (c[next] - c[cur]).norm();
     prev = cur, cur = next;
   }
-  begin_nodes(mesh, cur, q, options);
+  return cur;
 }
 
-void PoseGesture::begin_nodes(Mesh& mesh, std::uint32_t p, std::uint32_t q, const PoseOptions& options) {
+PoseGesture::Segment PoseGesture::segment(const Mesh& mesh, std::uint32_t p, std::uint32_t q,
+                                          const PoseOptions& options, std::vector<std::uint32_t>& all_ids,
+                                          std::vector<Vec>& all_pos) {
   const Skeleton& sk = mesh.structure().skeleton;
   const std::size_t nodes = sk.node_count();
   const Adjacency adj = adjacency(sk);
@@ -271,46 +322,45 @@ void PoseGesture::begin_nodes(Mesh& mesh, std::uint32_t p, std::uint32_t q, cons
     }
   }
 
-  // Commit the state (nothing above changed the mesh).
-  options_ = options;
-  pin_node_ = p, pivot_node_ = q;
-  centre_ = bary[q];
-  pin_centre_ = ev(bary[p]);
-  ids_ = std::move(ids);
-  begin_pos_ = std::move(pos);
-  slot_begin_ = std::move(start);
-  slot_weight_ = std::move(slot_w);
-  slot_barycentre_ = std::move(slot_b);
-  slot_prev_ = std::move(slot_prev);
-  slot_next_ = std::move(slot_next);
-  slot_rotate_ = std::move(slot_rot);
-  slot_linear_.assign(slots, Eigen::Matrix3d::Identity());
-  slot_offset_.assign(slots, Eigen::Vector3d::Zero());
-  slot_centre_.assign(slots, Eigen::Vector3d::Zero());
+  // The segment (nothing above changed the mesh): its slots index the
+  // capture's ids after those already there.
+  Segment seg;
+  seg.pin_node = p, seg.pivot_node = q;
+  seg.centre = bary[q];
+  seg.pin_centre = ev(bary[p]);
+  const std::uint32_t offset = std::uint32_t(all_ids.size());
+  for (std::uint32_t& b : start) b += offset;
+  all_ids.insert(all_ids.end(), ids.begin(), ids.end());
+  all_pos.insert(all_pos.end(), pos.begin(), pos.end());
+  seg.slot_begin = std::move(start);
+  seg.slot_weight = std::move(slot_w);
+  seg.slot_barycentre = std::move(slot_b);
+  seg.slot_prev = std::move(slot_prev);
+  seg.slot_next = std::move(slot_next);
+  seg.slot_rotate = std::move(slot_rot);
+  seg.slot_linear.assign(slots, Eigen::Matrix3d::Identity());
+  seg.slot_offset.assign(slots, Eigen::Vector3d::Zero());
+  seg.slot_centre.assign(slots, Eigen::Vector3d::Zero());
   // Covariance of each turned loop about its barycentre, at begin.
-  slot_cov_.assign(slots, Eigen::Matrix3d::Zero());
+  seg.slot_cov.assign(slots, Eigen::Matrix3d::Zero());
   for (std::size_t s = 1; s < slots; ++s) {
-    if (!slot_rotate_[s]) continue;
-    if (slot_begin_[s + 1] - slot_begin_[s] < 3) {
-      slot_rotate_[s] = 0;
+    if (!seg.slot_rotate[s]) continue;
+    if (seg.slot_begin[s + 1] - seg.slot_begin[s] < 3) {
+      seg.slot_rotate[s] = 0;
       continue;
     }
-    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k) {
-      const Eigen::Vector3d d = ev(begin_pos_[k] - slot_barycentre_[s]);
-      slot_cov_[s] += d * d.transpose();
+    for (std::uint32_t k = seg.slot_begin[s]; k < seg.slot_begin[s + 1]; ++k) {
+      const Eigen::Vector3d d = ev(all_pos[k] - seg.slot_barycentre[s]);
+      seg.slot_cov[s] += d * d.transpose();
     }
   }
-  chain_ = std::move(chain);
-  chain_weight_ = std::move(chain_w);
-  written_stamp_ = stamp_;
-  topology_revision_ = mesh.topology_revision();
-  mesh_ = &mesh;
+  seg.chain = std::move(chain);
+  seg.chain_weight = std::move(chain_w);
+  return seg;
 }
 
 void PoseGesture::update(const Eigen::Matrix4d& transform) {
-  if (!active()) throw std::logic_error("PoseGesture::update without begin");
-  if (mesh_->topology_revision() != topology_revision_)
-    throw std::logic_error("the mesh's connectivity changed during the pose gesture");
+  capture_.live("PoseGesture::update");
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c)
       if (!std::isfinite(transform(r, c)))
@@ -323,24 +373,32 @@ void PoseGesture::update(const Eigen::Matrix4d& transform) {
     throw std::invalid_argument("pose transform's linear part must have a positive determinant (no reflection "
                                 "or collapse)");
   const Eigen::Vector3d t = transform.topRightCorner<3, 1>();
+  apply(seg_, L, t);
+  // The twin's map is the reflection of the first's (M L M, M t; M is its
+  // own inverse, and det(M L M) = det L).
+  if (mirrored_) apply(twin_, mirror_ * L * mirror_, mirror_ * t);
+  capture_.wrote();
+}
+
+void PoseGesture::apply(Segment& seg, const Eigen::Matrix3d& L, const Eigen::Vector3d& t) {
   // Polar decomposition L = R S.
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(L, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
   const Eigen::Matrix3d S = svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
   const Eigen::AngleAxisd aa(R);
-  const std::size_t slots = slot_weight_.size();
-  const Eigen::Vector3d c = ev(centre_);
+  const std::size_t slots = seg.slot_weight.size();
+  const Eigen::Vector3d c = ev(seg.centre);
   // Each slot's map p' = A (p0 - c) + offset, and its barycentre's image.
   for (std::size_t s = 0; s < slots; ++s) {
-    const double w = slot_weight_[s];
-    Eigen::Matrix3d& A = slot_linear_[s];
+    const double w = seg.slot_weight[s];
+    Eigen::Matrix3d& A = seg.slot_linear[s];
     if (s == 0)
       A = L;
     else
       A = Eigen::AngleAxisd(w * aa.angle(), aa.axis()).toRotationMatrix() *
           ((1 - w) * Eigen::Matrix3d::Identity() + w * S);
-    slot_offset_[s] = c + (s == 0 ? 1.0 : w) * t;
-    slot_centre_[s] = A * (ev(slot_barycentre_[s]) - c) + slot_offset_[s];
+    seg.slot_offset[s] = c + (s == 0 ? 1.0 : w) * t;
+    seg.slot_centre[s] = A * (ev(seg.slot_barycentre[s]) - c) + seg.slot_offset[s];
   }
   // Rib rotation (§6): turn each chain loop about its barycentre so its
   // best-fit plane is perpendicular to the line joining its neighbours'
@@ -349,16 +407,16 @@ void PoseGesture::update(const Eigen::Matrix4d& transform) {
   // the map: no pass over the vertices. Turning about the barycentre keeps
   // it, so the order of the loops does not matter.
   auto centre_of = [&](std::int32_t s) -> const Eigen::Vector3d& {
-    return s < 0 ? pin_centre_ : slot_centre_[std::size_t(s)];
+    return s < 0 ? seg.pin_centre : seg.slot_centre[std::size_t(s)];
   };
   for (std::size_t s = 1; s < slots; ++s) {
-    if (!slot_rotate_[s]) continue;
-    Eigen::Vector3d tangent = centre_of(slot_next_[s]) - centre_of(slot_prev_[s]);
+    if (!seg.slot_rotate[s]) continue;
+    Eigen::Vector3d tangent = centre_of(seg.slot_next[s]) - centre_of(seg.slot_prev[s]);
     const double len = tangent.norm();
     if (!(len > 0)) continue;
     tangent /= len;
-    Eigen::Matrix3d& A = slot_linear_[s];
-    const Eigen::Matrix3d cov = A * slot_cov_[s] * A.transpose();
+    Eigen::Matrix3d& A = seg.slot_linear[s];
+    const Eigen::Matrix3d cov = A * seg.slot_cov[s] * A.transpose();
     // The closed-form 3x3 solver: a loop's covariance has its smallest
     // eigenvalue well apart from the other two (a loop is nearly planar).
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
@@ -366,72 +424,28 @@ void PoseGesture::update(const Eigen::Matrix4d& transform) {
     Eigen::Vector3d normal = es.eigenvectors().col(0);
     if (normal.dot(tangent) < 0) normal = -normal;
     const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(normal, tangent).toRotationMatrix();
-    const Eigen::Vector3d& b = slot_centre_[s];
+    const Eigen::Vector3d& b = seg.slot_centre[s];
     A = turn * A;
-    slot_offset_[s] = turn * (slot_offset_[s] - b) + b;
+    seg.slot_offset[s] = turn * (seg.slot_offset[s] - b) + b;
   }
-  PolyMesh& m = mesh_->poly();
+  PolyMesh& m = capture_.live("PoseGesture::update").poly();
+  const std::vector<std::uint32_t>& ids = capture_.ids();
+  const std::vector<Vec>& pos = capture_.begin_pos();
   for (std::size_t s = 0; s < slots; ++s) {
-    const Eigen::Matrix3d& A = slot_linear_[s];
-    const Eigen::Vector3d& o = slot_offset_[s];
-    for (std::uint32_t k = slot_begin_[s]; k < slot_begin_[s + 1]; ++k)
-      m.point(VH(int(ids_[k]))) = ov(A * (ev(begin_pos_[k]) - c) + o);
+    const Eigen::Matrix3d& A = seg.slot_linear[s];
+    const Eigen::Vector3d& o = seg.slot_offset[s];
+    for (std::uint32_t k = seg.slot_begin[s]; k < seg.slot_begin[s + 1]; ++k)
+      m.point(VH(int(ids[k]))) = ov(A * (ev(pos[k]) - c) + o);
   }
-  mesh_->positions_changed();
-  written_stamp_ = ++stamp_;
-}
-
-void PoseGesture::write_begin_positions() {
-  PolyMesh& m = mesh_->poly();
-  for (std::size_t k = 0; k < ids_.size(); ++k) m.point(VH(int(ids_[k]))) = begin_pos_[k];
-  mesh_->positions_changed();
-}
-
-void PoseGesture::end(Journal& journal) {
-  if (!active()) throw std::logic_error("PoseGesture::end without begin");
-  if (mesh_->topology_revision() != topology_revision_)
-    throw std::logic_error("the mesh's connectivity changed during the gesture; cancel it");
-  // MoveStep captures the current positions: put the begin positions back,
-  // record, then write the final ones again.
-  PolyMesh& m = mesh_->poly();
-  std::vector<Vec> final_pos(ids_.size());
-  for (std::size_t k = 0; k < ids_.size(); ++k) final_pos[k] = m.point(VH(int(ids_[k])));
-  write_begin_positions();
-  auto write_final = [&] {
-    for (std::size_t k = 0; k < ids_.size(); ++k) m.point(VH(int(ids_[k]))) = final_pos[k];
-    mesh_->positions_changed();
-  };
-  try {
-    journal.record_move(*mesh_, "pose", ids_);
-  } catch (...) {
-    write_final();
-    throw;
-  }
-  write_final();
-  mesh_ = nullptr;
-}
-
-void PoseGesture::cancel() {
-  if (!active()) return;
-  if (mesh_->topology_revision() != topology_revision_) {  // another mesh now: drop only
-    mesh_ = nullptr;
-    return;
-  }
-  write_begin_positions();
-  written_stamp_ = ++stamp_;
-  mesh_ = nullptr;
-}
-
-std::span<const std::uint32_t> PoseGesture::changed_since(std::uint64_t stamp) const {
-  if (stamp < written_stamp_) return ids_;
-  return {};
 }
 
 double PoseGesture::vertex_weight(std::uint32_t v) const {
-  for (std::size_t k = 0; k < ids_.size(); ++k)
-    if (ids_[k] == v) {
-      const auto it = std::upper_bound(slot_begin_.begin(), slot_begin_.end(), std::uint32_t(k));
-      return slot_weight_[std::size_t(it - slot_begin_.begin()) - 1];
+  const std::vector<std::uint32_t>& ids = capture_.ids();
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (ids[k] == v) {
+      const Segment& seg = mirrored_ && k >= seg_.slot_begin.back() ? twin_ : seg_;
+      const auto it = std::upper_bound(seg.slot_begin.begin(), seg.slot_begin.end(), std::uint32_t(k));
+      return seg.slot_weight[std::size_t(it - seg.slot_begin.begin()) - 1];
     }
   return 0;
 }
@@ -441,12 +455,7 @@ double PoseGesture::vertex_weight(std::uint32_t v) const {
 void PoseTouchGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camera, std::optional<TouchSample> pin,
                              TouchSample pivot, TouchSample a0, TouchSample b0, const PoseOptions& options) {
   if (pose_.active()) throw std::logic_error("a pose gesture is already active; end or cancel it first");
-  // The camera's own check (finite, positive viewport, invertible matrices).
-  std::array<double, 16> view{}, projection{};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) view[std::size_t(4 * r + c)] = camera.view(r, c),
-                                projection[std::size_t(4 * r + c)] = camera.projection(r, c);
-  const Camera checked = make_camera(view, projection, camera.width, camera.height);
+  const Camera checked = checked_camera(camera);
   std::vector<TouchSample> samples{pivot, a0, b0};
   if (pin) samples.push_back(*pin);
   for (TouchSample& s : samples) s.t = 0;  // times are not used here

@@ -15,6 +15,8 @@
 #include "journal/journal.h"
 #include "mesh/mesh.h"
 #include "sculpt/camera.h"
+#include "sculpt/gesture_capture.h"
+#include "sculpt/mirror_plane.h"
 #include "sculpt/pick_index.h"
 
 #include <Eigen/Dense>
@@ -38,6 +40,8 @@ struct PoseOptions {
   double inferred_pin_radii = 2.0;
   // Touch form: how far (pixels) a touch may be from the vertex it picks.
   double pick_pixels = 40;
+  // Mirror mode: the same pose also at the reflected place (see begin).
+  std::optional<MirrorPlane> mirror;
 };
 
 class PoseGesture {
@@ -58,6 +62,14 @@ class PoseGesture {
   // pin and pivot on one node), std::domain_error (the pin's node does not
   // separate the model), std::logic_error (a gesture is already active).
   // Nothing changes on a throw.
+  // Mirror mode (options.mirror): the twin pose's pin and pivot are the
+  // non-pole vertices nearest the reflections of the pin's and pivot's
+  // positions, and update() gives it the reflected map (L' = M L M,
+  // t' = M t, M the reflection) about its own pivot barycentre, in the same
+  // gesture. When the twin cannot segment or its vertices meet the first's
+  // (a pose at the plane) there is no twin: mirrored() is false. Extra
+  // cost: O(V) for the nearest vertices, a second segmentation. Also throws
+  // std::invalid_argument for a bad plane.
   void begin(Mesh& mesh, std::uint32_t pin, std::uint32_t pivot, const PoseOptions& options = {});
   // The simpler workflow of §6: "the user sets the pivot point, and the app
   // automatically infers the placement of the pin point". Rule: from the
@@ -65,7 +77,8 @@ class PoseGesture {
   // more vertices, through rib loops, until the skeletal distance reaches
   // options.inferred_pin_radii × the pivot loop's mean radius; a junction or
   // pole ends the walk at the last rib loop before it. Throws as begin, and
-  // std::domain_error when the pivot has no rib loop on that side.
+  // std::domain_error when the pivot has no rib loop on that side. Mirror
+  // mode as above (the twin infers its own pin by the same rule).
   void begin(Mesh& mesh, std::uint32_t pivot, const PoseOptions& options = {});
 
   // Per frame: positions p' = c + L (p0 − c) + t for the beyond region, and
@@ -86,65 +99,82 @@ class PoseGesture {
   // vertices holding their begin positions), also when nothing moved.
   // O(affected log affected). Throws std::logic_error without a gesture or
   // when the mesh's connectivity changed since begin.
-  void end(Journal& journal);
+  void end(Journal& journal) { capture_.end(journal, "pose"); }
   // Restores every affected vertex to its begin position, bit for bit.
   // O(affected). No-op without a gesture; when the connectivity changed
   // since begin (the ids may name other vertices) it only ends the gesture.
-  void cancel();
-  bool active() const { return mesh_ != nullptr; }
+  void cancel() { capture_.cancel(); }
+  bool active() const { return capture_.active(); }
 
   // Change reporting for re-upload: the stamp grows with every update and
   // cancel; changed_since(s) lists the vertices written after stamp s
   // (empty when nothing was). O(1) (a view into the gesture's ids, valid
   // until the next begin).
-  std::uint64_t stamp() const { return stamp_; }
-  std::span<const std::uint32_t> changed_since(std::uint64_t stamp) const;
+  std::uint64_t stamp() const { return capture_.stamp(); }
+  std::span<const std::uint32_t> changed_since(std::uint64_t stamp) const { return capture_.changed_since(stamp); }
 
   // The segmentation (valid while active): affected vertex ids grouped by
-  // node, the pin and pivot nodes, the chain pin → pivot (both included),
-  // and the weight of each chain node.
-  std::span<const std::uint32_t> affected() const { return ids_; }
-  // The rigidly moved part (the pivot's node and beyond) and the transition.
+  // node (the first pose's, then the twin's), the pin and pivot nodes, the
+  // chain pin → pivot (both included), and the weight of each chain node.
+  std::span<const std::uint32_t> affected() const { return capture_.ids(); }
+  // The first pose's rigidly moved part (the pivot's node and beyond) and
+  // transition.
   std::span<const std::uint32_t> beyond() const {
-    return std::span<const std::uint32_t>(ids_).first(slot_begin_.empty() ? 0 : slot_begin_[1]);
+    return std::span<const std::uint32_t>(capture_.ids()).first(seg_.slot_begin.empty() ? 0 : seg_.slot_begin[1]);
   }
   std::span<const std::uint32_t> transition() const {
-    return std::span<const std::uint32_t>(ids_).subspan(beyond().size());
+    if (seg_.slot_begin.empty()) return {};
+    return std::span<const std::uint32_t>(capture_.ids())
+        .subspan(seg_.slot_begin[1], seg_.slot_begin.back() - seg_.slot_begin[1]);
   }
-  std::uint32_t pin_node() const { return pin_node_; }
-  std::uint32_t pivot_node() const { return pivot_node_; }
-  const std::vector<std::uint32_t>& chain() const { return chain_; }
-  const std::vector<double>& chain_weights() const { return chain_weight_; }
+  std::uint32_t pin_node() const { return seg_.pin_node; }
+  std::uint32_t pivot_node() const { return seg_.pivot_node; }
+  const std::vector<std::uint32_t>& chain() const { return seg_.chain; }
+  const std::vector<double>& chain_weights() const { return seg_.chain_weight; }
   // Weight of a vertex: 0 unaffected, 1 beyond the pivot. O(affected).
   double vertex_weight(std::uint32_t v) const;
-  const OpenMesh::Vec3d& centre() const { return centre_; }
+  const OpenMesh::Vec3d& centre() const { return seg_.centre; }
+  // Whether the mirrored twin is part of this gesture, and its nodes.
+  bool mirrored() const { return mirrored_; }
+  std::uint32_t twin_pin_node() const { return twin_.pin_node; }
+  std::uint32_t twin_pivot_node() const { return twin_.pivot_node; }
 
  private:
-  void begin_nodes(Mesh& mesh, std::uint32_t pin_node, std::uint32_t pivot_node, const PoseOptions& options);
-  void write_begin_positions();
+  // One pose's segmentation. Its slots index the capture's ids: slot 0 =
+  // beyond, then one slot per transition node; slot_begin has slots + 1
+  // entries.
+  struct Segment {
+    std::uint32_t pin_node = 0, pivot_node = 0;
+    OpenMesh::Vec3d centre{0, 0, 0};
+    Eigen::Vector3d pin_centre = Eigen::Vector3d::Zero();
+    std::vector<std::uint32_t> slot_begin;
+    std::vector<double> slot_weight;
+    std::vector<OpenMesh::Vec3d> slot_barycentre;  // at begin
+    std::vector<std::int32_t> slot_prev, slot_next;  // chain neighbours' slots (-1 pin, -2 none)
+    std::vector<std::uint8_t> slot_rotate;
+    std::vector<Eigen::Matrix3d> slot_cov;  // turned loops' covariance at begin
+    // Per-update scratch (sized at begin).
+    std::vector<Eigen::Matrix3d> slot_linear;
+    std::vector<Eigen::Vector3d> slot_offset, slot_centre;
+    std::vector<std::uint32_t> chain;
+    std::vector<double> chain_weight;
+  };
+  // Segments for pin node p and pivot node q, appending the affected
+  // vertices and their positions to ids / pos.
+  static Segment segment(const Mesh& mesh, std::uint32_t p, std::uint32_t q, const PoseOptions& options,
+                         std::vector<std::uint32_t>& ids, std::vector<OpenMesh::Vec3d>& pos);
+  // The pin node inferred from pivot node q (begin without a pin).
+  static std::uint32_t inferred_pin(const Mesh& mesh, std::uint32_t q, std::uint32_t pivot, const PoseOptions& options);
+  void start(Mesh& mesh, std::uint32_t p, std::uint32_t q, std::optional<std::uint32_t> pin, std::uint32_t pivot,
+             const PoseOptions& options);
+  // Writes a segment's vertices for the map p' = c + L (p0 − c) + t.
+  void apply(Segment& seg, const Eigen::Matrix3d& L, const Eigen::Vector3d& t);
 
-  Mesh* mesh_ = nullptr;
-  std::uint64_t topology_revision_ = 0;
-  PoseOptions options_;
-  std::uint32_t pin_node_ = 0, pivot_node_ = 0;
-  OpenMesh::Vec3d centre_{0, 0, 0};
-  // Affected vertices grouped by slot: slot 0 = beyond, then one slot per
-  // transition node. slot_begin_ has slots + 1 entries.
-  std::vector<std::uint32_t> ids_;
-  std::vector<OpenMesh::Vec3d> begin_pos_;
-  std::vector<std::uint32_t> slot_begin_;
-  std::vector<double> slot_weight_;
-  std::vector<OpenMesh::Vec3d> slot_barycentre_;  // at begin
-  std::vector<std::int32_t> slot_prev_, slot_next_;  // chain neighbours' slots (-1 pin, -2 none); rib rotation if >= -1
-  std::vector<std::uint8_t> slot_rotate_;
-  // Per-update scratch (sized at begin).
-  std::vector<Eigen::Matrix3d> slot_cov_;  // turned loops' covariance at begin
-  std::vector<Eigen::Matrix3d> slot_linear_;
-  std::vector<Eigen::Vector3d> slot_offset_, slot_centre_;
-  std::vector<std::uint32_t> chain_;
-  std::vector<double> chain_weight_;
-  Eigen::Vector3d pin_centre_ = Eigen::Vector3d::Zero();
-  std::uint64_t stamp_ = 0, written_stamp_ = 0;
+  GestureCapture capture_;
+  Segment seg_, twin_;
+  bool mirrored_ = false;
+  Eigen::Matrix3d mirror_ = Eigen::Matrix3d::Identity();  // the reflection's linear part
+  GenerationMarks mark_;
 };
 
 // Two-finger posing (§6): "by placing two fingers on the screen, a pivot

@@ -6,6 +6,7 @@
 #include "mesh/errors.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "mirror_helpers.h"
 #include "sculpt/brush_gesture.h"
 #include "sculpt/pick.h"
 #include "sculpt_helpers.h"
@@ -38,6 +39,35 @@ double rib_roughness(const Mesh& mesh, std::span<const std::uint32_t> ids) {
     if (k) r += (m.point(VH(int(id))) - s / double(k)).sqrnorm();
   }
   return r;
+}
+
+// Mean over `ids` of |p − centroid of all its neighbours| (the umbrella
+// operator's length).
+double umbrella_roughness(const Mesh& mesh, std::span<const std::uint32_t> ids) {
+  const PolyMesh& m = mesh.poly();
+  double r = 0;
+  for (std::uint32_t id : ids) {
+    Vec s(0, 0, 0);
+    int k = 0;
+    for (VH w : m.vv_range(VH(int(id)))) s += m.point(w), ++k;
+    r += (m.point(VH(int(id))) - s / double(k)).norm();
+  }
+  return r / double(ids.size());
+}
+
+// The capsule with every non-pole vertex pushed radially by up to ±15 %.
+Mesh noisy_capsule() {
+  Mesh m = capsule();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> noise(-0.15, 0.15);
+  for (VH v : m.poly().vertices()) {
+    if (is_pole(m, v)) continue;
+    Vec p = m.point(v);
+    const double s = 1 + noise(rng);
+    p[0] *= s, p[1] *= s;
+    m.set_point(v, p);
+  }
+  return m;
 }
 
 }  // namespace
@@ -226,4 +256,125 @@ TEST(BrushGesture, TwoFingersGatherABumpAndSpreadADent) {
   g.cancel();
   EXPECT_THROW(g.begin(m, index, cam, a0, a0), std::invalid_argument);
   EXPECT_FALSE(g.brush().active());
+}
+
+TEST(BrushGesture, PattingSmoothsKeepingTheVolumeAndNothingOutsideMoves) {
+  Mesh m = noisy_capsule();
+  const std::vector<double> before = flat_positions(m);
+  const std::uint32_t c = *nearest_vertex(m, Vec(1, 0, 0.3));
+  const Vec pc = m.point(VH(int(c)));
+  const double radius = 2.5;
+  BrushOptions o;
+  o.mode = BrushMode::Smooth;
+  BrushGesture g;
+  g.begin(m, c, radius, o);
+  std::vector<std::uint32_t> inner;
+  for (std::size_t k = 0; k < g.affected().size(); ++k)
+    if (g.weights()[k] > 0.5) inner.push_back(g.affected()[k]);
+  ASSERT_GT(inner.size(), 10u);
+  auto mean_radius = [&] {
+    double r = 0;
+    for (std::uint32_t v : inner) r += std::hypot(m.point(VH(int(v)))[0], m.point(VH(int(v)))[1]);
+    return r / double(inner.size());
+  };
+  const double rough0 = umbrella_roughness(m, inner), r0 = mean_radius();
+  g.update(0.5);
+  const double rough_half = umbrella_roughness(m, inner);
+  g.update(1.0);
+  const double rough1 = umbrella_roughness(m, inner);
+  EXPECT_LT(rough_half, rough0);
+  EXPECT_LT(rough1, 0.6 * rough0) << rough0 << " -> " << rough_half << " -> " << rough1;
+  // Taubin's inflating step keeps the volume: the inner part's mean radius
+  // changes by far less than the noise (±15 %).
+  EXPECT_NEAR(mean_radius(), r0, 0.02 * r0);
+  const std::vector<double> after = flat_positions(m);
+  for (std::size_t i = 0; i < m.n_vertices(); ++i) {
+    const Vec p0(before[3 * i], before[3 * i + 1], before[3 * i + 2]);
+    if ((p0 - pc).norm() < radius) continue;
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(before[3 * i + k], after[3 * i + k]) << i;
+  }
+  Journal j;
+  g.end(j);
+  EXPECT_EQ(*j.undo_name(), "smooth");
+  ASSERT_TRUE(j.undo(m));
+  EXPECT_EQ(flat_positions(m), before);
+}
+
+TEST(BrushGesture, PatGestureSmoothsMoreWithEveryPat) {
+  Mesh m = noisy_capsule();
+  const std::vector<double> before = flat_positions(m);
+  const Camera cam = pam::test::camera_at(Vec(14, 0, 0));
+  PickIndex index;
+  PatGesture g;
+  BrushOptions o;
+  o.pat_fraction = 0.4;
+  g.begin(m, index, cam, TouchSample{500, 400, 0}, 120, o);
+  ASSERT_TRUE(g.active());
+  EXPECT_DOUBLE_EQ(g.amount_for(0), 0.0);
+  EXPECT_NEAR(g.amount_for(1), 0.4, 1e-15);
+  EXPECT_NEAR(g.amount_for(3), 1 - std::pow(0.6, 3), 1e-15);
+  std::vector<std::uint32_t> inner;
+  for (std::size_t k = 0; k < g.brush().affected().size(); ++k)
+    if (g.brush().weights()[k] > 0.5) inner.push_back(g.brush().affected()[k]);
+  ASSERT_GT(inner.size(), 5u);
+  double last = umbrella_roughness(m, inner);
+  g.update(0);
+  EXPECT_EQ(flat_positions(m), before);
+  for (std::uint32_t pats = 1; pats <= 5; ++pats) {
+    g.update(pats);
+    const double r = umbrella_roughness(m, inner);
+    EXPECT_LT(r, last) << pats << " pats";
+    last = r;
+  }
+  g.cancel();
+  EXPECT_EQ(flat_positions(m), before);
+  o.pat_fraction = 0;
+  EXPECT_THROW(g.begin(m, index, cam, TouchSample{500, 400, 0}, 120, o), std::invalid_argument);
+  o.pat_fraction = 1.5;
+  EXPECT_THROW(g.begin(m, index, cam, TouchSample{500, 400, 0}, 120, o), std::invalid_argument);
+  EXPECT_THROW(g.update(1), std::logic_error);
+  EXPECT_FALSE(g.active());
+  EXPECT_EQ(flat_positions(m), before);
+}
+
+TEST(BrushGesture, MirroredBumpIsSymmetric) {
+  Mesh m = pam::test::capsule_along_x();
+  const std::vector<std::uint32_t> partner = pam::test::mirror_partners(m);
+  for (BrushMode mode : {BrushMode::Displace, BrushMode::Smooth}) {
+    BrushOptions o;
+    o.mode = mode;
+    o.mirror = MirrorPlane{Vec(0, 0, 0), Vec(1, 0, 0)};
+    const std::uint32_t c = *nearest_vertex(m, Vec(-3, 0.7, 0.7));
+    BrushGesture g;
+    g.begin(m, c, 1.2, o);
+    ASSERT_TRUE(g.mirrored());
+    EXPECT_EQ(g.twin_centre(), partner[c]);
+    BrushGesture single;
+    BrushOptions plain = o;
+    plain.mirror.reset();
+    single.begin(m, c, 1.2, plain);
+    EXPECT_EQ(g.affected().size(), 2 * single.affected().size());
+    single.cancel();
+    for (double amount : {0.3, -0.2, 1.0}) {
+      g.update(amount);
+      EXPECT_LT(pam::test::mirror_asymmetry(m, partner), 1e-9);
+    }
+    Journal j;
+    g.end(j);
+    EXPECT_EQ(j.undo_count(), 1u);
+    ASSERT_TRUE(j.undo(m));
+  }
+  // A brush at the plane: the twin would overlap, so there is none.
+  BrushOptions o;
+  o.mirror = MirrorPlane{Vec(0, 0, 0), Vec(1, 0, 0)};
+  BrushGesture g;
+  const std::uint32_t c = *nearest_vertex(m, Vec(0.3, 1, 0));
+  g.begin(m, c, 1.0, o);
+  EXPECT_FALSE(g.mirrored());
+  const std::size_t n = g.affected().size();
+  g.cancel();
+  o.mirror.reset();
+  g.begin(m, c, 1.0, o);
+  EXPECT_EQ(g.affected().size(), n);
+  g.cancel();
 }

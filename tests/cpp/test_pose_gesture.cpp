@@ -8,6 +8,7 @@
 #include "mesh/errors.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "mirror_helpers.h"
 #include "sculpt/pick.h"
 #include "sculpt/pose_gesture.h"
 #include "sculpt_helpers.h"
@@ -478,4 +479,72 @@ TEST(PoseGesture, AdjacentLoopsHaveNoTransitionAndTopologyChangesAreRefused) {
   g.cancel();
   EXPECT_FALSE(g.active());
   EXPECT_TRUE(kernel_of(m) == frame);
+}
+
+TEST(PoseGesture, MirroredPoseIsSymmetricAndOneStep) {
+  Mesh m = pam::test::capsule_along_x();
+  const std::vector<std::uint32_t> partner = pam::test::mirror_partners(m);
+  const std::vector<double> before = flat_positions(m);
+  PoseOptions o;
+  o.mirror = MirrorPlane{Vec(0, 0, 0), Vec(-3, 0, 0)};
+  const std::uint32_t pin = vertex_near(m, Vec(-2, 1, 0)), pivot = vertex_near(m, Vec(-4, 0, 1));
+  for (bool inferred : {false, true}) {
+    PoseGesture g;
+    if (inferred)
+      g.begin(m, pivot, o);
+    else
+      g.begin(m, pin, pivot, o);
+    ASSERT_TRUE(g.mirrored()) << inferred;
+    const Skeleton& sk = m.structure().skeleton;
+    EXPECT_EQ(g.twin_pivot_node(), sk.vertex_node[partner[pivot]]);
+    if (!inferred) {
+      EXPECT_EQ(g.twin_pin_node(), sk.vertex_node[partner[pin]]);
+    }
+    PoseGesture single;
+    PoseOptions plain = o;
+    plain.mirror.reset();
+    if (inferred)
+      single.begin(m, pivot, plain);
+    else
+      single.begin(m, pin, pivot, plain);
+    EXPECT_EQ(g.affected().size(), 2 * single.affected().size());
+    single.cancel();
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    M.topLeftCorner<3, 3>() =
+        0.9 * Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 1, 0.4).normalized()).toRotationMatrix();
+    M.topRightCorner<3, 1>() = Eigen::Vector3d(0.3, -0.4, 0.5);
+    const std::uint64_t s = g.stamp();
+    g.update(M);
+    EXPECT_EQ(g.changed_since(s).size(), g.affected().size());
+    EXPECT_LT(pam::test::mirror_asymmetry(m, partner), 1e-9);
+    // The twin moved too: the reflection of the pivot's image.
+    const Vec p = m.point(VH(int(pivot))), q = m.point(VH(int(partner[pivot])));
+    EXPECT_GT((p - Vec(before[3 * pivot], before[3 * pivot + 1], before[3 * pivot + 2])).norm(), 0.1);
+    EXPECT_NEAR((q - Vec(-p[0], p[1], p[2])).norm(), 0, 1e-9);
+    Journal j;
+    g.end(j);
+    EXPECT_EQ(j.undo_count(), 1u);
+    ASSERT_TRUE(j.undo(m));
+    EXPECT_EQ(flat_positions(m), before);
+  }
+}
+
+TEST(PoseGesture, MirrorOverlappingTheFirstIsSkipped) {
+  Mesh m = pam::test::capsule_along_x();
+  PoseOptions o;
+  o.mirror = MirrorPlane{Vec(0, 0, 0), Vec(1, 0, 0)};
+  // The moving side x > -1 meets its reflection x < 1.
+  const std::uint32_t pin = vertex_near(m, Vec(-1, 1, 0)), pivot = vertex_near(m, Vec(3, 1, 0));
+  PoseGesture g;
+  g.begin(m, pin, pivot, o);
+  EXPECT_FALSE(g.mirrored());
+  const std::size_t n = g.affected().size();
+  g.cancel();
+  o.mirror.reset();
+  g.begin(m, pin, pivot, o);
+  EXPECT_EQ(g.affected().size(), n);
+  g.cancel();
+  o.mirror = MirrorPlane{Vec(0, 0, 0), Vec(0, 0, 0)};
+  EXPECT_THROW(g.begin(m, pin, pivot, o), std::invalid_argument);
+  EXPECT_FALSE(g.active());
 }
