@@ -253,6 +253,12 @@ static void pamesh_release_buffer(Py_buffer* view) {
 #define PAMESH_ROWS_pam_quad_mesh_get_faces__out_sizes 1
 #define PAMESH_ROWS_pam_quad_mesh_get_faces__out_indices 1
 #define PAMESH_ROWS_pam_branch_edit_get_vertices__out_vertices 1
+#define PAMESH_ROWS_pam_gesture_get_changed__out_ids 1
+#define PAMESH_ROWS_pam_gesture_get_changed__out_positions 3
+#define PAMESH_ROWS_pam_gesture_get_changed__out_normals 3
+#define PAMESH_ROWS_pam_mesh_get_render_buffer__out_triangles 3
+#define PAMESH_ROWS_pam_mesh_get_render_buffer__out_normals 3
+#define PAMESH_ROWS_pam_mesh_get_render_buffer__out_colors 3
 
 /* --- conversion: options with Python-held arrays and a progress callback --- */
 
@@ -1175,6 +1181,91 @@ PAMESH_OUT_TUPLE(uint32_t, poles, PyLong_FromUnsignedLong)
 PAMESH_OUT_TUPLE(uint32_t, corners, PyLong_FromUnsignedLong)
 PAMESH_OUT_TUPLE(double, weights, PyFloat_FromDouble)
 PAMESH_OUT_TUPLE(double, point, PyFloat_FromDouble)
+/* ------------------------------------------------------------------ */
+/* Gestures (§6)                                                      */
+/* ------------------------------------------------------------------ */
+
+/* New gestures. The Python layer (pamesh.Gesture) owns them. */
+%typemap(in, numinputs=0) pam_gesture** out (pam_gesture* gesture_handle = NULL) {
+    $1 = &gesture_handle;
+}
+%typemap(argout) pam_gesture** out {
+    %append_output(gesture_handle$argnum != NULL
+                       ? SWIG_NewPointerObj(SWIG_as_voidptr(gesture_handle$argnum), $descriptor(pam_gesture*), 0)
+                       : SWIG_Py_Void());
+}
+
+/* Touches: pin_touch (x, y, t) or None, pivot_touch (x, y, t). */
+PAMESH_IN_FIXED(pam_touch, pin_touch, 3, 1)
+PAMESH_IN_FIXED(pam_touch, pivot_touch, 3, 0)
+
+/* The two fingers: float64 rows of (x, y, t), exactly two. */
+%typemap(in) const pam_touch fingers[2] (Py_buffer fingerbuf, size_t finger_rows = 0, pam_touch finger_pair[2]) {
+    if (pamesh_get_buffer($input, &fingerbuf, PAMESH_FLOAT, sizeof(double), 0, 3, "fingers", &finger_rows) < 0)
+        SWIG_fail;
+    if (fingerbuf.obj == NULL) {
+        $1 = NULL;
+    } else {
+        if (finger_rows != 2) {
+            PyErr_SetString(PyExc_ValueError, "argument 'fingers' must hold two rows of (x, y, t) float64");
+            SWIG_fail;
+        }
+        memcpy(finger_pair, fingerbuf.buf, sizeof finger_pair);
+        $1 = finger_pair;
+    }
+}
+%typemap(arginit) const pam_touch fingers[2] {
+    fingerbuf$argnum.obj = NULL;
+}
+%typemap(freearg) const pam_touch fingers[2] {
+    pamesh_release_buffer(&fingerbuf$argnum);
+}
+
+/* pam_gesture_get_changed(out_ids, out_positions, out_normals, gesture,
+ * since): uint32, float64 rows of 3 and float64 rows of 3 (each or None)
+ * sharing one capacity, the smallest buffer given. out_ids and
+ * out_positions come through the row typemaps above; out_normals brings
+ * the capacity. */
+PAMESH_OUT_ROWS(uint32_t, PAMESH_UNSIGNED, out_ids)
+%apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_normals, size_t capacity) };
+%typemap(check) (uint32_t* out_ids, double* out_positions, double* out_normals, size_t capacity) {
+    size_t changed_cap = (size_t)-1;
+    if ($3 != NULL) changed_cap = $4;
+    if ($1 != NULL && rows1 < changed_cap) changed_cap = rows1;
+    if ($2 != NULL && rows2 < changed_cap) changed_cap = rows2;
+    $4 = changed_cap == (size_t)-1 ? 0 : changed_cap;
+}
+%typemap(in, numinputs=0) uint64_t* out_stamp (uint64_t stamp_value = 0) {
+    $1 = &stamp_value;
+}
+%typemap(argout) uint64_t* out_stamp {
+    %append_output(PyLong_FromUnsignedLongLong((unsigned long long)stamp_value$argnum));
+}
+%typemap(in, numinputs=0) int* out_kind (int kind_value = 0) {
+    $1 = &kind_value;
+}
+%typemap(argout) int* out_kind {
+    %append_output(PyLong_FromLong(kind_value$argnum));
+}
+%typemap(in, numinputs=0) int* out_active (int active_value = 0) {
+    $1 = &active_value;
+}
+%typemap(argout) int* out_active {
+    %append_output(PyBool_FromLong(active_value$argnum));
+}
+%typemap(check) pam_gesture_result* out_result {
+    if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_gesture_result);
+}
+
+/* pam_mesh_get_render_buffer(out_triangles, out_normals, out_colors, mesh):
+ * uint32 rows of 3 (capacity in triangles), float64 rows of 3 for normals
+ * and colours (or None) sharing the vertex capacity, the smaller given. */
+PAMESH_OUT_ROWS(double, PAMESH_FLOAT, out_normals)
+%apply (double* PAMESH_OUT_BUFFER, size_t PAMESH_CAPACITY) { (double* out_colors, size_t vertex_capacity) };
+%typemap(check) (double* out_normals, double* out_colors, size_t vertex_capacity) {
+    if ($1 != NULL && ($2 == NULL || rows$argnum < $3)) $3 = rows$argnum;
+}
+
 %ignore pam_camera;
 %ignore pam_camera_init;
 %ignore pam_plane;
@@ -1187,3 +1278,5 @@ PAMESH_OUT_TUPLE(double, point, PyFloat_FromDouble)
  * (undefined first, or SWIG would expand the name itself). */
 #undef PAM_RIG_ROOT_CENTRE
 %constant unsigned int PAM_RIG_ROOT_CENTRE = 0xFFFFFFFFu;
+#undef PAM_GESTURE_INFERRED_PIN
+%constant unsigned int PAM_GESTURE_INFERRED_PIN = 0xFFFFFFFFu;

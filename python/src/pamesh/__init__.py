@@ -87,6 +87,20 @@ from ._sculpt import (
     pick_surface,
     pick_vertex,
 )
+from . import _gesture as gestures
+from ._gesture import (
+    Changed,
+    Gesture,
+    GestureResult,
+    Recording,
+    RenderBuffer,
+    brush_at,
+    pose,
+    pose_at,
+    render_buffer,
+    replay,
+    sculpt as sculpt_gesture,
+)
 from ._convert import (
     REPORT_FIELDS,
     auto_constraints,
@@ -129,6 +143,18 @@ if capi.pam_version_number() // 10000 != capi.PAM_VERSION_MAJOR:
 
 __all__ = [
     "sculpt",
+    "gestures",
+    "Changed",
+    "Gesture",
+    "GestureResult",
+    "Recording",
+    "RenderBuffer",
+    "brush_at",
+    "pose",
+    "pose_at",
+    "render_buffer",
+    "replay",
+    "sculpt_gesture",
     "BranchEdit",
     "Camera",
     "Hit",
