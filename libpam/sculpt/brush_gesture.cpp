@@ -3,7 +3,6 @@
 #include "sculpt/brush_gesture.h"
 
 #include "mesh/errors.h"
-#include "mesh/normals.h"
 #include "sculpt/pick.h"
 
 #include <algorithm>
@@ -19,6 +18,21 @@ using Vec = OpenMesh::Vec3d;
 // Taubin's λ|μ smoothing (pass band k = 0.1): the μ step undoes the
 // shrinking of the λ step, so smoothing keeps the volume.
 constexpr double kTaubinLambda = 0.6307, kTaubinMu = -0.6732;
+
+// Newell's vector of a face (twice its area times its unit normal when
+// planar): the weighting of mesh/normals.h's vertex_normal.
+Vec newell(const PolyMesh& m, FH f) {
+  Vec n(0, 0, 0);
+  const HH h0 = m.halfedge_handle(f);
+  HH h = h0;
+  do {
+    const Vec& a = m.point(m.from_vertex_handle(h));
+    const Vec& b = m.point(m.to_vertex_handle(h));
+    n += Vec((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]), (a[0] - b[0]) * (a[1] + b[1]));
+    h = m.next_halfedge_handle(h);
+  } while (h != h0);
+  return n;
+}
 
 }  // namespace
 
@@ -75,6 +89,7 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
   const std::uint32_t gen = mark_.next(mesh.n_vertices());
   std::vector<std::uint32_t> ids;
   std::vector<Vec> pos;
+  ids.reserve(reserve_), pos.reserve(reserve_);
   collect(mesh, centre, radius, gen, gen, ids, pos);
   std::size_t twin_begin = ids.size();
   std::uint32_t twin_gen = gen;
@@ -95,20 +110,44 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
     weight[k] = (1 - x2) * (1 - x2);
   }
   if (options.mode == BrushMode::Displace) {
-    for (std::size_t k = 0; k < n; ++k) dir[k] = vertex_normal(mesh, VH(int(ids[k])));
+    // vertex_normal's area-weighted normals, each face's Newell vector
+    // computed once (a face meets up to four affected vertices).
+    if (face_normal_.size() < mesh.n_faces()) face_normal_.resize(mesh.n_faces());
+    const std::uint32_t fgen = face_mark_.next(mesh.n_faces());
+    for (std::size_t k = 0; k < n; ++k) {
+      Vec sum(0, 0, 0);
+      const HH h0 = m.halfedge_handle(VH(int(ids[k])));
+      for (HH h = h0; h.is_valid();) {
+        const FH f = m.face_handle(h);
+        if (f.is_valid()) {
+          const std::size_t fi = std::size_t(f.idx());
+          if (face_mark_[fi] != fgen) face_mark_[fi] = fgen, face_normal_[fi] = newell(m, f);
+          sum += face_normal_[fi];
+        }
+        h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
+        if (h == h0) break;
+      }
+      const double len = sum.norm();
+      dir[k] = len > 0 ? sum / len : Vec(0, 0, 0);
+    }
   } else {
     // Neighbours (rib ones for SmoothRibs: two on a simple loop, more at a
     // junction, none at a pole) as local indices, or positions held fixed
     // outside the brush.
     const bool ribs_only = options.mode == BrushMode::SmoothRibs;
+    const EdgeKind* kinds = mesh.kinds();
     std::vector<std::uint32_t> start{0};
     std::vector<std::int64_t> nb;  // >= 0 local index, < 0: -(vertex id) - 1 (fixed)
     nb.reserve(5 * n);
     for (std::size_t k = 0; k < n; ++k) {
-      for (HH h : m.voh_range(VH(int(ids[k])))) {
-        if (ribs_only && mesh.kind(h) != EdgeKind::Rib) continue;
-        const std::uint32_t to = std::uint32_t(m.to_vertex_handle(h).idx());
-        nb.push_back(inside(to) ? std::int64_t(local_[to]) : -std::int64_t(to) - 1);
+      const HH h0 = m.halfedge_handle(VH(int(ids[k])));
+      for (HH h = h0; h.is_valid();) {
+        if (!ribs_only || kinds[h.idx() >> 1] == EdgeKind::Rib) {
+          const std::uint32_t to = std::uint32_t(m.to_vertex_handle(h).idx());
+          nb.push_back(inside(to) ? std::int64_t(local_[to]) : -std::int64_t(to) - 1);
+        }
+        h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
+        if (h == h0) break;
       }
       start.push_back(std::uint32_t(nb.size()));
     }
@@ -137,6 +176,7 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
     }
     for (std::size_t k = 0; k < n; ++k) dir[k] = cur[k] - pos[k];
   }
+  reserve_ = std::max(reserve_, ids.size());
   mode_ = options.mode;
   weight_ = std::move(weight);
   direction_ = std::move(dir);

@@ -115,8 +115,10 @@ class BrushGesture {
   std::size_t twin_begin_ = 0;
   // Scratch kept between gestures: a vertex's mark (the generation that
   // collected it) and its index in the affected list.
-  GenerationMarks mark_;
+  GenerationMarks mark_, face_mark_;
   std::vector<std::uint32_t> local_;
+  std::vector<OpenMesh::Vec3d> face_normal_;
+  std::size_t reserve_ = 0;  // the largest affected count so far
 };
 
 // Two-finger sculpting (§6: "If both fingers are inside the model,
