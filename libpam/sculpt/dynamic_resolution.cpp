@@ -64,7 +64,8 @@ struct VertexFate {
   std::vector<std::uint32_t> removed;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> moved;
 };
-VertexFate vertex_fate(std::size_t old_n, std::size_t new_n, const std::vector<std::pair<int, int>>& moves) {
+VertexFate vertex_fate(std::size_t old_n, std::size_t new_n,
+                       const std::vector<std::pair<int, int>>& moves) {
   if (new_n > old_n) throw std::logic_error("dynamic resolution: a contraction added vertices");
   std::unordered_map<std::uint32_t, std::uint32_t> holds;  // slot -> vertex (id before) now in it
   auto at = [&](std::uint32_t slot) {
@@ -86,7 +87,8 @@ VertexFate vertex_fate(std::size_t old_n, std::size_t new_n, const std::vector<s
       holds.erase(last);
     }
   }
-  if (next != moves.size()) throw std::logic_error("dynamic resolution: unexpected vertex renumbering");
+  if (next != moves.size())
+    throw std::logic_error("dynamic resolution: unexpected vertex renumbering");
   for (auto [slot, vertex] : holds)
     if (slot != vertex) fate.moved.emplace_back(vertex, slot);
   return fate;
@@ -129,10 +131,26 @@ Vec continuation(const Mesh& mesh, VH x, VH from, VH skip, EdgeKind k, int first
   return best;
 }
 
+// The offset from the midpoint of chord (a, b) to the midpoint of the arc
+// from a to b of the circle through p, a and b (perpendicular to the chord);
+// zero when the three are (nearly) collinear. O(1).
+Vec arc_offset(const Vec& p, const Vec& a, const Vec& b) {
+  const Vec u = a - p, w = b - p, n = OpenMesh::cross(u, w);
+  const double n2 = n.sqrnorm();
+  if (!(n2 > 1e-12 * u.sqrnorm() * w.sqrnorm())) return Vec(0, 0, 0);
+  const Vec centre = p + OpenMesh::cross(u.sqrnorm() * w - w.sqrnorm() * u, n) / (2 * n2);
+  const Vec mid = 0.5 * (a + b), out = mid - centre;
+  const double radius = (a - centre).norm(), len = out.norm();
+  if (!(len > 0)) return Vec(0, 0, 0);
+  return centre + out * (radius / len) - mid;
+}
+
 // Where a vertex new on an edge of kind k goes (see the header): the
-// midpoint plus the perpendicular part of the four-point correction, at most
-// a quarter of the edge. Its current point when it does not have exactly two
-// neighbours of kind k.
+// midpoint moved by the mean of the two arc offsets (the circle through the
+// edge and the vertex continuing it on either side), at most a quarter of
+// the edge. Exact on a circle whatever the spacing (a rib loop refined
+// unevenly stays round), zero on a straight spine. Its current point when
+// it does not have exactly two neighbours of kind k.
 Vec smooth_point(const Mesh& mesh, VH v, EdgeKind k, int first_new) {
   const PolyMesh& m = mesh.poly();
   const std::vector<VH> ends = neighbours_by(mesh, v, k);
@@ -141,12 +159,8 @@ Vec smooth_point(const Mesh& mesh, VH v, EdgeKind k, int first_new) {
   const Vec p0 = continuation(mesh, ends[0], ends[1], v, k, first_new);
   const Vec p3 = continuation(mesh, ends[1], ends[0], v, k, first_new);
   const Vec mid = 0.5 * (a + b);
-  Vec d = ((a - p0) + (b - p3)) / 16;
-  const double len = (b - a).norm();
-  if (!(len > 0)) return mid;
-  const Vec u = (b - a) / len;
-  d -= OpenMesh::dot(d, u) * u;
-  const double dl = d.norm();
+  Vec d = 0.5 * (arc_offset(p0, a, b) + arc_offset(p3, b, a));
+  const double len = (b - a).norm(), dl = d.norm();
   if (dl > 0.25 * len) d *= 0.25 * len / dl;
   return std::isfinite(d[0] + d[1] + d[2]) ? mid + d : mid;
 }
@@ -191,7 +205,7 @@ class Contraction {
         if (!f.is_valid()) continue;
         if (try_contract(f, k == EdgeKind::Spine, work)) {
           if (!removed_.count(o)) work.push_back(o);  // its other edges again
-          break;  // v's star changed
+          break;                                      // v's star changed
         }
       }
     }
@@ -224,11 +238,14 @@ class Contraction {
     if (region) {
       const RegionWalk w = walk_region(mesh_, f);
       faces = w.faces;
-      for (HH r : w.ribs) all_short = all_short && edge_length(m_, m_.edge_handle(m_.next_halfedge_handle(r))) < o_.min_length;
+      for (HH r : w.ribs)
+        all_short = all_short &&
+                    edge_length(m_, m_.edge_handle(m_.next_halfedge_handle(r))) < o_.min_length;
     } else {
       const CoregionWalk w = walk_coregion(mesh_, f);
       faces = w.faces;
-      for (HH r : w.ribs) all_short = all_short && edge_length(m_, m_.edge_handle(r)) < o_.min_length;
+      for (HH r : w.ribs)
+        all_short = all_short && edge_length(m_, m_.edge_handle(r)) < o_.min_length;
     }
     auto refuse = [&] {
       refused.insert(f.idx());
@@ -241,7 +258,8 @@ class Contraction {
     const std::size_t old_n = m_.n_vertices();
     ContractResult result;
     try {
-      result = region ? contract_region(mesh_, &scratch_, f) : contract_coregion(mesh_, &scratch_, f);
+      result =
+          region ? contract_region(mesh_, &scratch_, f) : contract_coregion(mesh_, &scratch_, f);
     } catch (const std::domain_error&) {
       return refuse();  // it would break the PAM; nothing changed
     }
@@ -308,8 +326,8 @@ class Contraction {
 
 // The refinement phase on current ids; returns false when an edge in the
 // area is still too long.
-bool refine(Mesh& mesh, Journal& scratch, const ResolutionOptions& o, std::unordered_set<std::uint32_t>& area,
-            ResolutionReport& report) {
+bool refine(Mesh& mesh, Journal& scratch, const ResolutionOptions& o,
+            std::unordered_set<std::uint32_t>& area, ResolutionReport& report) {
   PolyMesh& m = mesh.poly();
   std::vector<std::uint32_t> frontier(area.begin(), area.end());
   std::sort(frontier.begin(), frontier.end());
@@ -368,7 +386,8 @@ bool refine(Mesh& mesh, Journal& scratch, const ResolutionOptions& o, std::unord
 
 }  // namespace
 
-void check_resolution_input(const Mesh& mesh, std::span<const std::uint32_t> area, const ResolutionOptions& o) {
+void check_resolution_input(const Mesh& mesh, std::span<const std::uint32_t> area,
+                            const ResolutionOptions& o) {
   auto check = [](double x, const char* name) {
     if (!std::isfinite(x) || x < 0)
       throw std::invalid_argument(std::string("dynamic resolution: ") + name +
@@ -378,15 +397,17 @@ void check_resolution_input(const Mesh& mesh, std::span<const std::uint32_t> are
   check(o.min_length, "min_length");
   if (o.target_length > 0 && o.min_length > 0 && !(o.min_length < o.target_length / 2))
     throw std::invalid_argument("dynamic resolution: min_length (" + std::to_string(o.min_length) +
-                                ") must be below half of target_length (" + std::to_string(o.target_length) +
+                                ") must be below half of target_length (" +
+                                std::to_string(o.target_length) +
                                 "), or refinement and contraction would undo each other");
   for (std::uint32_t v : area)
     if (v >= mesh.n_vertices())
-      throw OutOfRangeError("dynamic resolution: area vertex " + std::to_string(v) + " out of range (" +
-                            std::to_string(mesh.n_vertices()) + " vertices)");
+      throw OutOfRangeError("dynamic resolution: area vertex " + std::to_string(v) +
+                            " out of range (" + std::to_string(mesh.n_vertices()) + " vertices)");
 }
 
-ResolutionReport resample_gesture_area(Mesh& mesh, Journal* journal, std::span<const std::uint32_t> area,
+ResolutionReport resample_gesture_area(Mesh& mesh, Journal* journal,
+                                       std::span<const std::uint32_t> area,
                                        const ResolutionOptions& options) {
   check_resolution_input(mesh, area, options);
   ResolutionReport report;

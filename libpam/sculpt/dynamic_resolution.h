@@ -72,14 +72,17 @@ struct ResolutionReport {
 //    target_length has its region refined (refine_region at t = 0.5: a new
 //    rib loop halving every spine edge of the region, also outside the
 //    area), every such rib edge its co-region (refine_coregion at 0.5,
-//    splitting every rib of the chain or ring). The next round looks at the
-//    new vertices' edges only, until none is too long or max_rounds.
-//    A new vertex goes to the midpoint plus the part perpendicular to the
-//    edge of the four-point scheme's correction ((−1, 9, 9, −1) / 16 over
-//    its edge and the edges continuing it along the spine or rib, across a
-//    pole to the opposite spine), capped at a quarter of the edge: curved
-//    rib loops and caps stay round at the cost of a few neighbour look-ups,
-//    and a new vertex never slides along its edge towards uneven neighbours.
+//    splitting every rib of the chain or ring). A round takes the too-long
+//    edges found at its start and refines again while one of them is still
+//    too long; the next round looks at the new vertices' edges only, until
+//    none is too long or max_rounds rounds have run.
+//    A new vertex is placed on the perpendicular bisector of its edge: the
+//    midpoint moved by the mean of two arc offsets, each to the midpoint of
+//    the arc of the circle through the edge and the vertex continuing it on
+//    one side (along the spine or rib, straightest neighbour; across a pole
+//    the opposite spine), capped at a quarter of the edge. Rib loops and
+//    caps stay round whatever the spacing (exact on a circle), a straight
+//    spine gets its midpoint, and it costs a few neighbour look-ups.
 // Preconditions: `mesh` is a labelled PAM (not checked: that is an O(mesh)
 // pass); the ids index its vertices.
 // Changes: appends vertices, edges and faces; contraction removes some and
@@ -96,7 +99,8 @@ struct ResolutionReport {
 // in `area` not a vertex), both before any change; an unexpected failure of
 // an operation (std::logic_error) rolls back everything the call did and
 // rethrows. Refusals are not errors (see `converged`).
-ResolutionReport resample_gesture_area(Mesh& mesh, Journal* journal, std::span<const std::uint32_t> area,
+ResolutionReport resample_gesture_area(Mesh& mesh, Journal* journal,
+                                       std::span<const std::uint32_t> area,
                                        const ResolutionOptions& options);
 
 // The argument checks of resample_gesture_area alone (same errors), for
@@ -121,8 +125,8 @@ void check_resolution_input(const Mesh& mesh, std::span<const std::uint32_t> are
 // Cost: end plus resample_gesture_area plus O(steps) to move them.
 // Errors: those of check_resolution_input, end and resample_gesture_area.
 template <class Gesture>
-ResolutionReport end_with_resolution(Gesture& g, Mesh& mesh, Journal& journal, const ResolutionOptions& options,
-                                     std::string name) {
+ResolutionReport end_with_resolution(Gesture& g, Mesh& mesh, Journal& journal,
+                                     const ResolutionOptions& options, std::string name) {
   const std::span<const std::uint32_t> affected = g.affected();
   const std::vector<std::uint32_t> area(affected.begin(), affected.end());
   check_resolution_input(mesh, area, options);
