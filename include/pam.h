@@ -1383,13 +1383,17 @@ typedef struct pam_gesture pam_gesture;
 typedef enum pam_gesture_kind {
     PAM_GESTURE_POSE = 0,        /* branch posing (pin, pivot, an affine transform) */
     PAM_GESTURE_SCULPT = 1,      /* displacement along the normals: bump (> 0) or dent (< 0) */
-    PAM_GESTURE_SMOOTH_RIBS = 2  /* Laplacian smoothing along the rib loops */
+    PAM_GESTURE_SMOOTH_RIBS = 2, /* Laplacian smoothing along the rib loops */
+    PAM_GESTURE_SMOOTH = 3,      /* umbrella smoothing with Taubin's volume compensation */
+    PAM_GESTURE_CONTOUR = 4,     /* rib loops scaled about their centres (one or both sides) */
+    PAM_GESTURE_PAT = 5          /* patting: each pat smooths the spot a little more */
 } pam_gesture_kind;
 
 /* pam_gesture_begin_brush_at's mode. */
 typedef enum pam_brush_mode {
-    PAM_BRUSH_DISPLACE = 0,   /* update_amount: model units at the centre, > 0 bump, < 0 dent */
-    PAM_BRUSH_SMOOTH_RIBS = 1 /* update_amount: the fraction in [0, 1] at the centre */
+    PAM_BRUSH_DISPLACE = 0,    /* update_amount: model units at the centre, > 0 bump, < 0 dent */
+    PAM_BRUSH_SMOOTH_RIBS = 1, /* update_amount: the fraction in [0, 1] at the centre */
+    PAM_BRUSH_SMOOTH = 2       /* as SMOOTH_RIBS, over all neighbours, volume kept (Taubin) */
 } pam_brush_mode;
 
 /* pam_gesture_begin_pose_at's pin for "inferred from the pivot". */
@@ -1416,6 +1420,24 @@ typedef struct pam_gesture_options {
     double target_edge_length;
     double min_edge_length;
     uint32_t resolution_rounds; /* default 16 */
+    /* Patting: the fraction of the way to the smoothed shape each pat goes,
+     * (0, 1]; default 0.35. */
+    double pat_fraction;
+    /* Contouring: scale only along the axis (projected into each loop's
+     * plane) instead of uniformly; default 0. */
+    int anisotropic;
+    /* Contouring: the fall-off's reach along the skeleton (model units); 0
+     * (default): 1.5 times the touched loop's mean radius. */
+    double contour_reach;
+    /* Sculpting with both fingers off the model: the centre loop is that of
+     * the visible vertex nearest the fingers' midpoint within this many
+     * pixels; 0 (default): the fingers' spread. */
+    double contour_pick_pixels;
+    /* Mirror mode: the same gesture also at the reflection across `mirror`
+     * (pose, brushes, contour, pat), in the same undo step; there is no twin
+     * when it would overlap the first (pam_gesture_result.mirrored). */
+    int use_mirror;
+    pam_plane mirror;
 } pam_gesture_options;
 PAM_API void pam_gesture_options_init(pam_gesture_options* options);
 
@@ -1434,6 +1456,7 @@ typedef struct pam_gesture_result {
     uint32_t contracted;      /* regions and co-regions contracted */
     int renumbered;
     int converged;            /* 0: an edge of the area is still longer than the target */
+    int mirrored;             /* the mirrored twin was part of the gesture */
 } pam_gesture_result;
 
 /* Posing, touch form (§6 "Branch deformation"): the pivot is the visible
@@ -1461,12 +1484,17 @@ PAM_API pam_status pam_gesture_begin_pose(pam_gesture** out, pam_mesh* mesh, con
  * PAM_ERR_OUT_OF_RANGE for an id that is not a vertex. */
 PAM_API pam_status pam_gesture_begin_pose_at(pam_gesture** out, pam_mesh* mesh, uint32_t pin, uint32_t pivot,
                                              const pam_gesture_options* options);
-/* Sculpting, touch form (§6 "Sculpting and Smoothing": two fingers inside
- * the model): the brush centre is the visible vertex under the fingers'
- * midpoint, its reach their spread on the view plane there; gathering
- * (pam_gesture_update_touches) raises a bump, spreading makes a dent.
- * Errors as pam_gesture_begin_pose (PAM_ERR_NOT_PAM when the midpoint
- * misses the model). */
+/* Sculpting, touch form (§6 "Sculpting and Smoothing"), chosen by what the
+ * fingers touch (a ray cast each): both on the model, a bump/dent brush
+ * (PAM_GESTURE_SCULPT) centred at the visible vertex under their midpoint,
+ * reaching their spread: gathering (pam_gesture_update_touches) raises a
+ * bump, spreading makes a dent. Both off the model, contouring
+ * (PAM_GESTURE_CONTOUR) of the rib loop nearest their midpoint on screen,
+ * both sides: spreading widens, gathering narrows the loops by the ratio
+ * of the fingers' spread; one on and one off, the contour of the loop under
+ * the model finger on the outside finger's side only. pam_gesture_get_kind
+ * says which. Errors as pam_gesture_begin_pose (PAM_ERR_NOT_PAM when no
+ * visible vertex is where one is needed). */
 PAM_API pam_status pam_gesture_begin_sculpt(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
                                             const pam_touch fingers[2], const pam_gesture_options* options);
 /* A brush, 3D form: at non-pole vertex `centre` with reach `radius` (model
@@ -1479,6 +1507,30 @@ PAM_API pam_status pam_gesture_begin_sculpt(pam_gesture** out, pam_mesh* mesh, c
 PAM_API pam_status pam_gesture_begin_brush_at(pam_gesture** out, pam_mesh* mesh, uint32_t centre, double radius,
                                               int mode, const pam_gesture_options* options);
 
+/* Patting, touch form (§6 "A patting gesture is used for smoothing"): the
+ * spot is the visible vertex under `tap`, its reach radius_pixels on the
+ * view plane there; after n pats (pam_gesture_update_pats) the spot is
+ * 1 - (1 - options->pat_fraction)^n of the way to its smoothed shape
+ * (umbrella smoothing, volume kept). Errors as pam_gesture_begin_pose, and
+ * PAM_ERR_INVALID_ARGUMENT for radius_pixels not positive or a
+ * pat_fraction outside (0, 1]. */
+PAM_API pam_status pam_gesture_begin_pat(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
+                                         const pam_touch* tap, double radius_pixels,
+                                         const pam_gesture_options* options);
+/* Contouring, 3D form: the rib loop of non-pole vertex `loop_vertex` and
+ * the loops within options->contour_reach along the skeleton, scaled about
+ * their barycentres by pam_gesture_update_amount(scale) at the centre loop
+ * (1: unchanged; > 0), falling off smoothly to 1 at the reach. side (NULL:
+ * both sides): only vertices on that side of their loop move, smoothly
+ * weighted to 0 at the perpendicular; axis (NULL: none): the direction of
+ * anisotropic scaling (needed when options->anisotropic). Errors:
+ * PAM_ERR_OUT_OF_RANGE, PAM_ERR_INVALID_ARGUMENT (a pole, a zero or missing
+ * axis when anisotropic, a reach negative), PAM_ERR_NON_FINITE,
+ * PAM_ERR_GROUP_STATE. Cost O(affected * valence + loops log loops). */
+PAM_API pam_status pam_gesture_begin_contour_at(pam_gesture** out, pam_mesh* mesh, uint32_t loop_vertex,
+                                                const double side[3], const double axis[3],
+                                                const pam_gesture_options* options);
+
 /* The fingers now (touch forms: pose, sculpt). Errors (nothing changes):
  * PAM_ERR_INVALID_ARGUMENT (NULL, fingers on one point, a gesture of a 3D
  * form), PAM_ERR_NON_FINITE (a sample), PAM_ERR_GROUP_STATE (the gesture has
@@ -1489,8 +1541,13 @@ PAM_API pam_status pam_gesture_update_touches(pam_gesture* gesture, const pam_to
  * pose). Errors: PAM_ERR_NON_FINITE, PAM_ERR_INVALID_ARGUMENT (not affine,
  * det L <= 0, not a pose gesture), PAM_ERR_GROUP_STATE. O(affected). */
 PAM_API pam_status pam_gesture_update_transform(pam_gesture* gesture, const double matrix[16]);
-/* Brushes, 3D form: the amount (see pam_brush_mode). Errors as above. */
+/* Brushes, 3D form: the amount (see pam_brush_mode); contour, 3D form:
+ * the scale at the centre loop (> 0). Errors as above
+ * (PAM_ERR_INVALID_ARGUMENT for a scale <= 0). */
 PAM_API pam_status pam_gesture_update_amount(pam_gesture* gesture, double amount);
+/* Patting: the number of pats so far (0: the begin shape). Errors:
+ * PAM_ERR_INVALID_ARGUMENT (not a pat gesture), PAM_ERR_GROUP_STATE. */
+PAM_API pam_status pam_gesture_update_pats(pam_gesture* gesture, uint32_t pats);
 
 /* The gesture's kind (pam_gesture_kind) and whether it is still active. */
 PAM_API pam_status pam_gesture_get_kind(int* out_kind, int* out_active, const pam_gesture* gesture);

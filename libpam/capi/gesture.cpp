@@ -1,15 +1,18 @@
 // libpam/capi — the §6 gestures (pam.h "Gestures"): one pam_gesture handle
-// over libpam/sculpt's posing and brush gestures, the changed-vertex query
-// and the whole-mesh render buffer. It checks and translates; libpam/sculpt
-// and libpam/io compute.
+// over libpam/sculpt's posing, sculpting, contouring and patting gestures
+// (each with its mirror mode and the dynamic resolution at end), the
+// changed-vertex query and the whole-mesh render buffer. It checks and
+// translates; libpam/sculpt and libpam/io compute.
 #include "capi/boundary.h"
 
 #include "io/render_buffer.h"
 #include "mesh/normals.h"
 #include "sculpt/brush_gesture.h"
 #include "sculpt/camera.h"
+#include "sculpt/contour_gesture.h"
 #include "sculpt/dynamic_resolution.h"
 #include "sculpt/pose_gesture.h"
+#include "sculpt/sculpt_touch_gesture.h"
 
 #include <array>
 #include <optional>
@@ -21,14 +24,25 @@ namespace {
 
 using Vec = OpenMesh::Vec3d;
 
-// The gestures a handle can hold; the 3D and touch forms of each.
-using Core = std::variant<pam::PoseGesture, pam::PoseTouchGesture, pam::BrushGesture, pam::BrushTouchGesture>;
+// The gestures a handle can hold: the 3D and touch forms of each tool.
+using Core = std::variant<pam::PoseGesture, pam::PoseTouchGesture, pam::BrushGesture, pam::SculptTouchGesture,
+                          pam::PatGesture, pam::ContourGesture>;
 
 // The gesture that owns the positions, the stamp and the changed list.
 const pam::PoseGesture& base(const pam::PoseGesture& g) { return g; }
 const pam::PoseGesture& base(const pam::PoseTouchGesture& g) { return g.pose(); }
 const pam::BrushGesture& base(const pam::BrushGesture& g) { return g; }
-const pam::BrushGesture& base(const pam::BrushTouchGesture& g) { return g.brush(); }
+const pam::SculptTouchGesture& base(const pam::SculptTouchGesture& g) { return g; }
+const pam::BrushGesture& base(const pam::PatGesture& g) { return g.brush(); }
+const pam::ContourGesture& base(const pam::ContourGesture& g) { return g; }
+
+// Whether the mirrored twin is part of the gesture.
+bool mirrored(const pam::PoseGesture& g) { return g.mirrored(); }
+bool mirrored(const pam::BrushGesture& g) { return g.mirrored(); }
+bool mirrored(const pam::ContourGesture& g) { return g.mirrored(); }
+bool mirrored(const pam::SculptTouchGesture& g) {
+  return g.kind() == pam::SculptKind::Bump ? g.brush().brush().mirrored() : g.contour().mirrored();
+}
 
 }  // namespace
 
@@ -77,7 +91,33 @@ pam_gesture_options gesture_options(const pam_gesture_options* given) {
   PAM_REQUIRE(o.target_edge_length == 0 || o.min_edge_length < o.target_edge_length / 2,
               "options->min_edge_length must be below target_edge_length / 2");
   PAM_REQUIRE(o.resolution_rounds >= 1 && o.resolution_rounds <= 64, "options->resolution_rounds must be 1..64");
+  PAM_REQUIRE(std::isfinite(o.pat_fraction) && o.pat_fraction > 0 && o.pat_fraction <= 1,
+              "options->pat_fraction must be in (0, 1]");
+  PAM_REQUIRE(std::isfinite(o.contour_reach) && o.contour_reach >= 0, "options->contour_reach must be 0 or positive");
+  PAM_REQUIRE(std::isfinite(o.contour_pick_pixels) && o.contour_pick_pixels >= 0,
+              "options->contour_pick_pixels must be 0 or positive");
+  if (o.use_mirror) {
+    check_finite(o.mirror.point, 3, "options->mirror.point");
+    check_finite(o.mirror.normal, 3, "options->mirror.normal");
+    PAM_REQUIRE(Vec(o.mirror.normal[0], o.mirror.normal[1], o.mirror.normal[2]).norm() > 0,
+                "options->mirror.normal is zero");
+  }
   return o;
+}
+
+std::optional<pam::MirrorPlane> mirror_of(const pam_gesture_options& o) {
+  if (!o.use_mirror) return std::nullopt;
+  return pam::MirrorPlane{Vec(o.mirror.point[0], o.mirror.point[1], o.mirror.point[2]),
+                          Vec(o.mirror.normal[0], o.mirror.normal[1], o.mirror.normal[2])};
+}
+
+pam::ContourOptions contour_options(const pam_gesture_options& o) {
+  pam::ContourOptions c;
+  c.anisotropic = o.anisotropic != 0;
+  c.reach = o.contour_reach;
+  c.pick_pixels = o.pick_pixels;
+  c.mirror = mirror_of(o);
+  return c;
 }
 
 pam::PoseOptions pose_options(const pam_gesture_options& o) {
@@ -85,6 +125,7 @@ pam::PoseOptions pose_options(const pam_gesture_options& o) {
   p.rotate_ribs = o.rotate_ribs != 0;
   p.inferred_pin_radii = o.inferred_pin_radii;
   p.pick_pixels = o.pick_pixels;
+  p.mirror = mirror_of(o);
   return p;
 }
 
@@ -93,6 +134,8 @@ pam::BrushOptions brush_options(const pam_gesture_options& o, pam::BrushMode mod
   b.mode = mode;
   b.smooth_iterations = o.smooth_iterations;
   b.pick_pixels = o.pick_pixels;
+  b.pat_fraction = o.pat_fraction;
+  b.mirror = mirror_of(o);
   return b;
 }
 
@@ -135,6 +178,9 @@ const char* kind_name(pam_gesture_kind kind) {
     case PAM_GESTURE_POSE: return "pose";
     case PAM_GESTURE_SCULPT: return "sculpt";
     case PAM_GESTURE_SMOOTH_RIBS: return "smooth";
+    case PAM_GESTURE_SMOOTH: return "smooth";
+    case PAM_GESTURE_CONTOUR: return "contour";
+    case PAM_GESTURE_PAT: return "pat";
   }
   return "gesture";
 }
@@ -162,6 +208,13 @@ void pam_gesture_options_init(pam_gesture_options* o) {
   o->target_edge_length = r.target_length;
   o->min_edge_length = r.min_length;
   o->resolution_rounds = r.max_rounds;
+  o->pat_fraction = b.pat_fraction;
+  const pam::ContourOptions c;
+  o->anisotropic = c.anisotropic ? 1 : 0;
+  o->contour_reach = c.reach;
+  o->contour_pick_pixels = pam::SculptTouchOptions{}.contour_pick_pixels;
+  o->use_mirror = 0;
+  o->mirror.normal[0] = 1;
 }
 
 pam_status pam_gesture_begin_pose(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera,
@@ -209,10 +262,52 @@ pam_status pam_gesture_begin_sculpt(pam_gesture** out, pam_mesh* mesh, const pam
     const pam::Camera c = camera_of(camera);
     const auto f = fingers_of(fingers);
     const pam_gesture_options go = gesture_options(options);
-    const pam::BrushOptions o = brush_options(go, pam::BrushMode::Displace);
-    begin_gesture<pam::BrushTouchGesture>(out, m, PAM_GESTURE_SCULPT, go, [&](pam::BrushTouchGesture& g) {
+    pam::SculptTouchOptions o;
+    o.brush = brush_options(go, pam::BrushMode::Displace);
+    o.contour = contour_options(go);
+    o.contour_pick_pixels = go.contour_pick_pixels;
+    begin_gesture<pam::SculptTouchGesture>(out, m, PAM_GESTURE_SCULPT, go, [&](pam::SculptTouchGesture& g) {
       g.begin(m.mesh, m.picks, c, f[0], f[1], o);
     });
+    // What the fingers touched chose the tool.
+    if (std::get<pam::SculptTouchGesture>((*out)->core).kind() != pam::SculptKind::Bump)
+      (*out)->kind = PAM_GESTURE_CONTOUR;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_begin_pat(pam_gesture** out, pam_mesh* mesh, const pam_camera* camera, const pam_touch* tap,
+                                 double radius_pixels, const pam_gesture_options* options) {
+  return guarded("pam_gesture_begin_pat", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    pam_mesh& m = gesture_mesh(mesh);
+    const pam::Camera c = camera_of(camera);
+    const pam::TouchSample t = touch_of(tap, "tap");
+    if (!std::isfinite(radius_pixels)) raise(PAM_ERR_NON_FINITE, "radius_pixels is not finite");
+    PAM_REQUIRE(radius_pixels > 0, "radius_pixels must be positive");
+    const pam_gesture_options go = gesture_options(options);
+    const pam::BrushOptions o = brush_options(go, pam::BrushMode::Smooth);
+    begin_gesture<pam::PatGesture>(out, m, PAM_GESTURE_PAT, go, [&](pam::PatGesture& g) {
+      g.begin(m.mesh, m.picks, c, t, radius_pixels, o);
+    });
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_begin_contour_at(pam_gesture** out, pam_mesh* mesh, uint32_t loop_vertex, const double side[3],
+                                        const double axis[3], const pam_gesture_options* options) {
+  return guarded("pam_gesture_begin_contour_at", [&]() -> pam_status {
+    PAM_REQUIRE(out, "out is NULL");
+    pam_mesh& m = gesture_mesh(mesh);
+    check_vertices(m.mesh, {loop_vertex});
+    Vec s(0, 0, 0), a(0, 0, 0);
+    if (side) check_finite(side, 3, "side"), s = Vec(side[0], side[1], side[2]);
+    if (axis) check_finite(axis, 3, "axis"), a = Vec(axis[0], axis[1], axis[2]);
+    const pam_gesture_options go = gesture_options(options);
+    PAM_REQUIRE(!go.anisotropic || a.norm() > 0, "an anisotropic contour needs a non-zero axis");
+    const pam::ContourOptions o = contour_options(go);
+    begin_gesture<pam::ContourGesture>(out, m, PAM_GESTURE_CONTOUR, go,
+                                       [&](pam::ContourGesture& g) { g.begin(m.mesh, loop_vertex, s, a, o); });
     return PAM_OK;
   });
 }
@@ -225,12 +320,16 @@ pam_status pam_gesture_begin_brush_at(pam_gesture** out, pam_mesh* mesh, uint32_
     check_vertices(m.mesh, {centre});
     if (!std::isfinite(radius)) raise(PAM_ERR_NON_FINITE, "radius is not finite");
     PAM_REQUIRE(radius > 0, "radius must be positive");
-    PAM_REQUIRE(mode == PAM_BRUSH_DISPLACE || mode == PAM_BRUSH_SMOOTH_RIBS,
+    PAM_REQUIRE(mode == PAM_BRUSH_DISPLACE || mode == PAM_BRUSH_SMOOTH_RIBS || mode == PAM_BRUSH_SMOOTH,
                 "mode " + std::to_string(mode) + " is not a pam_brush_mode");
-    const pam::BrushMode bm = mode == PAM_BRUSH_DISPLACE ? pam::BrushMode::Displace : pam::BrushMode::SmoothRibs;
+    const pam::BrushMode bm = mode == PAM_BRUSH_DISPLACE     ? pam::BrushMode::Displace
+                              : mode == PAM_BRUSH_SMOOTH_RIBS ? pam::BrushMode::SmoothRibs
+                                                              : pam::BrushMode::Smooth;
     const pam_gesture_options go = gesture_options(options);
     const pam::BrushOptions o = brush_options(go, bm);
-    const pam_gesture_kind kind = mode == PAM_BRUSH_DISPLACE ? PAM_GESTURE_SCULPT : PAM_GESTURE_SMOOTH_RIBS;
+    const pam_gesture_kind kind = mode == PAM_BRUSH_DISPLACE     ? PAM_GESTURE_SCULPT
+                                  : mode == PAM_BRUSH_SMOOTH_RIBS ? PAM_GESTURE_SMOOTH_RIBS
+                                                                  : PAM_GESTURE_SMOOTH;
     begin_gesture<pam::BrushGesture>(out, m, kind, go,
                                      [&](pam::BrushGesture& g) { g.begin(m.mesh, centre, radius, o); });
     return PAM_OK;
@@ -242,8 +341,9 @@ pam_status pam_gesture_update_touches(pam_gesture* gesture, const pam_touch fing
     pam_gesture& g = active_gesture(gesture);
     const auto f = fingers_of(fingers);
     if (auto* p = std::get_if<pam::PoseTouchGesture>(&g.core)) p->update(f[0], f[1]);
-    else if (auto* b = std::get_if<pam::BrushTouchGesture>(&g.core)) b->update(f[0], f[1]);
-    else raise(PAM_ERR_INVALID_ARGUMENT, "the gesture was begun in a 3D form; update it with its 3D update");
+    else if (auto* b = std::get_if<pam::SculptTouchGesture>(&g.core)) b->update(f[0], f[1]);
+    else raise(PAM_ERR_INVALID_ARGUMENT, "pam_gesture_update_touches needs a gesture begun with "
+                                         "pam_gesture_begin_pose or pam_gesture_begin_sculpt");
     ++g.updates;
     return PAM_OK;
   });
@@ -267,9 +367,21 @@ pam_status pam_gesture_update_transform(pam_gesture* gesture, const double matri
 pam_status pam_gesture_update_amount(pam_gesture* gesture, double amount) {
   return guarded("pam_gesture_update_amount", [&]() -> pam_status {
     pam_gesture& g = active_gesture(gesture);
-    auto* b = std::get_if<pam::BrushGesture>(&g.core);
-    PAM_REQUIRE(b, "pam_gesture_update_amount needs a gesture begun with pam_gesture_begin_brush_at");
-    b->update(amount);
+    if (auto* b = std::get_if<pam::BrushGesture>(&g.core)) b->update(amount);
+    else if (auto* c = std::get_if<pam::ContourGesture>(&g.core)) c->update(amount);
+    else raise(PAM_ERR_INVALID_ARGUMENT, "pam_gesture_update_amount needs a gesture begun with "
+                                         "pam_gesture_begin_brush_at or pam_gesture_begin_contour_at");
+    ++g.updates;
+    return PAM_OK;
+  });
+}
+
+pam_status pam_gesture_update_pats(pam_gesture* gesture, uint32_t pats) {
+  return guarded("pam_gesture_update_pats", [&]() -> pam_status {
+    pam_gesture& g = active_gesture(gesture);
+    auto* p = std::get_if<pam::PatGesture>(&g.core);
+    PAM_REQUIRE(p, "pam_gesture_update_pats needs a gesture begun with pam_gesture_begin_pat");
+    p->update(pats);
     ++g.updates;
     return PAM_OK;
   });
@@ -333,6 +445,7 @@ pam_status pam_gesture_end(pam_gesture_result* out_result, pam_gesture* gesture)
     pam_gesture& g = active_gesture(gesture);
     pam_mesh& m = *g.mesh;
     pam::ResolutionReport report;
+    const bool twin = std::visit([](const auto& c) { return mirrored(base(c)); }, g.core);
     if (g.resolution.target_length > 0) {
       // One journal step: the gesture's move and the resampling of its area
       // in one group. A failure cancels the group, which swaps the
@@ -367,6 +480,7 @@ pam_status pam_gesture_end(pam_gesture_result* out_result, pam_gesture* gesture)
       r.contracted = report.contracted_regions + report.contracted_coregions;
       r.renumbered = report.renumbered ? 1 : 0;
       r.converged = report.converged ? 1 : 0;
+      r.mirrored = twin ? 1 : 0;
       write_output(out_result, r);
     }
     return PAM_OK;

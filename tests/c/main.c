@@ -137,6 +137,9 @@ void test_gesture_sculpt_touch(void);
 void test_gesture_brush_3d(void);
 void test_gesture_render_buffer(void);
 void test_gesture_dynamic_resolution(void);
+void test_gesture_contour(void);
+void test_gesture_sculpt_contour_and_pat(void);
+void test_gesture_mirror_brush(void);
 
 static const test_case k_tests[] = {
     /* First: nothing has failed yet, so the message must still be "". */
@@ -216,6 +219,9 @@ static const test_case k_tests[] = {
     TEST(test_gesture_brush_3d),
     TEST(test_gesture_render_buffer),
     TEST(test_gesture_dynamic_resolution),
+    TEST(test_gesture_contour),
+    TEST(test_gesture_sculpt_contour_and_pat),
+    TEST(test_gesture_mirror_brush),
     TEST(test_adjacent_loops),
     TEST(test_branch_capsule_sides),
     TEST(test_branch_junction_fans),

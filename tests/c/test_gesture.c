@@ -622,3 +622,243 @@ done:
     state_free(&before);
     pam_mesh_destroy(m);
 }
+
+/* Radius of vertex v about the z axis. */
+static double radius_of(const double* p, uint32_t v) { return sqrt(p[3 * v] * p[3 * v] + p[3 * v + 1] * p[3 * v + 1]); }
+
+void test_gesture_contour(void) {
+    pam_mesh* m = tube();
+    if (!m) return;
+    size_t n = 0;
+    double* p0 = positions_of(m, &n);
+    const uint32_t right = vertex_near(m, 1, 0, 0), left = vertex_near(m, -1, 0, 0);
+    mesh_state before;
+    state_capture(&before, m);
+    /* Both sides: the loop widens by the scale at the centre. */
+    pam_gesture* g = NULL;
+    if (CHECK_OK(pam_gesture_begin_contour_at(&g, m, right, NULL, NULL, NULL))) {
+        int kind = -1;
+        CHECK_OK(pam_gesture_get_kind(&kind, NULL, g));
+        CHECK_EQ(kind, PAM_GESTURE_CONTOUR);
+        check_mutations_refused(m);
+        CHECK_OK(pam_gesture_update_amount(g, 1.3));
+        double* p1 = positions_of(m, &n);
+        CHECK_NEAR(radius_of(p1, right), 1.3 * radius_of(p0, right), 1e-9);
+        CHECK_NEAR(radius_of(p1, left), 1.3 * radius_of(p0, left), 1e-9);
+        uint64_t stamp = 0;
+        check_changed(g, m, p0, 0, &stamp, "contour");
+        mesh_state mid;
+        state_capture(&mid, m);
+        CHECK_REJECTED_UNCHANGED(pam_gesture_update_amount(g, 0.0), PAM_ERR_INVALID_ARGUMENT, &mid, m);
+        CHECK_REJECTED_UNCHANGED(pam_gesture_update_amount(g, NAN), PAM_ERR_NON_FINITE, &mid, m);
+        CHECK_REJECTED_UNCHANGED(pam_gesture_update_pats(g, 2), PAM_ERR_INVALID_ARGUMENT, &mid, m);
+        state_free(&mid);
+        check_end_undo_redo(g, m, &before, "contour");
+        free(p1);
+    }
+    pam_gesture_destroy(g);
+    CHECK_OK(pam_journal_undo(m));
+    /* One side: towards +x only; the -x side stays bit-identical. Cancel restores. */
+    g = NULL;
+    const double side[3] = {1, 0, 0};
+    if (CHECK_OK(pam_gesture_begin_contour_at(&g, m, right, side, NULL, NULL))) {
+        CHECK_OK(pam_gesture_update_amount(g, 0.7));
+        double* p1 = positions_of(m, &n);
+        CHECK(radius_of(p1, right) < radius_of(p0, right) - 0.1, "the +x side narrows");
+        CHECK(memcmp(p1 + 3 * left, p0 + 3 * left, 3 * sizeof(double)) == 0, "the other side stays");
+        uint64_t stamp = 0;
+        check_changed(g, m, p0, 0, &stamp, "one-sided contour");
+        CHECK_OK(pam_gesture_cancel(g));
+        CHECK(state_matches(&before, m), "cancel is bit-exact");
+        free(p1);
+    }
+    pam_gesture_destroy(g);
+    /* Mirror mode: a contour at z = 3 mirrored across z = 0 also scales the loop at z = -3. */
+    pam_gesture_options o;
+    pam_gesture_options_init(&o);
+    o.use_mirror = 1;
+    o.mirror.normal[0] = 0, o.mirror.normal[2] = 1;
+    const uint32_t up = vertex_near(m, 1, 0, 3), down = vertex_near(m, 1, 0, -3);
+    g = NULL;
+    if (CHECK_OK(pam_gesture_begin_contour_at(&g, m, up, NULL, NULL, &o))) {
+        CHECK_OK(pam_gesture_update_amount(g, 1.2));
+        double* p1 = positions_of(m, &n);
+        CHECK_NEAR(radius_of(p1, down), radius_of(p1, up), 1e-9);
+        CHECK(radius_of(p1, down) > radius_of(p0, down) + 0.1, "the twin loop widens too");
+        pam_gesture_result r = result();
+        CHECK_OK(pam_gesture_end(&r, g));
+        CHECK(r.mirrored, "the result says the twin was made");
+        CHECK_OK(pam_journal_undo(m));
+        CHECK(state_matches(&before, m), "one undo takes back both contours");
+        free(p1);
+    }
+    pam_gesture_destroy(g);
+    /* Errors. */
+    g = NULL;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_contour_at(&g, m, 0, NULL, NULL, NULL), PAM_ERR_INVALID_ARGUMENT,
+                             &before, m);
+    o.use_mirror = 0;
+    o.anisotropic = 1;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_contour_at(&g, m, right, NULL, NULL, &o), PAM_ERR_INVALID_ARGUMENT,
+                             &before, m);
+    const double nan3[3] = {NAN, 0, 0};
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_contour_at(&g, m, right, nan3, NULL, NULL), PAM_ERR_NON_FINITE,
+                             &before, m);
+    o.anisotropic = 0;
+    o.use_mirror = 1;
+    o.mirror.normal[0] = o.mirror.normal[1] = o.mirror.normal[2] = 0;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_contour_at(&g, m, right, NULL, NULL, &o), PAM_ERR_INVALID_ARGUMENT,
+                             &before, m);
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_contour_at(&g, m, 100000, NULL, NULL, NULL), PAM_ERR_OUT_OF_RANGE,
+                             &before, m);
+    CHECK(g == NULL, "refused begins hand out no gesture");
+    free(p0);
+    state_free(&before);
+    pam_mesh_destroy(m);
+}
+
+void test_gesture_sculpt_contour_and_pat(void) {
+    pam_mesh* m = tube();
+    if (!m) return;
+    size_t n = 0;
+    double* p0 = positions_of(m, &n);
+    const double eye[3] = {0, -14, 0}, at[3] = {0, 0, 0}, front[3] = {0, -1, 0};
+    const pam_camera c = camera_at(eye, at);
+    const pam_touch mid = project(&c, front, 0);
+    const uint32_t centre = vertex_near(m, 0, -1, 0), back = vertex_near(m, 0, 1, 0);
+    mesh_state before;
+    state_capture(&before, m);
+    /* Both fingers beside the tube: contour both sides; spreading widens. */
+    pam_gesture* g = NULL;
+    const pam_touch off0[2] = {{mid.x - 150, mid.y, 0}, {mid.x + 150, mid.y, 0}};
+    if (CHECK_OK(pam_gesture_begin_sculpt(&g, m, &c, off0, NULL))) {
+        int kind = -1;
+        CHECK_OK(pam_gesture_get_kind(&kind, NULL, g));
+        CHECK_EQ(kind, PAM_GESTURE_CONTOUR);
+        const pam_touch off1[2] = {{mid.x - 200, mid.y, 0.1}, {mid.x + 200, mid.y, 0.1}};
+        CHECK_OK(pam_gesture_update_touches(g, off1));
+        double* p1 = positions_of(m, &n);
+        CHECK(radius_of(p1, centre) > radius_of(p0, centre) + 0.1 && radius_of(p1, back) > radius_of(p0, back) + 0.1,
+              "both sides widen");
+        uint64_t stamp = 0;
+        check_changed(g, m, p0, 0, &stamp, "sculpt contour");
+        check_end_undo_redo(g, m, &before, "sculpt contour");
+        free(p1);
+    }
+    pam_gesture_destroy(g);
+    CHECK_OK(pam_journal_undo(m));
+    /* One finger on the model, one beside it: a one-sided contour. */
+    g = NULL;
+    const pam_touch one[2] = {{mid.x - 20, mid.y, 0}, {mid.x + 150, mid.y, 0}};
+    if (CHECK_OK(pam_gesture_begin_sculpt(&g, m, &c, one, NULL))) {
+        int kind = -1;
+        CHECK_OK(pam_gesture_get_kind(&kind, NULL, g));
+        CHECK_EQ(kind, PAM_GESTURE_CONTOUR);
+        const pam_touch one1[2] = {{mid.x - 20, mid.y, 0.1}, {mid.x + 250, mid.y, 0.1}};
+        CHECK_OK(pam_gesture_update_touches(g, one1));
+        double* p1 = positions_of(m, &n);
+        const uint32_t far_side = vertex_near(m, -1, 0, 0);
+        CHECK(memcmp(p1 + 3 * far_side, p0 + 3 * far_side, 3 * sizeof(double)) == 0,
+              "the side away from the outside finger stays");
+        uint64_t stamp = 0;
+        check_changed(g, m, p0, 0, &stamp, "one-sided sculpt contour");
+        CHECK_OK(pam_gesture_cancel(g));
+        CHECK(state_matches(&before, m), "cancel is bit-exact");
+        free(p1);
+    }
+    pam_gesture_destroy(g);
+
+    /* Patting smooths a bump made first. */
+    g = NULL;
+    if (CHECK_OK(pam_gesture_begin_brush_at(&g, m, centre, 1.2, PAM_BRUSH_DISPLACE, NULL))) {
+        CHECK_OK(pam_gesture_update_amount(g, 0.4));
+        CHECK_OK(pam_gesture_end(NULL, g));
+    }
+    pam_gesture_destroy(g);
+    mesh_state bumped;
+    state_capture(&bumped, m);
+    double* pb = positions_of(m, &n);
+    const pam_touch tap = project(&c, pb + 3 * centre, 0);
+    g = NULL;
+    if (CHECK_OK(pam_gesture_begin_pat(&g, m, &c, &tap, 80, NULL))) {
+        int kind = -1;
+        CHECK_OK(pam_gesture_get_kind(&kind, NULL, g));
+        CHECK_EQ(kind, PAM_GESTURE_PAT);
+        CHECK_OK(pam_gesture_update_pats(g, 1));
+        double* p1 = positions_of(m, &n);
+        CHECK_OK(pam_gesture_update_pats(g, 4));
+        double* p4 = positions_of(m, &n);
+        CHECK(radius_of(p1, centre) < radius_of(pb, centre) && radius_of(p4, centre) < radius_of(p1, centre),
+              "each pat flattens the bump more (%g, %g, %g)", radius_of(pb, centre), radius_of(p1, centre),
+              radius_of(p4, centre));
+        uint64_t stamp = 0;
+        check_changed(g, m, pb, 0, &stamp, "pat");
+        mesh_state mid_state;
+        state_capture(&mid_state, m);
+        CHECK_REJECTED_UNCHANGED(pam_gesture_update_amount(g, 0.5), PAM_ERR_INVALID_ARGUMENT, &mid_state, m);
+        state_free(&mid_state);
+        check_end_undo_redo(g, m, &bumped, "pat");
+        free(p1);
+        free(p4);
+    }
+    pam_gesture_destroy(g);
+    /* Errors. */
+    mesh_state s;
+    state_capture(&s, m);
+    g = NULL;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pat(&g, m, &c, &tap, 0, NULL), PAM_ERR_INVALID_ARGUMENT, &s, m);
+    pam_touch nan_tap = tap;
+    nan_tap.y = NAN;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pat(&g, m, &c, &nan_tap, 80, NULL), PAM_ERR_NON_FINITE, &s, m);
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pat(&g, m, &c, NULL, 80, NULL), PAM_ERR_INVALID_ARGUMENT, &s, m);
+    pam_gesture_options o;
+    pam_gesture_options_init(&o);
+    CHECK_NEAR(o.pat_fraction, 0.35, 1e-12);
+    o.pat_fraction = 0;
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pat(&g, m, &c, &tap, 80, &o), PAM_ERR_INVALID_ARGUMENT, &s, m);
+    pam_camera singular = c;
+    memset(singular.projection, 0, sizeof singular.projection);
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pat(&g, m, &singular, &tap, 80, NULL), PAM_ERR_INVALID_ARGUMENT, &s, m);
+    const pam_touch corner = {2, 2, 0};
+    CHECK_REJECTED_UNCHANGED(pam_gesture_begin_pat(&g, m, &c, &corner, 80, NULL), PAM_ERR_NOT_PAM, &s, m);
+    CHECK(g == NULL, "refused begins hand out no gesture");
+    state_free(&s);
+    free(pb);
+    state_free(&bumped);
+    free(p0);
+    state_free(&before);
+    pam_mesh_destroy(m);
+}
+
+/* Mirror mode on a brush: the twin at the reflected vertex gets the mirrored bump. */
+void test_gesture_mirror_brush(void) {
+    pam_mesh* m = tube();
+    if (!m) return;
+    size_t n = 0;
+    double* p0 = positions_of(m, &n);
+    const uint32_t a = vertex_near(m, 1, 0, 0), b = vertex_near(m, -1, 0, 0);
+    mesh_state before;
+    state_capture(&before, m);
+    pam_gesture_options o;
+    pam_gesture_options_init(&o);
+    o.use_mirror = 1; /* the plane x = 0 */
+    pam_gesture* g = NULL;
+    if (CHECK_OK(pam_gesture_begin_brush_at(&g, m, a, 1.0, PAM_BRUSH_DISPLACE, &o))) {
+        CHECK_OK(pam_gesture_update_amount(g, 0.3));
+        double* p1 = positions_of(m, &n);
+        CHECK_NEAR(p1[3 * a], p0[3 * a] + 0.3, 1e-9);
+        CHECK_NEAR(p1[3 * b], p0[3 * b] - 0.3, 1e-9);
+        uint64_t stamp = 0;
+        check_changed(g, m, p0, 0, &stamp, "mirrored brush");
+        pam_gesture_result r = result();
+        CHECK_OK(pam_gesture_end(&r, g));
+        CHECK(r.mirrored, "the twin brush was part of the gesture");
+        CHECK_OK(pam_journal_undo(m));
+        CHECK(state_matches(&before, m), "one undo takes back both");
+        free(p1);
+    }
+    pam_gesture_destroy(g);
+    free(p0);
+    state_free(&before);
+    pam_mesh_destroy(m);
+}
