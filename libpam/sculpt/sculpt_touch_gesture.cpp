@@ -86,12 +86,14 @@ void SculptTouchGesture::cancel() {
 
 bool SculptTouchGesture::active() const { return brush_.brush().active() || contour_.active(); }
 
-std::uint64_t SculptTouchGesture::stamp() const {
-  return kind_ == SculptKind::Bump ? brush_.brush().stamp() : contour_.stamp();
-}
+// The two tools' stamps only grow and only the current one's changes, so
+// their sum is one stamp that grows across gestures of either kind.
+std::uint64_t SculptTouchGesture::stamp() const { return brush_.brush().stamp() + contour_.stamp(); }
 
 std::span<const std::uint32_t> SculptTouchGesture::changed_since(std::uint64_t stamp) const {
-  return kind_ == SculptKind::Bump ? brush_.brush().changed_since(stamp) : contour_.changed_since(stamp);
+  const std::uint64_t other = kind_ == SculptKind::Bump ? contour_.stamp() : brush_.brush().stamp();
+  const std::uint64_t local = stamp > other ? stamp - other : 0;
+  return kind_ == SculptKind::Bump ? brush_.brush().changed_since(local) : contour_.changed_since(local);
 }
 
 std::span<const std::uint32_t> SculptTouchGesture::affected() const {

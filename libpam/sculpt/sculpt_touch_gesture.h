@@ -65,6 +65,9 @@ class SculptTouchGesture {
   bool active() const;
   SculptKind kind() const { return kind_; }
 
+  // Change reporting as the tools': the stamp grows with every update and
+  // cancel, across gestures of either kind; changed_since(s) lists the
+  // vertices written after stamp s. O(1).
   std::uint64_t stamp() const;
   std::span<const std::uint32_t> changed_since(std::uint64_t stamp) const;
   std::span<const std::uint32_t> affected() const;

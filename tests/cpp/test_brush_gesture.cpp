@@ -116,16 +116,7 @@ TEST(BrushGesture, BumpAndDentMoveOnlyVerticesWithinReach) {
 }
 
 TEST(BrushGesture, SmoothingAlongRibsLowersRoughness) {
-  Mesh m = capsule();
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> noise(-0.15, 0.15);
-  for (VH v : m.poly().vertices()) {
-    if (is_pole(m, v)) continue;
-    Vec p = m.point(v);
-    const double s = 1 + noise(rng);
-    p[0] *= s, p[1] *= s;
-    m.set_point(v, p);
-  }
+  Mesh m = noisy_capsule();
   const std::vector<double> before = flat_positions(m);
   BrushOptions o;
   o.mode = BrushMode::SmoothRibs;

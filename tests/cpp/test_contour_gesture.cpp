@@ -415,6 +415,26 @@ TEST(SculptTouchGesture, ARecordedTouchSequenceReplaysBitForBit) {
   EXPECT_EQ(k1, (std::vector<SculptKind>{SculptKind::Bump, SculptKind::Contour, SculptKind::ContourOneSide}));
   EXPECT_EQ(k1, k2);
   EXPECT_EQ(flat_positions(one), flat_positions(two));
+  // The stamp keeps growing across gestures of either kind.
+  {
+    Mesh mesh = capsule();
+    const Camera cam = pam::test::camera_at(Vec(14, 0, 0));
+    PickIndex index;
+    SculptTouchGesture g;
+    std::uint64_t last = g.stamp();
+    for (const Recorded& r : script) {
+      g.begin(mesh, index, cam, r.a0, r.b0);
+      const std::uint64_t s = g.stamp();
+      EXPECT_GE(s, last);
+      EXPECT_TRUE(g.changed_since(s).empty());
+      g.update(r.frames[0].first, r.frames[0].second);
+      EXPECT_GT(g.stamp(), s);
+      EXPECT_EQ(g.changed_since(s).size(), g.affected().size());
+      EXPECT_TRUE(g.changed_since(g.stamp()).empty());
+      g.cancel();
+      last = g.stamp();
+    }
+  }
   EXPECT_NE(flat_positions(one), flat_positions(capsule()));
 }
 
