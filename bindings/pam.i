@@ -1195,9 +1195,10 @@ PAMESH_OUT_TUPLE(double, point, PyFloat_FromDouble)
                        : SWIG_Py_Void());
 }
 
-/* Touches: pin_touch (x, y, t) or None, pivot_touch (x, y, t). */
+/* Touches: pin_touch (x, y, t) or None, pivot_touch and tap (x, y, t). */
 PAMESH_IN_FIXED(pam_touch, pin_touch, 3, 1)
 PAMESH_IN_FIXED(pam_touch, pivot_touch, 3, 0)
+PAMESH_IN_FIXED(pam_touch, tap, 3, 0)
 
 /* The two fingers: float64 rows of (x, y, t), exactly two. */
 %typemap(in) const pam_touch fingers[2] (Py_buffer fingerbuf, size_t finger_rows = 0, pam_touch finger_pair[2]) {
@@ -1252,6 +1253,17 @@ PAMESH_OUT_ROWS(uint32_t, PAMESH_UNSIGNED, out_ids)
 }
 %typemap(argout) int* out_active {
     %append_output(PyBool_FromLong(active_value$argnum));
+}
+/* The mirror plane of pam_gesture_options is set through set_mirror(point
+ * x, y, z, normal x, y, z), which also sets use_mirror (pam_plane itself is
+ * not wrapped). */
+%ignore pam_gesture_options::mirror;
+%extend pam_gesture_options {
+    void set_mirror(double px, double py, double pz, double nx, double ny, double nz) {
+        $self->use_mirror = 1;
+        $self->mirror.point[0] = px, $self->mirror.point[1] = py, $self->mirror.point[2] = pz;
+        $self->mirror.normal[0] = nx, $self->mirror.normal[1] = ny, $self->mirror.normal[2] = nz;
+    }
 }
 %typemap(check) pam_gesture_result* out_result {
     if ($1 != NULL && $1->struct_size == 0) $1->struct_size = sizeof(pam_gesture_result);

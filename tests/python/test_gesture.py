@@ -144,8 +144,9 @@ def test_render_buffer():
 
 
 def _modelling_run(m, rec):
-    """pose (touch), bump (touch), rib smoothing and a pose (3D), a cancelled
-    brush, and a branch from a stroke: all recorded in `rec`."""
+    """pose (touch), bump (touch), rib smoothing and a pose (3D) with dynamic
+    resolution, a cancelled brush, contours (touch, and 3D one-sided
+    mirrored), patting, and a branch from a stroke: all recorded in `rec`."""
     cam = _camera()
     pivot = pamesh.nearest_vertex(m, (0, -1, 2.5))
     cam_p = _camera(z=m.positions[pivot][2])
@@ -169,6 +170,19 @@ def _modelling_run(m, rec):
     g.update(0.4)
     g.cancel()
     g.close()
+    # Contour by two fingers beside the tube, then in 3D on one side, mirrored.
+    x, y = cam.project((0, -1, 1))
+    with pamesh.sculpt_gesture(m, cam, [(x - 150, y, 0), (x + 150, y, 0)], record=rec) as g:
+        assert g.kind == "contour"
+        g.update([(x - 180, y, 0.1), (x + 180, y, 0.1)])
+    with pamesh.contour_at(m, pamesh.nearest_vertex(m, (1, 0, 3.5)), side=(1, 0, 0), mirror=((0, 0, 0), (0, 0, 1)),
+                           record=rec) as g:
+        g.update(0.9)
+    # Pat the bump.
+    tap = cam.project(m.positions[pamesh.nearest_vertex(m, (0, -1, -1))])
+    with pamesh.pat(m, cam, tap, 60, pat_fraction=0.5, record=rec) as g:
+        for k in range(1, 4):
+            g.update(k)
     x0, y0 = cam.project(m.positions[pamesh.nearest_vertex(m, (1, 0, 0.5))])
     stroke = np.c_[np.linspace(x0, x0 + 200, 12), np.full(12, y0), np.linspace(0, 0.3, 12)]
     rec.branch_from_stroke(m, cam, stroke)
@@ -180,20 +194,52 @@ def test_recorded_run_replays_to_identical_bits():
     _modelling_run(live, rec)
     assert live.validate() is None
     kinds = [e["event"] for e in rec.events]
-    assert kinds.count("begin") == 5 and kinds.count("end") == 4 and kinds.count("cancel") == 1
+    assert kinds.count("begin") == 8 and kinds.count("end") == 7 and kinds.count("cancel") == 1
     assert "branch_from_stroke" in kinds
     text = rec.to_json()
     a, b = _tube(), _tube()
     results = pamesh.replay(a, rec)
-    assert len(results) == 5  # four ends and the stroke
+    assert len(results) == 8  # seven ends and the stroke
+    assert [r.kind for r in results[:7]] == ["pose", "sculpt", "smooth_ribs", "pose", "contour", "contour", "pat"]
+    assert results[3].new_vertices > 0  # the stretch was refined
+    assert results[5].mirrored
     pamesh.replay(b, pamesh.Recording.from_json(text))
     assert _bits(a) == _bits(b) == _bits(live)
-    assert a.journal_info.undo_steps == live.journal_info.undo_steps == 5
+    assert a.journal_info.undo_steps == live.journal_info.undo_steps == 8
     # The recording is plain data: a JSON round trip changes nothing.
     assert json.loads(text) == rec.events
     c = _tube()
     pamesh.replay(c, json.loads(json.dumps(rec.events)))
     assert _bits(c) == _bits(live)
+
+
+def test_mirror_contour_and_pat():
+    m = _tube()
+    before = _state(m)
+    up, down = pamesh.nearest_vertex(m, (1, 0, 3)), pamesh.nearest_vertex(m, (1, 0, -3))
+    with pamesh.contour_at(m, up, mirror=((0, 0, 0), (0, 0, 1))) as g:
+        assert g.kind == "contour"
+        g.update(1.25)
+        _check_changed(g, before[0])
+    r_up, r_down = (np.hypot(*m.positions[v][:2]) for v in (up, down))
+    assert r_up == pytest.approx(r_down, abs=1e-9) and r_up > np.hypot(*before[0][up][:2]) + 0.1
+    cam = _camera()
+    centre = pamesh.nearest_vertex(m, (0, -1, 0))
+    with pamesh.brush_at(m, centre, 1.2) as g:
+        g.update(0.4)
+    bumped = m.positions.copy()
+    with pamesh.pat(m, cam, cam.project(bumped[centre]), 80) as g:
+        assert g.kind == "pat"
+        g.update(2)
+        once = m.positions[centre].copy()
+        g.update(5)
+    assert np.linalg.norm(bumped[centre]) > np.linalg.norm(once) > np.linalg.norm(m.positions[centre])
+    with pytest.raises(pamesh.InvalidArgumentError):
+        pamesh.contour_at(m, up, anisotropic=True)  # no axis
+    with pytest.raises(pamesh.InvalidArgumentError):
+        pamesh.pat(m, cam, (500, 400), 0.0)
+    with pytest.raises(pamesh.InvalidArgumentError):
+        pamesh.contour_at(m, up, mirror=((0, 0, 0), (0, 0, 0)))
 
 
 def test_errors_change_nothing():

@@ -1,6 +1,6 @@
-"""The §6 gestures: posing ("Branch deformation") and sculpting and smoothing
-as interactive edits, the render buffer, and recording and replaying a
-modelling run.
+"""The §6 gestures: posing ("Branch deformation"), sculpting, contouring,
+smoothing and patting ("Sculpting and Smoothing") as interactive edits, the
+render buffer, and recording and replaying a modelling run.
 
 A gesture is begun once (the analysis: segmentation, affected vertices,
 weights), updated any number of times (each update rewrites the affected
@@ -40,7 +40,7 @@ import numpy as np
 from . import capi as _c
 from ._errors import _check
 from ._handle import _OwnedHandle
-from ._inputs import _real, _u32
+from ._inputs import _point3, _real, _u32
 from ._mesh import Mesh
 from ._sculpt import Camera, SculptResult, _touches, branch_from_stroke
 
@@ -51,6 +51,8 @@ __all__ = [
     "Recording",
     "RenderBuffer",
     "brush_at",
+    "contour_at",
+    "pat",
     "pose",
     "pose_at",
     "render_buffer",
@@ -59,10 +61,13 @@ __all__ = [
 ]
 
 #: pam_gesture_kind by name.
-_KINDS = {_c.PAM_GESTURE_POSE: "pose", _c.PAM_GESTURE_SCULPT: "sculpt", _c.PAM_GESTURE_SMOOTH_RIBS: "smooth_ribs"}
+_KINDS = {_c.PAM_GESTURE_POSE: "pose", _c.PAM_GESTURE_SCULPT: "sculpt", _c.PAM_GESTURE_SMOOTH_RIBS: "smooth_ribs",
+          _c.PAM_GESTURE_SMOOTH: "smooth", _c.PAM_GESTURE_CONTOUR: "contour", _c.PAM_GESTURE_PAT: "pat"}
 #: pam_brush_mode by name.
-_BRUSH_MODES = {"displace": _c.PAM_BRUSH_DISPLACE, "smooth_ribs": _c.PAM_BRUSH_SMOOTH_RIBS}
-_INT_OPTIONS = {"rotate_ribs", "smooth_iterations", "resolution_rounds"}
+_BRUSH_MODES = {"displace": _c.PAM_BRUSH_DISPLACE, "smooth_ribs": _c.PAM_BRUSH_SMOOTH_RIBS,
+                "smooth": _c.PAM_BRUSH_SMOOTH}
+_INT_OPTIONS = {"smooth_iterations", "resolution_rounds"}
+_FLAG_OPTIONS = {"rotate_ribs", "anisotropic"}
 
 
 @dataclass(frozen=True)
@@ -94,6 +99,7 @@ class GestureResult:
     contracted: int = 0
     renumbered: bool = False
     converged: bool = True
+    mirrored: bool = False
 
 
 @dataclass(frozen=True)
@@ -121,14 +127,20 @@ def render_buffer(mesh: Mesh, colors: bool = True) -> RenderBuffer:
 
 
 def _options(**given) -> "_c.pam_gesture_options":
+    """pam_gesture_options from keyword options (None: the library's
+    default); mirror = (point, normal) turns mirror mode on."""
     o = _c.pam_gesture_options()
     _c.pam_gesture_options_init(o)
     for name, value in given.items():
         if value is None:
             continue
-        if not hasattr(o, name) or name == "struct_size":
+        if name == "mirror":
+            point, normal = value
+            o.set_mirror(*(float(x) for x in _point3(point, "mirror point")),
+                         *(float(x) for x in _point3(normal, "mirror normal")))
+        elif not hasattr(o, name) or name in ("struct_size", "use_mirror"):
             raise TypeError(f"unknown gesture option {name!r}")
-        if name == "rotate_ribs":
+        elif name in _FLAG_OPTIONS:
             setattr(o, name, int(bool(value)))
         elif name in _INT_OPTIONS:
             setattr(o, name, _u32(value, name))
@@ -139,11 +151,16 @@ def _options(**given) -> "_c.pam_gesture_options":
 
 def _plain_options(given: Dict[str, Any]) -> Dict[str, Any]:
     """The options as JSON values (after the same checks _options makes)."""
-    out = {}
+    out: Dict[str, Any] = {}
     for name, value in given.items():
         if value is None:
             continue
-        out[name] = bool(value) if name == "rotate_ribs" else int(value) if name in _INT_OPTIONS else float(value)
+        if name == "mirror":
+            out[name] = [_point3(value[0], "mirror point").tolist(), _point3(value[1], "mirror normal").tolist()]
+        elif name in _FLAG_OPTIONS:
+            out[name] = bool(value)
+        else:
+            out[name] = int(value) if name in _INT_OPTIONS else float(value)
     return out
 
 
@@ -193,7 +210,7 @@ class Gesture(_OwnedHandle):
     def __init__(self, handle, mesh: Mesh, form: str, recording: Optional["Recording"]) -> None:
         self._handle = handle
         self._mesh = mesh  # the mesh must outlive the gesture
-        self._form = form  # "touches", "transform" or "amount"
+        self._form = form  # "touches", "transform", "amount" or "pats"
         self._recording = recording
 
     def _log(self, event: Dict[str, Any]) -> None:
@@ -206,7 +223,8 @@ class Gesture(_OwnedHandle):
 
     @property
     def kind(self) -> str:
-        """"pose", "sculpt" (bump or dent) or "smooth_ribs"."""
+        """"pose", "sculpt" (bump or dent), "contour", "smooth_ribs",
+        "smooth" or "pat"."""
         status, kind, _ = _c.pam_gesture_get_kind(self._h)
         _check(status)
         return _KINDS.get(kind, str(kind))
@@ -225,12 +243,15 @@ class Gesture(_OwnedHandle):
         return int(stamp)
 
     def update(self, value) -> None:
-        """One frame: fingers ((2, 3) or (2, 2)), a 4x4 matrix or an amount,
-        by the gesture's form. O(affected)."""
+        """One frame: fingers ((2, 3) or (2, 2)), a 4x4 matrix, an amount (a
+        brush's, a contour's scale) or a pat count, by the gesture's form.
+        O(affected)."""
         if self._form == "touches":
             self.update_touches(value)
         elif self._form == "transform":
             self.update_transform(value)
+        elif self._form == "pats":
+            self.update_pats(value)
         else:
             self.update_amount(value)
 
@@ -255,6 +276,12 @@ class Gesture(_OwnedHandle):
         _check(_c.pam_gesture_update_amount(self._h, a))
         self._log({"event": "update", "amount": a})
 
+    def update_pats(self, pats: int) -> None:
+        """Patting: the number of pats so far (0: the begin shape)."""
+        n = _u32(pats, "pats")
+        _check(_c.pam_gesture_update_pats(self._h, n))
+        self._log({"event": "update", "pats": n})
+
     def changed(self, since: int = 0) -> Changed:
         """The vertices written after stamp `since` (0: since begin), their
         positions and normals. O(changed)."""
@@ -276,7 +303,7 @@ class Gesture(_OwnedHandle):
         self._log({"event": "end"})
         return GestureResult(_KINDS.get(r.kind, str(r.kind)), int(r.moved_vertices), int(r.updates),
                              int(r.first_new_vertex), int(r.new_vertices), int(r.removed_vertices), int(r.refined),
-                             int(r.contracted), bool(r.renumbered), bool(r.converged))
+                             int(r.contracted), bool(r.renumbered), bool(r.converged), bool(r.mirrored))
 
     def cancel(self) -> None:
         """Restore the positions at begin, bit for bit; no undo step."""
@@ -309,8 +336,10 @@ def pose(mesh: Mesh, camera: Camera, pivot, fingers, *, pin=None, record: Option
     inferred) are touches picking the visible vertices under them;
     `fingers` are the two fingers' first samples. Updates take the fingers
     now: twist rotates about the view vector, spread scales, pan moves.
-    Options: rotate_ribs, inferred_pin_radii, pick_pixels and the dynamic
-    resolution's target_edge_length, min_edge_length, resolution_rounds."""
+    Options: rotate_ribs, inferred_pin_radii, pick_pixels, mirror = (point,
+    normal) (the same pose at the reflected place too), and the dynamic
+    resolution at end: target_edge_length, min_edge_length,
+    resolution_rounds."""
     f, q = _fingers(fingers), _touch(pivot, "pivot")
     p = None if pin is None else _touch(pin, "pin")
     result = _c.pam_gesture_begin_pose(mesh._h, camera._packed(), p, q, f, _options(**options))
@@ -333,9 +362,14 @@ def pose_at(mesh: Mesh, pivot: int, *, pin: Optional[int] = None, record: Option
 
 
 def sculpt(mesh: Mesh, camera: Camera, fingers, *, record: Optional["Recording"] = None, **options) -> Gesture:
-    """§6 two-finger sculpting with both fingers on the model: gathering
-    raises a bump, spreading makes a dent, centred under the fingers'
-    midpoint with their spread as the reach. Updates take the fingers now."""
+    """§6 two-finger sculpting, chosen by what the fingers touch: both on
+    the model, a bump (gather) or dent (spread) under their midpoint with
+    their spread as the reach; both beside it, contouring of the rib loops
+    there (spread widens, gather narrows); one on and one off, contouring
+    on the outside finger's side only (``kind`` says which). Updates take
+    the fingers now. Options: pick_pixels, anisotropic, contour_reach,
+    contour_pick_pixels, mirror = (point, normal), and the dynamic
+    resolution's."""
     f = _fingers(fingers)
     result = _c.pam_gesture_begin_sculpt(mesh._h, camera._packed(), f, _options(**options))
     return _begun(result, mesh, "touches", record,
@@ -346,14 +380,45 @@ def sculpt(mesh: Mesh, camera: Camera, fingers, *, record: Optional["Recording"]
 def brush_at(mesh: Mesh, centre: int, radius: float, mode: str = "displace", *,
              record: Optional["Recording"] = None, **options) -> Gesture:
     """A brush at vertex `centre` reaching `radius` (model units): mode
-    "displace" (update(amount): a bump > 0 or dent < 0 at the centre) or
-    "smooth_ribs" (update(fraction in [0, 1]))."""
+    "displace" (update(amount): a bump > 0 or dent < 0 at the centre),
+    "smooth_ribs" (update(fraction in [0, 1]): along the rib loops) or
+    "smooth" (all neighbours, volume kept). Options: smooth_iterations,
+    mirror = (point, normal), and the dynamic resolution's."""
     if mode not in _BRUSH_MODES:
         raise ValueError(f"mode must be one of {sorted(_BRUSH_MODES)}, not {mode!r}")
     c, r = _u32(centre, "centre"), float(radius)
     result = _c.pam_gesture_begin_brush_at(mesh._h, c, r, _BRUSH_MODES[mode], _options(**options))
     return _begun(result, mesh, "amount", record,
                   {"event": "begin", "tool": "brush_at", "centre": c, "radius": r, "mode": mode,
+                   "options": _plain_options(options)})
+
+
+def pat(mesh: Mesh, camera: Camera, tap, radius_pixels: float, *, record: Optional["Recording"] = None,
+        **options) -> Gesture:
+    """§6 patting: the spot under the touch `tap` (x, y[, t]), reaching
+    `radius_pixels` on screen; update(n) after n pats brings it
+    1 - (1 - pat_fraction)^n of the way to its smoothed shape."""
+    t, r = _touch(tap, "tap"), float(radius_pixels)
+    result = _c.pam_gesture_begin_pat(mesh._h, camera._packed(), t, r, _options(**options))
+    return _begun(result, mesh, "pats", record,
+                  {"event": "begin", "tool": "pat", "camera": _camera_dict(camera), "tap": t.tolist(), "radius_pixels": r,
+                   "options": _plain_options(options)})
+
+
+def contour_at(mesh: Mesh, loop_vertex: int, *, side=None, axis=None, record: Optional["Recording"] = None,
+               **options) -> Gesture:
+    """§6 contouring, 3D form: the rib loop of `loop_vertex` and those within
+    contour_reach along the skeleton scaled about their centres by
+    update(scale) at the centre loop (1: unchanged), falling off to 1 at the
+    reach. `side` (a direction, None: both sides) moves only that side;
+    `axis` is the direction of anisotropic=True scaling."""
+    v = _u32(loop_vertex, "loop_vertex")
+    s = None if side is None else _point3(side, "side")
+    a = None if axis is None else _point3(axis, "axis")
+    result = _c.pam_gesture_begin_contour_at(mesh._h, v, s, a, _options(**options))
+    return _begun(result, mesh, "amount", record,
+                  {"event": "begin", "tool": "contour_at", "loop_vertex": v,
+                   "side": None if s is None else s.tolist(), "axis": None if a is None else a.tolist(),
                    "options": _plain_options(options)})
 
 
@@ -416,8 +481,10 @@ def replay(mesh: Mesh, recording: Union[Recording, Sequence[Dict[str, Any]]]) ->
                     g.update_transform(np.asarray(e["matrix"], dtype=np.float64).reshape(4, 4))
                 elif "amount" in e:
                     g.update_amount(e["amount"])
+                elif "pats" in e:
+                    g.update_pats(e["pats"])
                 else:
-                    raise ValueError(f"event {i}: an update without fingers, matrix or amount")
+                    raise ValueError(f"event {i}: an update without fingers, matrix, amount or pats")
             elif kind == "branch_from_stroke":
                 results.append(branch_from_stroke(mesh, _camera_from(e["camera"]),
                                                   np.asarray(e["stroke"], dtype=np.float64), **e.get("options", {})))
@@ -439,4 +506,8 @@ def _replay_begin(mesh: Mesh, e: Dict[str, Any], i: int) -> Gesture:
         return sculpt(mesh, _camera_from(e["camera"]), e["fingers"], **options)
     if tool == "brush_at":
         return brush_at(mesh, e["centre"], e["radius"], e.get("mode", "displace"), **options)
+    if tool == "pat":
+        return pat(mesh, _camera_from(e["camera"]), e["tap"], e["radius_pixels"], **options)
+    if tool == "contour_at":
+        return contour_at(mesh, e["loop_vertex"], side=e.get("side"), axis=e.get("axis"), **options)
     raise ValueError(f"event {i}: unknown tool {tool!r}")
