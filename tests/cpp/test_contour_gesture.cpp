@@ -485,3 +485,49 @@ TEST(ContourGesture, MirrorOverlappingTheFirstIsSkipped) {
   EXPECT_EQ(std::vector<std::uint32_t>(g.affected().begin(), g.affected().end()), mirrored_ids);
   g.cancel();
 }
+
+TEST(ContourGesture, ContoursAcrossAJunctionOfAConvertedCreature) {
+  // A PAM from the conversion (§4), never built by hand: the centre is a
+  // rib loop beside a junction, and the reach takes the junction in.
+  Mesh m = pam::test::converted_creature();
+  const Skeleton& sk = m.structure().skeleton;
+  const std::vector<Vec> bary = m.node_positions();
+  std::uint32_t loop = 0, junction = 0;
+  bool found = false;
+  for (auto [a, b] : sk.arcs) {
+    if (a == b) continue;
+    for (auto [x, y] : {std::pair{a, b}, std::pair{b, a}})
+      if (!found && sk.node_kind[x] == NodeKind::Loop && sk.node_kind[y] == NodeKind::Junction)
+        loop = x, junction = y, found = true;
+  }
+  ASSERT_TRUE(found) << "the creature has no junction beside a rib loop";
+  std::uint32_t v = 0;
+  while (sk.vertex_node[v] != loop) ++v;
+  ContourOptions o;
+  o.reach = 1.5 * (bary[junction] - bary[loop]).norm();
+  const std::vector<double> before = flat_positions(m);
+  ContourGesture g;
+  g.begin(m, v, Vec(0, 0, 0), Vec(0, 0, 0), o);
+  const std::set<std::uint32_t> within(g.loops().begin(), g.loops().end());
+  EXPECT_TRUE(within.count(junction));
+  EXPECT_LT(within.size(), sk.node_count() / 2);
+  for (std::size_t i = 1; i < g.loops().size(); ++i) EXPECT_GE(g.loop_distances()[i], g.loop_distances()[i - 1]);
+  std::vector<LoopStats> s0;
+  for (std::uint32_t n : g.loops()) s0.push_back(loop_stats(m, n));
+  g.update(0.8);
+  for (std::size_t i = 0; i < g.loops().size(); ++i) {
+    if (sk.node_kind[g.loops()[i]] == NodeKind::Pole) continue;
+    const LoopStats s1 = loop_stats(m, g.loops()[i]);
+    EXPECT_LT((s1.bary - s0[i].bary).norm(), 1e-9);
+    EXPECT_NEAR(s1.radius / s0[i].radius, 1 - 0.2 * g.loop_weights()[i], 1e-9) << "node " << g.loops()[i];
+  }
+  EXPECT_NEAR(loop_stats(m, loop).radius / s0[0].radius, 0.8, 1e-12);
+  const std::vector<double> after = flat_positions(m);
+  for (std::size_t i = 0; i < m.n_vertices(); ++i) {
+    if (within.count(sk.vertex_node[i])) continue;
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(before[3 * i + k], after[3 * i + k]) << "vertex " << i;
+  }
+  EXPECT_FALSE(validate(m)) << validate(m).message;
+  g.cancel();
+  EXPECT_EQ(flat_positions(m), before);
+}
