@@ -118,7 +118,7 @@ def test_sculpt_bump_and_brushes():
         assert m.positions[centre][1] > bumped[0][centre][1] + 1e-4
     side = pamesh.nearest_vertex(m, (1, 0, 0))
     x0 = m.positions[side][0]
-    with pamesh.brush_at(m, side, 1.5) as g:
+    with pamesh.brush_at(m, side, 1.5, "displace") as g:
         g.update(0.3)
     assert m.positions[side][0] == pytest.approx(x0 + 0.3, abs=1e-2)
     assert m.journal_info.undo_steps == 3
@@ -140,7 +140,6 @@ def test_render_buffer():
     nodes = m.vertex_nodes
     loop = nodes[pamesh.nearest_vertex(m, (1, 0, 0))]
     assert len(np.unique(rb.colors[nodes == loop], axis=0)) == 1
-    assert pamesh.render_buffer(m, colors=False).colors is None
 
 
 def _modelling_run(m, rec):
@@ -166,7 +165,7 @@ def _modelling_run(m, rec):
         g.update(0.8)
     with pamesh.pose_at(m, pamesh.nearest_vertex(m, (-1, 0, -3)), record=rec, target_edge_length=0.9) as g:
         g.update(np.diag([1.0, 1.0, 1.6, 1.0]))
-    g = pamesh.brush_at(m, centre, 1.0, record=rec)
+    g = pamesh.brush_at(m, centre, 1.0, "displace", record=rec)
     g.update(0.4)
     g.cancel()
     g.close()
@@ -225,7 +224,7 @@ def test_mirror_contour_and_pat():
     assert r_up == pytest.approx(r_down, abs=1e-9) and r_up > np.hypot(*before[0][up][:2]) + 0.1
     cam = _camera()
     centre = pamesh.nearest_vertex(m, (0, -1, 0))
-    with pamesh.brush_at(m, centre, 1.2) as g:
+    with pamesh.brush_at(m, centre, 1.2, "displace") as g:
         g.update(0.4)
     bumped = m.positions.copy()
     with pamesh.pat(m, cam, cam.project(bumped[centre]), 80) as g:
@@ -256,20 +255,20 @@ def test_errors_change_nothing():
     with pytest.raises(pamesh.InvalidArgumentError):  # pin and pivot on one loop
         pamesh.pose_at(m, pamesh.nearest_vertex(m, (-1, 0, -2)), pin=pin)
     with pytest.raises(pamesh.InvalidArgumentError):  # a pole
-        pamesh.brush_at(m, 0, 1.0)
+        pamesh.brush_at(m, 0, 1.0, "displace")
     with pytest.raises(ValueError):
         pamesh.brush_at(m, pin, 1.0, "twist")
     with pytest.raises(TypeError):
         pamesh.pose_at(m, pin, bogus=1)
     assert _bits(m) == before and m.journal_info.undo_steps == 0
     # A refused update leaves the gesture's positions; another gesture is refused.
-    g = pamesh.brush_at(m, pin, 1.0)
+    g = pamesh.brush_at(m, pin, 1.0, "displace")
     g.update(0.2)
     mid = _bits(m)
     with pytest.raises(pamesh.NonFiniteError):
         g.update(float("nan"))
     with pytest.raises(pamesh.GroupStateError):
-        pamesh.brush_at(m, pin, 1.0)
+        pamesh.brush_at(m, pin, 1.0, "displace")
     assert _bits(m) == mid
     g.close()  # cancels
     assert _bits(m) == before

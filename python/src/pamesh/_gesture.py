@@ -106,24 +106,24 @@ class GestureResult:
 class RenderBuffer:
     """A whole mesh for drawing: triangles ((T, 3) uint32; quads split along
     their shorter diagonal, as the glTF export), unit vertex normals ((V, 3)
-    float64) and, when asked for, the vertices' skeleton-node colours ((V, 3)
-    linear RGB, the glTF export's COLOR_0). Positions: ``mesh.positions``."""
+    float64) and the vertices' skeleton-node colours ((V, 3) linear RGB, the
+    glTF export's COLOR_0). Positions: ``mesh.positions``."""
 
     triangles: np.ndarray
     normals: np.ndarray
-    colors: Optional[np.ndarray]
+    colors: np.ndarray
 
 
-def render_buffer(mesh: Mesh, colors: bool = True) -> RenderBuffer:
+def render_buffer(mesh: Mesh) -> RenderBuffer:
     """The render buffer of `mesh` (O(V + F))."""
     status, nt, nv = _c.pam_mesh_get_render_buffer(None, None, None, mesh._h)
     _check(status)
     triangles = np.empty((nt, 3), dtype=np.uint32)
     normals = np.empty((nv, 3), dtype=np.float64)
-    rgb = np.empty((nv, 3), dtype=np.float64) if colors else None
-    status, nt, nv = _c.pam_mesh_get_render_buffer(triangles, normals, rgb, mesh._h)
+    colors = np.empty((nv, 3), dtype=np.float64)
+    status, nt, nv = _c.pam_mesh_get_render_buffer(triangles, normals, colors, mesh._h)
     _check(status)
-    return RenderBuffer(triangles, normals, rgb)
+    return RenderBuffer(triangles, normals, colors)
 
 
 def _options(**given) -> "_c.pam_gesture_options":
@@ -377,7 +377,7 @@ def sculpt(mesh: Mesh, camera: Camera, fingers, *, record: Optional["Recording"]
                    "options": _plain_options(options)})
 
 
-def brush_at(mesh: Mesh, centre: int, radius: float, mode: str = "displace", *,
+def brush_at(mesh: Mesh, centre: int, radius: float, mode: str, *,
              record: Optional["Recording"] = None, **options) -> Gesture:
     """A brush at vertex `centre` reaching `radius` (model units): mode
     "displace" (update(amount): a bump > 0 or dent < 0 at the centre),
@@ -505,7 +505,7 @@ def _replay_begin(mesh: Mesh, e: Dict[str, Any], i: int) -> Gesture:
     if tool == "sculpt":
         return sculpt(mesh, _camera_from(e["camera"]), e["fingers"], **options)
     if tool == "brush_at":
-        return brush_at(mesh, e["centre"], e["radius"], e.get("mode", "displace"), **options)
+        return brush_at(mesh, e["centre"], e["radius"], e["mode"], **options)
     if tool == "pat":
         return pat(mesh, _camera_from(e["camera"]), e["tap"], e["radius_pixels"], **options)
     if tool == "contour_at":
