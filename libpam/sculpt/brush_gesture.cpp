@@ -87,8 +87,10 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
 
   if (local_.size() < mesh.n_vertices()) local_.resize(mesh.n_vertices(), 0);
   const std::uint32_t gen = mark_.next(mesh.n_vertices());
+  // Nothing throws from here on: reuse the last gesture's arrays.
   std::vector<std::uint32_t> ids;
   std::vector<Vec> pos;
+  capture_.recycle(ids, pos);
   ids.reserve(reserve_), pos.reserve(reserve_);
   collect(mesh, centre, radius, gen, gen, ids, pos);
   std::size_t twin_begin = ids.size();
@@ -102,8 +104,10 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
   }
   auto inside = [&](std::uint32_t v) { return mark_[v] == gen || mark_[v] == twin_gen; };
   const std::size_t n = ids.size();
-  std::vector<double> weight(n);
-  std::vector<Vec> dir(n, Vec(0, 0, 0));
+  std::vector<double>& weight = weight_;
+  std::vector<Vec>& dir = direction_;
+  weight.resize(n);
+  dir.assign(n, Vec(0, 0, 0));
   for (std::size_t k = 0; k < n; ++k) {
     const Vec& pc = pos[k < twin_begin ? 0 : twin_begin];
     const double x2 = (pos[k] - pc).sqrnorm() / (radius * radius);
@@ -178,8 +182,6 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
   }
   reserve_ = std::max(reserve_, ids.size());
   mode_ = options.mode;
-  weight_ = std::move(weight);
-  direction_ = std::move(dir);
   twin_begin_ = twin_gen != gen ? twin_begin : weight_.size();
   capture_.start(mesh, std::move(ids), std::move(pos));
 }

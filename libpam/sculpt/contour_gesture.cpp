@@ -194,7 +194,11 @@ void ContourGesture::begin(Mesh& mesh, std::uint32_t loop_vertex, const Vec& sid
     throw std::invalid_argument("contour vertex " + std::to_string(loop_vertex) +
                                 " is a pole; touch a rib loop");
   double reach = options.reach;
+  // Nothing throws from here on: reuse the last gesture's arrays.
   Collected c;
+  capture_.recycle(c.ids, c.pos);
+  c.dir.swap(direction_), c.weight.swap(weight_);
+  c.dir.clear(), c.weight.clear();
   const std::uint32_t g1 = node_included_.next(sk.node_count());
   collect(mesh, loop_vertex, side, axis, options.anisotropic, reach, g1, g1, c);
   bool mirrored = false;

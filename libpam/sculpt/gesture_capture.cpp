@@ -30,6 +30,12 @@ void GestureCapture::start(Mesh& mesh, std::vector<std::uint32_t> ids, std::vect
   mesh_ = &mesh;
 }
 
+void GestureCapture::recycle(std::vector<std::uint32_t>& ids, std::vector<OpenMesh::Vec3d>& begin_pos) {
+  if (mesh_) return;
+  ids.swap(ids_), begin_pos.swap(begin_pos_);
+  ids.clear(), begin_pos.clear();
+}
+
 Mesh& GestureCapture::live(const char* what) const {
   if (!mesh_) throw std::logic_error(std::string(what) + " without begin");
   if (mesh_->topology_revision() != topology_revision_)

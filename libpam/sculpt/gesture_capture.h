@@ -40,6 +40,10 @@ class GestureCapture {
   // positions now (same length). Call after every check of a begin (it
   // commits). O(1) (takes the vectors over).
   void start(Mesh& mesh, std::vector<std::uint32_t> ids, std::vector<OpenMesh::Vec3d> begin_pos);
+  // Without a capture: hands the last capture's arrays, emptied, to the
+  // caller to fill for the next start (their memory is reused, so a begin
+  // does not touch fresh pages). No-op while active. O(1).
+  void recycle(std::vector<std::uint32_t>& ids, std::vector<OpenMesh::Vec3d>& begin_pos);
   bool active() const { return mesh_ != nullptr; }
   // The captured mesh for an update. Throws std::logic_error naming `what`
   // without a capture or when the mesh's connectivity changed since start.
