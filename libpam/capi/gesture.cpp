@@ -530,11 +530,13 @@ pam_status pam_mesh_get_render_buffer(uint32_t* out_triangles, size_t triangle_c
       for (std::size_t v = 0; v < n; ++v)
         for (int a = 0; a < 3; ++a) out_normals[3 * v + a] = normals[v][a];
     }
-    if (skeleton)
+    if (skeleton) {
+      const std::vector<std::array<float, 3>> node_color = pam::node_colors(*skeleton);
       for (std::size_t v = 0; v < n; ++v) {
-        const auto c = pam::vertex_node_color(*skeleton, std::uint32_t(v));
+        const auto& c = node_color[skeleton->vertex_node[v]];
         for (int a = 0; a < 3; ++a) out_colors[3 * v + a] = c[a];
       }
+    }
     return PAM_OK;
   });
 }

@@ -251,8 +251,9 @@ void export_gltf(const Mesh& mesh, const std::string& path, const GltfOptions& o
   if (options.region_colors) {
     const Skeleton& skeleton = structure->skeleton;
     std::vector<float> colors(3 * n);
+    const std::vector<std::array<float, 3>> node_color = node_colors(skeleton);
     for (std::size_t v = 0; v < n; ++v) {
-      const auto c = vertex_node_color(skeleton, static_cast<std::uint32_t>(v));
+      const auto& c = node_color[skeleton.vertex_node[v]];
       std::copy(c.begin(), c.end(), colors.begin() + 3 * std::ptrdiff_t(v));
     }
     attributes["COLOR_0"] = add_accessor(model, pack(colors), kArrayBuffer,

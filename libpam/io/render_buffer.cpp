@@ -37,10 +37,11 @@ std::array<float, 3> region_color(std::uint32_t id, RegionKind kind) {
   return {srgb_to_linear(rgb[0]), srgb_to_linear(rgb[1]), srgb_to_linear(rgb[2])};
 }
 
-std::array<float, 3> vertex_node_color(const Skeleton& skeleton, std::uint32_t v) {
-  const std::uint32_t node = skeleton.vertex_node[v];
-  const bool pole = skeleton.node_kind[node] == NodeKind::Pole;
-  return region_color(node, pole ? RegionKind::Polar : RegionKind::Annular);
+std::vector<std::array<float, 3>> node_colors(const Skeleton& skeleton) {
+  std::vector<std::array<float, 3>> out(skeleton.node_kind.size());
+  for (std::uint32_t n = 0; n < out.size(); ++n)
+    out[n] = region_color(n, skeleton.node_kind[n] == NodeKind::Pole ? RegionKind::Polar : RegionKind::Annular);
+  return out;
 }
 
 void append_face_triangles(std::span<const std::uint32_t> corners, std::span<const OpenMesh::Vec3d> p,

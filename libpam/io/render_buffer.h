@@ -19,8 +19,10 @@ namespace pam {
 // caps) paler than annular (rib loops, rings). O(1).
 std::array<float, 3> region_color(std::uint32_t id, RegionKind kind);
 
-// The colour of vertex v's skeleton node (a pole's is polar). O(1).
-std::array<float, 3> vertex_node_color(const Skeleton& skeleton, std::uint32_t v);
+// The colour of every skeleton node (a pole's polar, a rib loop's or
+// junction's annular), indexed by node id; a vertex's colour is that of
+// skeleton.vertex_node[v]. O(nodes).
+std::vector<std::array<float, 3>> node_colors(const Skeleton& skeleton);
 
 // Appends the triangles of one face (corner ids and their points, in face
 // order): a quad split along its shorter diagonal (0-2 on a tie), a
