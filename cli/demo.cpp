@@ -135,7 +135,9 @@ class Demo final : public Command {
                        " slices) and print its report, build the example meshes (capsule, torus "
                        "in both labellings, octahedron, three-branch junction, a capsule with an "
                        "attached branch), grow a creature from scripted touch strokes with the §6 tools (body, "
-                       "mirrored legs, head, tail, a deleted horn, cloned legs), check them, print their "
+                       "mirrored legs, head, tail, a deleted horn, cloned legs) and shape it with the §6 gestures "
+                       "(the tail posed and resampled, mirrored bumps, a widened belly, patting), check them, "
+                       "print their "
                        "skeletons and write OBJ and glTF files to OUTPUT_DIR (default: ./" +
                        kDefaultFolder + ", created if missing).",
         .options = {}};

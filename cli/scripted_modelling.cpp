@@ -5,9 +5,11 @@
 #include "common.h"
 #include "reports.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -88,6 +90,68 @@ pam_sculpt_result result() {
   pam_sculpt_result r{};
   r.struct_size = sizeof r;
   return r;
+}
+
+struct GestureDeleter {
+  void operator()(pam_gesture* g) const { pam_gesture_destroy(g); }
+};
+using GesturePtr = std::unique_ptr<pam_gesture, GestureDeleter>;
+
+// Two fingers at frame i of n: each finger moves on a straight line from its
+// first to its last sample, turned about their common midpoint by `twist`
+// radians in all (screen y is down, so a positive twist turns clockwise).
+std::array<pam_touch, 2> fingers_at(const std::array<pam_touch, 2>& first, const std::array<pam_touch, 2>& last,
+                                    double twist, int i, int n) {
+  const double a = double(i) / n;
+  std::array<pam_touch, 2> f;
+  for (int k = 0; k < 2; ++k)
+    f[k] = {first[k].x + a * (last[k].x - first[k].x), first[k].y + a * (last[k].y - first[k].y),
+            first[k].t + a * (last[k].t - first[k].t)};
+  const double cx = 0.5 * (f[0].x + f[1].x), cy = 0.5 * (f[0].y + f[1].y), c = std::cos(a * twist),
+               sn = std::sin(a * twist);
+  for (pam_touch& t : f) {
+    const double dx = t.x - cx, dy = t.y - cy;
+    t.x = cx + c * dx - sn * dy;
+    t.y = cy + sn * dx + c * dy;
+  }
+  return f;
+}
+
+// Drives a gesture as the app does: `begin` starts it, then one update per
+// frame (n frames; `update` applies frame i), after each asking which
+// vertices changed (what the app re-uploads), then end — one journal step.
+template <class Begin, class Update>
+bool run_gesture(const char* what, Begin begin, int frames, Update update) {
+  pam_gesture* raw = nullptr;
+  if (const pam_status begun = begin(&raw); begun != PAM_OK) {
+    print_error(std::string("scripted modelling: ") + what, begun);
+    return false;
+  }
+  GesturePtr gesture(raw);
+  std::uint64_t stamp = 0;
+  std::size_t most = 0;
+  for (int i = 1; i <= frames; ++i) {
+    pam_status st = update(gesture.get(), i);
+    std::size_t changed = 0;
+    if (st == PAM_OK) st = pam_gesture_get_changed(nullptr, nullptr, nullptr, 0, &changed, &stamp, gesture.get(), stamp);
+    if (st != PAM_OK) {
+      print_error(std::string("scripted modelling: ") + what, st);
+      return false;  // the guard cancels: the mesh is as before the gesture
+    }
+    most = std::max(most, changed);
+  }
+  pam_gesture_result r{};
+  r.struct_size = sizeof r;
+  if (const pam_status st = pam_gesture_end(&r, gesture.get()); st != PAM_OK) {
+    print_error(std::string("scripted modelling: ") + what, st);
+    return false;
+  }
+  std::printf("  %s: %llu vertices moved over %d frames (at most %zu re-uploaded a frame)", what,
+              (unsigned long long)r.moved_vertices, frames, most);
+  if (r.mirrored) std::printf(", mirrored");
+  if (r.refined) std::printf(", %u regions refined (%u new vertices)", r.refined, r.new_vertices);
+  std::printf("\n");
+  return true;
 }
 
 }  // namespace
@@ -183,6 +247,69 @@ bool demo_scripted_modelling(const std::filesystem::path& dir, std::size_t& writ
                 step("paste the clones", pam_branch_edit_paste(&r, edit));
   pam_branch_edit_destroy(edit);
   if (!cloned) return false;
+
+  // §6 "Branch deformation" and "Sculpting and Smoothing" as gestures, each
+  // one journal step. The tail: a pivot at its root (the pin inferred on the
+  // body), two fingers twisting and spreading raise and lengthen it; dynamic
+  // resolution refines where its spine edges stretched.
+  pam_gesture_options gopts;
+  pam_gesture_options_init(&gopts);
+  gopts.pick_pixels = 60;
+  gopts.target_edge_length = 0.3;
+  const auto root_px = project(cam, tail);
+  const pam_touch pivot = {root_px[0] - 25, root_px[1], 0};
+  const std::array<pam_touch, 2> tail_first = {pam_touch{pivot.x - 40, pivot.y, 0}, pam_touch{pivot.x + 40, pivot.y, 0}},
+                                 tail_last = {pam_touch{pivot.x - 52, pivot.y, 0.5}, pam_touch{pivot.x + 52, pivot.y, 0.5}};
+  if (!run_gesture("tail raised and lengthened (a two-finger twist and spread at its root)",
+                   [&](pam_gesture** out) { return pam_gesture_begin_pose(out, m, &cam, nullptr, &pivot, tail_first.data(), &gopts); },
+                   30,
+                   [&](pam_gesture* gs, int i) {
+                     const auto f = fingers_at(tail_first, tail_last, 0.45, i, 30);
+                     return pam_gesture_update_touches(gs, f.data());
+                   }))
+    return false;
+  gopts.target_edge_length = 0;
+
+  // A bump on the near flank: both fingers on the model, gathering; mirror
+  // mode (y = 0) raises its twin on the far flank in the same gesture.
+  gopts.use_mirror = 1;
+  gopts.mirror = mirror;
+  const double back_spot[3] = {0.5 * (head[0] + tail[0]) + 0.15 * (head[0] - tail[0]), -0.5, 0.3};
+  const auto bs = project(cam, back_spot);
+  const std::array<pam_touch, 2> bump_first = {pam_touch{bs[0] - 22, bs[1], 0}, pam_touch{bs[0] + 22, bs[1], 0}},
+                                 bump_last = {pam_touch{bs[0] - 8, bs[1], 0.4}, pam_touch{bs[0] + 8, bs[1], 0.4}};
+  if (!run_gesture("bumps on both flanks (two fingers on the model, gathering; mirrored)",
+                   [&](pam_gesture** out) { return pam_gesture_begin_sculpt(out, m, &cam, bump_first.data(), &gopts); }, 24,
+                   [&](pam_gesture* gs, int i) {
+                     const auto f = fingers_at(bump_first, bump_last, 0, i, 24);
+                     return pam_gesture_update_touches(gs, f.data());
+                   }))
+    return false;
+
+  // The belly widened: both fingers off the model, above and below the
+  // body between the front and middle legs, spreading — the rib loops there
+  // are scaled about their centres.
+  const double belly[3] = {0.3 * 0.5 * (head[0] - tail[0]) + 0.5 * (head[0] + tail[0]), -0.62, 0};
+  const auto bl = project(cam, belly);
+  const std::array<pam_touch, 2> belly_first = {pam_touch{bl[0], bl[1] - 95, 0}, pam_touch{bl[0], bl[1] + 95, 0}},
+                                 belly_last = {pam_touch{bl[0], bl[1] - 115, 0.4}, pam_touch{bl[0], bl[1] + 115, 0.4}};
+  gopts.use_mirror = 0;
+  if (!run_gesture("the belly widened (two fingers off the model, spreading)",
+                   [&](pam_gesture** out) { return pam_gesture_begin_sculpt(out, m, &cam, belly_first.data(), &gopts); }, 24,
+                   [&](pam_gesture* gs, int i) {
+                     const auto f = fingers_at(belly_first, belly_last, 0, i, 24);
+                     return pam_gesture_update_touches(gs, f.data());
+                   }))
+    return false;
+
+  // Patting the bumps smoother again, four pats (mirrored too).
+  gopts.use_mirror = 1;
+  const pam_touch tap = {bs[0], bs[1], 0};
+  if (!run_gesture(
+          "the bumps patted smoother (four pats)",
+          [&](pam_gesture** out) { return pam_gesture_begin_pat(out, m, &cam, &tap, 50, &gopts); }, 4,
+          [](pam_gesture* gs, int i) { return pam_gesture_update_pats(gs, std::uint32_t(i)); }))
+    return false;
 
   pam_violation v{};
   v.struct_size = sizeof v;
