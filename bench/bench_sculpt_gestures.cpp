@@ -269,7 +269,8 @@ int main(int argc, char** argv) {
               1e3 * seg_s, 100.0, 0.1 / seg_s);
   std::printf("rib rotation, %6zu-vertex transition area %6.3f ms  %8.1f ms      %8.0fx   < 0.3 ms\n",
               transition, 1e3 * rib_s, 10.0, rib_s > 0 ? 0.01 / rib_s : 0.0);
-  std::printf("  (update with minus without rib rotation; %zu of the transition's vertices on the chain loops it turns)\n",
+  std::printf("  (update with minus without rib rotation; %zu of the transition's vertices on the chain loops "
+              "it turns)\n",
               chain_vertices);
   std::printf("allocations per steady-state update      %8.2f (rib rotation on), %.2f (off)  0 (paper: n/a)  goal 0\n",
               double(alloc_on) / runs, double(alloc_off) / runs);

@@ -20,7 +20,8 @@ void SculptTouchGesture::begin(Mesh& mesh, PickIndex& index, const Camera& camer
   if (!(std::isfinite(a0.x) && std::isfinite(a0.y) && std::isfinite(b0.x) && std::isfinite(b0.y)))
     throw NonFiniteError("a sculpt touch sample is not finite");
   const double spread = std::hypot(b0.x - a0.x, b0.y - a0.y);
-  if (!(spread >= 1)) throw std::invalid_argument("the two fingers of the sculpt gesture must be at least a pixel apart");
+  if (!(spread >= 1))
+    throw std::invalid_argument("the two fingers of the sculpt gesture must be at least a pixel apart");
   if (!(std::isfinite(options.contour_pick_pixels) && options.contour_pick_pixels >= 0))
     throw std::invalid_argument("contour_pick_pixels must be finite and not negative");
   index.sync(mesh);

@@ -389,7 +389,8 @@ TEST(SculptTouchGesture, ARecordedTouchSequenceReplaysBitForBit) {
     for (int i = 1; i <= 12; ++i) r.frames.push_back({{480.0 + i, 400, 0.02 * i}, {520.0 - i, 400.5, 0.02 * i}});
     script.push_back(r);
     Recorded c{{430, 300, 0}, {430, 500, 0}, {}};
-    for (int i = 1; i <= 12; ++i) c.frames.push_back({{430, 300.0 - 3 * i, 0.02 * i}, {431, 500.0 + 2.5 * i, 0.02 * i}});
+    for (int i = 1; i <= 12; ++i)
+      c.frames.push_back({{430, 300.0 - 3 * i, 0.02 * i}, {431, 500.0 + 2.5 * i, 0.02 * i}});
     script.push_back(c);
     Recorded o{{600, 400, 0}, {600, 290, 0}, {}};
     for (int i = 1; i <= 12; ++i) o.frames.push_back({{600, 400, 0.02 * i}, {600.0 + i, 290.0 - 2 * i, 0.02 * i}});
