@@ -7,9 +7,11 @@
 #include "mesh/errors.h"
 #include "mesh/fixtures.h"
 #include "mesh/validate.h"
+#include "sculpt/brush_gesture.h"
 #include "sculpt/dynamic_resolution.h"
 #include "sculpt/pick.h"
 #include "sculpt/pose_gesture.h"
+#include "sculpt_helpers.h"
 #include "test_helpers.h"
 
 #include <gtest/gtest.h>
@@ -218,6 +220,85 @@ TEST(DynamicResolution, EndWithResolutionIsOneStepAndUndoRedoAreExact) {
   ASSERT_TRUE(j.redo(m));
   EXPECT_TRUE(kernel_of(m) == after);
   j.check_invariants();
+}
+
+TEST(DynamicResolution, WorksForABrushGestureToo) {
+  // A tall bump stretches the spines and ribs under the brush.
+  Mesh m = capsule();
+  const auto before = kernel_of(m);
+  BrushGesture g;
+  g.begin(m, vertex_near(m, Vec(1, 0, 0)), 1.5);
+  g.update(1.5);
+  const std::vector<std::uint32_t> area(g.affected().begin(), g.affected().end());
+  const std::set<std::uint32_t> in_area(area.begin(), area.end());
+  const double target = 0.7;
+  ASSERT_GT(longest_at(m, in_area), target);
+  Journal j;
+  ResolutionOptions o;
+  o.target_length = target;
+  o.min_length = 0.05;
+  const ResolutionReport r = end_with_resolution(g, m, j, o, "sculpt");
+  ASSERT_FALSE(validate(m)) << validate(m).message;
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.new_vertices, 0u);
+  // (Edges at new vertices outside the area, from co-regions running on
+  // round the capsule, may be as long as the unbrushed capsule's.)
+  EXPECT_LE(longest_at(m, in_area), target);
+  EXPECT_EQ(j.undo_count(), 1u);
+  const auto after = kernel_of(m);
+  ASSERT_TRUE(j.undo(m));
+  EXPECT_TRUE(kernel_of(m) == before);
+  ASSERT_TRUE(j.redo(m));
+  EXPECT_TRUE(kernel_of(m) == after);
+  j.check_invariants();
+}
+
+TEST(DynamicResolution, StretchedLegOfAConvertedCreature) {
+  // A PAM from the conversion (§4), with junctions and uneven loops: a leg
+  // posed (pivot three loops from a foot's pole, pin inferred) and scaled
+  // 2.5x, then resampled to the leg's own longest edge before the pose.
+  Mesh m = pam::test::converted_creature();
+  const Skeleton& sk = m.structure().skeleton;
+  std::vector<std::vector<std::uint32_t>> adj(sk.node_count());
+  for (auto [a, b] : sk.arcs)
+    if (a != b) adj[a].push_back(b), adj[b].push_back(a);
+  std::uint32_t pole = 0;
+  for (std::uint32_t n = 0; n < sk.node_count(); ++n)
+    if (sk.node_kind[n] == NodeKind::Pole) pole = n;
+  std::uint32_t prev = pole, cur = adj[pole][0];
+  for (int i = 0; i < 3 && adj[cur].size() == 2; ++i) {
+    const std::uint32_t next = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
+    prev = cur, cur = next;
+  }
+  ASSERT_EQ(sk.node_kind[cur], NodeKind::Loop);
+  std::uint32_t pivot = 0;
+  while (sk.vertex_node[pivot] != cur) ++pivot;
+  const auto before = kernel_of(m);
+  PoseGesture g;
+  g.begin(m, pivot);
+  const std::vector<std::uint32_t> area(g.affected().begin(), g.affected().end());
+  const std::set<std::uint32_t> in_area(area.begin(), area.end());
+  EXPECT_LT(area.size(), m.n_vertices() / 2);  // the leg, not the body
+  const double longest = longest_at(m, in_area);
+  g.update(scale(2.5));
+  ASSERT_GT(longest_at(m, in_area), 1.5 * longest);
+  Journal j;
+  ResolutionOptions o;
+  o.target_length = longest;
+  o.min_length = 0.2 * longest;
+  const ResolutionReport r = end_with_resolution(g, m, j, o, "pose");
+  ASSERT_FALSE(validate(m)) << validate(m).message;
+  EXPECT_GT(r.refined_regions, 0u);
+  EXPECT_GT(r.new_vertices, 0u);
+  if (r.converged) {
+    EXPECT_LE(longest_at(m, in_area), longest);
+  }
+  EXPECT_EQ(j.undo_count(), 1u);
+  const auto after = kernel_of(m);
+  ASSERT_TRUE(j.undo(m));
+  EXPECT_TRUE(kernel_of(m) == before);
+  ASSERT_TRUE(j.redo(m));
+  EXPECT_TRUE(kernel_of(m) == after);
 }
 
 TEST(DynamicResolution, ShrunkBranchIsContractedAndStaysValid) {
