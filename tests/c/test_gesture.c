@@ -473,6 +473,25 @@ void test_gesture_brush_3d(void) {
         free(ps);
     }
     pam_gesture_destroy(g);
+    /* Umbrella smoothing (volume kept) flattens the bump too (the rib smoothing undone first). */
+    CHECK_OK(pam_journal_undo(m));
+    CHECK(state_matches(&bumped, m), "undo gives the bump back");
+    g = NULL;
+    if (CHECK_OK(pam_gesture_begin_brush_at(&g, m, centre, 1.5, PAM_BRUSH_SMOOTH, NULL))) {
+        int kind = -1;
+        CHECK_OK(pam_gesture_get_kind(&kind, NULL, g));
+        CHECK_EQ(kind, PAM_GESTURE_SMOOTH);
+        CHECK_OK(pam_gesture_update_amount(g, 1.0));
+        double* ps = positions_of(m, &n);
+        CHECK(ps[3 * centre] < pb[3 * centre] - 1e-3, "umbrella smoothing pulls the bump back (x %g -> %g)",
+              pb[3 * centre], ps[3 * centre]);
+        uint64_t stamp = 0;
+        check_changed(g, m, pb, 0, &stamp, "smooth");
+        CHECK_OK(pam_gesture_cancel(g));
+        CHECK(state_matches(&bumped, m), "cancel is bit-exact");
+        free(ps);
+    }
+    pam_gesture_destroy(g);
     free(pb);
     state_free(&bumped);
     /* Errors: a pole, a radius not positive or NaN, a bad mode, a bad id. */

@@ -274,6 +274,13 @@ def test_errors_change_nothing():
     assert _bits(m) == before
     with pytest.raises(ValueError):
         g.update(0.1)  # closed
+    # A gesture outliving an explicitly closed mesh is dropped without touching it.
+    other = _tube()
+    h = pamesh.brush_at(other, pin, 1.0, "displace")
+    h.update(0.1)
+    other.close()
+    h.close()
+    assert h.closed
     # Malformed recordings.
     with pytest.raises(ValueError):
         pamesh.replay(m, [{"event": "update", "amount": 1.0}])

@@ -213,6 +213,20 @@ class Gesture(_OwnedHandle):
         self._form = form  # "touches", "transform", "amount" or "pats"
         self._recording = recording
 
+    def close(self) -> None:
+        """Free the handle (cancelling an active gesture). After its mesh
+        was closed the handle cannot be touched any more (the C gesture
+        points into the mesh): it is then dropped without a call."""
+        handle, self._handle = self._handle, None
+        if handle is not None and not self._mesh.closed:
+            _c.pam_gesture_destroy(handle)
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown: the module may be gone
+            pass
+
     def _log(self, event: Dict[str, Any]) -> None:
         if self._recording is not None:
             self._recording.events.append(event)
