@@ -24,12 +24,18 @@ struct ResolutionOptions {
   // A region whose spine edges are ALL shorter than this (every one of them,
   // around the whole ring or fan), or a co-region whose rib edges are all
   // shorter (along the whole chain or ring), is contracted; 0: no
-  // contraction. "All" rather than the mean so a region refinement, which
-  // leaves each half longer than target_length / 2 > min_length, never makes
-  // a region contractible again: refinement and contraction cannot fight.
+  // contraction. "All" rather than the mean so refinement never makes what
+  // it refined contractible: a new vertex lies on its edge's perpendicular
+  // bisector, so both halves of an edge longer than target_length are
+  // longer than target_length / 2 > min_length, and each of the two new
+  // regions (co-regions) holds one. Refinement and contraction cannot fight.
   double min_length = 0;
-  // Bound on refinement rounds; each round halves every too-long edge it
-  // finds (so 16 rounds handle stretches up to 2^16 times the target).
+  // Bound on refinement rounds. A round refines the region or co-region of
+  // each too-long edge found at its start (skipping those an earlier
+  // refinement of the round already brought under the target); the next
+  // round checks the new vertices' edges. Each round at least halves every
+  // too-long edge. Reaching the bound is not an error: the report says
+  // converged = false. 0 refines nothing (contraction alone).
   std::uint32_t max_rounds = 16;
 };
 
@@ -73,9 +79,10 @@ struct ResolutionReport {
 //    rib loop halving every spine edge of the region, also outside the
 //    area), every such rib edge its co-region (refine_coregion at 0.5,
 //    splitting every rib of the chain or ring). A round takes the too-long
-//    edges found at its start and refines again while one of them is still
-//    too long; the next round looks at the new vertices' edges only, until
-//    none is too long or max_rounds rounds have run.
+//    edges found at its start, skipping those an earlier refinement of the
+//    round already brought under the target; the next round looks at the
+//    new vertices' edges only, until none is too long or max_rounds rounds
+//    have run.
 //    A new vertex is placed on the perpendicular bisector of its edge: the
 //    midpoint moved by the mean of two arc offsets, each to the midpoint of
 //    the arc of the circle through the edge and the vertex continuing it on
