@@ -284,8 +284,16 @@ TEST(RigSharedData, ManHasOneChainPerLimbAndAnElbowBendMovesOnlyTheArm) {
   ConvertOptions o;
   o.slices = 150;
   o.report_distance = false;
+  // The earlier tip finder: one pole per main limb (the default one also
+  // gives the thumbs theirs), and a PAM whose vertices all have distinct
+  // float positions, which the glb round trip below matches them by (the
+  // default finder's PAM of the man, at smallest_protrusion 0.05, has 4
+  // coincident pairs).
+  AutoConstraintOptions limbs;
+  limbs.finder = TipFinder::SingleExtremity;
   const Mesh m =
-      convert_to_pam(t, harmonic_field(t, automatic_constraints(find_protrusions(t, analyse_triangles(t)))), o).pam;
+      convert_to_pam(t, harmonic_field(t, automatic_constraints(find_protrusions(t, analyse_triangles(t), limbs))), o)
+          .pam;
   const JointHierarchy S = joint_hierarchy(m, skeleton_centre_vertex(m));
   const AnimationSkeleton A = animation_skeleton(S);
   const SkinWeights w = skin_weights(m, S, A);
