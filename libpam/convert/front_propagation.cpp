@@ -70,6 +70,54 @@ Polyline trace(const LevelSets& ls, std::uint32_t c) {
 
 [[noreturn]] void fail(const std::string& message) { throw ConvertError(ConvertErrorKind::Failed, message); }
 
+// Squared distance from q to the nearest of every `stride`-th point of c.
+double nearest_squared(const Polyline& c, std::size_t stride, const Eigen::Vector3d& q) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.size(); i += stride) best = std::min(best, (c.p[i] - q).squaredNorm());
+  return best;
+}
+
+// At a saddle, the arc of the lone curve x that faces y (its longest cyclic
+// run of points nearer y than z), as arc lengths from its start j1 to its
+// end j2 walking in direction d (+1: x's own order). False when x does not
+// face both (then the caller falls back). O(|x| (|y| + |z|) / stride).
+bool facing_split(const Polyline& x, const Polyline& y, const Polyline& z, int d, double& j1, double& j2) {
+  const std::size_t n = x.size();
+  const std::size_t sx = std::max<std::size_t>(1, n / 400), sy = std::max<std::size_t>(1, y.size() / 400),
+                    sz = std::max<std::size_t>(1, z.size() / 400);
+  std::vector<std::size_t> at;  // the points of x looked at
+  std::vector<char> near_y;
+  for (std::size_t i = 0; i < n; i += sx) {
+    at.push_back(i);
+    near_y.push_back(nearest_squared(y, sy, x.p[i]) < nearest_squared(z, sz, x.p[i]));
+  }
+  const std::size_t m = at.size();
+  std::size_t first = m;  // a point facing z, where runs of y start after
+  for (std::size_t i = 0; i < m; ++i)
+    if (!near_y[i]) {
+      first = i;
+      break;
+    }
+  if (first == m) return false;
+  std::size_t best_len = 0, best_start = 0, run = 0, start = 0;
+  for (std::size_t k = 1; k <= m; ++k) {
+    const std::size_t i = (first + k) % m;
+    if (near_y[i]) {
+      if (run++ == 0) start = i;
+      if (run > best_len) best_len = run, best_start = start;
+    } else {
+      run = 0;
+    }
+  }
+  if (best_len == 0) return false;
+  // The run's ends halfway to the neighbouring points that face z.
+  const double step = x.length() * double(sx) / double(n);
+  const double lo = x.s[at[best_start]] - 0.5 * step, hi = x.s[at[(best_start + best_len - 1) % m]] + 0.5 * step;
+  j1 = x.wrap(d > 0 ? lo : hi);
+  j2 = x.wrap(d > 0 ? hi : lo);
+  return true;
+}
+
 }  // namespace
 
 Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
@@ -223,8 +271,17 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     double J1[3], J2[3];
     J1[1] = Y.s[by] - dy * 0.5 * ly, J2[1] = Y.s[by] + dy * 0.5 * ly;  // Y: arc 1 (J1 -> J2) faces Z
     J2[2] = Z.s[bz] - dz * 0.5 * lz, J1[2] = Z.s[bz] + dz * 0.5 * lz;  // Z: arc 2 (J2 -> J1) faces Y
-    J1[0] = Xp.closest(0.5 * (Y.at(J1[1]) + Z.at(J1[2])));
-    J2[0] = Xp.closest(0.5 * (Y.at(J2[1]) + Z.at(J2[2])));
+    // X splits where it stops facing Y and starts facing Z: its longest
+    // run of points nearer Y than Z is the arc that shares path X-Y, walked
+    // J1 -> J2 with the band on the left. The points of X closest to the
+    // junctions' midpoints (the saddle) can instead lie anywhere on X (a
+    // notch of X near the saddle takes both), and the path then pairs
+    // X's samples with Y's across the loop: the rib vertices fall inside
+    // Y and the theta loop folds.
+    if (!facing_split(Xp, Y, Z, dir(X, b), J1[0], J2[0])) {
+      J1[0] = Xp.closest(0.5 * (Y.at(J1[1]) + Z.at(J1[2])));
+      J2[0] = Xp.closest(0.5 * (Y.at(J2[1]) + Z.at(J2[2])));
+    }
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t c = P.c[k];
       const Polyline& C = curve[c];
