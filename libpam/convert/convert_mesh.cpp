@@ -6,6 +6,7 @@
 #include "convert/field_perturbation.h"
 #include "convert/tied_critical_points.h"
 #include "convert/front_propagation.h"
+#include "convert/level_relaxation.h"
 #include "convert/level_set_embedding.h"
 #include "convert/surface_distance.h"
 #include "convert/triangle_topology.h"
@@ -105,6 +106,15 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
                        "the field is constant on connected part " + std::to_string(part) +
                            ": give it constraints with two different values");
   const std::size_t initial = levels.size();
+  const std::vector<double> initial_levels = levels;
+  // Jacobi steps of level relaxation (level_relaxation.h). After the
+  // levels that part critical points: enough to spread a stack of halved
+  // bands over several neighbours (on the shared meshes 4 steps leave half
+  // the folds beside saddles, 16 nearly none). After the error-driven
+  // levels: only a little grading, since spreading them further moves them
+  // away from the stray part they were put in for (16 steps raise the
+  // man's maximum distance from 1.2 to 2 % of the diagonal).
+  constexpr int relax_topology_steps = 16, relax_fit_steps = 2;
   const double lo = f.minCoeff(), hi = f.maxCoeff();
   LevelSets ls;
   std::uint32_t perturbations = 0;  // rounds of separate_tied_vertices
@@ -113,6 +123,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
   std::vector<std::pair<double, double>> changed;  // f ranges the last round's new levels touched
   for (std::uint32_t fit = 0;; ++fit) {
     const std::vector<double> levels_before = levels;
+    bool relaxed = false;  // this round's levels were evened out once already
     for (std::uint32_t round = 0;; ++round) {
       progress(ConvertStage::Embed, double(round) / (options.max_refinements + 1));
       ls = embed_level_sets(mesh, topo, f, levels);
@@ -134,7 +145,18 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
         const double mid = 0.5 * (a + c);
         if (mid > a && mid < c) insert.insert(mid);
       }
-      if (problem.empty()) break;
+      if (problem.empty()) {
+        // Halving a band until its critical points are parted leaves bands
+        // of 1/4, 1/8, ... of the spacing beside the saddles; even them out
+        // between the critical values (no band changes its kind) and slice
+        // once more.
+        if (relaxed || levels.size() == levels_before.size()) break;
+        relaxed = true;
+        const auto moved = relax_levels(levels, initial_levels, lo, hi, critical_values(mesh, f), relax_topology_steps);
+        if (moved.empty()) break;
+        changed.insert(changed.end(), moved.begin(), moved.end());
+        continue;
+      }
       if ((insert.empty() || (where_hi - where_lo) < 1e-6 * (hi - lo)) && perturbations < 8 &&
           separate_tied_vertices(mesh, topo, f, ls, where_interval)) {
         // Critical points at one value (a symmetric model's two saddles at
@@ -260,6 +282,11 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     levels.insert(levels.end(), insert.begin(), insert.end());
     std::sort(levels.begin(), levels.end());
     levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+    // Thirds of thirds stack ever thinner bands where the error persists;
+    // grade the new levels into their neighbours (level_relaxation.h).
+    const auto moved = relax_levels(levels, initial_levels, lo, hi, critical_values(mesh, f), relax_fit_steps);
+    changed.insert(changed.end(), moved.begin(), moved.end());
+    std::sort(changed.begin(), changed.end());
   }
   out.levels = std::uint32_t(ls.levels.size());
   out.inserted = std::uint32_t(ls.levels.size() - initial);
