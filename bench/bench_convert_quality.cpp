@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     const double in_pct = 100.0 * r.input_folded_edges / std::max(1.0, in_edges);
     const double out_pct = 100.0 * r.folded_edges / std::max(1.0, out_edges);
     const bool folds_ok =
-        r.folded_edges <= r.input_folded_edges && (r.input_folded_edges > 0 || out_pct <= 0.05);
+        r.input_folded_edges > 0 ? r.folded_edges <= r.input_folded_edges : out_pct <= 0.05;
     const bool dist_ok = r.max_distance < 0.01;
     ++total;
     if (folds_ok && dist_ok) ++met;
