@@ -287,3 +287,27 @@ def test_errors_change_nothing():
     with pytest.raises(ValueError):
         pamesh.replay(m, [{"event": "begin", "tool": "teleport"}])
     assert _bits(m) == before
+
+
+def test_render_buffer_is_what_the_gltf_export_writes(tmp_path):
+    """One triangulation, normals and colours for a live view and a file:
+    the glb holds the render buffer's arrays (as float32)."""
+    pygltflib = pytest.importorskip("pygltflib", reason="pygltflib is not installed (pip install pygltflib)")
+    m = _tube()
+    with pamesh.brush_at(m, pamesh.nearest_vertex(m, (1, 0, 0)), 1.5, "displace") as g:
+        g.update(0.4)  # uneven quads, so the diagonal choice matters
+    m.export_gltf(tmp_path / "m.glb")
+    gltf = pygltflib.GLTF2().load(str(tmp_path / "m.glb"))
+    (primitive,) = gltf.meshes[0].primitives
+    blob = gltf.binary_blob()
+
+    def read(index, dtype, width):
+        a = gltf.accessors[index]
+        view = gltf.bufferViews[a.bufferView]
+        start = (view.byteOffset or 0) + (a.byteOffset or 0)
+        return np.frombuffer(blob, dtype=dtype, count=a.count * width, offset=start).reshape(-1, width)
+
+    rb = pamesh.render_buffer(m)
+    np.testing.assert_array_equal(read(primitive.indices, np.uint32, 1).reshape(-1, 3), rb.triangles)
+    np.testing.assert_array_equal(read(primitive.attributes.NORMAL, np.float32, 3), rb.normals.astype(np.float32))
+    np.testing.assert_array_equal(read(primitive.attributes.COLOR_0, np.float32, 3), rb.colors.astype(np.float32))
