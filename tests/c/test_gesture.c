@@ -881,3 +881,40 @@ void test_gesture_mirror_brush(void) {
     state_free(&before);
     pam_mesh_destroy(m);
 }
+
+/* A gesture inside the caller's own journal group joins it: the group is
+ * one undo step holding the gesture's move; the group can only be closed
+ * once the gesture has ended. */
+void test_gesture_inside_a_journal_group(void) {
+    pam_mesh* m = tube();
+    if (!m) return;
+    mesh_state before;
+    state_capture(&before, m);
+    CHECK_OK(pam_journal_begin_group(m, "app"));
+    const double scale[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1.3, 0, 0, 0, 0, 1};
+    pam_gesture* g = NULL;
+    if (CHECK_OK(pam_gesture_begin_pose_at(&g, m, vertex_near(m, 1, 0, -2), vertex_near(m, 1, 0, 2), NULL))) {
+        CHECK_OK(pam_gesture_update_transform(g, scale));
+        CHECK_STATUS(pam_journal_end_group(m), PAM_ERR_GROUP_STATE); /* the gesture is active */
+        CHECK_OK(pam_gesture_end(NULL, g));
+    }
+    pam_gesture_destroy(g);
+    g = NULL;
+    if (CHECK_OK(pam_gesture_begin_brush_at(&g, m, vertex_near(m, 1, 0, 0), 1.0, PAM_BRUSH_DISPLACE, NULL))) {
+        CHECK_OK(pam_gesture_update_amount(g, 0.2));
+        CHECK_OK(pam_gesture_end(NULL, g));
+    }
+    pam_gesture_destroy(g);
+    CHECK_EQ(journal_info(m).undo_steps, 0);
+    CHECK_OK(pam_journal_end_group(m));
+    CHECK_EQ(journal_info(m).undo_steps, 1);
+    mesh_state after;
+    state_capture(&after, m);
+    CHECK_OK(pam_journal_undo(m));
+    CHECK(state_matches(&before, m), "one undo takes back both gestures of the group");
+    CHECK_OK(pam_journal_redo(m));
+    CHECK(state_matches(&after, m), "redo is bit-exact");
+    state_free(&after);
+    state_free(&before);
+    pam_mesh_destroy(m);
+}
