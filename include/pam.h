@@ -1374,9 +1374,13 @@ PAM_API void pam_branch_edit_destroy(pam_branch_edit* edit);
  * a non-const pam_mesh* (edits, picks, journal undo/redo/groups, another
  * gesture) is refused with PAM_ERR_GROUP_STATE and changes nothing; calls
  * that read the mesh (const pam_mesh*) work and see the gesture's current
- * positions. A gesture is refused while a branch edit is open. Destroy the
- * gesture before its mesh (destroy cancels an active gesture); after end or
- * cancel the handle only answers queries. One thread at a time per mesh. */
+ * positions. A gesture is refused while a branch edit is open; should a
+ * branch edit's copy made before the gesture place a clone meanwhile (a
+ * connectivity change), the gesture's next call returns PAM_ERR_GROUP_STATE
+ * and the gesture ends there, without an undo step, keeping the positions it
+ * last wrote. Destroy the gesture before its mesh (destroy cancels an active
+ * gesture); after end or cancel the handle only answers queries. One thread
+ * at a time per mesh. */
 typedef struct pam_gesture pam_gesture;
 
 /* What a gesture does (pam_gesture_get_kind). */
@@ -1561,9 +1565,10 @@ PAM_API pam_status pam_gesture_get_stamp(uint64_t* out_stamp, const pam_gesture*
  * border). Each buffer may be NULL; capacity counts vertices for all three;
  * *out_count (not NULL) receives the count, *out_stamp (may be NULL) the
  * stamp now, to pass as `since` next time. Query with NULL buffers.
- * PAM_ERR_BUFFER_TOO_SMALL (nothing written). Cost O(changed * valence),
- * independent of the mesh size; no allocation. After cancel the restored
- * vertices are listed. */
+ * PAM_ERR_BUFFER_TOO_SMALL (nothing written), PAM_ERR_GROUP_STATE (the
+ * mesh's connectivity changed since begin: the ids are stale, e.g. after a
+ * dynamic-resolution end). Cost O(changed * valence), independent of the
+ * mesh size; no allocation. After cancel the restored vertices are listed. */
 PAM_API pam_status pam_gesture_get_changed(uint32_t* out_ids, double* out_positions, double* out_normals,
                                            size_t capacity, size_t* out_count, uint64_t* out_stamp,
                                            const pam_gesture* gesture, uint64_t since);

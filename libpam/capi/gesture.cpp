@@ -53,6 +53,10 @@ struct pam_gesture {
   std::uint64_t updates = 0;
   std::uint64_t moved = 0;  // the affected count, kept for the result after end
   pam::ResolutionOptions resolution;  // target_length 0: off
+  // The mesh's connectivity at begin. Mutating calls on the mesh are
+  // refused while the gesture is active, but a branch edit's copy made
+  // before it can still place a clone; the ids would then be stale.
+  std::uint64_t topology_revision = 0;
   Core core;
 };
 
@@ -161,14 +165,27 @@ void begin_gesture(pam_gesture** out, pam_mesh& m, pam_gesture_kind kind, const 
   T& core = g->core.emplace<T>();
   start(core);
   g->moved = base(core).affected().size();
+  g->topology_revision = m.mesh.topology_revision();
   g->active = true;
   m.gesture_active = true;
   *out = g.release();
 }
 
+void finish(pam_gesture& g);
+
+// The gesture, active and on the connectivity it began on. After a
+// connectivity change (a clone placed by a branch edit copied before the
+// gesture) it ends without a journal step (the core's cancel then only
+// ends it: its ids may name other vertices) and the call is refused.
 pam_gesture& active_gesture(pam_gesture* gesture) {
   pam_gesture& g = need(gesture, "gesture");
   if (!g.active) raise(PAM_ERR_GROUP_STATE, "the gesture has ended (end or cancel); begin a new one");
+  if (g.mesh->mesh.topology_revision() != g.topology_revision) {
+    std::visit([](auto& c) { c.cancel(); }, g.core);
+    finish(g);
+    raise(PAM_ERR_GROUP_STATE, "the mesh's connectivity changed during the gesture (a branch edit placed a clone); "
+                               "the gesture has ended without an undo step");
+  }
   return g;
 }
 
@@ -410,6 +427,8 @@ pam_status pam_gesture_get_changed(uint32_t* out_ids, double* out_positions, dou
                                    uint64_t since) {
   return guarded("pam_gesture_get_changed", [&]() -> pam_status {
     const pam_gesture& g = need(gesture, "gesture");
+    if (g.mesh->mesh.topology_revision() != g.topology_revision)
+      raise(PAM_ERR_GROUP_STATE, "the mesh's connectivity changed since the gesture began; its ids are stale");
     const std::span<const std::uint32_t> ids =
         std::visit([since](const auto& c) { return base(c).changed_since(since); }, g.core);
     const std::uint64_t stamp = std::visit([](const auto& c) { return base(c).stamp(); }, g.core);

@@ -141,6 +141,7 @@ void test_gesture_contour(void);
 void test_gesture_sculpt_contour_and_pat(void);
 void test_gesture_mirror_brush(void);
 void test_gesture_inside_a_journal_group(void);
+void test_gesture_ends_after_a_connectivity_change(void);
 
 static const test_case k_tests[] = {
     /* First: nothing has failed yet, so the message must still be "". */
@@ -224,6 +225,7 @@ static const test_case k_tests[] = {
     TEST(test_gesture_sculpt_contour_and_pat),
     TEST(test_gesture_mirror_brush),
     TEST(test_gesture_inside_a_journal_group),
+    TEST(test_gesture_ends_after_a_connectivity_change),
     TEST(test_adjacent_loops),
     TEST(test_branch_capsule_sides),
     TEST(test_branch_junction_fans),

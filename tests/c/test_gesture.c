@@ -918,3 +918,48 @@ void test_gesture_inside_a_journal_group(void) {
     state_free(&before);
     pam_mesh_destroy(m);
 }
+
+/* A branch edit's copy made before a gesture can still place a clone (a
+ * connectivity change) while the gesture is active: the gesture's next call
+ * is refused with PAM_ERR_GROUP_STATE and the gesture ends without an undo
+ * step instead of working on stale ids. */
+void test_gesture_ends_after_a_connectivity_change(void) {
+    pam_capsule_options co;
+    pam_capsule_options_init(&co);
+    co.rib_loops = 10, co.spines = 16, co.radius = 1, co.length = 8;
+    pam_mesh* m = NULL;
+    if (!CHECK_OK(pam_mesh_create_capsule(&m, &co))) return;
+    const uint32_t v = vertex_near(m, 1.2, 0, 0.3);
+    size_t n = 0;
+    double* p = positions_of(m, &n);
+    double curve[3 * 8];
+    for (int i = 0; i < 8; ++i) curve[3 * i] = p[3 * v] + 0.45 * i, curve[3 * i + 1] = p[3 * v + 1], curve[3 * i + 2] = p[3 * v + 2];
+    pam_sculpt_result r;
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    CHECK_OK(pam_sculpt_create_branch(&r, m, v, curve, 8, 1.4, NULL, NULL));
+    double* q = positions_of(m, &n);
+    const uint32_t pin = vertex_near(m, p[3 * v] + 1.5, p[3 * v + 1], p[3 * v + 2]);
+    const uint32_t target = vertex_near(m, 0, 1.0, 2.5);
+    pam_branch_edit* e = NULL;
+    pam_gesture* g = NULL;
+    if (CHECK_OK(pam_branch_edit_copy(&e, m, pin, q + 3 * r.poles[0])) &&
+        CHECK_OK(pam_gesture_begin_brush_at(&g, m, vertex_near(m, -1, 0, -2), 1.0, PAM_BRUSH_DISPLACE, NULL))) {
+        CHECK_OK(pam_gesture_update_amount(g, 0.2));
+        CHECK_OK(pam_branch_edit_move_to(e, target, NULL)); /* the clone: new vertices and faces */
+        CHECK_STATUS(pam_gesture_update_amount(g, 0.3), PAM_ERR_GROUP_STATE);
+        int active = 1;
+        CHECK_OK(pam_gesture_get_kind(NULL, &active, g));
+        CHECK(!active, "the gesture has ended");
+        size_t count = 0;
+        CHECK_STATUS(pam_gesture_get_changed(NULL, NULL, NULL, 0, &count, NULL, g, 0), PAM_ERR_GROUP_STATE);
+        CHECK_STATUS(pam_gesture_end(NULL, g), PAM_ERR_GROUP_STATE);
+        CHECK_OK(pam_branch_edit_paste(NULL, e));
+        CHECK(pam_mesh_validate(NULL, m, NULL) == PAM_OK, "the mesh is a valid PAM");
+    }
+    pam_gesture_destroy(g);
+    pam_branch_edit_destroy(e);
+    free(p);
+    free(q);
+    pam_mesh_destroy(m);
+}
