@@ -32,10 +32,10 @@
 namespace pam {
 
 struct AverageGeodesicTipOptions {
-  std::uint32_t sources = 8;          // farthest-point sources of the average (1..64)
-  double smallest_protrusion = 0.02;  // shortest protrusion kept, fraction of the diagonal
-  double slenderness = 0.02;          // persistence^2 / area of the protrusion, at least
-  double merge_distance = 0.03;       // fraction of the diagonal
+  std::uint32_t sources = 8;           // farthest-point sources of the average (1..64)
+  double smallest_protrusion = 0.018;  // shortest protrusion kept, fraction of the diagonal
+  double slenderness = 0.015;          // persistence^2 / area of the protrusion, at least
+  double merge_distance = 0.03;        // fraction of the diagonal
 };
 
 struct AverageGeodesicTips {

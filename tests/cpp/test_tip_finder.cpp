@@ -217,7 +217,7 @@ TEST(TipFinderSharedData, RecallAndPrecisionAgainstTheHandMarks) {
   // precision >= 90 %) today, each on its own; over all marked meshes it
   // does not yet (bunny nose and tail, fertility, knight, koala ears,
   // Max Planck ears and crown, spot snout and tail: see bench_tips), so the
-  // total is held at the level reached (83 % / 91 %) against regressions.
+  // total is held at the level reached (84 % / 91 %) against regressions.
   const std::vector<std::string> at_goal = {"arm_libigl.obj", "armadillo_29170_odedstein.obj",
                                             "hand_closed_smpl.obj", "human_man_smpl.obj",
                                             "penguin.obj"};
