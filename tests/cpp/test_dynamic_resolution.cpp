@@ -387,29 +387,51 @@ TEST(DynamicResolution, ContractionStopsWhereTheOperationsRefuse) {
 }
 
 TEST(DynamicResolution, OtherShapesStayValid) {
-  // Stretch whole meshes (every vertex in the area): the torus's closed
-  // co-regions, the octahedron's bare fans, the junction's theta-shaped
-  // loop (whose co-regions the operations refuse: the result stays valid,
-  // possibly not converged).
-  for (Mesh m : pam::test::op_fixtures()) {
-    std::vector<std::uint32_t> all(m.n_vertices());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::uint32_t(i);
-    double longest = 0;
-    for (EH e : m.poly().edges()) longest = std::max(longest, length(m, e));
-    for (VH v : m.poly().vertices()) m.set_point(v, 2.5 * m.point(v));
-    const auto before = kernel_of(m);
-    Journal j;
-    ResolutionOptions o;
-    o.target_length = longest;
-    const ResolutionReport r = resample_gesture_area(m, &j, all, o);
-    ASSERT_FALSE(validate(m)) << validate(m).message;
-    EXPECT_GT(r.new_vertices, 0u);
-    if (r.converged) {
-      EXPECT_LE(longest_at(m, std::set<std::uint32_t>(all.begin(), all.end()), r.first_new_vertex),
-                longest);
+  // Stretch, then shrink, whole meshes (every vertex in the area): the
+  // torus's closed co-regions, the octahedron's bare fans, the junction's
+  // theta-shaped loop, and an open branch (a boundary rib loop, §3.1). What
+  // the operations refuse is skipped; the result is always a valid PAM and
+  // undoes exactly.
+  std::vector<Mesh> shapes = pam::test::op_fixtures();
+  shapes.push_back(make_branch(4, 8));
+  ValidateOptions open;
+  open.allow_rib_boundaries = true;
+  for (const double factor : {2.5, 0.2}) {
+    for (const Mesh& shape : shapes) {
+      Mesh m = shape;
+      std::vector<std::uint32_t> all(m.n_vertices());
+      for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::uint32_t(i);
+      double longest = 0;
+      for (EH e : m.poly().edges()) longest = std::max(longest, length(m, e));
+      for (VH v : m.poly().vertices()) m.set_point(v, factor * m.point(v));
+      const auto before = kernel_of(m);
+      Journal j;
+      ResolutionOptions o;
+      o.target_length = longest;
+      o.min_length = 0.45 * longest;
+      const ResolutionReport r = resample_gesture_area(m, &j, all, o);
+      ASSERT_FALSE(validate(m, open)) << factor << ": " << validate(m, open).message;
+      if (factor > 1) {
+        EXPECT_GT(r.new_vertices, 0u);
+        EXPECT_EQ(r.contracted_regions + r.contracted_coregions, 0u);
+        if (r.converged) {
+          EXPECT_LE(
+              longest_at(m, std::set<std::uint32_t>(all.begin(), all.end()), r.first_new_vertex),
+              longest);
+        }
+      } else {
+        EXPECT_EQ(r.new_vertices, 0u);
+        EXPECT_EQ(m.n_vertices() + r.removed_vertices.size(), shape.n_vertices());
+      }
+      if (j.undo_count() > 0) {
+        ASSERT_TRUE(j.undo(m));
+        EXPECT_TRUE(kernel_of(m) == before);
+        ASSERT_TRUE(j.redo(m));
+        EXPECT_FALSE(validate(m, open));
+      } else {
+        EXPECT_TRUE(kernel_of(m) == before);
+      }
     }
-    ASSERT_TRUE(j.undo(m));
-    EXPECT_TRUE(kernel_of(m) == before);
   }
 }
 
