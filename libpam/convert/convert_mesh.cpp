@@ -107,14 +107,14 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
                            ": give it constraints with two different values");
   const std::size_t initial = levels.size();
   const std::vector<double> initial_levels = levels;
-  // Jacobi steps of level relaxation (level_relaxation.h). After the
-  // levels that part critical points: enough to spread a stack of halved
-  // bands over several neighbours (on the shared meshes 4 steps leave half
-  // the folds beside saddles, 16 nearly none). After the error-driven
-  // levels: only a little grading, since spreading them further moves them
-  // away from the stray part they were put in for (16 steps raise the
-  // man's maximum distance from 1.2 to 2 % of the diagonal).
-  constexpr int relax_topology_steps = 16, relax_fit_steps = 2;
+  // Jacobi steps of level relaxation (level_relaxation.h) after the levels
+  // that part critical points: enough to spread a stack of halved bands
+  // over several neighbours (on the shared meshes 4 steps leave half the
+  // folds beside saddles, 16 nearly none). The error-driven levels are not
+  // relaxed: grading them into their neighbours moves them away from the
+  // stray part they were put in for, and makes the armadillo's conversion
+  // a third slower through the wider re-checks.
+  constexpr int relax_steps = 16;
   const double lo = f.minCoeff(), hi = f.maxCoeff();
   LevelSets ls;
   std::uint32_t perturbations = 0;  // rounds of separate_tied_vertices
@@ -152,7 +152,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
         // once more.
         if (relaxed || levels.size() == levels_before.size()) break;
         relaxed = true;
-        const auto moved = relax_levels(levels, initial_levels, lo, hi, critical_values(mesh, f), relax_topology_steps);
+        const auto moved = relax_levels(levels, initial_levels, lo, hi, critical_values(mesh, f), relax_steps);
         if (moved.empty()) break;
         changed.insert(changed.end(), moved.begin(), moved.end());
         continue;
@@ -282,11 +282,6 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     levels.insert(levels.end(), insert.begin(), insert.end());
     std::sort(levels.begin(), levels.end());
     levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
-    // Thirds of thirds stack ever thinner bands where the error persists;
-    // grade the new levels into their neighbours (level_relaxation.h).
-    const auto moved = relax_levels(levels, initial_levels, lo, hi, critical_values(mesh, f), relax_fit_steps);
-    changed.insert(changed.end(), moved.begin(), moved.end());
-    std::sort(changed.begin(), changed.end());
   }
   out.levels = std::uint32_t(ls.levels.size());
   out.inserted = std::uint32_t(ls.levels.size() - initial);
