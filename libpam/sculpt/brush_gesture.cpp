@@ -19,29 +19,17 @@ using Vec = OpenMesh::Vec3d;
 // shrinking of the λ step, so smoothing keeps the volume.
 constexpr double kTaubinLambda = 0.6307, kTaubinMu = -0.6732;
 
-// Newell's vector of a face (twice its area times its unit normal when
-// planar): the weighting of mesh/normals.h's vertex_normal.
-Vec newell(const PolyMesh& m, FH f) {
-  Vec n(0, 0, 0);
-  const HH h0 = m.halfedge_handle(f);
-  HH h = h0;
-  do {
-    const Vec& a = m.point(m.from_vertex_handle(h));
-    const Vec& b = m.point(m.to_vertex_handle(h));
-    n += Vec((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]), (a[0] - b[0]) * (a[1] + b[1]));
-    h = m.next_halfedge_handle(h);
-  } while (h != h0);
-  return n;
-}
-
 }  // namespace
 
 bool BrushGesture::collect(const Mesh& mesh, std::uint32_t centre, double radius, std::uint32_t gen,
-                           std::uint32_t avoid, std::vector<std::uint32_t>& ids, std::vector<Vec>& pos) {
+                           std::uint32_t avoid, std::vector<std::uint32_t>& ids, std::vector<Vec>& pos,
+                           std::vector<Vec>* normals) {
   // Breadth-first over the mesh edges while within reach: rib edges follow
   // the touched loop, spine edges step to the neighbouring loops, so the
   // cost is O(affected · valence) on flat arrays (the marks are kept
-  // between gestures, so no O(V) clearing).
+  // between gestures, so no O(V) clearing). The same walk round each
+  // vertex sums its corners' area vectors: its normal, with no second
+  // pass over the faces.
   const PolyMesh& m = mesh.poly();
   const Vec pc = m.point(VH(int(centre)));
   const double r2 = radius * radius;
@@ -51,19 +39,29 @@ bool BrushGesture::collect(const Mesh& mesh, std::uint32_t centre, double radius
   ids.push_back(centre), pos.push_back(pc);
   for (std::size_t i = first; i < ids.size(); ++i) {
     const HH h0 = m.halfedge_handle(VH(int(ids[i])));
-    if (!h0.is_valid()) continue;
-    HH h = h0;
-    do {
+    const Vec pv = pos[i];
+    Vec normal(0, 0, 0);
+    for (HH h = h0; h.is_valid();) {
       const VH w = m.to_vertex_handle(h);
       const std::uint32_t id = std::uint32_t(w.idx());
-      h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
-      if (mark_[id] == gen) continue;
       const Vec& p = m.point(w);
-      if ((p - pc).sqrnorm() >= r2) continue;
-      if (mark_[id] == avoid) return false;
-      mark_[id] = gen, local_[id] = std::uint32_t(ids.size());
-      ids.push_back(id), pos.push_back(p);
-    } while (h != h0);
+      const HH back = m.opposite_halfedge_handle(h);
+      h = m.next_halfedge_handle(back);  // the next outgoing half-edge, clockwise
+      // The corner of face(back) at the vertex, between w and the next
+      // neighbour: its area vector (the face runs w -> v -> next).
+      if (normals && m.face_handle(back).is_valid())
+        normal += OpenMesh::cross(m.point(m.to_vertex_handle(h)) - pv, p - pv);
+      if (mark_[id] != gen && (p - pc).sqrnorm() < r2) {
+        if (mark_[id] == avoid) return false;
+        mark_[id] = gen, local_[id] = std::uint32_t(ids.size());
+        ids.push_back(id), pos.push_back(p);
+      }
+      if (h == h0) break;
+    }
+    if (normals) {
+      const double len = normal.norm();
+      normals->push_back(len > 0 ? normal / len : Vec(0, 0, 0));
+    }
   }
   return true;
 }
@@ -92,49 +90,29 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
   std::vector<Vec> pos;
   capture_.recycle(ids, pos);
   ids.reserve(reserve_), pos.reserve(reserve_);
-  collect(mesh, centre, radius, gen, gen, ids, pos);
+  const bool displace = options.mode == BrushMode::Displace;
+  std::vector<Vec>& dir = direction_;
+  dir.clear();
+  collect(mesh, centre, radius, gen, gen, ids, pos, displace ? &dir : nullptr);
   std::size_t twin_begin = ids.size();
   std::uint32_t twin_gen = gen;
   if (twin) {
     twin_gen = mark_.next(mesh.n_vertices());
-    if (!collect(mesh, *twin, radius, twin_gen, gen, ids, pos)) {
-      ids.resize(twin_begin), pos.resize(twin_begin);
+    if (!collect(mesh, *twin, radius, twin_gen, gen, ids, pos, displace ? &dir : nullptr)) {
+      ids.resize(twin_begin), pos.resize(twin_begin), dir.resize(displace ? twin_begin : 0);
       twin_gen = gen;
     }
   }
   auto inside = [&](std::uint32_t v) { return mark_[v] == gen || mark_[v] == twin_gen; };
   const std::size_t n = ids.size();
   std::vector<double>& weight = weight_;
-  std::vector<Vec>& dir = direction_;
   weight.resize(n);
-  dir.assign(n, Vec(0, 0, 0));
   for (std::size_t k = 0; k < n; ++k) {
     const Vec& pc = pos[k < twin_begin ? 0 : twin_begin];
     const double x2 = (pos[k] - pc).sqrnorm() / (radius * radius);
     weight[k] = (1 - x2) * (1 - x2);
   }
-  if (options.mode == BrushMode::Displace) {
-    // vertex_normal's area-weighted normals, each face's Newell vector
-    // computed once (a face meets up to four affected vertices).
-    if (face_normal_.size() < mesh.n_faces()) face_normal_.resize(mesh.n_faces());
-    const std::uint32_t fgen = face_mark_.next(mesh.n_faces());
-    for (std::size_t k = 0; k < n; ++k) {
-      Vec sum(0, 0, 0);
-      const HH h0 = m.halfedge_handle(VH(int(ids[k])));
-      for (HH h = h0; h.is_valid();) {
-        const FH f = m.face_handle(h);
-        if (f.is_valid()) {
-          const std::size_t fi = std::size_t(f.idx());
-          if (face_mark_[fi] != fgen) face_mark_[fi] = fgen, face_normal_[fi] = newell(m, f);
-          sum += face_normal_[fi];
-        }
-        h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
-        if (h == h0) break;
-      }
-      const double len = sum.norm();
-      dir[k] = len > 0 ? sum / len : Vec(0, 0, 0);
-    }
-  } else {
+  if (!displace) {
     // Neighbours (rib ones for SmoothRibs: two on a simple loop, more at a
     // junction, none at a pole) as local indices, or positions held fixed
     // outside the brush.
@@ -178,6 +156,7 @@ void BrushGesture::begin(Mesh& mesh, std::uint32_t centre, double radius, const 
         step(kTaubinMu);
       }
     }
+    dir.resize(n);
     for (std::size_t k = 0; k < n; ++k) dir[k] = cur[k] - pos[k];
   }
   reserve_ = std::max(reserve_, ids.size());

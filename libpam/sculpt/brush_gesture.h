@@ -27,8 +27,10 @@
 namespace pam {
 
 enum class BrushMode : std::uint8_t {
-  // Displace along the begin normals: update(amount) with amount > 0 a bump,
-  // < 0 a dent (model units at the brush centre).
+  // Displace along the begin normals (each vertex's face corners' area
+  // vectors summed, found in the same walk that finds the vertices):
+  // update(amount) with amount > 0 a bump, < 0 a dent (model units at the
+  // brush centre).
   Displace = 0,
   // Laplacian smoothing along the rib loops: each vertex moves towards the
   // mean of its rib neighbours; update(amount) with amount in [0, 1] the
@@ -106,8 +108,10 @@ class BrushGesture {
  private:
   // Appends the vertices within `radius` of `centre` (marked `gen`); false
   // when one is already marked `avoid` (the twin meets the first brush).
+  // With `normals`, also appends each collected vertex's unit normal.
   bool collect(const Mesh& mesh, std::uint32_t centre, double radius, std::uint32_t gen, std::uint32_t avoid,
-               std::vector<std::uint32_t>& ids, std::vector<OpenMesh::Vec3d>& pos);
+               std::vector<std::uint32_t>& ids, std::vector<OpenMesh::Vec3d>& pos,
+               std::vector<OpenMesh::Vec3d>* normals);
   GestureCapture capture_;
   BrushMode mode_ = BrushMode::Displace;
   std::vector<double> weight_;
@@ -115,9 +119,8 @@ class BrushGesture {
   std::size_t twin_begin_ = 0;
   // Scratch kept between gestures: a vertex's mark (the generation that
   // collected it) and its index in the affected list.
-  GenerationMarks mark_, face_mark_;
+  GenerationMarks mark_;
   std::vector<std::uint32_t> local_;
-  std::vector<OpenMesh::Vec3d> face_normal_;
   std::size_t reserve_ = 0;  // the largest affected count so far
 };
 
