@@ -17,8 +17,9 @@
 // automatic constraints) at the slice count giving about 37.6k vertices;
 // without it a generated creature stands in and the output says so.
 // PAMESH_DATA overrides the folder. Pin and pivot: among the rib loops with
-// a side of 15k-30k vertices and the nodes on that side, the pair whose
-// transition area holds nearest 15k vertices (then: moving nearest 20k).
+// a side of 15k-30k vertices and the nodes on that side, a pair whose
+// transition area holds 15k vertices (within 5 %) with the most of them on
+// the chain loops rib rotation turns (then: moving nearest 20k).
 // Figures are medians.
 // Usage: bench_sculpt_gestures [runs]   (runs default 101)
 #include "convert/auto_constraints.h"
@@ -194,8 +195,12 @@ int main(int argc, char** argv) {
           } catch (const std::exception&) {
             continue;
           }
-          const double score = std::abs(double(g.transition().size()) - 15000) +
-                               0.01 * std::abs(double(g.affected().size()) - 20000);
+          // Within 5 % of 15k, the most vertices on the chain loops that rib
+          // rotation turns (not a transition of side branches).
+          double chain_vertices = 0;
+          for (std::size_t i = 1; i + 1 < g.chain().size(); ++i) chain_vertices += sk.node_vertex_count[g.chain()[i]];
+          const double score = 10 * std::max(0.0, std::abs(double(g.transition().size()) - 15000) - 750) -
+                               chain_vertices + 0.01 * std::abs(double(g.affected().size()) - 20000);
           g.cancel();
           if (score < best) best = score, pin = n, pivot = q;
         }
