@@ -2,14 +2,15 @@
 // mesh: folded edges (normals more than 120° apart across an edge) and the
 // maximum two-sided distance.
 //
-// The goal (conversion issue, items 2 and 3) is: no more folded edges than
-// the input, at most 0.05 % of the PAM's edges folded where the input has
-// none, and a maximum distance under 1 % of the diagonal. The default
+// The goal (conversion issue, items 2 and 3) is: where the input has folded
+// edges, no more in the PAM; where it has none, at most 0.05 % of the PAM's
+// edges; and a maximum distance under 1 % of the diagonal. The default
 // conversion does not reach it on every mesh yet (bench_convert_quality
 // prints the figures per mesh); so the goal is checked and reported per
 // mesh, and what holds on every mesh is asserted: the PAM is valid, at most
 // 1.5 % of its edges fold and the maximum distance stays under 1.5 % of the
-// diagonal (the measured worst cases are 1.1 % and 1.2 %).
+// diagonal (the measured worst cases, both on the man: 1.1 % of the edges
+// folded, 1.2 to 1.3 % of the diagonal as the automatic tips changed).
 #include "convert/conversion.h"
 #include "convert/triangle_topology.h"
 #include "io/mesh_files.h"
