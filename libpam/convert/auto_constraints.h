@@ -33,8 +33,9 @@ enum class TipFinder {
 
 struct AutoConstraintOptions {
   TipFinder finder = TipFinder::AverageGeodesic;
-  double smallest_protrusion =
-      0.02;                   // AverageGeodesic: shortest protrusion kept, fraction of the diagonal
+  // AverageGeodesic: the shortest protrusion kept, a fraction of the
+  // bounding-box diagonal (the finder's own default, 1.8 %).
+  double smallest_protrusion = AverageGeodesicTipOptions{}.smallest_protrusion;
   double persistence = 0.06;  // SingleExtremity: fraction of the longest geodesic distance
 };
 
