@@ -35,7 +35,7 @@ fs::path shared_data() {
 #endif
 }
 
-TEST(ConvertQuality, FoldsAndDistanceOnEverySharedMesh) {
+TEST(ConvertQualitySharedData, FoldsAndDistanceOnEverySharedMesh) {
   const fs::path data = shared_data();
   if (data.empty() || !fs::is_directory(data))
     GTEST_SKIP() << "the shared test meshes are absent (" << data.string() << ")";
