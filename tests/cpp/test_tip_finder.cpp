@@ -215,12 +215,13 @@ TEST(TipFinderSharedData, RecallAndPrecisionAgainstTheHandMarks) {
   ASSERT_GE(marked.size(), 11u);
   // The meshes on which the finder meets the goal (recall >= 95 %,
   // precision >= 90 %) today, each on its own; over all marked meshes it
-  // does not yet (bunny nose and tail, fertility, knight, koala ears,
-  // Max Planck ears and crown, spot snout and tail: see bench_tips), so the
-  // total is held at the level reached (84 % / 91 %) against regressions.
-  const std::vector<std::string> at_goal = {"arm_libigl.obj", "armadillo_29170_odedstein.obj",
-                                            "hand_closed_smpl.obj", "human_man_smpl.obj",
-                                            "penguin.obj"};
+  // does not yet (bunny nose and tail, fertility, the knight's head and
+  // armour spikes, a koala ear, spot's snout and tail: see bench_tips), so
+  // the total is held at the level reached (87 % / 90 %) against
+  // regressions.
+  const std::vector<std::string> at_goal = {
+      "arm_libigl.obj",     "armadillo_29170_odedstein.obj",   "hand_closed_smpl.obj",
+      "human_man_smpl.obj", "maxplanck_head_10540_libigl.obj", "penguin.obj"};
   Counts total;
   std::size_t read = 0;
   for (const auto& [file, ids] : marked) {
@@ -243,7 +244,7 @@ TEST(TipFinderSharedData, RecallAndPrecisionAgainstTheHandMarks) {
   }
   if (read == 0) GTEST_SKIP() << "none of the marked meshes is in " << data.string();
   if (read == marked.size()) {
-    EXPECT_GE(double(total.found), 0.82 * double(total.marks));
+    EXPECT_GE(double(total.found), 0.85 * double(total.marks));
     EXPECT_GE(double(total.right), 0.90 * double(total.tips));
   }
 }
