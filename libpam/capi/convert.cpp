@@ -31,7 +31,13 @@ pam::FieldChoice field_choice(const pam_convert_options& o, std::size_t vertex_c
   switch (enum_value(o.field)) {
     case PAM_FIELD_AUTOMATIC:
       c.kind = pam::FieldKind::Automatic;
-      if (o.persistence > 0) c.automatic.persistence = o.persistence;
+      // persistence is the single-extremity finder's parameter: a value
+      // other than its default asks for that finder; the default finder
+      // (average geodesic distance) has its own scale.
+      if (o.persistence > 0 && o.persistence != pam::AutoConstraintOptions{}.persistence) {
+        c.automatic.finder = pam::TipFinder::SingleExtremity;
+        c.automatic.persistence = o.persistence;
+      }
       return c;
     case PAM_FIELD_HARMONIC:
       c.kind = pam::FieldKind::Harmonic;
@@ -263,7 +269,11 @@ pam_status pam_field_find_constraints(uint32_t* out_vertices, double* out_values
     PAM_REQUIRE(std::isfinite(persistence), "persistence is not finite");
     const pam::TriangleMesh t = triangle_input(positions, vertex_count, triangles, triangle_count);
     pam::AutoConstraintOptions ao;
-    if (persistence > 0) ao.persistence = persistence;
+    // The single-extremity finder's parameter, as in field_choice.
+    if (persistence > 0 && persistence != pam::AutoConstraintOptions{}.persistence) {
+      ao.finder = pam::TipFinder::SingleExtremity;
+      ao.persistence = persistence;
+    }
     const pam::FieldConstraints c =
         pam::automatic_constraints(pam::find_protrusions(t, pam::analyse_triangles(t), ao));
     set_count(out_count, c.vertices.size());

@@ -249,10 +249,12 @@ def test_auto_constraints_mark_one_root_and_the_other_tips(creature):
     extent = np.linalg.norm(positions.max(axis=0) - positions.min(axis=0))
     for tip in tips:
         assert np.linalg.norm(positions[vertices] - tip, axis=1).min() < 0.08 * extent
-    # Only the longest protrusions survive a high persistence.
+    # A persistence asks for the single-extremity finder: only the longest
+    # protrusions survive a high one, each at one the default finder found.
     fewer, _ = pamesh.auto_constraints(positions, triangles, persistence=0.5)
     assert 2 <= len(fewer) < len(vertices)
-    assert set(fewer.tolist()) <= set(vertices.tolist())
+    for v in fewer:
+        assert np.linalg.norm(positions[vertices] - positions[v], axis=1).min() < 0.05 * extent
 
 
 # --- progress and cancelling ---------------------------------------------------------------

@@ -353,7 +353,9 @@ _MAN = _DATA / "human_man_smpl.obj"
 def man():
     if not _MAN.is_file():
         pytest.skip(f"{_MAN} is not there: the shared test data folder is absent")
-    mesh, report = pamesh.convert_file(_MAN, report_distance=False)
+    # One pole per main limb: a persistence asks for the single-extremity tip
+    # finder (the default finder also gives the thumbs a pole each).
+    mesh, report = pamesh.convert_file(_MAN, report_distance=False, persistence=0.07)
     with mesh:
         yield mesh
 
