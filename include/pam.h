@@ -726,8 +726,11 @@ typedef struct pam_convert_options {
     size_t constraint_count;
     double axis[3];              /* PAM_FIELD_COORDINATE; default (0, 1, 0) */
     const double* field_values;  /* PAM_FIELD_GIVEN: vertex_count finite values */
-    double persistence;          /* PAM_FIELD_AUTOMATIC: how far a tip must protrude, as a fraction of
-                                    the longest geodesic distance; default 0.06 */
+    double persistence;          /* PAM_FIELD_AUTOMATIC: the default 0.06 keeps the default tip finder
+                                    (maxima of the average geodesic distance that protrude at least
+                                    1.8 % of the diagonal); any other value selects the earlier
+                                    single-extremity finder, keeping tips that protrude this fraction
+                                    of the longest geodesic distance */
     pam_progress_fn progress;    /* may be NULL */
     void* progress_user;
     size_t field_value_count;    /* PAM_FIELD_GIVEN: the length of field_values; 0 trusts it to hold
@@ -806,8 +809,10 @@ PAM_API pam_status pam_field_compute(double* out_values, size_t capacity, size_t
 
 /* The automatic constraints: vertex ids (and their values, 0 for each
  * part's root, 1 for protrusion tips) written to out_vertices/out_values
- * (either may be NULL; query with both NULL). persistence <= 0 means the
- * default. Errors as pam_convert_run. O(n log n). */
+ * (either may be NULL; query with both NULL). persistence <= 0: the
+ * default tip finder (average geodesic distance); > 0: the single-extremity
+ * finder with that persistence (see pam_convert_options.persistence).
+ * Errors as pam_convert_run. O(n log n). */
 PAM_API pam_status pam_field_find_constraints(uint32_t* out_vertices, double* out_values, size_t capacity,
                                                 size_t* out_count, const double* positions,
                                                 size_t vertex_count, const uint32_t* triangles,

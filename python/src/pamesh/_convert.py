@@ -288,8 +288,11 @@ def convert(
     `report_distance` measures the two-sided distance for the report.
 
     The field (None: the library's default kind): "auto" (harmonic,
-    constraints found by pamesh: protrusion tips 1, one root 0, tips
-    protruding at least `persistence` of the longest geodesic distance),
+    constraints found by pamesh: protrusion tips 1, one root 0; tips are
+    the maxima of the average geodesic distance protruding at least 1.8 %
+    of the diagonal, or, with a `persistence` other than the default 0.06,
+    those of the earlier single-extremity finder protruding that fraction
+    of the longest geodesic distance),
     "harmonic" with `constraints` ({vertex: value} or (vertices, values)),
     "axis" (the coordinate along `axis`) or "given" (`field_values`, one
     per vertex, e.g. from convert_field).
@@ -398,8 +401,9 @@ def auto_constraints(positions, triangles,
                      persistence: Optional[float] = None) -> Tuple[np.ndarray, np.ndarray]:
     """The constraints field="auto" uses: (vertices, values), an int64 and a
     float64 array of equal length, 0 at each part's root and 1 at each
-    protrusion tip. persistence None or <= 0 means the library's default
-    (that of convert). Errors as convert. O(n log n)."""
+    protrusion tip. persistence None or <= 0: the default tip finder (that
+    of convert); > 0: the earlier single-extremity finder with that
+    persistence. Errors as convert. O(n log n)."""
     positions, triangles = _mesh_arrays(positions, triangles)
     # 0 is the C call's "default" marker (pam.h), so no value is repeated here.
     persistence = _real(persistence, "persistence", default=0.0)
