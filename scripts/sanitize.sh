@@ -61,7 +61,10 @@ configure() { # dir sanitizer
 }
 
 status=0
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+# Not strict_string_checks: it makes every strtod/strtol scan the whole
+# rest of its buffer, so parsing a text file in place costs O(n^2) under it
+# (the C suite took 243 s instead of 45 s, nearly all in reading back files).
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 
