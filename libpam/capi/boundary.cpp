@@ -1,6 +1,7 @@
 // libpam/capi — the boundary helpers declared in boundary.h.
 #include "capi/boundary.h"
 
+#include <array>
 #include <cstdio>
 
 namespace pam::capi {
@@ -45,6 +46,15 @@ void check_loop(const pam::Mesh& mesh, std::uint32_t loop) {
   if (loop >= n)
     raise(PAM_ERR_OUT_OF_RANGE,
           "rib loop " + std::to_string(loop) + " out of range (" + std::to_string(n) + " loops)");
+}
+
+pam::Camera camera_of(const pam_camera* c) {
+  PAM_REQUIRE(c, "camera is NULL");
+  const pam_camera o = read_options(c, "camera");
+  std::array<double, 16> v, p;
+  std::copy(o.view, o.view + 16, v.begin());
+  std::copy(o.projection, o.projection + 16, p.begin());
+  return pam::make_camera(v, p, o.width, o.height);
 }
 
 pam::HH halfedge(const pam::Mesh& mesh, std::uint32_t a, std::uint32_t b) {

@@ -332,6 +332,10 @@ void check_vertices(const pam::Mesh& mesh, std::initializer_list<std::uint32_t> 
 void check_face(const pam::Mesh& mesh, std::uint32_t face);
 void check_loop(const pam::Mesh& mesh, std::uint32_t loop);
 
+// The C camera as the core's (NULL refused; then pam::make_camera's checks:
+// non-finite entries, singular matrices, an empty viewport). O(1).
+pam::Camera camera_of(const pam_camera* camera);
+
 // The half-edge a -> b (ids checked; PAM_ERR_OUT_OF_RANGE when not adjacent).
 pam::HH halfedge(const pam::Mesh& mesh, std::uint32_t a, std::uint32_t b);
 // As halfedge, but it must be a boundary half-edge in its loop's direction

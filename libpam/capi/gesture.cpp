@@ -62,15 +62,6 @@ struct pam_gesture {
 
 namespace {
 
-pam::Camera camera_of(const pam_camera* c) {
-  PAM_REQUIRE(c, "camera is NULL");
-  const pam_camera o = read_options(c, "camera");
-  std::array<double, 16> v, p;
-  std::copy(o.view, o.view + 16, v.begin());
-  std::copy(o.projection, o.projection + 16, p.begin());
-  return pam::make_camera(v, p, o.width, o.height);
-}
-
 pam::TouchSample touch_of(const pam_touch* t, const char* name) {
   PAM_REQUIRE(t, std::string(name) + " is NULL");
   if (!std::isfinite(t->x) || !std::isfinite(t->y) || !std::isfinite(t->t))

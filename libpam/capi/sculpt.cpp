@@ -25,15 +25,6 @@ namespace {
 
 using Vec = OpenMesh::Vec3d;
 
-pam::Camera camera_of(const pam_camera* c) {
-  PAM_REQUIRE(c, "camera is NULL");
-  const pam_camera o = read_options(c, "camera");
-  std::array<double, 16> v, p;
-  std::copy(o.view, o.view + 16, v.begin());
-  std::copy(o.projection, o.projection + 16, p.begin());
-  return pam::make_camera(v, p, o.width, o.height);
-}
-
 std::vector<pam::TouchSample> touches(const pam_touch* t, std::size_t n, const char* name) {
   PAM_REQUIRE(t || n == 0, std::string(name) + " is NULL");
   std::vector<pam::TouchSample> out(n);

@@ -61,4 +61,22 @@ inline Mesh converted_creature(std::uint32_t legs = 4, std::uint32_t resolution 
   return convert_to_pam(t, f, o).pam;
 }
 
+// The skeleton node `loops` rib loops in from the last pole (the end of a
+// limb), walking its arc chain; it stops early at a junction.
+inline std::uint32_t node_loops_from_a_pole(const Mesh& m, int loops) {
+  const Skeleton& sk = m.structure().skeleton;
+  std::vector<std::vector<std::uint32_t>> adj(sk.node_count());
+  for (auto [a, b] : sk.arcs)
+    if (a != b) adj[a].push_back(b), adj[b].push_back(a);
+  std::uint32_t pole = 0;
+  for (std::uint32_t n = 0; n < sk.node_count(); ++n)
+    if (sk.node_kind[n] == NodeKind::Pole) pole = n;
+  std::uint32_t prev = pole, cur = adj[pole][0];
+  for (int i = 0; i < loops && adj[cur].size() == 2; ++i) {
+    const std::uint32_t next = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
+    prev = cur, cur = next;
+  }
+  return cur;
+}
+
 }  // namespace pam::test

@@ -10,6 +10,7 @@
 #include "examples/implicit_creature.h"
 #include "io/mesh_files.h"
 #include "mesh/validate.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -458,13 +459,7 @@ const std::vector<RealMesh>& real_meshes() {
   return meshes;
 }
 
-fs::path shared_data() {
-#ifdef PAMESH_SHARED_DATA
-  return PAMESH_SHARED_DATA;
-#else
-  return {};
-#endif
-}
+using test::shared_data;
 
 void check_real_conversion(const TriangleMesh& t, const RealMesh& m, const Eigen::VectorXd& f, const char* mode) {
   SCOPED_TRACE(std::string(m.file) + ", " + mode);

@@ -15,6 +15,7 @@
 #include "convert/triangle_topology.h"
 #include "io/mesh_files.h"
 #include "mesh/validate.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -27,13 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path shared_data() {
-#ifdef PAMESH_SHARED_DATA
-  return PAMESH_SHARED_DATA;
-#else
-  return {};
-#endif
-}
+using test::shared_data;
 
 TEST(ConvertQualitySharedData, FoldsAndDistanceOnEverySharedMesh) {
   const fs::path data = shared_data();

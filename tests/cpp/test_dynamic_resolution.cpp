@@ -259,17 +259,7 @@ TEST(DynamicResolution, StretchedLegOfAConvertedCreature) {
   // 2.5x, then resampled to the leg's own longest edge before the pose.
   Mesh m = pam::test::converted_creature();
   const Skeleton& sk = m.structure().skeleton;
-  std::vector<std::vector<std::uint32_t>> adj(sk.node_count());
-  for (auto [a, b] : sk.arcs)
-    if (a != b) adj[a].push_back(b), adj[b].push_back(a);
-  std::uint32_t pole = 0;
-  for (std::uint32_t n = 0; n < sk.node_count(); ++n)
-    if (sk.node_kind[n] == NodeKind::Pole) pole = n;
-  std::uint32_t prev = pole, cur = adj[pole][0];
-  for (int i = 0; i < 3 && adj[cur].size() == 2; ++i) {
-    const std::uint32_t next = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
-    prev = cur, cur = next;
-  }
+  const std::uint32_t cur = pam::test::node_loops_from_a_pole(m, 3);
   ASSERT_EQ(sk.node_kind[cur], NodeKind::Loop);
   std::uint32_t pivot = 0;
   while (sk.vertex_node[pivot] != cur) ++pivot;

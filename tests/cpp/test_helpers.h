@@ -13,9 +13,20 @@
 #include <stdexcept>
 
 #include <cstring>
+#include <filesystem>
 #include <vector>
 
 namespace pam::test {
+
+// The shared test meshes' folder (../shared/data beside the repository, as
+// the build defines it); empty when the build does not know one.
+inline std::filesystem::path shared_data() {
+#ifdef PAMESH_SHARED_DATA
+  return PAMESH_SHARED_DATA;
+#else
+  return {};
+#endif
+}
 
 // Everything a journal must restore: positions, connectivity, labels.
 struct State {

@@ -7,6 +7,7 @@
 #include "convert/triangle_diagnosis.h"
 #include "examples/implicit_creature.h"
 #include "io/mesh_files.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -190,13 +191,7 @@ fs::path marks_file() {
   return beside;
 }
 
-fs::path shared_data() {
-#ifdef PAMESH_SHARED_DATA
-  return PAMESH_SHARED_DATA;
-#else
-  return {};
-#endif
-}
+using test::shared_data;
 
 TEST(TipFinderSharedData, RecallAndPrecisionAgainstTheHandMarks) {
   const fs::path data = shared_data(), marks = marks_file();
