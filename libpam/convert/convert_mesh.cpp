@@ -250,7 +250,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       if ((v & 255) == 0) progress.poller()->poll();
       if (!recheck(f[v])) continue;
       const Eigen::Vector3d p = mesh.positions.row(v).transpose();
-      if ((pam_index.closest(p) - p).norm() > tol)
+      if (!pam_index.within(p, tol))
         split_interval(std::size_t(std::upper_bound(ls.levels.begin(), ls.levels.end(), f[v]) - ls.levels.begin()));
     }
     std::size_t face = 0, at = 0;
@@ -270,7 +270,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
         const Eigen::Vector3d q = closest_point_on_triangle(cen, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
                                                             mesh.positions.row(mesh.triangles(t, 1)).transpose(),
                                                             mesh.positions.row(mesh.triangles(t, 2)).transpose());
-        if ((q - cen).norm() > tol && (input_index.closest(cen) - cen).norm() > tol) {
+        if ((q - cen).norm() > tol && !input_index.within(cen, tol)) {
           split_interval(ls.curve_level[c]);
           split_interval(ls.curve_level[c] + 1);
         }

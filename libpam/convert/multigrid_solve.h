@@ -32,7 +32,9 @@ struct MultigridOptions {
   int max_iterations = 150;
   // Coarsening stops at a level of at most this many unknowns, which SparseLU
   // factorises.
-  Eigen::Index coarse_unknowns = 2000;
+  // 1000 rather than 2000: the coarse operators fill in, and factorising
+  // a 2000-unknown one was a third of the solve on a 1.5e4-unknown scan.
+  Eigen::Index coarse_unknowns = 1000;
   int max_levels = 12;
   // i and j belong together in an aggregate when |a_ij| + |a_ji| >=
   // 2 strength sqrt(|a_ii a_jj|). Halved on a level that would coarsen by

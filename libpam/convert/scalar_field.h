@@ -47,11 +47,13 @@ enum class HarmonicSolver { SparseLU, Multigrid };
 
 struct HarmonicFieldOptions {
   // Reduced systems with at least this many free vertices go to multigrid,
-  // smaller ones to SparseLU. Measured on the creature meshes (bench/): the
-  // two break even near 1e4 unknowns; multigrid is 1.5x faster at 2e4, 3.3x
-  // at 1.2e5, 5x at 5.5e5 (SparseLU's fill grows faster than linearly).
-  // Below 2e4 SparseLU takes under 0.2 s and keeps its exact behaviour.
-  Eigen::Index multigrid_min_unknowns = 20000;
+  // smaller ones to SparseLU. Measured on the shared scans (best of 7,
+  // coarse level 1000): multigrid takes 9.5 / 19 / 18 / 43 ms where SparseLU
+  // takes 15 / 26 / 28 / 126 ms at 3.5k / 6.9k / 5.3k / 14.6k unknowns
+  // (bunny, man, head, armadillo), and 3.3x less at 1.2e5, 5x at 5.5e5
+  // (SparseLU's fill grows faster than linearly). Below 2000 unknowns
+  // SparseLU takes a few milliseconds and is exact.
+  Eigen::Index multigrid_min_unknowns = 2000;
   // The multigrid's settings. Its tolerance is taken relative to the largest
   // |constraint value|, because the rounding floor of the residual scales
   // with the field: 1e-15 is at or below what SparseLU reaches on every

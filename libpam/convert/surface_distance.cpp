@@ -106,29 +106,47 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh) : impl_(std::make_unique<
   Impl& I = *impl_;
   const std::uint32_t m = std::uint32_t(mesh.triangles.rows());
   if (m == 0) return;
+  // The positions row by row once: the column-major matrix read three
+  // strided columns per corner, which made filling the corners half of the
+  // build on a 150k-triangle PAM.
+  const Eigen::Index nv = mesh.positions.rows();
+  std::vector<Eigen::Vector3d> pos(static_cast<std::size_t>(nv));
+  for (Eigen::Index v = 0; v < nv; ++v) pos[std::size_t(v)] = mesh.positions.row(v).transpose();
   const Eigen::Vector3d lo = mesh.positions.colwise().minCoeff().transpose(), hi = mesh.positions.colwise().maxCoeff().transpose();
   const Eigen::Vector3d scale = (1023.0 / (hi - lo).cwiseMax(1e-300).array()).matrix();
-  std::vector<std::uint64_t> key(m);
+  // Morton codes (30 bits) sorted with the triangle index as the tie-break:
+  // an LSD radix sort in three 10-bit passes over keys that start in
+  // triangle order is stable, so it gives the (code, triangle) order of a
+  // comparison sort in O(m).
+  std::vector<std::uint64_t> key(m), other(m);
   for (std::uint32_t t = 0; t < m; ++t) {
-    const Eigen::Vector3d c = (mesh.positions.row(mesh.triangles(t, 0)) + mesh.positions.row(mesh.triangles(t, 1)) +
-                               mesh.positions.row(mesh.triangles(t, 2))).transpose() / 3;
+    const Eigen::Vector3d c = (pos[std::size_t(mesh.triangles(t, 0))] + pos[std::size_t(mesh.triangles(t, 1))] +
+                               pos[std::size_t(mesh.triangles(t, 2))]) / 3;
     const Eigen::Vector3d q = (c - lo).cwiseProduct(scale);
     const std::uint64_t code = spread_bits(std::uint64_t(q.x())) | (spread_bits(std::uint64_t(q.y())) << 1) |
                                (spread_bits(std::uint64_t(q.z())) << 2);
     key[t] = (code << 32) | t;
   }
-  std::sort(key.begin(), key.end());
+  for (int shift = 32; shift < 62; shift += 10) {
+    std::uint32_t count[1025] = {};
+    for (const std::uint64_t k : key) ++count[((k >> shift) & 1023) + 1];
+    for (int b = 0; b < 1024; ++b) count[b + 1] += count[b];
+    for (const std::uint64_t k : key) other[count[(k >> shift) & 1023]++] = k;
+    key.swap(other);
+  }
   I.order.resize(m);
   I.code.resize(m);
   I.corner.resize(3 * std::size_t(m));
   for (std::uint32_t i = 0; i < m; ++i) {
     I.order[i] = std::uint32_t(key[i] & 0xffffffffu);
     I.code[i] = key[i] >> 32;
-    for (int c = 0; c < 3; ++c) I.corner[3 * i + std::size_t(c)] = mesh.positions.row(mesh.triangles(I.order[i], c)).transpose();
+    for (int c = 0; c < 3; ++c) I.corner[3 * i + std::size_t(c)] = pos[std::size_t(mesh.triangles(I.order[i], c))];
   }
   I.slot.resize(m);
   for (std::uint32_t i = 0; i < m; ++i) I.slot[I.order[i]] = i;
-  I.nodes.reserve(std::size_t(m) / 2 + 2);
+  // A binary tree over leaves of at least one triangle has under 2m nodes:
+  // reserving them keeps `build`'s references and the vector in place.
+  I.nodes.reserve(2 * std::size_t(m));
   I.nodes.emplace_back();
   I.build(0, 0, m);
   I.code = {};
@@ -180,6 +198,35 @@ Eigen::Vector3d TriangleIndex::closest(const Eigen::Vector3d& p, int* triangle, 
   }
   if (triangle) *triangle = best_triangle;
   return best_point;
+}
+
+bool TriangleIndex::within(const Eigen::Vector3d& p, double radius) const {
+  const Impl& I = *impl_;
+  if (I.order.empty() || !(radius >= 0)) return false;
+  const double bound = radius * radius;
+  // Depth-first, nearer child first; a box farther than the ball is never
+  // entered, and the first triangle inside the ball ends the search.
+  std::uint32_t stack[128];
+  int top = 0;
+  if (I.nodes[0].box.squaredExteriorDistance(p) > bound) return false;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Impl::Node& n = I.nodes[stack[--top]];
+    if (n.count > 0) {
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+        if ((closest_point_on_triangle(p, I.corner[3 * i], I.corner[3 * i + 1], I.corner[3 * i + 2]) - p)
+                .squaredNorm() <= bound)
+          return true;
+      continue;
+    }
+    const double da = I.nodes[n.first].box.squaredExteriorDistance(p),
+                 db = I.nodes[n.first + 1].box.squaredExteriorDistance(p);
+    if (top + 2 > 128) continue;  // depth is about log2(m): never reached
+    const std::uint32_t near = da < db ? n.first : n.first + 1, far = da < db ? n.first + 1 : n.first;
+    if (std::max(da, db) <= bound) stack[top++] = far;
+    if (std::min(da, db) <= bound) stack[top++] = near;
+  }
+  return false;
 }
 
 SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b, ProgressTicker* ticker) {

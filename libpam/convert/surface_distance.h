@@ -32,6 +32,11 @@ class TriangleIndex {
   // seeds the search bound so most of the tree is pruned at once; the
   // answer is exact either way. An out-of-range hint is ignored.
   Eigen::Vector3d closest(const Eigen::Vector3d& p, int* triangle = nullptr, int hint = -1) const;
+  // Whether some point of the mesh lies within `radius` of p (closed ball):
+  // the same answer as |closest(p) - p| <= radius, but the search starts
+  // with the ball as its bound and stops at the first triangle inside it,
+  // so a point near the surface costs one descent. O(log m) typical.
+  bool within(const Eigen::Vector3d& p, double radius) const;
 
  private:
   struct Impl;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace pam;
 
@@ -148,16 +149,22 @@ TEST(ConvertScalarField, BadConstraintsAreNamed) {
 // The multigrid path (taken above HarmonicFieldOptions::multigrid_min_unknowns
 // free vertices) against SparseLU on one mesh: the creature at resolution 60
 // (about 2.2e4 triangles, 1.1e4 unknowns) with its automatic constraints,
-// forced through multigrid by a zero threshold.
+// through SparseLU by a threshold above its size and through multigrid.
 TEST(ConvertScalarField, MultigridGivesTheSparseLUField) {
   CreatureOptions co;
   co.resolution = 60;
   const TriangleMesh t = make_creature(co);
   const FieldConstraints c = automatic_constraints(find_protrusions(t, analyse_triangles(t)));
   HarmonicFieldReport direct_report, mg_report;
-  const Eigen::VectorXd direct = harmonic_field(t, c, HarmonicFieldOptions{}, &direct_report);
+  HarmonicFieldOptions direct_options;
+  direct_options.multigrid_min_unknowns = std::numeric_limits<Eigen::Index>::max();
+  const Eigen::VectorXd direct = harmonic_field(t, c, direct_options, &direct_report);
   EXPECT_EQ(direct_report.solver, HarmonicSolver::SparseLU);
-  EXPECT_LT(direct_report.unknowns, HarmonicFieldOptions{}.multigrid_min_unknowns);
+  // The default takes multigrid at this size.
+  HarmonicFieldReport default_report;
+  harmonic_field(t, c, HarmonicFieldOptions{}, &default_report);
+  EXPECT_GE(default_report.unknowns, HarmonicFieldOptions{}.multigrid_min_unknowns);
+  EXPECT_EQ(default_report.solver, HarmonicSolver::Multigrid);
   HarmonicFieldOptions o;
   o.multigrid_min_unknowns = 0;
   const Eigen::VectorXd mg = harmonic_field(t, c, o, &mg_report);

@@ -1,6 +1,6 @@
 // Tests of the closest-point index (convert/surface_distance): exact against
 // a linear scan for points near and far from the surface, with and without
-// a hint, and the two-sided distance of a mesh to itself and to a shifted
+// a hint, the ball test `within` against the same scan, and the two-sided distance of a mesh to itself and to a shifted
 // copy.
 #include "convert/surface_distance.h"
 #include "examples/implicit_creature.h"
@@ -43,7 +43,19 @@ TEST(TriangleIndex, ClosestPointsMatchALinearScan) {
       int h = -1;
       EXPECT_NEAR((index.closest(p, &h, hint) - p).norm(), scan, 1e-12) << "query " << q << " hint " << hint;
     }
+    // within(p, r) answers |closest - p| <= r on either side of the distance.
+    EXPECT_TRUE(index.within(p, scan * (1 + 1e-9) + 1e-15)) << "query " << q;
+    if (scan > 1e-9) {
+      EXPECT_FALSE(index.within(p, scan * (1 - 1e-9))) << "query " << q;
+    }
+    EXPECT_FALSE(index.within(p, -1.0));
   }
+}
+
+TEST(TriangleIndex, EmptyMeshHasNoPointWithinAnyRadius) {
+  const TriangleMesh empty;
+  const TriangleIndex index(empty);
+  EXPECT_FALSE(index.within(Eigen::Vector3d::Zero(), 1e9));
 }
 
 TEST(TwoSidedDistance, ZeroToItselfAndTheShiftToACopy) {
