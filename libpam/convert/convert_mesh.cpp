@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cmath>
 #include <set>
+#include <cstdlib>
 #include <string>
 
 namespace pam {
@@ -205,20 +206,45 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     }
     const Front front = propagate_front(ls, fo);
     progress(ConvertStage::Dual, double(fit) / (options.fit_rounds + 1));
-    out.polygons = dual_mesh(mesh, input_index, front, progress.poller());
-    if (!(options.fit_tolerance > 0) || fit >= options.fit_rounds) break;
+    const bool check_follows = options.fit_tolerance > 0 && fit < options.fit_rounds;
+    // After the first round only the neighbourhood of the new levels
+    // changed: the union of those ranges as sorted disjoint intervals, so a
+    // vertex or curve is looked up in O(log ranges).
+    std::sort(changed.begin(), changed.end());
+    std::vector<std::pair<double, double>> near_ranges;
+    for (const auto& r : changed)
+      if (!near_ranges.empty() && r.first <= near_ranges.back().second)
+        near_ranges.back().second = std::max(near_ranges.back().second, r.second);
+      else
+        near_ranges.push_back(r);
+    auto recheck = [&](double x) {
+      if (fit == 0) return true;
+      const auto after = std::upper_bound(near_ranges.begin(), near_ranges.end(), x,
+                                          [](double v, const std::pair<double, double>& r) { return v < r.first; });
+      return after != near_ranges.begin() && x <= std::prev(after)->second;
+    };
+    // A refit round checks the faces on the curves near its new levels only:
+    // place just their rib vertices (most of a dual's time is placing), and
+    // the others once the round turns out to be the last (incremental
+    // re-slicing: 4 of the man's 5 duals at 300 slices need a tenth of it).
+    std::vector<bool> placed;
+    if (check_follows && fit > 0) {
+      placed.assign(front.rib_pole.size(), false);
+      for (std::size_t c = 0; c < front.count.size(); ++c)
+        if (recheck(ls.levels[ls.curve_level[c]]))
+          for (std::uint32_t k = 0; k < front.count[c]; ++k)
+            for (int side = 0; side < 2; ++side) placed[front.gap_vertex[side][front.sample_base[c] + k]] = true;
+    }
+    out.polygons = dual_mesh(mesh, input_index, front, progress.poller(), placed.empty() ? nullptr : &placed);
+    auto complete = [&] {
+      if (!placed.empty()) place_rib_vertices(mesh, input_index, front, placed, out.polygons, progress.poller());
+    };
+    if (!check_follows) break;
     // Where the PAM strays from the input by more than the tolerance (a
     // feature between two slices, a fold cut by a band), slice finer: one
     // more level in each interval holding a stray input vertex, and on both
     // sides of the curve of a stray PAM face.
     const double tol = options.fit_tolerance * diagonal;
-    // After the first round only the neighbourhood of the new levels changed.
-    auto recheck = [&](double x) {
-      if (fit == 0) return true;
-      for (const auto& [a, c] : changed)
-        if (x >= a && x <= c) return true;
-      return false;
-    };
     // The PAM faces near the changed levels (all of them in the first round).
     TriangleMesh pam_tris = fan_triangulation(out.polygons);
     if (fit > 0) {
@@ -276,7 +302,10 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
         }
       }
     }
-    if (insert.empty()) break;
+    if (insert.empty()) {
+      complete();
+      break;
+    }
     std::sort(split.begin(), split.end());
     changed = std::move(split);
     levels.insert(levels.end(), insert.begin(), insert.end());

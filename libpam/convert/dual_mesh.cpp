@@ -7,15 +7,16 @@
 
 namespace pam {
 
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr,
-                        ProgressTicker* ticker) {
-  ProgressTicker none;
-  ProgressTicker& progress = ticker ? *ticker : none;
-  PolygonArrays out;
+namespace {
+
+// Rib vertices r with want(r), placed into positions (3 per rib vertex).
+template <class Want>
+void place(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr, Want&& want,
+           std::vector<double>& positions, ProgressTicker& progress) {
   const std::size_t nr = fr.rib_pole.size();
-  out.positions.resize(3 * nr);
   for (std::size_t r = 0; r < nr; ++r) {
     if ((r & 255) == 0) progress.poll();
+    if (!want(r)) continue;
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     if (fr.rib_pole[r] >= 0) {
       p = mesh.positions.row(fr.rib_pole[r]).transpose();
@@ -35,6 +36,7 @@ PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, 
       // a fold they can lie across a gap from the centroid, and then the
       // closest point of the whole surface is taken.
       double spread = 0, best = std::numeric_limits<double>::infinity();
+      int best_triangle = -1;
       for (std::uint32_t i = fr.rib_begin[r]; i < fr.rib_begin[r + 1]; ++i) {
         const CurveGap g = fr.rib_gaps[i];
         const std::uint32_t n = fr.count[g.curve], base = fr.sample_base[g.curve];
@@ -44,13 +46,34 @@ PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, 
           const Eigen::Vector3d q = closest_point_on_triangle(centroid, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
                                                               mesh.positions.row(mesh.triangles(t, 1)).transpose(),
                                                               mesh.positions.row(mesh.triangles(t, 2)).transpose());
-          if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q;
+          if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q, best_triangle = int(t);
         }
       }
-      if (best > 0.01 * spread) p = surface.closest(centroid);
+      // The nearest sample triangle seeds the search's bound (the answer is
+      // the same, most of the tree is pruned at once).
+      if (best > 0.01 * spread) p = surface.closest(centroid, nullptr, best_triangle);
     }
-    for (int k = 0; k < 3; ++k) out.positions[3 * r + k] = p[k];
+    for (int k = 0; k < 3; ++k) positions[3 * r + k] = p[k];
   }
+}
+
+}  // namespace
+
+void place_rib_vertices(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr,
+                        const std::vector<bool>& placed, PolygonArrays& polygons, ProgressTicker* ticker) {
+  ProgressTicker none;
+  place(mesh, surface, fr, [&](std::size_t r) { return !placed[r]; }, polygons.positions, ticker ? *ticker : none);
+}
+
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr,
+                        ProgressTicker* ticker, const std::vector<bool>* only) {
+  ProgressTicker none;
+  ProgressTicker& progress = ticker ? *ticker : none;
+  PolygonArrays out;
+  const std::size_t nr = fr.rib_pole.size();
+  out.positions.assign(3 * nr, 0.0);
+  if (only) place(mesh, surface, fr, [&](std::size_t r) { return bool((*only)[r]); }, out.positions, progress);
+  else place(mesh, surface, fr, [](std::size_t) { return true; }, out.positions, progress);
   const std::size_t ncurves = fr.count.size();
   out.sizes.reserve(fr.sample_point.size());
   out.indices.reserve(4 * fr.sample_point.size());

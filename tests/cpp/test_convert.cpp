@@ -4,6 +4,9 @@
 // cancel, every bad input, and the shared real meshes (both constraint modes).
 #include "convert/auto_constraints.h"
 #include "convert/convert_mesh.h"
+#include "convert/dual_mesh.h"
+#include "convert/front_propagation.h"
+#include "convert/level_placement.h"
 #include "convert/level_set_embedding.h"
 #include "convert/surface_distance.h"
 #include "convert/triangle_topology.h"
@@ -142,6 +145,33 @@ TEST(LevelSetEmbedding, TorusBandsRevealTheHandle) {
   bool handle = false;
   for (const LevelBand& b : ls.bands) handle |= b.genus() == 1 && b.curves.size() == 2;
   EXPECT_TRUE(handle);
+}
+
+// --- the dual ---------------------------------------------------------------
+
+// The refit's partial dual: placing some rib vertices, then the rest with
+// place_rib_vertices, gives the polygons of one full dual bit for bit.
+TEST(DualMesh, PartialPlacementCompletesToTheFullDual) {
+  const TriangleMesh t = make_creature({0, 32});
+  const TriangleTopology topo = analyse_triangles(t);
+  const Eigen::VectorXd f = coordinate_field(t, {1, 0, 0});
+  const LevelSets ls = embed_level_sets(t, topo, f, place_levels(t, f, 24, LevelSpacing::Surface));
+  FrontOptions fo;
+  fo.target_edge = 0.05;
+  const Front front = propagate_front(ls, fo);
+  const TriangleIndex index(t);
+  const PolygonArrays full = dual_mesh(t, index, front);
+  ASSERT_GT(front.rib_pole.size(), 100u);
+  std::vector<bool> placed(front.rib_pole.size(), false);
+  for (std::size_t r = 0; r < placed.size(); r += 3) placed[r] = true;
+  PolygonArrays part = dual_mesh(t, index, front, nullptr, &placed);
+  EXPECT_EQ(part.sizes, full.sizes);
+  EXPECT_EQ(part.indices, full.indices);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < full.positions.size(); ++i) differ += part.positions[i] != full.positions[i];
+  EXPECT_GT(differ, 0u);  // the rest is not placed yet
+  place_rib_vertices(t, index, front, placed, part);
+  EXPECT_EQ(part.positions, full.positions);
 }
 
 // --- the pipeline on generated shapes --------------------------------------
