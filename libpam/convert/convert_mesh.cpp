@@ -261,8 +261,6 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       pam_tris.triangles = std::move(kept);
     }
     progress.poller()->poll();
-    const TriangleIndex pam_index(pam_tris);
-    progress.poller()->poll();
     std::set<double> insert;
     std::vector<std::pair<double, double>> split;
     auto split_interval = [&](std::size_t j) {  // interval below level j (j == size: above the last)
@@ -272,12 +270,18 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
         if (x > a && x < c) insert.insert(x);
       split.emplace_back(j < 3 ? lo : ls.levels[j - 3], j + 2 >= ls.levels.size() ? hi : ls.levels[j + 2]);
     };
-    for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
-      if ((v & 255) == 0) progress.poller()->poll();
-      if (!recheck(f[v])) continue;
-      const Eigen::Vector3d p = mesh.positions.row(v).transpose();
-      if (!pam_index.within(p, tol))
-        split_interval(std::size_t(std::upper_bound(ls.levels.begin(), ls.levels.end(), f[v]) - ls.levels.begin()));
+    {
+      std::vector<Eigen::Vector3d> points;
+      std::vector<Eigen::Index> vertex;
+      for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+        if (recheck(f[v])) points.emplace_back(mesh.positions.row(v).transpose()), vertex.push_back(v);
+      progress.poller()->poll();
+      const std::vector<bool> near = points_within(pam_tris, points, tol);
+      progress.poller()->poll();
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (!near[i])
+          split_interval(std::size_t(std::upper_bound(ls.levels.begin(), ls.levels.end(), f[vertex[i]]) -
+                                     ls.levels.begin()));
     }
     std::size_t face = 0, at = 0;
     for (std::size_t c = 0; c < front.count.size(); ++c) {

@@ -229,6 +229,129 @@ bool TriangleIndex::within(const Eigen::Vector3d& p, double radius) const {
   return false;
 }
 
+namespace {
+
+// A uniform grid of cubic cells over a box, points bucketed by cell (CSR):
+// O(n + cells) to build, the cells around a point in O(1). The cell is at
+// least `cell` and grows until the grid has at most `budget` cells.
+struct PointGrid {
+  Eigen::Vector3d lo;
+  double h = 1;
+  Eigen::Vector3i dims;
+  std::vector<std::uint32_t> first, items;
+  PointGrid(const std::vector<Eigen::Vector3d>& pts, const std::vector<std::uint32_t>& ids, double cell,
+            double budget) {
+    Eigen::AlignedBox3d box;
+    for (const std::uint32_t i : ids) box.extend(pts[i]);
+    lo = box.min();
+    const Eigen::Vector3d extent = box.sizes();
+    h = std::max(cell, 1e-300);
+    for (;;) {
+      const Eigen::Vector3d n = (extent / h).array().floor() + 1;
+      if (n.prod() <= budget) break;
+      h *= 1.26;  // about 2x fewer cells per step
+    }
+    for (int k = 0; k < 3; ++k) dims[k] = int(std::floor(extent[k] / h)) + 1;
+    first.assign(std::size_t(dims.prod()) + 1, 0);
+    for (const std::uint32_t i : ids) ++first[cell_of(pts[i]) + 1];
+    for (std::size_t c = 1; c < first.size(); ++c) first[c] += first[c - 1];
+    items.resize(ids.size());
+    std::vector<std::uint32_t> at(first.begin(), first.end() - 1);
+    for (const std::uint32_t i : ids) items[at[cell_of(pts[i])]++] = i;
+  }
+  Eigen::Vector3i coords(const Eigen::Vector3d& p) const {
+    Eigen::Vector3i c;
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(int(std::floor((p[k] - lo[k]) / h)), 0, dims[k] - 1);
+    return c;
+  }
+  std::size_t index(const Eigen::Vector3i& c) const {
+    return (std::size_t(c[2]) * std::size_t(dims[1]) + std::size_t(c[1])) * std::size_t(dims[0]) + std::size_t(c[0]);
+  }
+  std::size_t cell_of(const Eigen::Vector3d& p) const { return index(coords(p)); }
+  // Calls f(item) for the items of every cell meeting the box [a, b]; stops
+  // and returns true when f does.
+  template <class F>
+  bool any_in_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, F&& f) const {
+    const Eigen::Vector3i ca = coords(a), cb = coords(b);
+    for (int z = ca[2]; z <= cb[2]; ++z)
+      for (int y = ca[1]; y <= cb[1]; ++y)
+        for (int x = ca[0]; x <= cb[0]; ++x) {
+          const std::size_t c = index({x, y, z});
+          for (std::uint32_t k = first[c]; k < first[c + 1]; ++k)
+            if (f(items[k])) return true;
+        }
+    return false;
+  }
+};
+
+}  // namespace
+
+std::vector<bool> points_within(const TriangleMesh& surface, const std::vector<Eigen::Vector3d>& points,
+                                double radius) {
+  std::vector<bool> out(points.size(), false);
+  const Eigen::Index m = surface.triangles.rows();
+  if (!(radius > 0) || !std::isfinite(radius) || m == 0 || points.empty()) return out;
+  // The surface's used vertices, bucketed by cells of the radius.
+  const Eigen::Index nv = surface.positions.rows();
+  std::vector<Eigen::Vector3d> pos(static_cast<std::size_t>(nv));
+  std::vector<bool> used(static_cast<std::size_t>(nv), false);
+  for (Eigen::Index t = 0; t < m; ++t)
+    for (int k = 0; k < 3; ++k) used[std::size_t(surface.triangles(t, k))] = true;
+  std::vector<std::uint32_t> ids;
+  for (Eigen::Index v = 0; v < nv; ++v)
+    if (used[std::size_t(v)]) {
+      pos[std::size_t(v)] = surface.positions.row(v).transpose();
+      ids.push_back(std::uint32_t(v));
+    }
+  const double r2 = radius * radius;
+  const Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius);
+  {
+    const PointGrid grid(pos, ids, radius, 4.0 * double(ids.size()) + 64);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      out[i] = grid.any_in_box(points[i] - reach, points[i] + reach,
+                               [&](std::uint32_t v) { return (pos[v] - points[i]).squaredNorm() <= r2; });
+  }
+  // The points left over, and the triangles whose box, grown by the radius,
+  // holds one of them: no other triangle can be within the radius.
+  std::vector<std::uint32_t> left;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!out[i]) left.push_back(std::uint32_t(i));
+  if (left.empty()) return out;
+  // Cells of about the radius even for a few points (up to one per
+  // triangle): with coarse cells every triangle near a cluster of them
+  // would test the whole cluster.
+  const PointGrid far(points, left, radius, 4.0 * double(left.size()) + double(m) + 64);
+  // Cells within two of a leftover point's: a triangle no wider than a cell
+  // (the cell is at least the radius) reaches only points within two cells
+  // of its first corner's, so most triangles are dismissed by one lookup.
+  std::vector<bool> hot(far.first.size() - 1, false);
+  for (const std::uint32_t i : left) {
+    const Eigen::Vector3i c = far.coords(points[i]);
+    for (int z = std::max(c[2] - 2, 0); z <= std::min(c[2] + 2, far.dims[2] - 1); ++z)
+      for (int y = std::max(c[1] - 2, 0); y <= std::min(c[1] + 2, far.dims[1] - 1); ++y)
+        for (int x = std::max(c[0] - 2, 0); x <= std::min(c[0] + 2, far.dims[0] - 1); ++x) hot[far.index({x, y, z})] = true;
+  }
+  TriangleMesh near;
+  near.positions = surface.positions;
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index t = 0; t < m; ++t) {
+    Eigen::AlignedBox3d box;
+    for (int k = 0; k < 3; ++k) box.extend(pos[std::size_t(surface.triangles(t, k))]);
+    if ((box.sizes().array() <= far.h).all() && !hot[far.cell_of(box.min())]) continue;
+    const Eigen::Vector3d a = box.min() - reach, b = box.max() + reach;
+    if (far.any_in_box(a, b, [&](std::uint32_t i) {
+          return (points[i].array() >= a.array()).all() && (points[i].array() <= b.array()).all();
+        }))
+      keep.push_back(t);
+  }
+  if (keep.empty()) return out;
+  near.triangles.resize(Eigen::Index(keep.size()), 3);
+  for (std::size_t i = 0; i < keep.size(); ++i) near.triangles.row(Eigen::Index(i)) = surface.triangles.row(keep[i]);
+  const TriangleIndex index(near);
+  for (const std::uint32_t i : left) out[i] = index.within(points[i], radius);
+  return out;
+}
+
 SurfaceDistance two_sided_distance(const TriangleMesh& a, const TriangleMesh& b, ProgressTicker* ticker) {
   ProgressTicker none;
   ProgressTicker& progress = ticker ? *ticker : none;

@@ -43,6 +43,18 @@ class TriangleIndex {
   std::unique_ptr<Impl> impl_;
 };
 
+// For each point, whether some point of `surface` (its triangles) lies
+// within `radius` of it: out[i] == TriangleIndex(surface).within(points[i],
+// radius), exactly, without indexing the whole surface when most points are
+// near it. A point with a vertex of the surface within radius is near; only
+// the others are tested against the triangles that can reach them, which
+// are indexed alone. The error-driven refit asks this of every input vertex
+// against a PAM of 10x its triangles, where indexing the PAM cost more than
+// the rest of the check. O(n + m) plus O(k log k) for the k triangles near
+// the points left over; a non-positive or non-finite radius gives all false.
+std::vector<bool> points_within(const TriangleMesh& surface, const std::vector<Eigen::Vector3d>& points,
+                                double radius);
+
 struct SurfaceDistance {
   double max = 0, rms = 0;  // absolute, in model units
 };

@@ -52,6 +52,41 @@ TEST(TriangleIndex, ClosestPointsMatchALinearScan) {
   }
 }
 
+// points_within answers TriangleIndex::within for every point, for points
+// on, near and far from the surface and radii below and above the spacing
+// of its vertices (so both its vertex test and its triangle test decide).
+TEST(TriangleIndex, PointsWithinMatchesTheIndexForEveryPoint) {
+  const TriangleMesh t = make_creature({3, 24});
+  const TriangleIndex index(t);
+  const Eigen::Vector3d lo = t.positions.colwise().minCoeff(), hi = t.positions.colwise().maxCoeff();
+  const double diagonal = (hi - lo).norm();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.2, 1.2), w(-1, 1);
+  std::vector<Eigen::Vector3d> points;
+  for (int q = 0; q < 3000; ++q) {
+    Eigen::Vector3d p;
+    if (q % 3 == 0) {
+      for (int c = 0; c < 3; ++c) p[c] = lo[c] + u(rng) * (hi[c] - lo[c]);
+    } else {
+      p = t.positions.row(q % t.positions.rows()).transpose() + 0.02 * diagonal * Eigen::Vector3d(w(rng), w(rng), w(rng));
+    }
+    points.push_back(p);
+  }
+  for (const double radius : {0.001, 0.005, 0.02, 0.1}) {
+    const std::vector<bool> near = points_within(t, points, radius * diagonal);
+    ASSERT_EQ(near.size(), points.size());
+    std::size_t in = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      EXPECT_EQ(near[i], index.within(points[i], radius * diagonal)) << "point " << i << " radius " << radius;
+      in += near[i];
+    }
+    EXPECT_GT(in, 0u);
+    EXPECT_LT(in, points.size());
+  }
+  EXPECT_EQ(points_within(t, points, 0), std::vector<bool>(points.size(), false));
+  EXPECT_EQ(points_within(t, points, NAN), std::vector<bool>(points.size(), false));
+}
+
 TEST(TriangleIndex, EmptyMeshHasNoPointWithinAnyRadius) {
   const TriangleMesh empty;
   const TriangleIndex index(empty);
