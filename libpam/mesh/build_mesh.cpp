@@ -133,6 +133,98 @@ Violation check_polygons(std::span<const double> positions, std::span<const std:
   return {};
 }
 
+namespace {
+
+// The half-edge links of manifold polygons written directly, in the order
+// OpenMesh's add_face would create them: edges numbered by their first
+// corner in face order, halfedge 0 of each edge running the way that corner
+// does, each face's halfedge the one into its first corner (so faces list
+// their corners as given), each vertex's the one add_face leaves: the mesh
+// is the same, handle for handle, as add_face builds. add_face finds every edge by circulating its
+// vertices and relinks boundary fans face by face; here the twin of each
+// corner is found once by bucketing the corners by their smaller vertex,
+// O(corners). Returns false, with `m` untouched, where the arrays are not a
+// manifold (an edge used more than twice or twice the same way, a vertex
+// with two boundary fans): the caller then takes add_face.
+bool link_manifold(PolyMesh& m, std::size_t nv, std::span<const std::uint32_t> sizes,
+                   std::span<const std::uint32_t> indices) {
+  const std::size_t nc = indices.size();
+  std::vector<std::uint32_t> face_first(sizes.size() + 1, 0);
+  for (std::size_t f = 0; f < sizes.size(); ++f) face_first[f + 1] = face_first[f] + sizes[f];
+  auto next_corner = [&](std::size_t f, std::uint32_t c) {
+    return c + 1 == face_first[f + 1] ? face_first[f] : c + 1;
+  };
+  // Corners bucketed by the smaller end of their edge.
+  std::vector<std::uint32_t> bucket(nv + 1, 0), corners(nc), other_end(nc);
+  for (std::size_t f = 0; f < sizes.size(); ++f)
+    for (std::uint32_t c = face_first[f]; c < face_first[f + 1]; ++c) {
+      const std::uint32_t u = indices[c], v = indices[next_corner(f, c)];
+      if (u == v || u >= nv || v >= nv) return false;
+      other_end[c] = v;
+      ++bucket[std::min(u, v) + 1];
+    }
+  for (std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+  {
+    std::vector<std::uint32_t> at(bucket.begin(), bucket.end() - 1);
+    for (std::uint32_t c = 0; c < nc; ++c) corners[at[std::min(indices[c], other_end[c])]++] = c;
+  }
+  constexpr std::uint32_t none = UINT32_MAX;
+  std::vector<std::uint32_t> twin(nc, none);
+  for (std::size_t v = 0; v < nv; ++v)
+    for (std::uint32_t i = bucket[v]; i < bucket[v + 1]; ++i) {
+      const std::uint32_t a = corners[i];
+      for (std::uint32_t j = i + 1; j < bucket[v + 1]; ++j) {
+        const std::uint32_t b = corners[j];
+        if (std::max(indices[a], other_end[a]) != std::max(indices[b], other_end[b])) continue;
+        if (indices[a] == indices[b] || twin[a] != none || twin[b] != none) return false;
+        twin[a] = b, twin[b] = a;
+      }
+    }
+  // Boundary: the halfedge opposite a corner without a twin leaves the
+  // corner's far end; one per vertex, or the vertex has two boundary fans.
+  std::vector<std::uint32_t> boundary_from(nv, none);
+  for (std::uint32_t c = 0; c < nc; ++c)
+    if (twin[c] == none) {
+      if (boundary_from[other_end[c]] != none) return false;
+      boundary_from[other_end[c]] = c;
+    }
+  // Write the links.
+  std::vector<HH> half(nc);
+  for (std::size_t f = 0; f < sizes.size(); ++f)
+    for (std::uint32_t c = face_first[f]; c < face_first[f + 1]; ++c)
+      half[c] = twin[c] != none && twin[c] < c ? m.opposite_halfedge_handle(half[twin[c]])
+                                               : m.new_edge(VH(int(indices[c])), VH(int(other_end[c])));
+  for (std::size_t f = 0; f < sizes.size(); ++f) {
+    const FH fh = m.new_face();
+    m.set_halfedge_handle(fh, half[face_first[f + 1] - 1]);
+    for (std::uint32_t c = face_first[f]; c < face_first[f + 1]; ++c) {
+      m.set_face_handle(half[c], fh);
+      m.set_next_halfedge_handle(half[c], half[next_corner(f, c)]);
+    }
+  }
+  for (std::uint32_t c = 0; c < nc; ++c) {
+    // A vertex's outgoing halfedge is its corner in its last face, as
+    // add_face leaves it (checked halfedge by halfedge against add_face in
+    // the tests); a boundary vertex's is replaced by its boundary halfedge below.
+    m.set_halfedge_handle(VH(int(indices[c])), half[c]);
+    if (twin[c] != none) continue;
+    // Boundary halfedge v -> u opposite corner u -> v: it leaves v (its
+    // vertex's outgoing halfedge, as OpenMesh wants on a boundary) and is
+    // followed by the boundary halfedge leaving u.
+    const HH b = m.opposite_halfedge_handle(half[c]);
+    const std::uint32_t next = boundary_from[indices[c]];
+    // At any vertex the corners without a twin leaving it and entering it
+    // are as many, so u has its boundary halfedge.
+    if (next == none) throw std::logic_error("build_unlabelled: a boundary fan without its end");
+    m.set_next_halfedge_handle(b, m.opposite_halfedge_handle(half[next]));
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (boundary_from[v] != none) m.set_halfedge_handle(VH(int(v)), m.opposite_halfedge_handle(half[boundary_from[v]]));
+  return true;
+}
+
+}  // namespace
+
 Mesh build_unlabelled(std::span<const double> positions, std::span<const std::uint32_t> sizes,
                       std::span<const std::uint32_t> indices, ProgressTicker* ticker) {
   Mesh mesh;
@@ -141,6 +233,12 @@ Mesh build_unlabelled(std::span<const double> positions, std::span<const std::ui
   m.reserve(nv, nv + sizes.size(), sizes.size());
   for (std::size_t v = 0; v < nv; ++v)
     m.add_vertex(OpenMesh::Vec3d(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]));
+  if (ticker) ticker->poll();
+  if (link_manifold(m, nv, sizes, indices)) {
+    std::fill_n(mesh.kinds_data(), m.n_edges(), EdgeKind::Unlabelled);
+    mesh.topology_changed();
+    return mesh;
+  }
   std::vector<VH> corners;
   std::size_t at = 0;
   for (std::size_t f = 0; f < sizes.size(); ++f) {

@@ -350,6 +350,64 @@ TEST(MeshStructure, CacheDropsOnLabelChangeOnly) {
   EXPECT_FALSE(m.has_structure());
 }
 
+// build_unlabelled links the half-edges itself; the mesh must be the one
+// OpenMesh's add_face builds, handle for handle (every halfedge's vertex,
+// next, previous and face, every face's and vertex's halfedge), closed and
+// with boundary loops, and take add_face where the arrays are not a manifold.
+Mesh built_by_add_face(const PolygonArrays& a) {
+  Mesh mesh;
+  PolyMesh& m = mesh.poly();
+  for (std::size_t v = 0; v < a.positions.size() / 3; ++v)
+    m.add_vertex(OpenMesh::Vec3d(a.positions[3 * v], a.positions[3 * v + 1], a.positions[3 * v + 2]));
+  std::size_t at = 0;
+  for (std::uint32_t n : a.sizes) {
+    std::vector<VH> corners;
+    for (std::uint32_t i = 0; i < n; ++i) corners.emplace_back(int(a.indices[at + i]));
+    at += n;
+    m.add_face(corners);
+  }
+  return mesh;
+}
+
+void expect_same_handles(const PolyMesh& x, const PolyMesh& y) {
+  ASSERT_EQ(x.n_vertices(), y.n_vertices());
+  ASSERT_EQ(x.n_edges(), y.n_edges());
+  ASSERT_EQ(x.n_faces(), y.n_faces());
+  for (int h = 0; h < int(x.n_halfedges()); ++h) {
+    const HH e{h};
+    EXPECT_EQ(x.to_vertex_handle(e), y.to_vertex_handle(e)) << "halfedge " << h;
+    EXPECT_EQ(x.next_halfedge_handle(e), y.next_halfedge_handle(e)) << "halfedge " << h;
+    EXPECT_EQ(x.prev_halfedge_handle(e), y.prev_halfedge_handle(e)) << "halfedge " << h;
+    EXPECT_EQ(x.face_handle(e), y.face_handle(e)) << "halfedge " << h;
+  }
+  for (int f = 0; f < int(x.n_faces()); ++f) EXPECT_EQ(x.halfedge_handle(FH{f}), y.halfedge_handle(FH{f})) << "face " << f;
+  for (int v = 0; v < int(x.n_vertices()); ++v) EXPECT_EQ(x.halfedge_handle(VH{v}), y.halfedge_handle(VH{v})) << "vertex " << v;
+}
+
+TEST(MeshBuild, LinksAsAddFaceDoes) {
+  int open_compared = 0;
+  for (const PolygonArrays& closed : {capsule_polygons(5, 9), junction_polygons(), torus_polygons(12, 8)}) {
+    expect_same_handles(build_unlabelled(closed.positions, closed.sizes, closed.indices).poly(),
+                        built_by_add_face(closed).poly());
+    // Open: one face and, a few faces away, two neighbours dropped, so two
+    // boundary loops (a vertex on two of them would be no manifold: add_face
+    // is taken there, and the comparison holds too).
+    PolygonArrays open = closed;
+    open.sizes.clear(), open.indices.clear();
+    for (std::size_t f = 0, at = 0; f < closed.sizes.size(); at += closed.sizes[f], ++f) {
+      if (f == 1 || f == closed.sizes.size() / 2 || f == closed.sizes.size() / 2 + 1) continue;
+      open.sizes.push_back(closed.sizes[f]);
+      open.indices.insert(open.indices.end(), closed.indices.begin() + long(at),
+                          closed.indices.begin() + long(at + closed.sizes[f]));
+    }
+    const Mesh reference = built_by_add_face(open);
+    if (reference.poly().n_faces() != open.sizes.size()) continue;  // add_face refused one: not comparable
+    expect_same_handles(build_unlabelled(open.positions, open.sizes, open.indices).poly(), reference.poly());
+    ++open_compared;
+  }
+  EXPECT_GE(open_compared, 2);
+}
+
 TEST(MeshBuild, IdsFollowInputOrder) {
   PolygonArrays a = capsule_polygons(3, 7);
   Mesh m = build(a);
