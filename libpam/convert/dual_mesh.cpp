@@ -3,6 +3,8 @@
 
 #include "convert/surface_distance.h"
 
+#include <algorithm>
+#include <array>
 #include <limits>
 
 namespace pam {
@@ -36,6 +38,8 @@ void place(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& 
       // a fold they can lie across a gap from the centroid, and then the
       // closest point of the whole surface is taken.
       double spread = 0, best = std::numeric_limits<double>::infinity();
+      std::array<std::uint32_t, 16> tested;
+      std::size_t ntested = 0;
       int best_triangle = -1;
       for (std::uint32_t i = fr.rib_begin[r]; i < fr.rib_begin[r + 1]; ++i) {
         const CurveGap g = fr.rib_gaps[i];
@@ -43,6 +47,10 @@ void place(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& 
         for (std::uint32_t k : {(g.gap + n - 1) % n, g.gap}) {
           spread = std::max(spread, (fr.sample_point[base + k] - centroid).squaredNorm());
           const std::uint32_t t = fr.sample_triangle[base + k];
+          // Neighbouring samples often share a triangle: test each once
+          // (a repeat could not lower `best`).
+          if (std::find(tested.begin(), tested.begin() + ntested, t) != tested.begin() + ntested) continue;
+          if (ntested < tested.size()) tested[ntested++] = t;
           const Eigen::Vector3d q = closest_point_on_triangle(centroid, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
                                                               mesh.positions.row(mesh.triangles(t, 1)).transpose(),
                                                               mesh.positions.row(mesh.triangles(t, 2)).transpose());
