@@ -205,7 +205,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     }
     const Front front = propagate_front(ls, fo);
     progress(ConvertStage::Dual, double(fit) / (options.fit_rounds + 1));
-    out.polygons = dual_mesh(mesh, input_index, front, progress.poller());
+    out.polygons = dual_mesh(mesh, f, input_index, front, progress.poller());
     if (!(options.fit_tolerance > 0) || fit >= options.fit_rounds) break;
     // Where the PAM strays from the input by more than the tolerance (a
     // feature between two slices, a fold cut by a band), slice finer: one

@@ -3,12 +3,45 @@
 
 #include "convert/surface_distance.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <limits>
 
 namespace pam {
+namespace {
 
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& fr,
-                        ProgressTicker* ticker) {
+// Moves p (on triangle tri of the surface) across the surface until the
+// field there lies in [low, high]: steps along the gradient of the linear
+// interpolant of its triangle, each followed by the projection back onto the
+// surface. The closest point to a centroid can land beyond one of the band's
+// curves (the centroid sags inside the surface by the square of the spacing
+// over the curvature radius, and the projection moves it along the normal,
+// which is not level where the surface tilts): across a band thinner than
+// that sag, the rib vertex then sits on the wrong side of a curve, and the
+// quads of that curve fold over it. A few steps, as the projection changes
+// the field only by the part of the step off the triangle's plane.
+Eigen::Vector3d keep_in_band(const TriangleMesh& mesh, const Eigen::VectorXd& f, const TriangleIndex& surface,
+                             Eigen::Vector3d p, int tri, double low, double high) {
+  for (int step = 0; step < 4 && tri >= 0; ++step) {
+    const int i = mesh.triangles(tri, 0), j = mesh.triangles(tri, 1), k = mesh.triangles(tri, 2);
+    const Eigen::Vector3d a = mesh.positions.row(i).transpose(), b = mesh.positions.row(j).transpose(),
+                          c = mesh.positions.row(k).transpose();
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double nn = n.squaredNorm();
+    if (!(nn > 0)) break;
+    const Eigen::Vector3d g = n.cross(f[i] * (c - b) + f[j] * (a - c) + f[k] * (b - a)) / nn;
+    const double value = f[i] + g.dot(p - a), gg = g.squaredNorm();
+    if ((value >= low && value <= high) || !(gg > 0)) break;
+    p = surface.closest(p + (std::clamp(value, low, high) - value) / gg * g, &tri, tri);
+  }
+  return p;
+}
+
+}  // namespace
+
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const Eigen::VectorXd& f, const TriangleIndex& surface,
+                        const Front& fr, ProgressTicker* ticker) {
   ProgressTicker none;
   ProgressTicker& progress = ticker ? *ticker : none;
   PolygonArrays out;
@@ -17,6 +50,7 @@ PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, 
   for (std::size_t r = 0; r < nr; ++r) {
     if ((r & 255) == 0) progress.poll();
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    int tri = -1;
     if (fr.rib_pole[r] >= 0) {
       p = mesh.positions.row(fr.rib_pole[r]).transpose();
     } else {
@@ -44,10 +78,11 @@ PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, 
           const Eigen::Vector3d q = closest_point_on_triangle(centroid, mesh.positions.row(mesh.triangles(t, 0)).transpose(),
                                                               mesh.positions.row(mesh.triangles(t, 1)).transpose(),
                                                               mesh.positions.row(mesh.triangles(t, 2)).transpose());
-          if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q;
+          if (const double d = (q - centroid).squaredNorm(); d < best) best = d, p = q, tri = int(t);
         }
       }
-      if (best > 0.01 * spread) p = surface.closest(centroid);
+      if (best > 0.01 * spread) p = surface.closest(centroid, &tri, tri);
+      p = keep_in_band(mesh, f, surface, p, tri, fr.rib_low[r], fr.rib_high[r]);
     }
     for (int k = 0; k < 3; ++k) out.positions[3 * r + k] = p[k];
   }

@@ -14,10 +14,12 @@ namespace pam {
 
 // The PAM polygons of a planned front. A rib vertex sits at the centroid of
 // its pre-dual face's samples, moved to the closest point of the input
-// surface (`surface` indexes `mesh`), so the PAM lies on the input; a pole sits on the
-// extremum of its disc. O(samples). Throws ConvertError(Failed) if a face
+// surface (`surface` indexes `mesh`), so the PAM lies on the input, and from
+// there along the surface into its band (where the field f, the one the
+// levels were embedded in, lies between the band's levels); a pole sits on
+// the extremum of its disc. O(samples). Throws ConvertError(Failed) if a face
 // would be degenerate. Polls `ticker` (if any) as it goes.
-PolygonArrays dual_mesh(const TriangleMesh& mesh, const TriangleIndex& surface, const Front& front,
-                        ProgressTicker* ticker = nullptr);
+PolygonArrays dual_mesh(const TriangleMesh& mesh, const Eigen::VectorXd& f, const TriangleIndex& surface,
+                        const Front& front, ProgressTicker* ticker = nullptr);
 
 }  // namespace pam

@@ -35,6 +35,24 @@ struct Polyline {
     if (triangle) *triangle = tri[k];
     return (1 - t) * p[k] + t * p[(k + 1) % p.size()];
   }
+  // Arc length of the point closest to q among the segments that meet the
+  // arc [from, from + span] (span <= length). O(segments in the arc + log size).
+  double closest_within(const Eigen::Vector3d& q, double from, double span) const {
+    const std::size_t n = p.size();
+    from = wrap(from);
+    std::size_t k = std::size_t(std::upper_bound(s.begin(), s.end(), from) - s.begin());
+    k = std::min(std::max<std::size_t>(k, 1), n) - 1;
+    double best = std::numeric_limits<double>::infinity(), u = from, walked = 0;
+    for (std::size_t i = 0; i < n && walked <= span + (s[k + 1] - s[k]); ++i, k = (k + 1) % n) {
+      const Eigen::Vector3d a = p[k], d = p[(k + 1) % n] - a;
+      const double dd = d.squaredNorm();
+      const double t = dd > 0 ? std::clamp((q - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+      const double dist = (a + t * d - q).squaredNorm();
+      if (dist < best) best = dist, u = s[k] + t * (s[k + 1] - s[k]);
+      walked += s[k + 1] - s[k];
+    }
+    return u;
+  }
   // Arc length of the point of the curve closest to q. O(size).
   double closest(const Eigen::Vector3d& q) const {
     double best = std::numeric_limits<double>::infinity(), u = 0;
@@ -328,19 +346,36 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
         const std::uint32_t y = cs[0] == x ? cs[1] : cs[0];
         if (!gap_u[y].empty()) continue;
         // Gap 0 of y opposite gap 0 of x; the others at x's arc-length
-        // fractions relaxed a quarter of the way to even spacing, so uneven
+        // fractions relaxed part of the way to even spacing, so uneven
         // spacing forced at a saddle fades out along the branch (the
         // paper's smoothing of each new curve in the parameter domain).
+        // The step is a sixteenth of the way across a band as wide as the
+        // samples' spacing, proportionally less across a thinner one and at
+        // most a quarter: each step moves the samples along the curve, and
+        // once that moves a quad's upper rib vertices further from its lower
+        // ones than the band is wide, the two rows sit on parts of the
+        // surface that curve away from each other and the quad folds. Thin
+        // bands stack below the saddles where the error-driven levels go
+        // (the hands and feet of a human scan), and fewer, smaller steps
+        // halved the folded edges there and on the armadillo's feet and left
+        // the Max Planck head with 3 of 34 (quarter steps everywhere before).
         const std::uint32_t m = fr.count[x];
         const int sigma = -dir(x, b) * dir(y, b);
         const double u0 = curve[y].closest(curve[x].at(gap_u[x][0])), Lx = curve[x].length(), Ly = curve[y].length();
-        gap_u[y].resize(m);
+        std::vector<double> t(m);
+        double apart = 0;  // summed distance from x's gaps to y
         for (std::uint32_t g = 0; g < m; ++g) {
-          const double t = g == 0 ? 0 : curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
-          const double relaxed = 0.75 * t + 0.25 * double(g) / m;
-          gap_u[y][std::size_t((std::int64_t(m) + sigma * std::int64_t(g)) % std::int64_t(m))] =
-              curve[y].wrap(u0 + sigma * relaxed * Ly);
+          t[g] = g == 0 ? 0 : curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
+          const Eigen::Vector3d q = curve[x].at(gap_u[x][g]);
+          const double window = std::min(0.5 * Ly, 4 * Ly / m);
+          apart += (curve[y].at(curve[y].closest_within(q, u0 + sigma * t[g] * Ly - window, 2 * window)) - q).norm();
         }
+        // apart / Ly: the band's mean width over y's spacing Ly / m.
+        const double rate = std::min(0.25, apart / Ly / 16);
+        gap_u[y].resize(m);
+        for (std::uint32_t g = 0; g < m; ++g)
+          gap_u[y][std::size_t((std::int64_t(m) + sigma * std::int64_t(g)) % std::int64_t(m))] =
+              curve[y].wrap(u0 + sigma * ((1 - rate) * t[g] + rate * double(g) / m) * Ly);
         aligned[b] = 1;
         queue.push_back(y);
       }
@@ -366,6 +401,13 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
   auto add_rib = [&](std::int64_t pole, std::initializer_list<CurveGap> gaps, std::uint32_t band) {
     const std::uint32_t r = std::uint32_t(fr.rib_pole.size());
     fr.rib_pole.push_back(pole);
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const std::uint32_t c : ls.bands[band].curves) {
+      low = std::min(low, ls.levels[ls.curve_level[c]]);
+      high = std::max(high, ls.levels[ls.curve_level[c]]);
+    }
+    fr.rib_low.push_back(low);
+    fr.rib_high.push_back(high);
     for (const CurveGap& g : gaps) {
       fr.rib_gaps.push_back(g);
       fr.gap_vertex[side(g.curve, band)][fr.sample_base[g.curve] + g.gap] = r;

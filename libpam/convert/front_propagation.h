@@ -51,6 +51,9 @@ struct Front {
   std::vector<std::int64_t> rib_pole;
   std::vector<std::uint32_t> rib_begin;  // offsets into rib_gaps (size ribs+1)
   std::vector<CurveGap> rib_gaps;
+  // The range of the field over each rib vertex's band: the lowest and
+  // highest level of its curves.
+  std::vector<double> rib_low, rib_high;
   // Rib vertex at gap g of curve c on its lower (0) / upper (1) side:
   // gap_vertex[side][sample_base[c] + g].
   std::vector<std::uint32_t> gap_vertex[2];
