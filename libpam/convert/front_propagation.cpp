@@ -246,6 +246,8 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     std::uint32_t j1[3];  // gap at the first junction on each curve
   };
   std::vector<PantsLayout> layouts;
+  // The gaps a junction layout fixed (its two junctions) on the curves it placed.
+  std::vector<std::vector<std::uint32_t>> pinned(ncurves);
   for (std::uint32_t b : pants) {
     const LevelBand& B = ls.bands[b];
     PantsLayout P{};
@@ -320,6 +322,7 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
           gap_u[c][std::size_t((std::int64_t(n) + d * std::int64_t(q)) % std::int64_t(n))] = C.wrap(u);
         }
         P.j1[k] = 0;
+        pinned[c] = {0, std::uint32_t((std::int64_t(n) + d * std::int64_t(p1)) % std::int64_t(n))};
       } else {
         P.j1[k] = gap_near(c, J1[k]);
       }
@@ -386,6 +389,83 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     queue.push_back(start);
   }
 
+  // --- Cylinders between curves placed apart (by two junctions, or two
+  // chains' starts): gap g of x faces gap sigma*g + shift of y, the cyclic
+  // shift that brings them closest. ---
+  std::vector<std::uint32_t> band_shift(nbands, 0);
+  for (std::uint32_t b = 0; b < nbands; ++b) {
+    if (!ls.bands[b].is_cylinder() || aligned[b]) continue;
+    std::uint32_t x = ls.bands[b].curves[0], y = ls.bands[b].curves[1];
+    const std::uint32_t m = fr.count[x];
+    const int sigma = -dir(x, b) * dir(y, b);
+    std::vector<Eigen::Vector3d> gx(m), gy(m);
+    for (std::uint32_t g = 0; g < m; ++g) gx[g] = curve[x].at(gap_u[x][g]), gy[g] = curve[y].at(gap_u[y][g]);
+    const std::uint32_t stride = std::max<std::uint32_t>(1, m / 32);
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t shift = 0;
+    for (std::uint32_t sh = 0; sh < m; ++sh) {
+      double cost = 0;
+      for (std::uint32_t g = 0; g < m; g += stride)
+        cost += (gx[g] - gy[(std::int64_t(m) * 2 + sigma * std::int64_t(g) + sh) % m]).squaredNorm();
+      if (cost < best) best = cost, shift = sh;
+    }
+    band_shift[b] = shift;
+    // Across a band thinner than the spacing, the two curves nearly
+    // coincide, and each junction spaced its own samples evenly between its
+    // two junction gaps: the quads of the band then join samples that lie
+    // apart along the curves and fold. Move the free gaps of one curve (one
+    // a junction placed, whose only fixed gaps are its two junctions) to the
+    // points closest to the other's, in order.
+    auto partner = [&](std::uint32_t g) {  // gap of y facing gap g of x
+      return std::uint32_t((std::int64_t(m) * 2 + sigma * std::int64_t(g) + shift) % m);
+    };
+    std::vector<std::uint32_t> facing(m);  // gap of x facing gap h of y
+    for (std::uint32_t g = 0; g < m; ++g) facing[partner(g)] = g;
+    if (pinned[y].empty()) {
+      if (pinned[x].empty()) continue;
+      std::swap(x, y);
+      std::vector<std::uint32_t> inverse(m);
+      for (std::uint32_t h = 0; h < m; ++h) inverse[facing[h]] = h;
+      facing.swap(inverse);
+    }
+    const double Ly = curve[y].length(), window = std::min(0.5 * Ly, 4 * Ly / m);
+    std::vector<double> want(m);
+    double apart = 0;
+    for (std::uint32_t h = 0; h < m; ++h) {
+      const Eigen::Vector3d q = curve[x].at(gap_u[x][facing[h]]);
+      want[h] = curve[y].closest_within(q, gap_u[y][h] - window, 2 * window);
+      apart += (curve[y].at(want[h]) - q).norm();
+    }
+    if (apart / Ly >= 1) continue;  // mean width over the spacing Ly / m
+    // Offsets along y's own direction from its first junction gap, kept
+    // increasing by at least a tenth of the spacing; the junction gaps stay
+    // (moving them too, to x's nearest gaps, bent the theta loops: more
+    // folds on the bunny and fertility, a worse worst quad on the hand).
+    const std::uint32_t p0 = pinned[y][0];
+    std::vector<char> fixed(m, 0);
+    for (std::uint32_t h : pinned[y]) fixed[h] = 1;
+    const double base = gap_u[y][p0];
+    std::vector<double> o(m + 1);
+    const double gapmin = 0.1 * Ly / m;
+    bool ok = true;
+    for (std::uint32_t i = 1; i < m && ok; ++i) {
+      const std::uint32_t h = (p0 + i) % m;
+      const double cur = curve[y].wrap(gap_u[y][h] - base);
+      double w = curve[y].wrap(want[h] - base);
+      if (w - cur > 0.5 * Ly) w -= Ly;
+      if (cur - w > 0.5 * Ly) w += Ly;
+      o[i] = fixed[h] ? cur : std::max(w, o[i - 1] + gapmin);
+      ok = o[i] > o[i - 1];
+    }
+    o[m] = Ly;
+    for (std::uint32_t i = m - 1; i >= 1 && ok; --i) {
+      if (!fixed[(p0 + i) % m]) o[i] = std::min(o[i], o[i + 1] - gapmin);
+      ok = o[i] > o[i - 1] && o[i + 1] > o[i];
+    }
+    if (!ok) continue;
+    for (std::uint32_t i = 1; i < m; ++i) gap_u[y][(p0 + i) % m] = curve[y].wrap(base + o[i]);
+  }
+
   // --- Samples, halfway between their gaps. ---
   fr.sample_point.resize(fr.sample_base[ncurves]);
   fr.sample_triangle.resize(fr.sample_base[ncurves]);
@@ -415,7 +495,6 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     fr.rib_begin.push_back(std::uint32_t(fr.rib_gaps.size()));
     return r;
   };
-  auto gap_point = [&](std::uint32_t c, std::uint32_t g) { return curve[c].at(gap_u[c][g]); };
   for (std::uint32_t b = 0; b < nbands; ++b) {
     const LevelBand& B = ls.bands[b];
     if (B.is_disc()) {
@@ -427,19 +506,7 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
       // Seen from the band both curves run with it on their left, so they
       // are antiparallel there: gap g of x faces gap sigma*g + shift of y.
       const int sigma = -dir(x, b) * dir(y, b);
-      std::uint32_t shift = 0;
-      if (!aligned[b]) {
-        std::vector<Eigen::Vector3d> gx(m), gy(m);
-        for (std::uint32_t g = 0; g < m; ++g) gx[g] = gap_point(x, g), gy[g] = gap_point(y, g);
-        const std::uint32_t stride = std::max<std::uint32_t>(1, m / 32);
-        double best = std::numeric_limits<double>::infinity();
-        for (std::uint32_t s = 0; s < m; ++s) {
-          double cost = 0;
-          for (std::uint32_t g = 0; g < m; g += stride)
-            cost += (gx[g] - gy[(std::int64_t(m) * 2 + sigma * std::int64_t(g) + s) % m]).squaredNorm();
-          if (cost < best) best = cost, shift = s;
-        }
-      }
+      const std::uint32_t shift = band_shift[b];
       for (std::uint32_t g = 0; g < m; ++g)
         add_rib(-1, {{x, g}, {y, std::uint32_t((std::int64_t(m) * 2 + sigma * std::int64_t(g) + shift) % m)}}, b);
     }
