@@ -33,7 +33,12 @@ Eigen::Vector3d keep_in_band(const TriangleMesh& mesh, const Eigen::VectorXd& f,
     const Eigen::Vector3d g = n.cross(f[i] * (c - b) + f[j] * (a - c) + f[k] * (b - a)) / nn;
     const double value = f[i] + g.dot(p - a), gg = g.squaredNorm();
     if ((value >= low && value <= high) || !(gg > 0)) break;
-    p = surface.closest(p + (std::clamp(value, low, high) - value) / gg * g, &tri, tri);
+    const Eigen::Vector3d q = p + (std::clamp(value, low, high) - value) / gg * g;
+    // Still on the triangle (most steps, being short): on the surface as it is.
+    const Eigen::Vector3d d = q - a;
+    const double u = n.dot((c - b).cross(q - b)), v = n.dot((a - c).cross(q - c)), w = n.dot((b - a).cross(d));
+    if (u >= 0 && v >= 0 && w >= 0) return q;
+    p = surface.closest(q, &tri, tri);
   }
   return p;
 }

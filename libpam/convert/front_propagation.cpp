@@ -365,16 +365,18 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
         const std::uint32_t m = fr.count[x];
         const int sigma = -dir(x, b) * dir(y, b);
         const double u0 = curve[y].closest(curve[x].at(gap_u[x][0])), Lx = curve[x].length(), Ly = curve[y].length();
-        std::vector<double> t(m);
-        double apart = 0;  // summed distance from x's gaps to y
-        for (std::uint32_t g = 0; g < m; ++g) {
-          t[g] = g == 0 ? 0 : curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
+        std::vector<double> t(m, 0.0);
+        for (std::uint32_t g = 1; g < m; ++g) t[g] = curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
+        // The band's mean width, from x's gaps (at most 16 of them) to y
+        // near where they land, over y's spacing Ly / m.
+        double apart = 0;
+        std::uint32_t looked = 0;
+        const double window = std::min(0.25 * Ly, 2 * Ly / m);
+        for (std::uint32_t g = 0; g < m; g += std::max<std::uint32_t>(1, m / 16), ++looked) {
           const Eigen::Vector3d q = curve[x].at(gap_u[x][g]);
-          const double window = std::min(0.5 * Ly, 4 * Ly / m);
           apart += (curve[y].at(curve[y].closest_within(q, u0 + sigma * t[g] * Ly - window, 2 * window)) - q).norm();
         }
-        // apart / Ly: the band's mean width over y's spacing Ly / m.
-        const double rate = std::min(0.25, apart / Ly / 16);
+        const double rate = std::min(0.25, apart / looked / (Ly / m) / 16);
         gap_u[y].resize(m);
         for (std::uint32_t g = 0; g < m; ++g)
           gap_u[y][std::size_t((std::int64_t(m) + sigma * std::int64_t(g)) % std::int64_t(m))] =
@@ -429,14 +431,16 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
       facing.swap(inverse);
     }
     const double Ly = curve[y].length(), window = std::min(0.5 * Ly, 4 * Ly / m);
+    auto closest_on_y = [&](std::uint32_t h) {
+      return curve[y].closest_within(curve[x].at(gap_u[x][facing[h]]), gap_u[y][h] - window, 2 * window);
+    };
     std::vector<double> want(m);
-    double apart = 0;
+    double apart = 0;  // summed distance from x's gaps to y
     for (std::uint32_t h = 0; h < m; ++h) {
-      const Eigen::Vector3d q = curve[x].at(gap_u[x][facing[h]]);
-      want[h] = curve[y].closest_within(q, gap_u[y][h] - window, 2 * window);
-      apart += (curve[y].at(want[h]) - q).norm();
+      want[h] = closest_on_y(h);
+      apart += (curve[y].at(want[h]) - curve[x].at(gap_u[x][facing[h]])).norm();
     }
-    if (apart / Ly >= 1) continue;  // mean width over the spacing Ly / m
+    if (apart / Ly >= 1) continue;  // the mean width over the spacing Ly / m
     // Offsets along y's own direction from its first junction gap, kept
     // increasing by at least a tenth of the spacing; the junction gaps stay
     // (moving them too, to x's nearest gaps, bent the theta loops: more
