@@ -11,7 +11,7 @@
 // close-together legs; a flat hump that must get none) and the shared
 // meshes with the hand-marked tips of tests/tips/shared_tips.txt
 // (`file vertex-id label`; pictures in tests/tips/pictures).
-// Usage: bench_tips [smallest_protrusion] [--no-convert]
+// Usage: bench_tips [smallest_protrusion] [--no-convert] [--dump FILE]
 #include "convert/conversion.h"
 #include "examples/implicit_creature.h"
 #include "io/mesh_files.h"
@@ -60,7 +60,7 @@ Score match(const std::vector<Eigen::Vector3d>& tips, const std::vector<Eigen::V
 }
 
 Score finder_score(const pam::TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& tips,
-                   pam::AutoConstraintOptions o) {
+                   pam::AutoConstraintOptions o, std::vector<std::uint32_t>* ids = nullptr) {
   const auto start = std::chrono::steady_clock::now();
   const pam::Protrusions p = pam::find_protrusions(mesh, pam::analyse_triangles(mesh), o);
   const double seconds =
@@ -68,6 +68,10 @@ Score finder_score(const pam::TriangleMesh& mesh, const std::vector<Eigen::Vecto
   std::vector<Eigen::Vector3d> found;
   for (std::uint32_t v : p.roots) found.push_back(mesh.positions.row(v).transpose());
   for (std::uint32_t v : p.tips) found.push_back(mesh.positions.row(v).transpose());
+  if (ids) {
+    *ids = p.roots;
+    ids->insert(ids->end(), p.tips.begin(), p.tips.end());
+  }
   Score s = match(tips, found, diagonal(mesh));
   s.seconds = seconds;
   return s;
@@ -123,12 +127,21 @@ void header(const char* what) {
               "poles after conversion: rec% prec% n");
 }
 
+// --dump: the default finder's tips of the shared meshes, in the marks' format
+// (render_marks.py --found draws them beside the marks).
+std::FILE* dump = nullptr;
+
 void evaluate(const std::string& name, const pam::TriangleMesh& mesh,
-              const std::vector<Eigen::Vector3d>& tips, double smallest, bool convert, Totals& t) {
+              const std::vector<Eigen::Vector3d>& tips, double smallest, bool convert, Totals& t,
+              const char* file = nullptr) {
   pam::AutoConstraintOptions now, old;
   if (smallest > 0) now.smallest_protrusion = smallest;
   old.finder = pam::TipFinder::SingleExtremity;
-  const Score a = finder_score(mesh, tips, now), b = finder_score(mesh, tips, old);
+  std::vector<std::uint32_t> ids;
+  const Score a = finder_score(mesh, tips, now, &ids), b = finder_score(mesh, tips, old);
+  if (dump && file)
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      std::fprintf(dump, "%s %u %s%zu\n", file, ids[i], i ? "tip" : "root", i);
   add(t.now, a);
   add(t.old, b);
   if (!convert) {
@@ -154,6 +167,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-convert") == 0)
       convert = false;
+    else if (std::strcmp(argv[i], "--dump") == 0 && i + 1 < argc)
+      dump = std::fopen(argv[++i], "w");
     else
       smallest = std::atof(argv[i]);
   }
@@ -229,16 +244,22 @@ int main(int argc, char** argv) {
           pam::triangles_from_polygons(pam::read_polygons(path.string()));
       std::vector<Eigen::Vector3d> tips;
       for (std::uint32_t v : ids) tips.push_back(mesh.positions.row(v).transpose());
-      evaluate(file, mesh, tips, smallest, convert, shared);
+      evaluate(file, mesh, tips, smallest, convert, shared, file.c_str());
     }
     row("shared meshes in all", shared.now, shared.old, convert ? &shared.poles : nullptr);
   }
   Totals all = creatures;
   add(all.now, shared.now), add(all.old, shared.old), add(all.poles, shared.poles);
   row("everything", all.now, all.old, convert ? &all.poles : nullptr);
-  const bool met =
-      pct(all.now.found, all.now.tips) >= 95 && pct(all.now.right, all.now.poles) >= 90;
-  std::printf("goal (default finder: recall >= 95%%, precision >= 90%% over all models): %s\n",
-              met ? "met" : "NOT met");
+  if (dump) std::fclose(dump);
+  // Issue 16's goal holds for each set on its own: the creatures' 100 %
+  // must not make up for the shared meshes.
+  auto met = [](const Score& s) {
+    return pct(s.found, s.tips) >= 95 && pct(s.right, s.poles) >= 90 ? "met" : "NOT met";
+  };
+  std::printf(
+      "goal (default finder: recall >= 95%%, precision >= 90%%): creatures %s, shared "
+      "meshes %s\n",
+      met(creatures.now), shared.now.tips ? met(shared.now) : "not measured");
   return 0;
 }

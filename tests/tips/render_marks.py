@@ -7,7 +7,9 @@ marked vertex as a labelled dot: filled red where the vertex faces the
 viewer, an open grey ring where it faces away (behind the surface). Saves
 tests/tips/pictures/<mesh stem>.png (small: a 64-colour palette, about 40 KB).
 
-Usage: render_marks.py [--data DIR] [--marks FILE] [--out DIR] [mesh ...]
+Usage: render_marks.py [--data DIR] [--marks FILE] [--out DIR] [--found FILE] [mesh ...]
+--found FILE (same format, e.g. written by `bench_tips --dump FILE`) adds the
+finder's tips as blue crosses, to check them against the marks.
 The data directory defaults to ../shared/data beside the repository (the
 tests' path) or $PAMESH_DATA. Needs numpy, matplotlib and Pillow.
 """
@@ -84,7 +86,7 @@ VIEWS = [("front +z", np.array([0, 0, 1.0]), np.array([0, 1.0, 0])),
          ("top +y", np.array([0, 1.0, 0]), np.array([0, 0, -1.0]))]
 
 
-def draw_view(ax, v, t, marks, toward, up, title):
+def draw_view(ax, v, t, marks, toward, up, title, found=()):
     right = np.cross(up, toward)
     x, y, depth = v @ right, v @ up, v @ toward
     fn = np.cross(v[t[:, 1]] - v[t[:, 0]], v[t[:, 2]] - v[t[:, 0]])
@@ -105,6 +107,9 @@ def draw_view(ax, v, t, marks, toward, up, title):
                 mec="red" if seen else "0.45", mew=1.2)
         ax.annotate(label, (x[vid], y[vid]), xytext=(3, 3), textcoords="offset points", fontsize=6,
                     color="darkred" if seen else "0.4")
+    for vid, label in found:
+        seen = n[vid] @ toward > -0.2
+        ax.plot(x[vid], y[vid], "x" if seen else "+", ms=7, mec="blue" if seen else "0.55", mew=1.5)
     ax.set_xlim(x.min() - 0.05 * span, x.max() + 0.05 * span)
     ax.set_ylim(y.min() - 0.05 * span, y.max() + 0.05 * span)
     ax.set_aspect("equal")
@@ -112,12 +117,15 @@ def draw_view(ax, v, t, marks, toward, up, title):
     ax.axis("off")
 
 
-def render(mesh_path, marks, out_path, size=(10.5, 3.7)):
+def render(mesh_path, marks, out_path, size=(10.5, 3.7), found=()):
     v, t = load_mesh(mesh_path)
     fig, axes = plt.subplots(1, 3, figsize=size, dpi=80)
     for ax, (title, toward, up) in zip(axes, VIEWS):
-        draw_view(ax, v, t, marks, toward, up, title)
-    fig.suptitle(f"{os.path.basename(mesh_path)}: {len(marks)} marked tips", fontsize=8)
+        draw_view(ax, v, t, marks, toward, up, title, found)
+    title = f"{os.path.basename(mesh_path)}: {len(marks)} marked tips"
+    if found:
+        title += f" (red), {len(found)} found by the finder (blue crosses)"
+    fig.suptitle(title, fontsize=8)
     fig.tight_layout()
     fig.savefig(out_path, dpi=80)
     plt.close(fig)
@@ -131,9 +139,14 @@ def main():
     ap.add_argument("--data", default=os.environ.get("PAMESH_DATA", os.path.join(REPO, "..", "shared", "data")))
     ap.add_argument("--marks", default=os.path.join(HERE, "shared_tips.txt"))
     ap.add_argument("--out", default=os.path.join(HERE, "pictures"))
+    ap.add_argument("--found", help="a second marks file (bench_tips --dump): drawn as blue crosses; "
+                    "the pictures then go to --out, by default the working directory")
     ap.add_argument("meshes", nargs="*")
     a = ap.parse_args()
     marks = read_marks(a.marks)
+    found = read_marks(a.found) if a.found else {}
+    if a.found and a.out == os.path.join(HERE, "pictures"):
+        a.out = os.getcwd()  # the committed pictures show the marks alone
     os.makedirs(a.out, exist_ok=True)
     for name, m in sorted(marks.items()):
         if a.meshes and name not in a.meshes:
@@ -143,7 +156,7 @@ def main():
             print(f"{name}: skipped, not in {a.data}", file=sys.stderr)
             continue
         out = os.path.join(a.out, os.path.splitext(name)[0] + ".png")
-        render(path, m, out)
+        render(path, m, out, found=found.get(name, ()))
         print(out, os.path.getsize(out), "bytes")
 
 
