@@ -358,10 +358,10 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
         // once that moves a quad's upper rib vertices further from its lower
         // ones than the band is wide, the two rows sit on parts of the
         // surface that curve away from each other and the quad folds. Thin
-        // bands stack below the saddles where the error-driven levels go
-        // (the hands and feet of a human scan), and fewer, smaller steps
-        // halved the folded edges there and on the armadillo's feet and left
-        // the Max Planck head with 3 of 34 (quarter steps everywhere before).
+        // bands stack where the error-driven levels go (below the saddles of
+        // hands and feet), and smaller steps fold fewer quads on every kind
+        // of band (quarter steps everywhere before: most of the folds on
+        // the Max Planck head, the armadillo's feet and the arm's fingers).
         const std::uint32_t m = fr.count[x];
         const int sigma = -dir(x, b) * dir(y, b);
         const double u0 = curve[y].closest(curve[x].at(gap_u[x][0])), Lx = curve[x].length(), Ly = curve[y].length();

@@ -6,11 +6,15 @@
 // edges, no more in the PAM; where it has none, at most 0.05 % of the PAM's
 // edges; and a maximum distance under 1 % of the diagonal. The default
 // conversion does not reach it on every mesh yet (bench_convert_quality
-// prints the figures per mesh); so the goal is checked and reported per
-// mesh, and what holds on every mesh is asserted: the PAM is valid, at most
-// 1.5 % of its edges fold and the maximum distance stays under 1.5 % of the
-// diagonal (the measured worst cases, both on the man: 1.1 % of the edges
-// folded, 1.2 to 1.3 % of the diagonal as the automatic tips changed).
+// prints the figures per mesh); so the goal is reported per mesh, the fold
+// goal is asserted on the meshes that meet it (the closed hand, the koala,
+// the Max Planck head, the penguin and spot: 0 to 5 folded edges there,
+// with the tip finder's fields of two versions), and what holds on every
+// mesh is asserted: the PAM is valid, at most 1.25 % of its edges fold and
+// the maximum distance stays under 1.5 % of the diagonal (the measured
+// worst cases, both on the man: 1.0 to 1.1 % of the edges folded, in stacks
+// of thin error-driven bands at the hands and feet, and 1.2 % of the
+// diagonal).
 #include "convert/conversion.h"
 #include "convert/triangle_topology.h"
 #include "io/mesh_files.h"
@@ -49,10 +53,16 @@ TEST(ConvertQualitySharedData, FoldsAndDistanceOnEverySharedMesh) {
         double(4 * r.quads + 3 * r.triangles) / 2;  // closed: each edge in two faces
     ASSERT_GT(edges, 0);
     const double folded = r.folded_edges / edges;
-    EXPECT_LE(folded, 0.015) << r.folded_edges << " folded edges of " << edges;
+    EXPECT_LE(folded, 0.0125) << r.folded_edges << " folded edges of " << edges;
     EXPECT_LT(r.max_distance, 0.015);
     const bool folds_ok =
         r.input_folded_edges > 0 ? r.folded_edges <= r.input_folded_edges : folded <= 0.0005;
+    for (const char* held : {"hand_closed_smpl", "koala_low", "maxplanck_head_10540_libigl",
+                             "penguin", "spot_triangulated"})
+      if (entry.path().stem() == held) {
+        EXPECT_TRUE(folds_ok) << r.folded_edges << " folded edges of " << edges << " (input "
+                              << r.input_folded_edges << ")";
+      }
     const bool distance_ok = r.max_distance < 0.01;
     if (folds_ok && distance_ok) {
       ++goal_met;
