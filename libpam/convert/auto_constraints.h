@@ -4,10 +4,11 @@
 //
 // Two tip finders. The default, TipFinder::AverageGeodesic
 // (average_geodesic_tips.h), keeps the persistent, slender maxima of the
-// mean geodesic distance from spread sources, down to protrusions of
-// `smallest_protrusion` diagonals: short, wide and close-together ones
-// (ears, snouts, toes) too, and no flat bumps; the part's highest maximum
-// gets 0 and the other tips 1. TipFinder::SingleExtremity is the earlier
+// mean geodesic distance from spread sources plus a share of the distance
+// from the part's centroid, down to protrusions of `smallest_protrusion`
+// diagonals: short, wide and close-together ones (ears, snouts, toes) and
+// blunt ends (a rump, a tail stub) too, and no flat bumps; the part's
+// highest maximum gets 0 and the other tips 1. TipFinder::SingleExtremity is the earlier
 // finder, kept for comparison (bench/bench_tips): the persistent maxima of
 // the geodesic distance from one extremity: start anywhere, take the farthest vertex r (the end of
 // a longest path, itself a tip), and keep every local maximum of the distance from r whose peak

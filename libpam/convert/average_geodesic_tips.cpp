@@ -65,9 +65,10 @@ AverageGeodesicTips find_average_geodesic_tips(const TriangleMesh& mesh,
   if (o.sources < 1 || o.sources > 64)
     throw std::invalid_argument("tip finder: sources must be 1..64");
   if (!fraction_ok(o.smallest_protrusion) || !fraction_ok(o.slenderness) ||
-      !fraction_ok(o.merge_distance))
+      !fraction_ok(o.merge_distance) || !fraction_ok(o.centroid_weight))
     throw std::invalid_argument(
-        "tip finder: smallest_protrusion, slenderness and merge_distance must be finite and >= 0");
+        "tip finder: smallest_protrusion, slenderness, merge_distance and centroid_weight must be "
+        "finite and >= 0");
   ProgressTicker none;
   ProgressTicker& progress = ticker ? *ticker : none;
   const std::size_t nv = std::size_t(mesh.positions.rows());
@@ -76,6 +77,7 @@ AverageGeodesicTips find_average_geodesic_tips(const TriangleMesh& mesh,
   const EdgeGraph g = edge_graph(mesh, topo);
   const double diag =
       (mesh.positions.colwise().maxCoeff() - mesh.positions.colwise().minCoeff()).norm();
+  const double rise = 1 + o.centroid_weight / 2;  // of the field per unit of protrusion length
   // Vertex areas (a third of each incident triangle): the protrusion's area
   // in the slenderness test.
   std::vector<double> area(nv, 0.0);
@@ -118,6 +120,21 @@ AverageGeodesicTips find_average_geodesic_tips(const TriangleMesh& mesh,
         nearest[v] = s == 0 ? d[v] : std::min(nearest[v], d[v]);
       }
     }
+    // The second field: the Euclidean distance from the part's area centroid
+    // rises towards every end that points away from the middle, the blunt
+    // ones the mean geodesic distance hardly rises towards (a rump, a seat's
+    // corner, a stub of a tail, a head between its shoulders); a protrusion
+    // of length l raises it by l cos(angle to the radial direction), so the
+    // sum rises by about (1 + w / 2) l (cos averages 1/2 over the outward
+    // directions), which `rise` turns back into a length.
+    if (o.centroid_weight > 0) {
+      Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
+      double total = 0;
+      for (std::uint32_t v : vs) centroid += area[v] * mesh.positions.row(v), total += area[v];
+      if (total > 0) centroid /= total;
+      for (std::uint32_t v : vs)
+        f[v] += o.centroid_weight * (mesh.positions.row(v) - centroid).norm();
+    }
     // 0-dimensional persistence of the superlevel sets of f (descending,
     // ties by id: a total order, so a plateau has one peak); each component
     // carries its peak and area.
@@ -147,8 +164,9 @@ AverageGeodesicTips find_average_geodesic_tips(const TriangleMesh& mesh,
         const bool c_lower =
             f[peak[c]] < f[peak[m]] || (f[peak[c]] == f[peak[m]] && peak[c] > peak[m]);
         const std::uint32_t dead = c_lower ? c : m, alive = c_lower ? m : c;
-        const double h = f[peak[dead]] - f[v];
-        if (h >= o.smallest_protrusion * diag && h * h >= o.slenderness * comp_area[dead])
+        const double h = f[peak[dead]] - f[v], length = h / rise;
+        if (length >= o.smallest_protrusion * diag &&
+            length * length >= o.slenderness * comp_area[dead])
           candidates.push_back({peak[dead], h});
         parent[dead] = alive;
         comp_area[alive] += comp_area[dead];
