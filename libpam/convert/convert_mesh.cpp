@@ -235,9 +235,9 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
           for (std::uint32_t k = 0; k < front.count[c]; ++k)
             for (int side = 0; side < 2; ++side) placed[front.gap_vertex[side][front.sample_base[c] + k]] = true;
     }
-    out.polygons = dual_mesh(mesh, input_index, front, progress.poller(), placed.empty() ? nullptr : &placed);
+    out.polygons = dual_mesh(mesh, f, input_index, front, progress.poller(), placed.empty() ? nullptr : &placed);
     auto complete = [&] {
-      if (!placed.empty()) place_rib_vertices(mesh, input_index, front, placed, out.polygons, progress.poller());
+      if (!placed.empty()) place_rib_vertices(mesh, f, input_index, front, placed, out.polygons, progress.poller());
     };
     if (!check_follows) break;
     // Where the PAM strays from the input by more than the tolerance (a

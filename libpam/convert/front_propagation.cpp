@@ -35,6 +35,24 @@ struct Polyline {
     if (triangle) *triangle = tri[k];
     return (1 - t) * p[k] + t * p[(k + 1) % p.size()];
   }
+  // Arc length of the point closest to q among the segments that meet the
+  // arc [from, from + span] (span <= length). O(segments in the arc + log size).
+  double closest_within(const Eigen::Vector3d& q, double from, double span) const {
+    const std::size_t n = p.size();
+    from = wrap(from);
+    std::size_t k = std::size_t(std::upper_bound(s.begin(), s.end(), from) - s.begin());
+    k = std::min(std::max<std::size_t>(k, 1), n) - 1;
+    double best = std::numeric_limits<double>::infinity(), u = from, walked = 0;
+    for (std::size_t i = 0; i < n && walked <= span + (s[k + 1] - s[k]); ++i, k = (k + 1) % n) {
+      const Eigen::Vector3d a = p[k], d = p[(k + 1) % n] - a;
+      const double dd = d.squaredNorm();
+      const double t = dd > 0 ? std::clamp((q - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+      const double dist = (a + t * d - q).squaredNorm();
+      if (dist < best) best = dist, u = s[k] + t * (s[k + 1] - s[k]);
+      walked += s[k + 1] - s[k];
+    }
+    return u;
+  }
   // Arc length of the point of the curve closest to q. O(size).
   double closest(const Eigen::Vector3d& q) const {
     double best = std::numeric_limits<double>::infinity(), u = 0;
@@ -228,6 +246,8 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     std::uint32_t j1[3];  // gap at the first junction on each curve
   };
   std::vector<PantsLayout> layouts;
+  // The gaps a junction layout fixed (its two junctions) on the curves it placed.
+  std::vector<std::vector<std::uint32_t>> pinned(ncurves);
   for (std::uint32_t b : pants) {
     const LevelBand& B = ls.bands[b];
     PantsLayout P{};
@@ -302,6 +322,7 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
           gap_u[c][std::size_t((std::int64_t(n) + d * std::int64_t(q)) % std::int64_t(n))] = C.wrap(u);
         }
         P.j1[k] = 0;
+        pinned[c] = {0, std::uint32_t((std::int64_t(n) + d * std::int64_t(p1)) % std::int64_t(n))};
       } else {
         P.j1[k] = gap_near(c, J1[k]);
       }
@@ -328,19 +349,38 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
         const std::uint32_t y = cs[0] == x ? cs[1] : cs[0];
         if (!gap_u[y].empty()) continue;
         // Gap 0 of y opposite gap 0 of x; the others at x's arc-length
-        // fractions relaxed a quarter of the way to even spacing, so uneven
+        // fractions relaxed part of the way to even spacing, so uneven
         // spacing forced at a saddle fades out along the branch (the
         // paper's smoothing of each new curve in the parameter domain).
+        // The step is a sixteenth of the way across a band as wide as the
+        // samples' spacing, proportionally less across a thinner one and at
+        // most a quarter: each step moves the samples along the curve, and
+        // once that moves a quad's upper rib vertices further from its lower
+        // ones than the band is wide, the two rows sit on parts of the
+        // surface that curve away from each other and the quad folds. Thin
+        // bands stack where the error-driven levels go (below the saddles of
+        // hands and feet), and smaller steps fold fewer quads on every kind
+        // of band (quarter steps everywhere before: most of the folds on
+        // the Max Planck head, the armadillo's feet and the arm's fingers).
         const std::uint32_t m = fr.count[x];
         const int sigma = -dir(x, b) * dir(y, b);
         const double u0 = curve[y].closest(curve[x].at(gap_u[x][0])), Lx = curve[x].length(), Ly = curve[y].length();
-        gap_u[y].resize(m);
-        for (std::uint32_t g = 0; g < m; ++g) {
-          const double t = g == 0 ? 0 : curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
-          const double relaxed = 0.75 * t + 0.25 * double(g) / m;
-          gap_u[y][std::size_t((std::int64_t(m) + sigma * std::int64_t(g)) % std::int64_t(m))] =
-              curve[y].wrap(u0 + sigma * relaxed * Ly);
+        std::vector<double> t(m, 0.0);
+        for (std::uint32_t g = 1; g < m; ++g) t[g] = curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
+        // The band's mean width, from x's gaps (at most 16 of them) to y
+        // near where they land, over y's spacing Ly / m.
+        double apart = 0;
+        std::uint32_t looked = 0;
+        const double window = std::min(0.25 * Ly, 2 * Ly / m);
+        for (std::uint32_t g = 0; g < m; g += std::max<std::uint32_t>(1, m / 16), ++looked) {
+          const Eigen::Vector3d q = curve[x].at(gap_u[x][g]);
+          apart += (curve[y].at(curve[y].closest_within(q, u0 + sigma * t[g] * Ly - window, 2 * window)) - q).norm();
         }
+        const double rate = std::min(0.25, apart / looked / (Ly / m) / 16);
+        gap_u[y].resize(m);
+        for (std::uint32_t g = 0; g < m; ++g)
+          gap_u[y][std::size_t((std::int64_t(m) + sigma * std::int64_t(g)) % std::int64_t(m))] =
+              curve[y].wrap(u0 + sigma * ((1 - rate) * t[g] + rate * double(g) / m) * Ly);
         aligned[b] = 1;
         queue.push_back(y);
       }
@@ -349,6 +389,85 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     if (start >= ncurves) break;
     place_uniform(start, 0);
     queue.push_back(start);
+  }
+
+  // --- Cylinders between curves placed apart (by two junctions, or two
+  // chains' starts): gap g of x faces gap sigma*g + shift of y, the cyclic
+  // shift that brings them closest. ---
+  std::vector<std::uint32_t> band_shift(nbands, 0);
+  for (std::uint32_t b = 0; b < nbands; ++b) {
+    if (!ls.bands[b].is_cylinder() || aligned[b]) continue;
+    std::uint32_t x = ls.bands[b].curves[0], y = ls.bands[b].curves[1];
+    const std::uint32_t m = fr.count[x];
+    const int sigma = -dir(x, b) * dir(y, b);
+    std::vector<Eigen::Vector3d> gx(m), gy(m);
+    for (std::uint32_t g = 0; g < m; ++g) gx[g] = curve[x].at(gap_u[x][g]), gy[g] = curve[y].at(gap_u[y][g]);
+    const std::uint32_t stride = std::max<std::uint32_t>(1, m / 32);
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t shift = 0;
+    for (std::uint32_t sh = 0; sh < m; ++sh) {
+      double cost = 0;
+      for (std::uint32_t g = 0; g < m; g += stride)
+        cost += (gx[g] - gy[(std::int64_t(m) * 2 + sigma * std::int64_t(g) + sh) % m]).squaredNorm();
+      if (cost < best) best = cost, shift = sh;
+    }
+    band_shift[b] = shift;
+    // Across a band thinner than the spacing, the two curves nearly
+    // coincide, and each junction spaced its own samples evenly between its
+    // two junction gaps: the quads of the band then join samples that lie
+    // apart along the curves and fold. Move the free gaps of one curve (one
+    // a junction placed, whose only fixed gaps are its two junctions) to the
+    // points closest to the other's, in order.
+    auto partner = [&](std::uint32_t g) {  // gap of y facing gap g of x
+      return std::uint32_t((std::int64_t(m) * 2 + sigma * std::int64_t(g) + shift) % m);
+    };
+    std::vector<std::uint32_t> facing(m);  // gap of x facing gap h of y
+    for (std::uint32_t g = 0; g < m; ++g) facing[partner(g)] = g;
+    if (pinned[y].empty()) {
+      if (pinned[x].empty()) continue;
+      std::swap(x, y);
+      std::vector<std::uint32_t> inverse(m);
+      for (std::uint32_t h = 0; h < m; ++h) inverse[facing[h]] = h;
+      facing.swap(inverse);
+    }
+    const double Ly = curve[y].length(), window = std::min(0.5 * Ly, 4 * Ly / m);
+    auto closest_on_y = [&](std::uint32_t h) {
+      return curve[y].closest_within(curve[x].at(gap_u[x][facing[h]]), gap_u[y][h] - window, 2 * window);
+    };
+    std::vector<double> want(m);
+    double apart = 0;  // summed distance from x's gaps to y
+    for (std::uint32_t h = 0; h < m; ++h) {
+      want[h] = closest_on_y(h);
+      apart += (curve[y].at(want[h]) - curve[x].at(gap_u[x][facing[h]])).norm();
+    }
+    if (apart / Ly >= 1) continue;  // the mean width over the spacing Ly / m
+    // Offsets along y's own direction from its first junction gap, kept
+    // increasing by at least a tenth of the spacing; the junction gaps stay
+    // (moving them too, to x's nearest gaps, bent the theta loops: more
+    // folds on the bunny and fertility, a worse worst quad on the hand).
+    const std::uint32_t p0 = pinned[y][0];
+    std::vector<char> fixed(m, 0);
+    for (std::uint32_t h : pinned[y]) fixed[h] = 1;
+    const double base = gap_u[y][p0];
+    std::vector<double> o(m + 1);
+    const double gapmin = 0.1 * Ly / m;
+    bool ok = true;
+    for (std::uint32_t i = 1; i < m && ok; ++i) {
+      const std::uint32_t h = (p0 + i) % m;
+      const double cur = curve[y].wrap(gap_u[y][h] - base);
+      double w = curve[y].wrap(want[h] - base);
+      if (w - cur > 0.5 * Ly) w -= Ly;
+      if (cur - w > 0.5 * Ly) w += Ly;
+      o[i] = fixed[h] ? cur : std::max(w, o[i - 1] + gapmin);
+      ok = o[i] > o[i - 1];
+    }
+    o[m] = Ly;
+    for (std::uint32_t i = m - 1; i >= 1 && ok; --i) {
+      if (!fixed[(p0 + i) % m]) o[i] = std::min(o[i], o[i + 1] - gapmin);
+      ok = o[i] > o[i - 1] && o[i + 1] > o[i];
+    }
+    if (!ok) continue;
+    for (std::uint32_t i = 1; i < m; ++i) gap_u[y][(p0 + i) % m] = curve[y].wrap(base + o[i]);
   }
 
   // --- Samples, halfway between their gaps. ---
@@ -366,6 +485,13 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
   auto add_rib = [&](std::int64_t pole, std::initializer_list<CurveGap> gaps, std::uint32_t band) {
     const std::uint32_t r = std::uint32_t(fr.rib_pole.size());
     fr.rib_pole.push_back(pole);
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const std::uint32_t c : ls.bands[band].curves) {
+      low = std::min(low, ls.levels[ls.curve_level[c]]);
+      high = std::max(high, ls.levels[ls.curve_level[c]]);
+    }
+    fr.rib_low.push_back(low);
+    fr.rib_high.push_back(high);
     for (const CurveGap& g : gaps) {
       fr.rib_gaps.push_back(g);
       fr.gap_vertex[side(g.curve, band)][fr.sample_base[g.curve] + g.gap] = r;
@@ -373,7 +499,6 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
     fr.rib_begin.push_back(std::uint32_t(fr.rib_gaps.size()));
     return r;
   };
-  auto gap_point = [&](std::uint32_t c, std::uint32_t g) { return curve[c].at(gap_u[c][g]); };
   for (std::uint32_t b = 0; b < nbands; ++b) {
     const LevelBand& B = ls.bands[b];
     if (B.is_disc()) {
@@ -385,19 +510,7 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
       // Seen from the band both curves run with it on their left, so they
       // are antiparallel there: gap g of x faces gap sigma*g + shift of y.
       const int sigma = -dir(x, b) * dir(y, b);
-      std::uint32_t shift = 0;
-      if (!aligned[b]) {
-        std::vector<Eigen::Vector3d> gx(m), gy(m);
-        for (std::uint32_t g = 0; g < m; ++g) gx[g] = gap_point(x, g), gy[g] = gap_point(y, g);
-        const std::uint32_t stride = std::max<std::uint32_t>(1, m / 32);
-        double best = std::numeric_limits<double>::infinity();
-        for (std::uint32_t s = 0; s < m; ++s) {
-          double cost = 0;
-          for (std::uint32_t g = 0; g < m; g += stride)
-            cost += (gx[g] - gy[(std::int64_t(m) * 2 + sigma * std::int64_t(g) + s) % m]).squaredNorm();
-          if (cost < best) best = cost, shift = s;
-        }
-      }
+      const std::uint32_t shift = band_shift[b];
       for (std::uint32_t g = 0; g < m; ++g)
         add_rib(-1, {{x, g}, {y, std::uint32_t((std::int64_t(m) * 2 + sigma * std::int64_t(g) + shift) % m)}}, b);
     }

@@ -160,17 +160,17 @@ TEST(DualMesh, PartialPlacementCompletesToTheFullDual) {
   fo.target_edge = 0.05;
   const Front front = propagate_front(ls, fo);
   const TriangleIndex index(t);
-  const PolygonArrays full = dual_mesh(t, index, front);
+  const PolygonArrays full = dual_mesh(t, f, index, front);
   ASSERT_GT(front.rib_pole.size(), 100u);
   std::vector<bool> placed(front.rib_pole.size(), false);
   for (std::size_t r = 0; r < placed.size(); r += 3) placed[r] = true;
-  PolygonArrays part = dual_mesh(t, index, front, nullptr, &placed);
+  PolygonArrays part = dual_mesh(t, f, index, front, nullptr, &placed);
   EXPECT_EQ(part.sizes, full.sizes);
   EXPECT_EQ(part.indices, full.indices);
   std::size_t differ = 0;
   for (std::size_t i = 0; i < full.positions.size(); ++i) differ += part.positions[i] != full.positions[i];
   EXPECT_GT(differ, 0u);  // the rest is not placed yet
-  place_rib_vertices(t, index, front, placed, part);
+  place_rib_vertices(t, f, index, front, placed, part);
   EXPECT_EQ(part.positions, full.positions);
 }
 
