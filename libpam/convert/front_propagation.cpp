@@ -367,12 +367,12 @@ Front propagate_front(const LevelSets& ls, const FrontOptions& options) {
         const double u0 = curve[y].closest(curve[x].at(gap_u[x][0])), Lx = curve[x].length(), Ly = curve[y].length();
         std::vector<double> t(m, 0.0);
         for (std::uint32_t g = 1; g < m; ++g) t[g] = curve[x].wrap(gap_u[x][g] - gap_u[x][0]) / Lx;
-        // The band's mean width, from x's gaps (at most 16 of them) to y
+        // The band's mean width, from x's gaps (about 8 of them) to y
         // near where they land, over y's spacing Ly / m.
         double apart = 0;
         std::uint32_t looked = 0;
-        const double window = std::min(0.25 * Ly, 2 * Ly / m);
-        for (std::uint32_t g = 0; g < m; g += std::max<std::uint32_t>(1, m / 16), ++looked) {
+        const double window = std::min(0.25 * Ly, 1.5 * Ly / m);
+        for (std::uint32_t g = 0; g < m; g += std::max<std::uint32_t>(1, m / 8), ++looked) {
           const Eigen::Vector3d q = curve[x].at(gap_u[x][g]);
           apart += (curve[y].at(curve[y].closest_within(q, u0 + sigma * t[g] * Ly - window, 2 * window)) - q).norm();
         }
