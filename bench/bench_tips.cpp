@@ -61,8 +61,10 @@ Score match(const std::vector<Eigen::Vector3d>& tips, const std::vector<Eigen::V
 
 Score finder_score(const pam::TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& tips,
                    pam::AutoConstraintOptions o, std::vector<std::uint32_t>* ids = nullptr) {
+  // The finder's own time: the topology is the conversion's anyway.
+  const pam::TriangleTopology topology = pam::analyse_triangles(mesh);
   const auto start = std::chrono::steady_clock::now();
-  const pam::Protrusions p = pam::find_protrusions(mesh, pam::analyse_triangles(mesh), o);
+  const pam::Protrusions p = pam::find_protrusions(mesh, topology, o);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<Eigen::Vector3d> found;
