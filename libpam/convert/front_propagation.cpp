@@ -22,6 +22,9 @@ struct Polyline {
 
   double wrap(double u) const {
     const double L = length();
+    // Most arguments are already in range, where fmod returns u itself; it
+    // was a sixth of the front's time.
+    if (u >= 0 && u < L) return u;
     u = std::fmod(u, L);
     return u < 0 ? u + L : u;
   }
