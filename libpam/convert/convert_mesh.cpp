@@ -246,19 +246,33 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     // sides of the curve of a stray PAM face.
     const double tol = options.fit_tolerance * diagonal;
     // The PAM faces near the changed levels (all of them in the first round).
-    TriangleMesh pam_tris = fan_triangulation(out.polygons);
-    if (fit > 0) {
-      std::vector<Eigen::Index> keep;
-      Eigen::Index row = 0;
-      for (std::size_t c = 0, face = 0; c < front.count.size(); ++c) {
+    // Round 0 checks the whole PAM; later rounds the fans of the faces on the
+    // curves near their new levels, over just those faces' vertices.
+    TriangleMesh pam_tris;
+    if (fit == 0) {
+      pam_tris = fan_triangulation(out.polygons);
+    } else {
+      std::vector<int> compact(out.polygons.positions.size() / 3, -1);
+      std::vector<int> corners;  // three per triangle, compact ids
+      int used = 0;
+      for (std::size_t c = 0, face = 0, at = 0; c < front.count.size(); ++c) {
         const bool near = recheck(ls.levels[ls.curve_level[c]]);
-        for (std::uint32_t k = 0; k < front.count[c]; ++k, ++face)
-          for (std::uint32_t i = 2; i < out.polygons.sizes[face]; ++i, ++row)
-            if (near) keep.push_back(row);
+        for (std::uint32_t k = 0; k < front.count[c]; at += out.polygons.sizes[face], ++k, ++face) {
+          if (!near) continue;
+          auto id = [&](std::uint32_t i) {
+            int& x = compact[out.polygons.indices[at + i]];
+            if (x < 0) x = used++;
+            return x;
+          };
+          for (std::uint32_t i = 2; i < out.polygons.sizes[face]; ++i) corners.insert(corners.end(), {id(0), id(i - 1), id(i)});
+        }
       }
-      Eigen::MatrixX3i kept(Eigen::Index(keep.size()), 3);
-      for (std::size_t i = 0; i < keep.size(); ++i) kept.row(Eigen::Index(i)) = pam_tris.triangles.row(keep[i]);
-      pam_tris.triangles = std::move(kept);
+      pam_tris.positions.resize(used, 3);
+      for (std::size_t v = 0; v < compact.size(); ++v)
+        if (compact[v] >= 0)
+          for (int x = 0; x < 3; ++x) pam_tris.positions(compact[v], x) = out.polygons.positions[3 * v + std::size_t(x)];
+      pam_tris.triangles = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+          corners.data(), Eigen::Index(corners.size() / 3), 3);
     }
     progress.poller()->poll();
     std::set<double> insert;
