@@ -125,8 +125,8 @@ AverageGeodesicTips find_average_geodesic_tips(const TriangleMesh& mesh,
     // ones the mean geodesic distance hardly rises towards (a rump, a seat's
     // corner, a stub of a tail, a head between its shoulders); a protrusion
     // of length l raises it by l cos(angle to the radial direction), so the
-    // sum rises by about (1 + w / 2) l (cos averages 1/2 over the outward
-    // directions), which `rise` turns back into a length.
+    // sum rises by about (1 + centroid_weight / 2) l (cos averages 1/2 over
+    // the outward directions), which `rise` turns back into a length.
     if (o.centroid_weight > 0) {
       Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
       double total = 0;

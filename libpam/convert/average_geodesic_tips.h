@@ -10,9 +10,8 @@
 // protrusion from every side, by about the protrusion's length, so each tip
 // is a maximum of it. It hardly rises towards the blunt ends of a body that
 // lie geodesically near its middle (a rump, the corner of a seat, a stub of
-// a tail, a head sitting between its shoulders, a sole's toes against its
-// heel), which the Euclidean distance from the part's area centroid does
-// rise towards; the field is the sum, the centroid distance weighted by
+// a tail, a head sitting between its shoulders), which the Euclidean
+// distance from the part's area centroid does rise towards; the field is the sum, the centroid distance weighted by
 // `centroid_weight` (a protrusion of length l raises the sum by about
 // (1 + centroid_weight / 2) l: the centroid distance by l cos(angle to the
 // radial direction), 1/2 on average over the outward directions; that
