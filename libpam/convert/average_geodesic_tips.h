@@ -11,12 +11,12 @@
 // is a maximum of it. It hardly rises towards the blunt ends of a body that
 // lie geodesically near its middle (a rump, the corner of a seat, a stub of
 // a tail, a head sitting between its shoulders), which the Euclidean
-// distance from the part's area centroid does rise towards; the field is the sum, the centroid distance weighted by
-// `centroid_weight` (a protrusion of length l raises the sum by about
-// (1 + centroid_weight / 2) l: the centroid distance by l cos(angle to the
-// radial direction), 1/2 on average over the outward directions; that
-// factor turns the field's persistence back into a length). A maximum is
-// kept when
+// distance from the part's area centroid does rise towards; the field is
+// the sum, the centroid distance weighted by `centroid_weight` (a
+// protrusion of length l raises the sum by about (1 + centroid_weight / 2) l:
+// the centroid distance by l cos(angle to the radial direction), 1/2 on
+// average over the outward directions; that factor turns the field's
+// persistence back into a length). A maximum is kept when
 //  - its 0-dimensional persistence (peak minus the saddle where its
 //    superlevel component merges with a higher one), as a length, is at
 //    least `smallest_protrusion` times the bounding-box diagonal (the scale:
