@@ -24,7 +24,11 @@ struct Polyline {
     const double L = length();
     // Most arguments are already in range, where fmod returns u itself; it
     // was a sixth of the front's time.
+    // One length out, fmod(u, L) is u - L exactly (Sterbenz), or u itself
+    // below 0: the same values without the call.
     if (u >= 0 && u < L) return u;
+    if (u >= L && u < 2 * L) return u - L;
+    if (u < 0 && u >= -L) return u + L;
     u = std::fmod(u, L);
     return u < 0 ? u + L : u;
   }
