@@ -7,9 +7,11 @@
 // a generated creature at 10^4, 10^5 and 10^6 triangles with the fitted
 // growth exponent. Every row also names the solver the field took
 // (SparseLU, or multigrid with its iterations, levels and residual).
-// Goals (conversion issue): field + conversion >= 100x faster than the
-// paper on every row; direct solve >= 50x faster than Jacobi; 10^6
-// triangles in < 15 s and < 4 GB.
+// Goals (conversion issues): field + conversion >= 100x faster than the
+// paper on every row, for the paper's pipeline and for the default one
+// (with its error-driven refit); direct solve >= 50x faster than Jacobi;
+// 10^6 triangles in < 15 s and < 4 GB; moonshot: the armadillo in the
+// default mode in < 100 ms.
 // Usage: bench_convert [mesh-file [slices]]  (one file: just convert it;
 // PAMESH_BENCH_FIT_TOLERANCE and PAMESH_BENCH_FIT_ROUNDS override the
 // error-driven slicing's tolerance and rounds, PAMESH_BENCH_NOFIT turns it off)
@@ -111,7 +113,8 @@ bool table1() {
               "error-driven refitting (its levels, conversion time, speed-up and distance). Best of 3 runs.\n");
   std::printf("%-10s %14s %7s %16s %9s %9s %10s %9s %9s %8s %8s\n", "model", "tri in", "slices", "faces out", "field s",
               "conv s", "Jacobi s", "vs Jacobi", "vs paper", "max d", "rms d");
-  bool ok = true, any = false;
+  bool ok = true, default_ok = true, any = false;
+  double moonshot_s = -1;
   const std::filesystem::path data = data_folder();
   for (const Row& r : rows) {
     const std::filesystem::path path = data / r.file;
@@ -180,16 +183,24 @@ bool table1() {
                 100 * quality_refit.rms_distance);
     std::printf("%-10s field solver: %s, %lld unknowns, residual %.1e\n", "",
                 solver_text(solver).c_str(), (long long)solver.unknowns, residual);
+    const double vs_paper_refit = (r.paper_field_s + r.paper_pam_s) / (field_s + refit_s);
     if (vs_jacobi < 50 || vs_paper < 100) ok = false;
+    if (vs_paper_refit < 100) default_ok = false;
+    if (std::string(r.name) == "Armadillo") moonshot_s = field_s + refit_s;
   }
   if (!any) {
     std::printf("no meshes found in %s; nothing measured\n", data.string().c_str());
     return true;
   }
   std::printf("(+: Jacobi stopped after 20 s before reaching the residual; the ratio is a lower bound)\n");
-  std::printf("goal %s: field + conversion >= 100x faster than the paper, direct solve >= 50x faster than Jacobi\n\n",
+  std::printf("goal %s: field + conversion >= 100x faster than the paper, direct solve >= 50x faster than Jacobi\n",
               ok ? "met" : "NOT met");
-  return ok;
+  std::printf("goal %s: the default pipeline (refit line) >= 100x faster than the paper on every row\n",
+              default_ok ? "met" : "NOT met");
+  if (moonshot_s >= 0)
+    std::printf("moonshot %s: the armadillo in the default mode in %.0f ms (goal < 100 ms, field included)\n\n",
+                moonshot_s < 0.1 ? "met" : "not met", 1000 * moonshot_s);
+  return ok && default_ok;
 }
 
 // Growth with input size: the built-in creature at three resolutions.

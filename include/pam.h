@@ -727,7 +727,8 @@ typedef struct pam_convert_options {
     double axis[3];              /* PAM_FIELD_COORDINATE; default (0, 1, 0) */
     const double* field_values;  /* PAM_FIELD_GIVEN: vertex_count finite values */
     double persistence;          /* PAM_FIELD_AUTOMATIC: the default 0.06 keeps the default tip finder
-                                    (maxima of the average geodesic distance that protrude at least
+                                    (maxima of the average geodesic distance plus 0.4 x the
+                                    distance from the part's centroid that protrude at least
                                     1.8 % of the diagonal); any other value selects the earlier
                                     single-extremity finder, keeping tips that protrude this fraction
                                     of the longest geodesic distance */

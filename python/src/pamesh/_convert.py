@@ -289,8 +289,8 @@ def convert(
 
     The field (None: the library's default kind): "auto" (harmonic,
     constraints found by pamesh: protrusion tips 1, one root 0; tips are
-    the maxima of the average geodesic distance protruding at least 1.8 %
-    of the diagonal, or, with a `persistence` other than the default 0.06,
+    the maxima of the average geodesic distance plus 0.4 x the distance
+    from the part's centroid protruding at least 1.8 % of the diagonal, or, with a `persistence` other than the default 0.06,
     those of the earlier single-extremity finder protruding that fraction
     of the longest geodesic distance),
     "harmonic" with `constraints` ({vertex: value} or (vertices, values)),
