@@ -18,7 +18,6 @@
 #include <cstdio>
 #include <cmath>
 #include <set>
-#include <cstdlib>
 #include <string>
 
 namespace pam {
@@ -223,6 +222,8 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
                                           [](double v, const std::pair<double, double>& r) { return v < r.first; });
       return after != near_ranges.begin() && x <= std::prev(after)->second;
     };
+    std::vector<bool> near_curve(front.count.size());
+    for (std::size_t c = 0; c < near_curve.size(); ++c) near_curve[c] = recheck(ls.levels[ls.curve_level[c]]);
     // A refit round checks the faces on the curves near its new levels only:
     // place just their rib vertices (most of a dual's time is placing), and
     // the others once the round turns out to be the last (incremental
@@ -231,7 +232,7 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     if (check_follows && fit > 0) {
       placed.assign(front.rib_pole.size(), false);
       for (std::size_t c = 0; c < front.count.size(); ++c)
-        if (recheck(ls.levels[ls.curve_level[c]]))
+        if (near_curve[c])
           for (std::uint32_t k = 0; k < front.count[c]; ++k)
             for (int side = 0; side < 2; ++side) placed[front.gap_vertex[side][front.sample_base[c] + k]] = true;
     }
@@ -245,7 +246,6 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     // more level in each interval holding a stray input vertex, and on both
     // sides of the curve of a stray PAM face.
     const double tol = options.fit_tolerance * diagonal;
-    // The PAM faces near the changed levels (all of them in the first round).
     // Round 0 checks the whole PAM; later rounds the fans of the faces on the
     // curves near their new levels, over just those faces' vertices.
     TriangleMesh pam_tris;
@@ -255,10 +255,9 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
       std::vector<int> compact(out.polygons.positions.size() / 3, -1);
       std::vector<int> corners;  // three per triangle, compact ids
       int used = 0;
-      for (std::size_t c = 0, face = 0, at = 0; c < front.count.size(); ++c) {
-        const bool near = recheck(ls.levels[ls.curve_level[c]]);
+      for (std::size_t c = 0, face = 0, at = 0; c < front.count.size(); ++c)
         for (std::uint32_t k = 0; k < front.count[c]; at += out.polygons.sizes[face], ++k, ++face) {
-          if (!near) continue;
+          if (!near_curve[c]) continue;
           auto id = [&](std::uint32_t i) {
             int& x = compact[out.polygons.indices[at + i]];
             if (x < 0) x = used++;
@@ -266,7 +265,6 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
           };
           for (std::uint32_t i = 2; i < out.polygons.sizes[face]; ++i) corners.insert(corners.end(), {id(0), id(i - 1), id(i)});
         }
-      }
       pam_tris.positions.resize(used, 3);
       for (std::size_t v = 0; v < compact.size(); ++v)
         if (compact[v] >= 0)
@@ -300,14 +298,13 @@ Part convert_part(const TriangleMesh& mesh, const TriangleTopology& topo, const 
     std::size_t face = 0, at = 0;
     for (std::size_t c = 0; c < front.count.size(); ++c) {
       progress.poller()->poll();
-      const bool check = recheck(ls.levels[ls.curve_level[c]]);
       for (std::uint32_t k = 0; k < front.count[c]; ++k, ++face) {
         const std::uint32_t sz = out.polygons.sizes[face];
-        Eigen::Vector3d cen = Eigen::Vector3d::Zero();
-        for (std::uint32_t i = 0; i < sz; ++i)
-          for (int x = 0; x < 3; ++x) cen[x] += out.polygons.positions[3 * out.polygons.indices[at + i] + std::size_t(x)] / sz;
         at += sz;
-        if (!check) continue;
+        if (!near_curve[c]) continue;  // not re-checked (and, in a refit round, not placed)
+        Eigen::Vector3d cen = Eigen::Vector3d::Zero();
+        for (std::uint32_t i = at - sz; i < at; ++i)
+          for (int x = 0; x < 3; ++x) cen[x] += out.polygons.positions[3 * out.polygons.indices[i] + std::size_t(x)] / sz;
         // The face's own sample triangle bounds the distance from above;
         // only faces it does not clear need the whole surface.
         const std::uint32_t t = front.sample_triangle[front.sample_base[c] + k];

@@ -40,10 +40,8 @@ void dijkstra(const EdgeGraph& g, std::uint32_t source, std::vector<double>& d) 
   };
   const std::size_t n = g.begin.size() - 1;
   d.assign(n, std::numeric_limits<double>::infinity());
-  thread_local std::vector<Entry> heap;
-  thread_local std::vector<std::uint32_t> at;
-  heap.clear();
-  at.assign(n, absent);
+  std::vector<Entry> heap;
+  std::vector<std::uint32_t> at(n, absent);
   auto place = [&](std::size_t i, Entry e) {
     heap[i] = e;
     at[e.v] = std::uint32_t(i);

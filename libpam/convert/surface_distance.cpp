@@ -91,6 +91,15 @@ struct TriangleIndex::Impl {
 };
 
 namespace {
+// The positions row by row: the column-major matrix reads three strided
+// columns per corner, which made filling the corners half of an index's
+// build on a 150k-triangle PAM.
+std::vector<Eigen::Vector3d> position_rows(const TriangleMesh& mesh) {
+  std::vector<Eigen::Vector3d> pos(static_cast<std::size_t>(mesh.positions.rows()));
+  for (std::size_t v = 0; v < pos.size(); ++v) pos[v] = mesh.positions.row(Eigen::Index(v)).transpose();
+  return pos;
+}
+
 // Spread the low 10 bits of x to every third bit.
 std::uint64_t spread_bits(std::uint64_t x) {
   x &= 0x3ff;
@@ -106,12 +115,7 @@ TriangleIndex::TriangleIndex(const TriangleMesh& mesh) : impl_(std::make_unique<
   Impl& I = *impl_;
   const std::uint32_t m = std::uint32_t(mesh.triangles.rows());
   if (m == 0) return;
-  // The positions row by row once: the column-major matrix read three
-  // strided columns per corner, which made filling the corners half of the
-  // build on a 150k-triangle PAM.
-  const Eigen::Index nv = mesh.positions.rows();
-  std::vector<Eigen::Vector3d> pos(static_cast<std::size_t>(nv));
-  for (Eigen::Index v = 0; v < nv; ++v) pos[std::size_t(v)] = mesh.positions.row(v).transpose();
+  const std::vector<Eigen::Vector3d> pos = position_rows(mesh);
   const Eigen::Vector3d lo = mesh.positions.colwise().minCoeff().transpose(), hi = mesh.positions.colwise().maxCoeff().transpose();
   const Eigen::Vector3d scale = (1023.0 / (hi - lo).cwiseMax(1e-300).array()).matrix();
   // Morton codes (30 bits) sorted with the triangle index as the tie-break:
@@ -292,17 +296,13 @@ std::vector<bool> points_within(const TriangleMesh& surface, const std::vector<E
   const Eigen::Index m = surface.triangles.rows();
   if (!(radius > 0) || !std::isfinite(radius) || m == 0 || points.empty()) return out;
   // The surface's used vertices, bucketed by cells of the radius.
-  const Eigen::Index nv = surface.positions.rows();
-  std::vector<Eigen::Vector3d> pos(static_cast<std::size_t>(nv));
-  std::vector<bool> used(static_cast<std::size_t>(nv), false);
+  const std::vector<Eigen::Vector3d> pos = position_rows(surface);
+  std::vector<bool> used(pos.size(), false);
   for (Eigen::Index t = 0; t < m; ++t)
     for (int k = 0; k < 3; ++k) used[std::size_t(surface.triangles(t, k))] = true;
   std::vector<std::uint32_t> ids;
-  for (Eigen::Index v = 0; v < nv; ++v)
-    if (used[std::size_t(v)]) {
-      pos[std::size_t(v)] = surface.positions.row(v).transpose();
-      ids.push_back(std::uint32_t(v));
-    }
+  for (std::size_t v = 0; v < pos.size(); ++v)
+    if (used[v]) ids.push_back(std::uint32_t(v));
   const double r2 = radius * radius;
   const Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius);
   {

@@ -140,12 +140,14 @@ namespace {
 // corner in face order, halfedge 0 of each edge running the way that corner
 // does, each face's halfedge the one into its first corner (so faces list
 // their corners as given), each vertex's the one add_face leaves: the mesh
-// is the same, handle for handle, as add_face builds. add_face finds every edge by circulating its
-// vertices and relinks boundary fans face by face; here the twin of each
-// corner is found once by bucketing the corners by their smaller vertex,
-// O(corners). Returns false, with `m` untouched, where the arrays are not a
-// manifold (an edge used more than twice or twice the same way, a vertex
-// with two boundary fans): the caller then takes add_face.
+// is the same, handle for handle, as add_face builds. add_face finds every
+// edge by circulating its vertices and relinks boundary fans face by face;
+// here the twin of each corner is found once by bucketing the corners by
+// their smaller vertex, O(corners). Returns false, with `m` untouched, where
+// the arrays are not a manifold (an edge used more than twice or twice the
+// same way, a vertex with two boundary fans): the caller then takes
+// add_face. A vertex pinching two closed fans is not detected here; the
+// input passes check_polygons first (build_unlabelled's precondition).
 bool link_manifold(PolyMesh& m, std::size_t nv, std::span<const std::uint32_t> sizes,
                    std::span<const std::uint32_t> indices) {
   const std::size_t nc = indices.size();
